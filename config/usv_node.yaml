@@ -1,0 +1,20 @@
+# usv_node: planning and control of the USV.
+node_name: usv_node
+vehicle_id: usv1
+heartbeat_period_s: 0.5
+dds:
+  domain_id: 0
+  profile: loopback
+vessel:
+  params_file: vessel/otter.yaml
+control:
+  period_s: 0.1               # thruster commands at 10 Hz
+  command_valid_for_s: 0.5    # the vessel zeroes thrust when commands stop this long
+  state_timeout_s: 1.0
+  default_cruise_speed_mps: 1.6
+  goal_seeking:               # direct goal seeking, used while no plan exists
+    heading_gain_nm_per_rad: 60.0
+    yaw_rate_damping_nms: 40.0
+    speed_gain_ns_per_m: 80.0
+    slowdown_distance_m: 10.0
+    max_heading_error_for_speed_rad: 1.2

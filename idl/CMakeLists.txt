@@ -1,0 +1,41 @@
+# The message contract. Each .idl holds one message (plus the small types it
+# owns); fastddsgen generates the C++ types and their serialisation into the
+# build tree at build time. Nothing generated is ever committed.
+set(TANDEM_IDL_FILES
+  Header
+  VesselState
+  UavState
+  CameraFrame
+  ObstacleCloud
+  RangeScan
+  MissionGoal
+  Trajectory
+  ThrusterCommand
+  UavSetpoint
+  NodeStatus
+  Clock
+)
+
+set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/tandem_msgs)
+file(MAKE_DIRECTORY ${gen_dir})
+set(gen_sources)
+foreach(name IN LISTS TANDEM_IDL_FILES)
+  set(outputs ${gen_dir}/${name}.h ${gen_dir}/${name}.cxx
+              ${gen_dir}/${name}PubSubTypes.h ${gen_dir}/${name}PubSubTypes.cxx)
+  add_custom_command(
+    OUTPUT ${outputs}
+    # -cs: case-sensitive names (without it "Header header" breaks the generator)
+    COMMAND ${FASTDDSGEN} -cs -replace -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${gen_dir}
+            ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl ${CMAKE_CURRENT_SOURCE_DIR}/Header.idl
+    WORKING_DIRECTORY ${gen_dir}
+    COMMENT "fastddsgen ${name}.idl"
+    VERBATIM)
+  list(APPEND gen_sources ${gen_dir}/${name}.cxx ${gen_dir}/${name}PubSubTypes.cxx)
+endforeach()
+
+add_library(tandem_msgs STATIC ${gen_sources})
+# Generated headers include each other by bare name, hence both directories.
+target_include_directories(tandem_msgs SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR} ${gen_dir})
+target_link_libraries(tandem_msgs PUBLIC fastrtps fastcdr)
+set_target_properties(tandem_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Installs every Debian package Tandem needs to build, test and run.
+# Idempotent: when everything is present it installs nothing and touches no
+# package list. Run as root (no sudo needed) on Debian 12.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake pkg-config git
+  # middleware: Fast DDS 2.9 with its code generator (pulls in Java)
+  libfastrtps-dev libfastcdr-dev fastddsgen
+  # numerics, vision, planning, optimisation
+  libeigen3-dev libopencv-dev libompl-dev libnlopt-dev libnlopt-cxx-dev
+  # configuration, command line, logging, json
+  libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # tools the tests use: ss (socket check), unshare (network namespaces)
+  iproute2 util-linux procps
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install_deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install_deps: missing packages (${missing[*]}); run this script as root" >&2
+  exit 1
+fi
+
+echo "install_deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update
+apt-get install -y --no-install-recommends "${missing[@]}"

@@ -1,0 +1,9 @@
+# The middleware-free core: configuration, time, the hull model. Everything
+# else builds on it; it depends on nothing of the project.
+add_library(tandem_core STATIC
+  config_reader.cpp
+  shutdown.cpp
+  otter_model.cpp
+)
+target_include_directories(tandem_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tandem_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE tandem_warnings)

@@ -1,0 +1,88 @@
+// Heartbeats and the peers that send them.
+//
+// Every node publishes one NodeStatus instance (keyed by its name) on
+// tandem/status, reliable and transient-local with a liveliness lease. A
+// PeerMonitor reads them all: a peer is "up" from its first status, and
+// "lost" when its liveliness lapses (the process died or the network parted)
+// or when it disposes of its instance on a clean exit.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "shared/core/clock.hpp"
+#include "shared/dds/reader.hpp"
+#include "shared/dds/writer.hpp"
+
+namespace tandem::dds {
+
+// Fills the common header of any message.
+template <class Msg>
+void stamp(Msg& message, const core::Clock& clock, const std::string& frame_id,
+           const std::string& vehicle_id) {
+  message.header().stamp_ns(static_cast<std::uint64_t>(clock.now_ns()));
+  message.header().frame_id(frame_id);
+  message.header().vehicle_id(vehicle_id);
+}
+
+class Heartbeat {
+ public:
+  Heartbeat(Participant& participant, const std::string& node_name, const std::string& vehicle_id,
+            const core::Clock& clock);
+  // Disposes of the node's instance, so peers learn of a clean exit at once.
+  ~Heartbeat();
+
+  void set_state(const std::string& state, msg::Health health = msg::HEALTH_OK,
+                 const std::string& detail = "");
+  // Sets (or adds) one named counter or gauge.
+  void set_value(const std::string& key, double value);
+  void publish();
+
+  const std::string& state() const { return status_.state(); }
+
+ private:
+  const core::Clock& clock_;
+  Writer<msg::NodeStatus> writer_;
+  msg::NodeStatus status_;
+  std::int64_t start_ns_;
+  std::mutex mutex_;
+};
+
+class PeerMonitor {
+ public:
+  // Called on the listener thread when a peer comes up (alive = true) or is lost.
+  using Callback = std::function<void(const std::string& node_name, bool alive)>;
+
+  PeerMonitor(Participant& participant, std::string self_name, Callback callback = {});
+
+  std::vector<std::string> alive_peers() const;
+  bool is_alive(const std::string& node_name) const;
+  std::optional<msg::NodeStatus> last_status(const std::string& node_name) const;
+  int times_lost(const std::string& node_name) const;
+
+ private:
+  struct Peer {
+    msg::NodeStatus last;
+    bool alive = false;
+    int lost_count = 0;
+  };
+  void on_status(const msg::NodeStatus& status, const eprosima::fastdds::dds::SampleInfo& info);
+  void on_liveliness(const eprosima::fastdds::dds::LivelinessChangedStatus& status);
+  void on_instance_state(const eprosima::fastdds::dds::SampleInfo& info);
+  void mark_lost(const std::string& name);
+
+  std::string self_name_;
+  Callback callback_;
+  mutable std::mutex mutex_;
+  std::map<std::string, Peer> peers_;
+  std::map<eprosima::fastdds::dds::InstanceHandle_t, std::string> writer_names_;
+  std::map<eprosima::fastdds::dds::InstanceHandle_t, std::string> instance_names_;
+  Reader<msg::NodeStatus> reader_;  // last: it starts calling back as soon as it exists
+};
+
+}  // namespace tandem::dds

@@ -1,0 +1,153 @@
+#include "shared/dds/participant.hpp"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+
+#include <cstdlib>
+#include <memory>
+
+namespace tandem::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+
+namespace {
+
+// The largest domain id whose well-known UDP ports still fit in 16 bits.
+constexpr int kMaxDomainId = 232;
+// Participants per domain reachable through the initial peer: enough for the
+// three nodes, bridges, a recorder and test probes on one machine.
+constexpr std::uint32_t kInitialPeersRange = 16;
+
+rtps::Locator_t loopback_udp_locator() {
+  rtps::Locator_t locator;
+  locator.kind = LOCATOR_KIND_UDPv4;
+  rtps::IPLocator::setIPv4(locator, 127, 0, 0, 1);
+  locator.port = 0;  // 0: the well-known port of this domain and participant id
+  return locator;
+}
+
+fdds::DomainParticipantQos loopback_qos(const std::string& name, const DdsConfig& config,
+                                        bool with_shm) {
+  fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
+  qos.name(name);
+  qos.transport().use_builtin_transports = false;
+
+  if (with_shm) {
+    auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+    shm->segment_size(config.shm_segment_bytes);
+    shm->max_message_size(config.shm_segment_bytes);
+    qos.transport().user_transports.push_back(shm);
+  }
+  // UDP is always there for discovery; with the whitelist it binds 127.0.0.1 only.
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  udp->interfaceWhiteList.emplace_back("127.0.0.1");
+  udp->maxInitialPeersRange = kInitialPeersRange;
+  qos.transport().user_transports.push_back(udp);
+
+  // Unicast discovery only: with metatraffic unicast set, no multicast
+  // locator is added, so no socket joins 239.255.0.1.
+  auto& builtin = qos.wire_protocol().builtin;
+  builtin.metatrafficUnicastLocatorList.clear();
+  builtin.metatrafficUnicastLocatorList.push_back(loopback_udp_locator());
+  builtin.initialPeersList.clear();
+  builtin.initialPeersList.push_back(loopback_udp_locator());
+  builtin.metatrafficMulticastLocatorList.clear();
+
+  // User data: with no explicit list each transport offers its default
+  // locator: shared memory (preferred between processes of one host) and UDP
+  // on the whitelisted 127.0.0.1.
+  return qos;
+}
+
+}  // namespace
+
+void read_dds_config(core::ConfigReader& reader, DdsConfig& config) {
+  reader.read("domain_id", config.domain_id, core::in_range(0, kMaxDomainId));
+  reader.read("profile", config.profile,
+              core::one_of({"loopback", "udp_loopback", "field"}));
+  if (reader.has("field_profile_file")) {
+    reader.read("field_profile_file", config.field_profile_file, core::not_empty());
+    config.field_profile_file = reader.resolve_path(config.field_profile_file);
+  }
+  reader.read("field_profile_name", config.field_profile_name, core::not_empty());
+  double shm_mib = config.shm_segment_bytes / double(1u << 20);
+  reader.read("shm_segment_mib", shm_mib, core::in_range(0.5, 1024.0));
+  config.shm_segment_bytes = static_cast<std::uint32_t>(shm_mib * double(1u << 20));
+  reader.read("liveliness_lease_s", config.qos.liveliness_lease_s, core::in_range(0.05, 60.0));
+  reader.read("command_deadline_s", config.qos.command_deadline_s, core::in_range(0.01, 10.0));
+  reader.read("obstacles_depth", config.qos.obstacles_depth, core::in_range(1, 100));
+  reader.read("latched_depth", config.qos.latched_depth, core::in_range(1, 100));
+}
+
+int domain_id_from_environment(int fallback) {
+  const char* text = std::getenv("TANDEM_DOMAIN_ID");
+  if (text == nullptr || *text == '\0') return fallback;
+  char* end = nullptr;
+  const long value = std::strtol(text, &end, 10);
+  if (*end != '\0' || value < 0 || value > kMaxDomainId) {
+    throw DdsError(std::string("TANDEM_DOMAIN_ID='") + text + "': expected an integer in [0, " +
+                   std::to_string(kMaxDomainId) + "]");
+  }
+  return static_cast<int>(value);
+}
+
+Participant::Participant(const std::string& name, const DdsConfig& config)
+    : name_(name), config_(config) {
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  if (config.profile == "field") {
+    if (factory->load_XML_profiles_file(config.field_profile_file) != ReturnCode_t::RETCODE_OK) {
+      throw DdsError("cannot load the DDS field profile file '" + config.field_profile_file + "'");
+    }
+    fdds::DomainParticipantQos qos;
+    if (factory->get_participant_qos_from_profile(config.field_profile_name, qos) !=
+        ReturnCode_t::RETCODE_OK) {
+      throw DdsError("no participant profile '" + config.field_profile_name + "' in '" +
+                     config.field_profile_file + "'");
+    }
+    qos.name(name);
+    participant_ = factory->create_participant(config.domain_id, qos);
+  } else {
+    const bool shm = config.profile != "udp_loopback";
+    participant_ = factory->create_participant(config.domain_id, loopback_qos(name, config, shm));
+  }
+  if (participant_ == nullptr) {
+    throw DdsError("cannot create the DDS participant '" + name + "' on domain " +
+                   std::to_string(config.domain_id) + " with profile '" + config.profile + "'");
+  }
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    participant_->delete_contained_entities();
+    factory->delete_participant(participant_);
+    throw DdsError("cannot create the publisher and subscriber of '" + name + "'");
+  }
+}
+
+Participant::~Participant() {
+  // Writers and readers (RAII wrappers) are gone by now; this removes the
+  // topics, publisher and subscriber, then the participant and its
+  // shared-memory segments.
+  participant_->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+fdds::Topic* Participant::find_or_create_topic(const char* topic_name, fdds::TypeSupport type) {
+  std::lock_guard<std::mutex> lock(topics_mutex_);
+  auto it = topics_.find(topic_name);
+  if (it != topics_.end()) return it->second;
+  if (participant_->register_type(type) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError(std::string("cannot register type ") + type.get_type_name());
+  }
+  fdds::Topic* topic = participant_->create_topic(topic_name, type.get_type_name(),
+                                                  fdds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) {
+    throw DdsError(std::string("cannot create topic ") + topic_name);
+  }
+  topics_.emplace(topic_name, topic);
+  return topic;
+}
+
+}  // namespace tandem::dds

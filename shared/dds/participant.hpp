@@ -1,0 +1,87 @@
+// A DDS participant with Tandem's transport profiles, behind RAII.
+//
+// Default profile "loopback": UDPv4 bound to 127.0.0.1 only (whitelist,
+// unicast discovery through the initial peer 127.0.0.1, no multicast at all)
+// plus shared memory sized for camera frames and large point sets. Nothing
+// leaves the machine. "field" opens real interfaces from an XML profile, and
+// only when a user asks for it.
+#pragma once
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <cstdint>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+#include "shared/core/config_reader.hpp"
+#include "shared/dds/qos.hpp"
+#include "shared/dds/topics.hpp"
+
+namespace tandem::dds {
+
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct DdsConfig {
+  int domain_id = 0;                  // overridden by TANDEM_DOMAIN_ID, then by --domain
+  // loopback:     UDP on 127.0.0.1 + shared memory (default)
+  // udp_loopback: UDP on 127.0.0.1 only (tests that partition the network:
+  //               shared memory ignores network namespaces)
+  // field:        the XML profile below: real interfaces, for real vehicles
+  std::string profile = "loopback";
+  std::string field_profile_file = "config/dds/field_profile.xml";  // in YAML: relative to that file
+  std::string field_profile_name = "tandem_field_participant";
+  std::uint32_t shm_segment_bytes = 32u << 20;  // one 1280x960 RGB frame with depth and a stereo pair fits
+  QosSettings qos;
+};
+
+// Reads the "dds" section of a node's YAML into `config`.
+void read_dds_config(core::ConfigReader& reader, DdsConfig& config);
+
+// The domain id in TANDEM_DOMAIN_ID when set (0..232), else `fallback`.
+// Throws DdsError when the variable holds anything but such a number.
+int domain_id_from_environment(int fallback);
+
+class Participant {
+ public:
+  Participant(const std::string& name, const DdsConfig& config);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  // The topic for `t`, created (and its type registered) on first use.
+  template <class Msg>
+  eprosima::fastdds::dds::Topic* topic(const Topic<Msg>& t) {
+    return find_or_create_topic(
+        t.name, eprosima::fastdds::dds::TypeSupport(new typename PubSubTypeOf<Msg>::type()));
+  }
+
+  eprosima::fastdds::dds::DomainParticipant* native() { return participant_; }
+  eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
+  const DdsConfig& config() const { return config_; }
+  const std::string& name() const { return name_; }
+  int domain_id() const { return config_.domain_id; }
+
+ private:
+  eprosima::fastdds::dds::Topic* find_or_create_topic(const char* topic_name,
+                                                       eprosima::fastdds::dds::TypeSupport type);
+
+  std::string name_;
+  DdsConfig config_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::mutex topics_mutex_;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+}  // namespace tandem::dds

@@ -1,0 +1,140 @@
+// Typed RAII DataReader.
+//
+// Two ways to use it:
+//  - with a callback: every valid sample is handed to it on the participant's
+//    listener thread (keep it short; never create or delete entities there);
+//  - without: poll with take(), or block with wait_for_data().
+#pragma once
+
+#include <fastdds/dds/core/status/StatusMask.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <thread>
+
+#include "shared/dds/participant.hpp"
+
+namespace tandem::dds {
+
+// Optional hooks for the reader's status changes (listener thread).
+struct ReaderEvents {
+  std::function<void(const eprosima::fastdds::dds::LivelinessChangedStatus&)> on_liveliness_changed;
+  std::function<void(const eprosima::fastdds::dds::RequestedDeadlineMissedStatus&)> on_deadline_missed;
+  std::function<void(const eprosima::fastdds::dds::SubscriptionMatchedStatus&)> on_matched;
+  // A sample without data: an instance was disposed of or lost its writers.
+  std::function<void(const eprosima::fastdds::dds::SampleInfo&)> on_instance_state;
+};
+
+template <class Msg>
+class Reader {
+ public:
+  using Callback = std::function<void(const Msg&, const eprosima::fastdds::dds::SampleInfo&)>;
+
+  Reader(Participant& participant, const Topic<Msg>& topic, Callback on_sample = {},
+         ReaderEvents events = {})
+      : participant_(participant), listener_(*this), on_sample_(std::move(on_sample)),
+        events_(std::move(events)) {
+    using eprosima::fastdds::dds::StatusMask;
+    StatusMask mask = StatusMask::liveliness_changed() << StatusMask::requested_deadline_missed()
+                                                      << StatusMask::subscription_matched();
+    if (on_sample_) mask << StatusMask::data_available();
+    reader_ = participant.subscriber()->create_datareader(
+        participant.topic(topic), reader_qos(topic.qos, participant.config().qos), &listener_,
+        mask);
+    if (reader_ == nullptr) {
+      throw DdsError(std::string("cannot create a reader for ") + topic.name);
+    }
+  }
+  ~Reader() {
+    reader_->set_listener(nullptr);
+    participant_.subscriber()->delete_datareader(reader_);
+  }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+
+  // Takes the oldest unread sample into `out` (polling mode). Samples that
+  // carry no data (instance state changes) are skipped.
+  bool take(Msg& out, eprosima::fastdds::dds::SampleInfo* info_out = nullptr) {
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader_->take_next_sample(&out, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) {
+        ++received_;
+        if (info_out) *info_out = info;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // Blocks until a sample is waiting or `timeout` passes; true when one is.
+  bool wait_for_data(std::chrono::milliseconds timeout) {
+    const auto secs = static_cast<double>(timeout.count()) / 1000.0;
+    return reader_->wait_for_unread_message(eprosima::fastrtps::Duration_t(secs));
+  }
+
+  int matched() const {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus status;
+    reader_->get_subscription_matched_status(status);
+    return status.current_count;
+  }
+
+  bool wait_for_writers(int count, std::chrono::milliseconds timeout) const {
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    while (matched() < count) {
+      if (std::chrono::steady_clock::now() > until) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return true;
+  }
+
+  std::uint64_t received() const { return received_; }
+  eprosima::fastdds::dds::DataReader* native() { return reader_; }
+
+ private:
+  class Listener : public eprosima::fastdds::dds::DataReaderListener {
+   public:
+    explicit Listener(Reader& owner) : owner_(owner) {}
+    void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+      eprosima::fastdds::dds::SampleInfo info;
+      while (reader->take_next_sample(&owner_.sample_, &info) == ReturnCode_t::RETCODE_OK) {
+        if (!info.valid_data) {
+          if (owner_.events_.on_instance_state) owner_.events_.on_instance_state(info);
+          continue;
+        }
+        ++owner_.received_;
+        owner_.on_sample_(owner_.sample_, info);
+      }
+    }
+    void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
+                               const eprosima::fastdds::dds::LivelinessChangedStatus& s) override {
+      if (owner_.events_.on_liveliness_changed) owner_.events_.on_liveliness_changed(s);
+    }
+    void on_requested_deadline_missed(
+        eprosima::fastdds::dds::DataReader*,
+        const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& s) override {
+      if (owner_.events_.on_deadline_missed) owner_.events_.on_deadline_missed(s);
+    }
+    void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
+                                 const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
+      if (owner_.events_.on_matched) owner_.events_.on_matched(s);
+    }
+
+   private:
+    Reader& owner_;
+  };
+
+  Participant& participant_;
+  Listener listener_;
+  Callback on_sample_;
+  ReaderEvents events_;
+  Msg sample_;  // reused by the listener: no allocation per sample once sized
+  std::atomic<std::uint64_t> received_{0};
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+};
+
+}  // namespace tandem::dds

@@ -1,0 +1,64 @@
+// Typed RAII DataWriter: Writer<msg::VesselState> w(participant, topics::kVesselState).
+#pragma once
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+
+#include <chrono>
+#include <cstdint>
+#include <thread>
+
+#include "shared/dds/participant.hpp"
+
+namespace tandem::dds {
+
+template <class Msg>
+class Writer {
+ public:
+  Writer(Participant& participant, const Topic<Msg>& topic)
+      : participant_(participant), topic_name_(topic.name) {
+    writer_ = participant.publisher()->create_datawriter(
+        participant.topic(topic), writer_qos(topic.qos, participant.config().qos));
+    if (writer_ == nullptr) {
+      throw DdsError(std::string("cannot create a writer for ") + topic.name);
+    }
+  }
+  ~Writer() { participant_.publisher()->delete_datawriter(writer_); }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+
+  // Publishes `sample`, numbering it: header().sequence_number() is set here.
+  // Returns false when the middleware refused the sample.
+  bool write(Msg& sample) {
+    sample.header().sequence_number(sequence_++);
+    return writer_->write(&sample);
+  }
+
+  // Readers currently matched with this writer.
+  int matched() const {
+    eprosima::fastdds::dds::PublicationMatchedStatus status;
+    writer_->get_publication_matched_status(status);
+    return status.current_count;
+  }
+
+  // Waits until at least `count` readers are matched; false on timeout.
+  bool wait_for_readers(int count, std::chrono::milliseconds timeout) const {
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    while (matched() < count) {
+      if (std::chrono::steady_clock::now() > until) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return true;
+  }
+
+  std::uint32_t written() const { return sequence_; }
+  const char* topic_name() const { return topic_name_; }
+  eprosima::fastdds::dds::DataWriter* native() { return writer_; }
+
+ private:
+  Participant& participant_;
+  const char* topic_name_;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  std::uint32_t sequence_ = 0;
+};
+
+}  // namespace tandem::dds

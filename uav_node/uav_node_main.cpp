@@ -1,0 +1,131 @@
+// uav_node: the flying sensor. Follows the USV from above (for now without
+// perception: the segmentation pipeline builds on this loop).
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <optional>
+
+#include "shared/core/clock.hpp"
+#include "shared/core/shutdown.hpp"
+#include "shared/dds/node_runtime.hpp"
+#include "shared/dds/node_status.hpp"
+#include "uav_node/uav_node_config.hpp"
+
+namespace tandem {
+namespace {
+
+using Steady = std::chrono::steady_clock;
+
+struct VesselInput {
+  std::mutex mutex;
+  std::optional<msg::VesselState> state;
+  Steady::time_point received;
+  std::uint64_t count = 0;
+};
+
+int run(const uav::UavNodeConfig& config, double run_for_s) {
+  const core::SystemClock clock;
+  const std::string& vehicle = config.basics.vehicle_id;
+
+  dds::Participant participant(config.basics.node_name, config.basics.dds);
+  dds::Heartbeat heartbeat(participant, config.basics.node_name, vehicle, clock);
+  dds::PeerMonitor peers(participant, config.basics.node_name, [](const std::string& n, bool up) {
+    spdlog::info("peer {} {}", n, up ? "up" : "lost");
+  });
+  dds::Writer<msg::UavSetpoint> setpoint_writer(participant, dds::topics::kUavSetpoint);
+
+  VesselInput vessel;
+  dds::Reader<msg::VesselState> vessel_reader(
+      participant, dds::topics::kVesselState,
+      [&](const msg::VesselState& s, const eprosima::fastdds::dds::SampleInfo&) {
+        if (s.header().vehicle_id() != config.usv_id) return;
+        std::lock_guard<std::mutex> lock(vessel.mutex);
+        vessel.state = s;
+        vessel.received = Steady::now();
+        ++vessel.count;
+      });
+  std::atomic<std::uint64_t> plans_rx{0};
+  dds::Reader<msg::Trajectory> plan_reader(
+      participant, dds::topics::kPlan,
+      [&](const msg::Trajectory&, const eprosima::fastdds::dds::SampleInfo&) { ++plans_rx; });
+
+  heartbeat.set_state("waiting_for_vessel");
+  const auto period = std::chrono::duration_cast<Steady::duration>(
+      std::chrono::duration<double>(config.guidance_period_s));
+  const auto start = Steady::now();
+  auto next_tick = start;
+  auto next_heartbeat = start;
+  std::string last_state;
+  msg::UavSetpoint setpoint;
+  uav::UavTarget target{};
+  while (!core::Shutdown::requested()) {
+    std::optional<msg::VesselState> s;
+    bool fresh = false;
+    {
+      std::lock_guard<std::mutex> lock(vessel.mutex);
+      s = vessel.state;
+      fresh = s && Steady::now() - vessel.received <
+                       std::chrono::duration<double>(config.state_timeout_s);
+    }
+    const std::string state = fresh ? "following_vessel" : (s ? "vessel_lost" : "waiting_for_vessel");
+    if (state != last_state) {
+      spdlog::info("state: {}", state);
+      heartbeat.set_state(state, state == "vessel_lost" ? msg::HEALTH_WARN : msg::HEALTH_OK);
+      last_state = state;
+    }
+    if (fresh) {
+      const double c = std::cos(s->psi_rad()), sn = std::sin(s->psi_rad());
+      const Eigen::Vector2d velocity(s->u_mps() * c - s->v_mps() * sn,
+                                     s->u_mps() * sn + s->v_mps() * c);
+      target = uav::overhead_target(config.guidance, Eigen::Vector2d(s->x_m(), s->y_m()),
+                                    s->psi_rad(), velocity);
+      dds::stamp(setpoint, clock, "world", vehicle);
+      for (int i = 0; i < 3; ++i) {
+        setpoint.position_m()[i] = target.position_ned_m[i];
+        setpoint.velocity_ff_mps()[i] = target.velocity_ff_ned_mps[i];
+      }
+      setpoint.yaw_rad(target.yaw_rad);
+      setpoint_writer.write(setpoint);
+    }
+
+    const auto now = Steady::now();
+    if (now >= next_heartbeat) {
+      heartbeat.set_value("vessel_states_rx", static_cast<double>(vessel.count));
+      heartbeat.set_value("setpoints_tx", setpoint_writer.written());
+      heartbeat.set_value("plans_rx", static_cast<double>(plans_rx.load()));
+      heartbeat.publish();
+      next_heartbeat = now + std::chrono::duration_cast<Steady::duration>(
+                                 std::chrono::duration<double>(config.basics.heartbeat_period_s));
+    }
+    if (run_for_s > 0.0 && now - start >= std::chrono::duration<double>(run_for_s)) break;
+    next_tick += period;
+    core::Shutdown::wait_for(next_tick - Steady::now());
+  }
+
+  std::string seen;
+  for (const auto& p : peers.alive_peers()) seen += (seen.empty() ? "" : ", ") + p;
+  spdlog::info("summary: final state {}; received {} VesselState, sent {} UavSetpoint "
+               "(last at ({:.1f}, {:.1f}, {:.1f}) m NED); peers: {}",
+               last_state, vessel.count, setpoint_writer.written(), target.position_ned_m.x(),
+               target.position_ned_m.y(), target.position_ned_m.z(), seen.empty() ? "none" : seen);
+  return dds::kExitOk;
+}
+
+}  // namespace
+}  // namespace tandem
+
+int main(int argc, char** argv) {
+  CLI::App app{"uav_node: the UAV as the USV's flying sensor, over DDS"};
+  tandem::dds::CommandLine cli;
+  tandem::dds::add_common_options(app, cli, "config/uav_node.yaml");
+  CLI11_PARSE(app, argc, argv);
+  return tandem::dds::run_guarded("uav_node", [&] {
+    auto config = tandem::uav::load_uav_node_config(cli.config_path);
+    tandem::dds::apply_command_line(cli, config.basics);
+    tandem::dds::setup_logging(config.basics.node_name, cli.log_level);
+    tandem::core::Shutdown::install();
+    return tandem::run(config, cli.run_for_s);
+  });
+}

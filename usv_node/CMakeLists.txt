@@ -1,0 +1,9 @@
+# The USV: guidance and control libraries (middleware-free) and usv_node, the
+# executable that wires them to DDS.
+add_library(tandem_usv STATIC
+  goal_seeking_controller.cpp
+)
+target_link_libraries(tandem_usv PUBLIC tandem_core PRIVATE tandem_warnings)
+
+add_executable(usv_node usv_node_main.cpp usv_node_config.cpp)
+target_link_libraries(usv_node PRIVATE tandem_usv tandem_dds tandem_warnings)

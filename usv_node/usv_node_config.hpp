@@ -1,0 +1,25 @@
+// usv_node's configuration (config/usv_node.yaml).
+#pragma once
+
+#include <string>
+
+#include "shared/core/otter_model.hpp"
+#include "shared/dds/node_runtime.hpp"
+#include "usv_node/goal_seeking_controller.hpp"
+
+namespace tandem::usv {
+
+struct UsvNodeConfig {
+  dds::NodeBasics basics;  // node_name defaults to "usv_node", vehicle_id to "usv1"
+  std::string vessel_params_file;
+  core::OtterParams vessel;
+  double control_period_s = 0.1;       // thruster commands at this period
+  double command_valid_for_s = 0.5;    // the vessel side zeroes thrust after this without news
+  double state_timeout_s = 1.0;        // no VesselState for this long: stop commanding thrust
+  double default_cruise_speed_mps = 1.6;
+  GoalSeekingConfig goal_seeking;
+};
+
+UsvNodeConfig load_usv_node_config(const std::string& path);
+
+}  // namespace tandem::usv
