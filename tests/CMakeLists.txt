@@ -1,1 +1,47 @@
+# The test suite: unit tests beside the code they test (mirroring the tree)
+# and multi-process DDS tests. Every test is a ctest test (gtest_discover_tests).
+include(GoogleTest)
 
+add_library(tandem_test_support STATIC
+  support/child_process.cpp
+  support/dds_test_env.cpp
+)
+target_link_libraries(tandem_test_support PUBLIC tandem_dds PRIVATE tandem_warnings)
+target_compile_definitions(tandem_test_support PUBLIC
+  TANDEM_BINARY_DIR="${PROJECT_BINARY_DIR}" TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# tandem_add_test(<name> SOURCES ... LIBS ... [DDS])
+# DDS tests get a label, a time limit and the /dev/shm check after them.
+function(tandem_add_test name)
+  cmake_parse_arguments(arg "DDS" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_LIBS} GTest::gtest_main tandem_warnings)
+  target_compile_definitions(${name} PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(arg_DDS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30
+      PROPERTIES LABELS "dds" TIMEOUT 90 FIXTURES_REQUIRED dds_shm)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "unit" TIMEOUT 60)
+  endif()
+endfunction()
+
+tandem_add_test(config_reader_test SOURCES shared/config_reader_test.cpp LIBS tandem_core)
+tandem_add_test(otter_model_test SOURCES shared/otter_model_test.cpp LIBS tandem_core)
+tandem_add_test(message_roundtrip_test SOURCES idl/message_roundtrip_test.cpp LIBS tandem_dds)
+tandem_add_test(hull_plant_test SOURCES sim/hull_plant_test.cpp LIBS tandem_sim)
+tandem_add_test(goal_seeking_controller_test SOURCES usv_node/goal_seeking_controller_test.cpp LIBS tandem_usv)
+tandem_add_test(overhead_guidance_test SOURCES uav_node/overhead_guidance_test.cpp LIBS tandem_uav)
+
+# Multi-process DDS tests: dds_probe is the far end of each.
+add_executable(dds_probe dds/dds_probe.cpp dds/probe_messages.cpp)
+target_link_libraries(dds_probe PRIVATE tandem_dds tandem_warnings)
+set_target_properties(dds_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+tandem_add_test(dds_discovery_test DDS SOURCES dds/dds_discovery_test.cpp LIBS tandem_test_support)
+add_dependencies(dds_discovery_test dds_probe)
+tandem_add_test(node_processes_test DDS SOURCES nodes/node_processes_test.cpp LIBS tandem_test_support)
+add_dependencies(node_processes_test sim_node uav_node usv_node)
+
+add_executable(shm_leftovers_test dds/shm_leftovers_test.cpp)
+target_link_libraries(shm_leftovers_test PRIVATE tandem_test_support GTest::gtest_main tandem_warnings)
+add_test(NAME shm_leftovers COMMAND shm_leftovers_test)
+set_tests_properties(shm_leftovers PROPERTIES LABELS "dds" FIXTURES_CLEANUP dds_shm TIMEOUT 30)

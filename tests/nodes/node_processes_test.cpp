@@ -1,0 +1,184 @@
+// The three executables as a user runs them: --help, bad configuration,
+// discovery over the default loopback profile, the sockets they open, and a
+// clean stop on SIGTERM.
+#include <gtest/gtest.h>
+#include <dirent.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <fstream>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "tests/support/child_process.hpp"
+#include "tests/support/dds_test_env.hpp"
+
+namespace tandem::testing {
+namespace {
+
+using namespace std::chrono_literals;
+const std::array<std::string, 3> kNodes{"sim_node", "uav_node", "usv_node"};
+
+std::string node_path(const std::string& node) {
+  const std::string dir = node == "sim_node" ? "sim" : node;
+  return built_executable(dir + "/" + node);
+}
+std::string config_path(const std::string& node) {
+  return std::string(TANDEM_SOURCE_DIR) + "/config/" + node + ".yaml";
+}
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+// A config written to a temporary file, its relative vessel path made absolute.
+std::string write_temp(const std::string& stem, std::string text) {
+  const std::string relative = "params_file: vessel/otter.yaml";
+  const auto at = text.find(relative);
+  if (at != std::string::npos) {
+    text.replace(at, relative.size(),
+                 "params_file: " + std::string(TANDEM_SOURCE_DIR) + "/config/vessel/otter.yaml");
+  }
+  const std::string path = temp_path(stem);
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(NodeProcesses, HelpExitsZeroAndListsTheOptions) {
+  for (const auto& node : kNodes) {
+    ChildProcess p({node_path(node), "--help"}, temp_path(node + "_help.log"));
+    EXPECT_EQ(p.wait(10s), std::optional<int>(0)) << node;
+    EXPECT_NE(p.output().find("--config"), std::string::npos) << p.output();
+    EXPECT_NE(p.output().find("--domain"), std::string::npos) << p.output();
+  }
+}
+
+TEST(NodeProcesses, UnknownKeyIsAClearErrorNamingFileAndKey) {
+  for (const auto& node : kNodes) {
+    const std::string path =
+        write_temp(node + "_typo.yaml", read_file(config_path(node)) + "\nheartbeat_perod_s: 0.5\n");
+    ChildProcess p({node_path(node), "--config", path}, temp_path(node + "_typo.log"));
+    EXPECT_EQ(p.wait(10s), std::optional<int>(2)) << p.output();
+    EXPECT_NE(p.output().find(path), std::string::npos) << p.output();
+    EXPECT_NE(p.output().find("unknown key 'heartbeat_perod_s'"), std::string::npos) << p.output();
+    ::unlink(path.c_str());
+  }
+}
+
+TEST(NodeProcesses, BadValueIsAClearErrorNamingKeyAndExpectation) {
+  std::string text = read_file(config_path("usv_node"));
+  const std::string from = "period_s: 0.1";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "period_s: fast");
+  const std::string path = write_temp("usv_bad_value.yaml", text);
+  ChildProcess p({node_path("usv_node"), "--config", path}, temp_path("usv_bad_value.log"));
+  EXPECT_EQ(p.wait(10s), std::optional<int>(2)) << p.output();
+  EXPECT_NE(p.output().find("key 'control.period_s': expected a number"), std::string::npos)
+      << p.output();
+  ::unlink(path.c_str());
+
+  ChildProcess missing({node_path("sim_node"), "--config", "/nonexistent/sim.yaml"},
+                       temp_path("sim_missing.log"));
+  EXPECT_EQ(missing.wait(10s), std::optional<int>(2));
+  EXPECT_NE(missing.output().find("/nonexistent/sim.yaml: cannot open"), std::string::npos);
+}
+
+// Socket inodes of `pid` (from /proc/<pid>/fd).
+std::set<std::string> socket_inodes(pid_t pid) {
+  std::set<std::string> inodes;
+  const std::string dir = "/proc/" + std::to_string(pid) + "/fd";
+  if (DIR* d = ::opendir(dir.c_str())) {
+    while (dirent* e = ::readdir(d)) {
+      char target[256];
+      const ssize_t n = ::readlink((dir + "/" + e->d_name).c_str(), target, sizeof(target) - 1);
+      if (n <= 0) continue;
+      target[n] = '\0';
+      const std::string t = target;
+      if (t.rfind("socket:[", 0) == 0) inodes.insert(t.substr(8, t.size() - 9));
+    }
+    ::closedir(d);
+  }
+  return inodes;
+}
+
+struct SocketRow {
+  std::string table;  // "udp", "tcp", ...
+  std::string local;  // hex address:port as the kernel prints it
+};
+
+// Every socket of `inodes` found in the kernel's tables for IP sockets.
+std::vector<SocketRow> ip_sockets(pid_t pid, const std::set<std::string>& inodes) {
+  std::vector<SocketRow> rows;
+  for (const std::string table : {"udp", "udp6", "tcp", "tcp6", "raw", "raw6"}) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/net/" + table);
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      std::istringstream fields(line);
+      std::string sl, local, remote, state, queues, timer, retr, uid, timeout, inode;
+      fields >> sl >> local >> remote >> state >> queues >> timer >> retr >> uid >> timeout >> inode;
+      if (inodes.count(inode)) rows.push_back({table, local});
+    }
+  }
+  return rows;
+}
+
+// The three nodes find each other over the default profile; every IP socket
+// they open is UDP bound to 127.0.0.1, no multicast group is joined, and
+// SIGTERM stops each cleanly, leaving nothing in /dev/shm.
+TEST(NodeProcesses, ThreeNodesDiscoverEachOtherOnLoopbackOnlyAndStopCleanly) {
+  DomainLease domain;
+  std::vector<std::unique_ptr<ChildProcess>> nodes;
+  for (const auto& node : kNodes) {
+    nodes.push_back(std::make_unique<ChildProcess>(
+        std::vector<std::string>{node_path(node), "--config", config_path(node), "--domain",
+                                 std::to_string(domain.id())},
+        temp_path(node + ".log")));
+  }
+  // Each node reports both others up.
+  const auto until = std::chrono::steady_clock::now() + 20s;
+  auto all_up = [&] {
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      for (std::size_t j = 0; j < kNodes.size(); ++j) {
+        if (i != j && nodes[i]->output().find("peer " + kNodes[j] + " up") == std::string::npos) {
+          return false;
+        }
+      }
+    }
+    return true;
+  };
+  while (!all_up() && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(50ms);
+  ASSERT_TRUE(all_up()) << nodes[0]->output() << nodes[1]->output() << nodes[2]->output();
+  std::this_thread::sleep_for(1s);  // let user traffic flow too
+
+  const std::string loopback = "0100007F";  // 127.0.0.1 as /proc/net prints it
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const auto inodes = socket_inodes(nodes[i]->pid());
+    const auto rows = ip_sockets(nodes[i]->pid(), inodes);
+    EXPECT_FALSE(rows.empty()) << kNodes[i];
+    for (const auto& row : rows) {
+      EXPECT_EQ(row.table, "udp") << kNodes[i] << " has a " << row.table << " socket";
+      EXPECT_EQ(row.local.substr(0, 8), loopback) << kNodes[i] << " bound " << row.local;
+    }
+  }
+  // Fast DDS's discovery group 239.255.0.1, as /proc/net/igmp prints it.
+  const std::string igmp = read_file("/proc/" + std::to_string(nodes[0]->pid()) + "/net/igmp");
+  EXPECT_EQ(igmp.find("0100FFEF"), std::string::npos) << igmp;
+
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    EXPECT_EQ(nodes[i]->stop(5s), std::optional<int>(0)) << nodes[i]->output();
+    EXPECT_NE(nodes[i]->output().find("summary:"), std::string::npos) << nodes[i]->output();
+  }
+  // The USV commanded thrust from the simulated state, and the simulator got it.
+  EXPECT_EQ(nodes[2]->output().find("received 0 VesselState"), std::string::npos);
+  EXPECT_EQ(nodes[0]->output().find("received 0 ThrusterCommand"), std::string::npos);
+  EXPECT_TRUE(shm_port_files(domain.id()).empty());
+}
+
+}  // namespace
+}  // namespace tandem::testing

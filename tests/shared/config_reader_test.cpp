@@ -1,0 +1,92 @@
+#include "shared/core/config_reader.hpp"
+
+#include <gtest/gtest.h>
+
+namespace tandem::core {
+namespace {
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ConfigReader, ReadsTypedValuesAndKeepsDefaults) {
+  auto r = ConfigReader::from_string("a: 2.5\nname: usv\nflag: true\nsub: {n: 3}\n", "t.yaml");
+  double a = 0, missing = 7;
+  std::string name;
+  bool flag = false;
+  int n = 0;
+  r.read("a", a, positive<double>());
+  r.read("missing", missing);
+  r.read("name", name, not_empty());
+  r.read("flag", flag);
+  auto sub = r.section("sub");
+  sub.read("n", n, in_range(0, 10));
+  r.finish();
+  EXPECT_EQ(a, 2.5);
+  EXPECT_EQ(missing, 7);
+  EXPECT_EQ(name, "usv");
+  EXPECT_TRUE(flag);
+  EXPECT_EQ(n, 3);
+}
+
+TEST(ConfigReader, UnknownKeyAnywhereIsAnErrorWithFileLineAndPath) {
+  auto r = ConfigReader::from_string("a: 1\nsub:\n  n: 3\n  typo: 4\n", "t.yaml");
+  double a = 0;
+  int n = 0;
+  r.read("a", a);
+  auto sub = r.section("sub");
+  sub.read("n", n);
+  EXPECT_EQ(error_of([&] { r.finish(); }),
+            "t.yaml:4: unknown key 'sub.typo' (misspelt, or not a setting of this component)");
+}
+
+TEST(ConfigReader, WrongTypeOrRangeNamesKeyAndExpectation) {
+  auto r = ConfigReader::from_string("a: fast\nb: -1\nc: [1, 2]\nmode: warp\n", "t.yaml");
+  double a = 0, b = 0, c = 0;
+  std::string mode;
+  EXPECT_EQ(error_of([&] { r.read("a", a); }), "t.yaml:1: key 'a': expected a number, got 'fast'");
+  EXPECT_EQ(error_of([&] { r.read("b", b, positive<double>()); }),
+            "t.yaml:2: key 'b': expected a positive number, got '-1'");
+  EXPECT_EQ(error_of([&] { r.read("c", c); }), "t.yaml:3: key 'c': expected a number, got a list");
+  EXPECT_EQ(error_of([&] { r.read("mode", mode, one_of({"loopback", "field"})); }),
+            "t.yaml:4: key 'mode': expected one of loopback, field, got 'warp'");
+  EXPECT_EQ(a, 0);  // a failed read leaves the default
+}
+
+TEST(ConfigReader, MissingRequiredKeyAndNonFiniteNumbers) {
+  auto r = ConfigReader::from_string("x: .nan\n", "t.yaml");
+  double x = 0, y = 0;
+  EXPECT_EQ(error_of([&] { r.require("y", y); }), "t.yaml: key 'y' is missing: expected a number");
+  EXPECT_EQ(error_of([&] { r.read("x", x); }), "t.yaml:1: key 'x': expected a finite number, got '.nan'");
+}
+
+TEST(ConfigReader, BrokenYamlAndMissingFileAreErrors) {
+  EXPECT_NE(error_of([] { ConfigReader::from_string("a: [1, 2\n", "bad.yaml"); })
+                .find("bad.yaml: not valid YAML"),
+            std::string::npos);
+  EXPECT_EQ(error_of([] { ConfigReader::from_string("- 1\n- 2\n", "list.yaml"); }),
+            "list.yaml: expected a mapping of keys to values at the top level");
+  EXPECT_EQ(error_of([] { ConfigReader::from_file("/nonexistent.yaml"); }),
+            "/nonexistent.yaml: cannot open the file");
+}
+
+TEST(ConfigReader, NegativeNumberForUnsignedIsRejected) {
+  auto r = ConfigReader::from_string("n: -3\n", "t.yaml");
+  unsigned n = 5;
+  EXPECT_FALSE(error_of([&] { r.read("n", n); }).empty());
+  EXPECT_EQ(n, 5u);
+}
+
+TEST(ConfigReader, RelativePathsResolveAgainstTheConfigFile) {
+  auto r = ConfigReader::from_string("", "/etc/tandem/usv.yaml");
+  EXPECT_EQ(r.resolve_path("vessel/otter.yaml"), "/etc/tandem/vessel/otter.yaml");
+  EXPECT_EQ(r.resolve_path("/abs/otter.yaml"), "/abs/otter.yaml");
+}
+
+}  // namespace
+}  // namespace tandem::core
