@@ -14,6 +14,7 @@ UsvNodeConfig load_usv_node_config(const std::string& path) {
   config.vessel_params_file = vessel.resolve_path(config.vessel_params_file);
   config.vessel = core::load_otter_params(config.vessel_params_file);
 
+  reader.read("progress_log_period_s", config.progress_log_period_s, core::in_range(0.0, 3600.0));
   auto control = reader.section("control");
   control.read("period_s", config.control_period_s, core::in_range(0.01, 1.0));
   control.read("command_valid_for_s", config.command_valid_for_s, core::in_range(0.01, 10.0));

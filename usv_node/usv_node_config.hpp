@@ -17,6 +17,7 @@ struct UsvNodeConfig {
   double command_valid_for_s = 0.5;    // the vessel side zeroes thrust after this without news
   double state_timeout_s = 1.0;        // no VesselState for this long: stop commanding thrust
   double default_cruise_speed_mps = 1.6;
+  double progress_log_period_s = 2.0;  // a progress line in the log this often (0: never)
   GoalSeekingConfig goal_seeking;
 };
 

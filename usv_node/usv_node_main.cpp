@@ -68,6 +68,7 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
   const auto start = Steady::now();
   auto next_tick = start;
   auto next_heartbeat = start;
+  auto next_progress = start;
   std::string last_state;
   msg::ThrusterCommand command;
   double distance_to_go = NAN;
@@ -117,6 +118,14 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
     }
 
     const auto now = Steady::now();
+    if (config.progress_log_period_s > 0 && state_fresh && now >= next_progress) {
+      spdlog::info("progress: {}, at ({:.1f}, {:.1f}) m, {:.1f} m to go, speed {:.2f} m/s, "
+                   "tau ({:.0f} N, {:.1f} N m)",
+                   state, (*x)[0], (*x)[1], distance_to_go, std::hypot((*x)[3], (*x)[4]), tau[0],
+                   tau[1]);
+      next_progress = now + std::chrono::duration_cast<Steady::duration>(
+                                std::chrono::duration<double>(config.progress_log_period_s));
+    }
     if (now >= next_heartbeat) {
       heartbeat.set_value("vessel_states_rx", static_cast<double>(in.states_rx));
       heartbeat.set_value("thrust_commands_tx", thrust_writer.written());

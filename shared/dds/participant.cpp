@@ -94,25 +94,28 @@ int domain_id_from_environment(int fallback) {
   return static_cast<int>(value);
 }
 
+fdds::DomainParticipantQos participant_qos(const std::string& name, const DdsConfig& config) {
+  if (config.profile != "field") {
+    return loopback_qos(name, config, config.profile != "udp_loopback");
+  }
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  if (factory->load_XML_profiles_file(config.field_profile_file) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("cannot load the DDS field profile file '" + config.field_profile_file + "'");
+  }
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(config.field_profile_name, qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw DdsError("no participant profile '" + config.field_profile_name + "' in '" +
+                   config.field_profile_file + "'");
+  }
+  qos.name(name);
+  return qos;
+}
+
 Participant::Participant(const std::string& name, const DdsConfig& config)
     : name_(name), config_(config) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  if (config.profile == "field") {
-    if (factory->load_XML_profiles_file(config.field_profile_file) != ReturnCode_t::RETCODE_OK) {
-      throw DdsError("cannot load the DDS field profile file '" + config.field_profile_file + "'");
-    }
-    fdds::DomainParticipantQos qos;
-    if (factory->get_participant_qos_from_profile(config.field_profile_name, qos) !=
-        ReturnCode_t::RETCODE_OK) {
-      throw DdsError("no participant profile '" + config.field_profile_name + "' in '" +
-                     config.field_profile_file + "'");
-    }
-    qos.name(name);
-    participant_ = factory->create_participant(config.domain_id, qos);
-  } else {
-    const bool shm = config.profile != "udp_loopback";
-    participant_ = factory->create_participant(config.domain_id, loopback_qos(name, config, shm));
-  }
+  participant_ = factory->create_participant(config.domain_id, participant_qos(name, config));
   if (participant_ == nullptr) {
     throw DdsError("cannot create the DDS participant '" + name + "' on domain " +
                    std::to_string(config.domain_id) + " with profile '" + config.profile + "'");

@@ -50,6 +50,11 @@ void read_dds_config(core::ConfigReader& reader, DdsConfig& config);
 // Throws DdsError when the variable holds anything but such a number.
 int domain_id_from_environment(int fallback);
 
+// The participant QoS of `config.profile` (the field profile read from its
+// XML file). Throws DdsError when the XML or the profile cannot be loaded.
+eprosima::fastdds::dds::DomainParticipantQos participant_qos(const std::string& name,
+                                                             const DdsConfig& config);
+
 class Participant {
  public:
   Participant(const std::string& name, const DdsConfig& config);

@@ -1,0 +1,77 @@
+// The participant profiles, checked on their QoS (no network needed).
+#include "shared/dds/participant.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+
+namespace tandem::dds {
+namespace {
+
+using eprosima::fastdds::rtps::SharedMemTransportDescriptor;
+using eprosima::fastdds::rtps::UDPv4TransportDescriptor;
+using eprosima::fastrtps::rtps::IPLocator;
+
+TEST(ParticipantQos, LoopbackProfileIsUdpOn127001PlusSharedMemoryWithoutMulticast) {
+  DdsConfig config;
+  const auto qos = participant_qos("p", config);
+  EXPECT_FALSE(qos.transport().use_builtin_transports);
+  ASSERT_EQ(qos.transport().user_transports.size(), 2u);
+  const auto* shm =
+      dynamic_cast<const SharedMemTransportDescriptor*>(qos.transport().user_transports[0].get());
+  ASSERT_NE(shm, nullptr);
+  EXPECT_GE(shm->segment_size(), 16u << 20);  // room for a 100k-point cloud and camera frames
+  const auto* udp =
+      dynamic_cast<const UDPv4TransportDescriptor*>(qos.transport().user_transports[1].get());
+  ASSERT_NE(udp, nullptr);
+  ASSERT_EQ(udp->interfaceWhiteList.size(), 1u);
+  EXPECT_EQ(udp->interfaceWhiteList[0], "127.0.0.1");
+
+  const auto& builtin = qos.wire_protocol().builtin;
+  EXPECT_TRUE(builtin.metatrafficMulticastLocatorList.empty());
+  ASSERT_EQ(builtin.metatrafficUnicastLocatorList.size(), 1u);
+  EXPECT_EQ(IPLocator::toIPv4string(*builtin.metatrafficUnicastLocatorList.begin()), "127.0.0.1");
+  ASSERT_EQ(builtin.initialPeersList.size(), 1u);
+  EXPECT_EQ(IPLocator::toIPv4string(*builtin.initialPeersList.begin()), "127.0.0.1");
+  EXPECT_TRUE(qos.wire_protocol().default_multicast_locator_list.empty());
+}
+
+TEST(ParticipantQos, UdpLoopbackProfileHasNoSharedMemory) {
+  DdsConfig config;
+  config.profile = "udp_loopback";
+  const auto qos = participant_qos("p", config);
+  ASSERT_EQ(qos.transport().user_transports.size(), 1u);
+  EXPECT_NE(dynamic_cast<const UDPv4TransportDescriptor*>(qos.transport().user_transports[0].get()),
+            nullptr);
+}
+
+TEST(ParticipantQos, FieldProfileComesFromTheShippedXml) {
+  DdsConfig config;
+  config.profile = "field";
+  config.field_profile_file = std::string(TANDEM_SOURCE_DIR) + "/config/dds/field_profile.xml";
+  const auto qos = participant_qos("usv_node", config);
+  EXPECT_EQ(qos.name().to_string(), "usv_node");
+  EXPECT_FALSE(qos.transport().use_builtin_transports);
+  EXPECT_EQ(qos.transport().user_transports.size(), 2u);
+
+  config.field_profile_name = "no_such_profile";
+  EXPECT_THROW(participant_qos("usv_node", config), DdsError);
+  config.field_profile_file = "/nonexistent/profile.xml";
+  EXPECT_THROW(participant_qos("usv_node", config), DdsError);
+}
+
+TEST(ParticipantQos, DomainIdFromEnvironmentIsValidated) {
+  ::setenv("TANDEM_DOMAIN_ID", "17", 1);
+  EXPECT_EQ(domain_id_from_environment(3), 17);
+  ::setenv("TANDEM_DOMAIN_ID", "300", 1);
+  EXPECT_THROW(domain_id_from_environment(3), DdsError);
+  ::setenv("TANDEM_DOMAIN_ID", "x", 1);
+  EXPECT_THROW(domain_id_from_environment(3), DdsError);
+  ::unsetenv("TANDEM_DOMAIN_ID");
+  EXPECT_EQ(domain_id_from_environment(3), 3);
+}
+
+}  // namespace
+}  // namespace tandem::dds
