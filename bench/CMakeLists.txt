@@ -1,1 +1,2 @@
-
+add_executable(dds_latency dds_latency.cpp)
+target_link_libraries(dds_latency PRIVATE tandem_dds tandem_warnings)

@@ -30,6 +30,10 @@ tandem_add_test(otter_model_test SOURCES shared/otter_model_test.cpp LIBS tandem
 tandem_add_test(message_roundtrip_test SOURCES idl/message_roundtrip_test.cpp LIBS tandem_dds)
 tandem_add_test(participant_qos_test SOURCES dds/participant_qos_test.cpp LIBS tandem_dds)
 tandem_add_test(hull_plant_test SOURCES sim/hull_plant_test.cpp LIBS tandem_sim)
+tandem_add_test(world_test SOURCES sim/world_test.cpp LIBS tandem_sim)
+tandem_add_test(scenario_test SOURCES sim/scenario_test.cpp LIBS tandem_sim)
+tandem_add_test(range_sensor_test SOURCES sim/range_sensor_test.cpp LIBS tandem_sim)
+tandem_add_test(uav_plant_test SOURCES sim/uav_plant_test.cpp LIBS tandem_sim)
 tandem_add_test(goal_seeking_controller_test SOURCES usv_node/goal_seeking_controller_test.cpp LIBS tandem_usv)
 tandem_add_test(overhead_guidance_test SOURCES uav_node/overhead_guidance_test.cpp LIBS tandem_uav)
 

@@ -43,6 +43,8 @@ template <>
 std::string type_words<std::vector<double>>() { return "a list of numbers"; }
 template <>
 std::string type_words<std::vector<std::string>>() { return "a list of strings"; }
+template <>
+std::string type_words<std::vector<std::vector<double>>>() { return "a list of lists of numbers"; }
 
 ConfigReader::ConfigReader(YAML::Node node, std::string file, std::string prefix,
                            std::shared_ptr<std::set<std::string>> consumed)
@@ -122,6 +124,23 @@ ConfigReader ConfigReader::section(const std::string& key) {
   return ConfigReader(child, file_, path_of(key), consumed_);
 }
 
+std::vector<ConfigReader> ConfigReader::list(const std::string& key) {
+  consumed_->insert(path_of(key));
+  std::vector<ConfigReader> items;
+  const YAML::Node child = node_.IsMap() ? node_[key] : YAML::Node();
+  if (!child || child.IsNull()) return items;
+  if (!child.IsSequence()) fail(key, "a list of mappings");
+  for (std::size_t i = 0; i < child.size(); ++i) {
+    const std::string item_path = path_of(key) + "[" + std::to_string(i) + "]";
+    if (!child[i].IsMap()) {
+      throw ConfigError(where(child[i]) + ": key '" + item_path + "': expected a mapping of keys to values");
+    }
+    consumed_->insert(item_path);
+    items.push_back(ConfigReader(child[i], file_, item_path, consumed_));
+  }
+  return items;
+}
+
 namespace {
 template <class T>
 bool finite_if_number(const T&) {
@@ -132,6 +151,12 @@ bool finite_if_number(const float& v) { return std::isfinite(v); }
 bool finite_if_number(const std::vector<double>& v) {
   for (double x : v) {
     if (!std::isfinite(x)) return false;
+  }
+  return true;
+}
+bool finite_if_number(const std::vector<std::vector<double>>& v) {
+  for (const auto& row : v) {
+    if (!finite_if_number(row)) return false;
   }
   return true;
 }
@@ -174,6 +199,13 @@ void ConfigReader::check_unknown(const YAML::Node& node, const std::string& pref
     }
     if (kv.second.IsMap()) {
       check_unknown(kv.second, path);
+    } else if (kv.second.IsSequence()) {
+      for (std::size_t i = 0; i < kv.second.size(); ++i) {
+        const std::string item_path = path + "[" + std::to_string(i) + "]";
+        if (kv.second[i].IsMap() && consumed_->count(item_path)) {
+          check_unknown(kv.second[i], item_path);
+        }
+      }
     }
   }
 }
@@ -196,6 +228,7 @@ TANDEM_CONFIG_TYPE(bool)
 TANDEM_CONFIG_TYPE(std::string)
 TANDEM_CONFIG_TYPE(std::vector<double>)
 TANDEM_CONFIG_TYPE(std::vector<std::string>)
+TANDEM_CONFIG_TYPE(std::vector<std::vector<double>>)
 #undef TANDEM_CONFIG_TYPE
 
 }  // namespace tandem::core

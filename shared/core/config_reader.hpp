@@ -78,6 +78,10 @@ class ConfigReader {
   // A nested mapping. An absent section reads as empty (all defaults).
   ConfigReader section(const std::string& key);
 
+  // A list of mappings (e.g. the obstacles of a scenario): one reader per
+  // element, with key paths like "obstacles[2].height_m". Absent: empty.
+  std::vector<ConfigReader> list(const std::string& key);
+
   // Throws ConfigError naming the first key in the whole document that was
   // never read. Call it once on the reader returned by from_file.
   void finish() const;

@@ -135,7 +135,8 @@ OtterModel::OtterModel(const OtterParams& params) : params_(params) {
 
 HullState OtterModel::evaluate(const HullState& x, const HullControl& tau,
                                const Eigen::Vector2d& current_world_mps, HullStateJacobian* A,
-                               HullControlJacobian* B) const {
+                               HullControlJacobian* B,
+                               const Eigen::Vector3d& external_force_body) const {
   const OtterParams& p = params_;
   const double psi = x(2);
   const double u = x(3);
@@ -197,10 +198,11 @@ HullState OtterModel::evaluate(const HullState& x, const HullControl& tau,
       tau(0) + m * (v_r + x_g * r) * r + y_a * v_r * r - d_u * u_r,
       -(m + x_a) * u_r * r - d_v * v_r + y_cf,
       tau(1) - m * x_g * u_r * r - munk * u_r * v_r - d_r * r - k_r * std::abs(r) * r + n_cf);
+  const Eigen::Vector3d total_force = force + external_force_body;
 
   // d(nu_c)/dt for a current constant in the earth frame (otter.py Dnu_c).
   const Eigen::Vector3d nu_c_dot(r * v_c, -r * u_c, 0.0);
-  const Eigen::Vector3d nu_dot = nu_c_dot + mass_inverse_ * force;
+  const Eigen::Vector3d nu_dot = nu_c_dot + mass_inverse_ * total_force;
 
   HullState f;
   f(0) = u * cos_psi - v * sin_psi;
@@ -264,6 +266,20 @@ HullState OtterModel::step(const HullState& x, const HullControl& tau, double dt
   const HullState k2 = derivative(x + 0.5 * h * k1, tau, current_world_mps);
   const HullState k3 = derivative(x + 0.5 * h * k2, tau, current_world_mps);
   const HullState k4 = derivative(x + h * k3, tau, current_world_mps);
+  return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
+HullState OtterModel::step(const HullState& x, const HullControl& tau, double dt_s,
+                           const Eigen::Vector2d& current_world_mps,
+                           const Eigen::Vector3d& external_force_body) const {
+  const double h = dt_s;
+  const auto f = [&](const HullState& s) {
+    return evaluate(s, tau, current_world_mps, nullptr, nullptr, external_force_body);
+  };
+  const HullState k1 = f(x);
+  const HullState k2 = f(x + 0.5 * h * k1);
+  const HullState k3 = f(x + 0.5 * h * k2);
+  const HullState k4 = f(x + h * k3);
   return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
 

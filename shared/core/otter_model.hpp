@@ -138,6 +138,12 @@ class OtterModel {
   HullState step(const HullState& x, const HullControl& tau, double dt_s,
                  const Eigen::Vector2d& current_world_mps = Eigen::Vector2d::Zero()) const;
 
+  // The simulator's step: step() plus an external generalised force in the
+  // body frame (surge N, sway N, yaw N m), e.g. wind and waves, held over dt.
+  HullState step(const HullState& x, const HullControl& tau, double dt_s,
+                 const Eigen::Vector2d& current_world_mps,
+                 const Eigen::Vector3d& external_force_body) const;
+
   // The same step, plus the exact Jacobians of the discrete RK4 map
   // (chain rule through the four stages).
   HullState step_with_jacobians(const HullState& x, const HullControl& tau, double dt_s,
@@ -165,10 +171,11 @@ class OtterModel {
   const OtterParams& params() const { return params_; }
 
  private:
-  // f(X, tau, current); fills A, B when both are non-null.
+  // f(X, tau, current, external force); fills A, B when both are non-null.
   HullState evaluate(const HullState& x, const HullControl& tau,
                      const Eigen::Vector2d& current_world_mps, HullStateJacobian* A,
-                     HullControlJacobian* B) const;
+                     HullControlJacobian* B,
+                     const Eigen::Vector3d& external_force_body = Eigen::Vector3d::Zero()) const;
 
   OtterParams params_;
   Eigen::Matrix3d mass_inverse_;

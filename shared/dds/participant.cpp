@@ -38,7 +38,6 @@ fdds::DomainParticipantQos loopback_qos(const std::string& name, const DdsConfig
   if (with_shm) {
     auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
     shm->segment_size(config.shm_segment_bytes);
-    shm->max_message_size(config.shm_segment_bytes);
     qos.transport().user_transports.push_back(shm);
   }
   // UDP is always there for discovery; with the whitelist it binds 127.0.0.1 only.

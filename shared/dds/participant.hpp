@@ -31,7 +31,7 @@ class DdsError : public std::runtime_error {
 };
 
 struct DdsConfig {
-  int domain_id = 0;                  // overridden by TANDEM_DOMAIN_ID, then by --domain
+  int domain_id = 0;                  // nodes: overridden by TANDEM_DOMAIN_ID, then by --domain
   // loopback:     UDP on 127.0.0.1 + shared memory (default)
   // udp_loopback: UDP on 127.0.0.1 only (tests that partition the network:
   //               shared memory ignores network namespaces)
@@ -39,7 +39,11 @@ struct DdsConfig {
   std::string profile = "loopback";
   std::string field_profile_file = "config/dds/field_profile.xml";  // in YAML: relative to that file
   std::string field_profile_name = "tandem_field_participant";
-  std::uint32_t shm_segment_bytes = 32u << 20;  // one 1280x960 RGB frame with depth and a stereo pair fits
+  // Shared-memory segment per participant: room for several camera frames
+  // (640x480 RGB + depth + stereo pair is ~2.1 MB) and 100k-point clouds in
+  // flight. Large samples still travel as 64 KB fragments (the smallest
+  // transport's message size), but through shared memory, not the network stack.
+  std::uint32_t shm_segment_bytes = 32u << 20;
   QosSettings qos;
 };
 

@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <mutex>
 #include <thread>
 
 #include "shared/dds/participant.hpp"
@@ -100,6 +101,9 @@ class Reader {
    public:
     explicit Listener(Reader& owner) : owner_(owner) {}
     void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+      // Fast DDS may call this from the receive thread of each transport
+      // (shared memory, UDP): one at a time, since sample_ is shared.
+      std::lock_guard<std::mutex> lock(owner_.listener_mutex_);
       eprosima::fastdds::dds::SampleInfo info;
       while (reader->take_next_sample(&owner_.sample_, &info) == ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data) {
@@ -132,6 +136,7 @@ class Reader {
   Listener listener_;
   Callback on_sample_;
   ReaderEvents events_;
+  std::mutex listener_mutex_;
   Msg sample_;  // reused by the listener: no allocation per sample once sized
   std::atomic<std::uint64_t> received_{0};
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;

@@ -26,11 +26,14 @@ class Writer {
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
-  // Publishes `sample`, numbering it: header().sequence_number() is set here.
+  // Publishes `sample`, numbering it: header().sequence_number() is set here
+  // and counts the samples actually accepted (no gaps from refused ones).
   // Returns false when the middleware refused the sample.
   bool write(Msg& sample) {
-    sample.header().sequence_number(sequence_++);
-    return writer_->write(&sample);
+    sample.header().sequence_number(sequence_);
+    const bool accepted = writer_->write(&sample);
+    if (accepted) ++sequence_;
+    return accepted;
   }
 
   // Readers currently matched with this writer.

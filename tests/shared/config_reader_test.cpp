@@ -90,3 +90,35 @@ TEST(ConfigReader, RelativePathsResolveAgainstTheConfigFile) {
 
 }  // namespace
 }  // namespace tandem::core
+
+namespace tandem::core {
+namespace {
+
+TEST(ConfigReader, ListsOfMappingsAreReadAndCheckedForUnknownKeys) {
+  auto r = ConfigReader::from_string(
+      "items:\n  - {kind: block, size: [1, 2]}\n  - {kind: pier, hieght: 3}\n", "s.yaml");
+  auto items = r.list("items");
+  ASSERT_EQ(items.size(), 2u);
+  std::string kind;
+  std::vector<double> size;
+  double height = 0;
+  items[0].read("kind", kind);
+  items[0].read("size", size);
+  items[1].read("kind", kind);
+  items[1].read("height", height);
+  EXPECT_EQ(kind, "pier");
+  EXPECT_EQ(size, (std::vector<double>{1, 2}));
+  EXPECT_EQ(error_of([&] { r.finish(); }),
+            "s.yaml:3: unknown key 'items[1].hieght' (misspelt, or not a setting of this component)");
+  double bad = 0;
+  auto r2 = ConfigReader::from_string("items:\n  - {h: x}\n", "s.yaml");
+  auto items2 = r2.list("items");
+  EXPECT_EQ(error_of([&] { items2[0].read("h", bad); }),
+            "s.yaml:2: key 'items[0].h': expected a number, got 'x'");
+  auto r3 = ConfigReader::from_string("items: 3\n", "s.yaml");
+  EXPECT_EQ(error_of([&] { r3.list("items"); }),
+            "s.yaml:1: key 'items': expected a list of mappings, got '3'");
+}
+
+}  // namespace
+}  // namespace tandem::core
