@@ -3,6 +3,7 @@ node_name: uav_node
 vehicle_id: uav1
 usv_id: usv1                  # the vessel this UAV serves
 heartbeat_period_s: 0.5
+time_source: wall           # wall, or sim: follow tandem/clock and answer each vessel state (lockstep)
 dds:
   domain_id: 0
   profile: loopback

@@ -2,6 +2,7 @@
 node_name: usv_node
 vehicle_id: usv1
 heartbeat_period_s: 0.5
+time_source: wall           # wall, or sim: follow tandem/clock and answer each vessel state (lockstep)
 progress_log_period_s: 2.0    # a progress line in the log this often (0: never)
 dds:
   domain_id: 0

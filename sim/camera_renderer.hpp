@@ -28,11 +28,10 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <opencv2/core.hpp>
-
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <opencv2/core.hpp>
 #include <optional>
 
 #include "sim/world.hpp"
@@ -48,7 +47,7 @@ struct PinholeIntrinsics {
   double cy_px = 239.5;
 };
 
-using Rgb = std::array<double, 3>;  // display colour, 0..1 per channel
+using ColourRgb = std::array<double, 3>;  // display colour, 0..1 per channel
 
 // How the obstacle kinds are textured. Every obstacle's base colour is its
 // Obstacle::colour_rgb; the textures modulate it.
@@ -63,16 +62,16 @@ struct ObstacleStyle {
   double concrete_speckle_m = 0.1;  // size of the speckle
   // Pier: wooden planks across the pier's longest edge.
   double plank_width_m = 0.3;
-  double plank_gap_fraction = 0.12;   // share of each plank's width that is dark gap
-  double plank_gap_darkening = 0.35;  // albedo factor in the gap
-  double plank_tint_variation = 0.18; // plank-to-plank relative albedo change
-  double grain_length_m = 1.2;        // wood-grain streaks: length along the plank ...
-  double grain_width_m = 0.06;        // ... and width across it
+  double plank_gap_fraction = 0.12;    // share of each plank's width that is dark gap
+  double plank_gap_darkening = 0.35;   // albedo factor in the gap
+  double plank_tint_variation = 0.18;  // plank-to-plank relative albedo change
+  double grain_length_m = 1.2;         // wood-grain streaks: length along the plank ...
+  double grain_width_m = 0.06;         // ... and width across it
   // Shoreline: vegetation on earth.
   double vegetation_feature_m = 4.0;
-  double vegetation_cover = 0.55;        // roughly the share of the top that is vegetation
-  double vegetation_edge = 0.08;         // softness of the vegetation's edge (texture units)
-  Rgb vegetation_tint{0.55, 1.1, 0.45};  // multiplies colour_rgb where vegetation grows
+  double vegetation_cover = 0.55;              // roughly the share of the top that is vegetation
+  double vegetation_edge = 0.08;               // softness of the vegetation's edge (texture units)
+  ColourRgb vegetation_tint{0.55, 1.1, 0.45};  // multiplies colour_rgb where vegetation grows
   double grass_feature_m = 0.25;
   double bank_darkening = 0.8;  // albedo factor on the shoreline's banks (walls)
   // Boat.
@@ -81,54 +80,61 @@ struct ObstacleStyle {
   double gunwale_darkening = 0.55;  // albedo factor on the rim
   double boot_top_m = 0.3;          // hull: dark antifouling band above the waterline
   double boot_top_darkening = 0.35;
-  double sheer_stripe_m = 0.15;     // hull: light stripe below the deck edge
-  Rgb sheer_stripe_rgb{0.9, 0.9, 0.88};
+  double sheer_stripe_m = 0.15;  // hull: light stripe below the deck edge
+  ColourRgb sheer_stripe_rgb{0.9, 0.9, 0.88};
 };
 
 struct Appearance {
   // Sun and sky.
-  double sun_azimuth_rad = 2.2;     // direction to the sun, from north toward east
-  double sun_elevation_rad = 1.15;  // above the horizon; <= 0: no direct sun
-  Rgb sun_rgb{1.0, 0.96, 0.88};     // direct sun on a surface facing it
-  Rgb ambient_rgb{0.32, 0.36, 0.42};  // sky light on every surface
-  Rgb sky_zenith_rgb{0.35, 0.55, 0.85};
-  Rgb sky_horizon_rgb{0.75, 0.82, 0.9};  // also the colour of the haze
-  bool cast_shadows = true;              // obstacles shadow the water and each other
+  double sun_azimuth_rad = 2.2;             // direction to the sun, from north toward east
+  double sun_elevation_rad = 1.15;          // above the horizon; <= 0: no direct sun
+  ColourRgb sun_rgb{1.0, 0.96, 0.88};       // direct sun on a surface facing it
+  ColourRgb ambient_rgb{0.32, 0.36, 0.42};  // sky light on every surface
+  ColourRgb sky_zenith_rgb{0.35, 0.55, 0.85};
+  ColourRgb sky_horizon_rgb{0.75, 0.82, 0.9};  // also the colour of the haze
+  bool cast_shadows = true;                    // obstacles shadow the water and each other
   // Water.
-  Rgb water_rgb{0.08, 0.22, 0.26};
-  Rgb water_alt_rgb{0.14, 0.22, 0.12};  // second colour (silt, algae) mixed in by a world-fixed pattern
-  double water_alt_mix = 0.45;          // at most this share of water_alt_rgb
-  double water_feature_m = 10.0;        // size of the world-fixed water texture
-  double water_texture_strength = 0.25; // relative brightness variation it makes
-  double water_fresnel_f0 = 0.02;       // water's reflectance at normal incidence
-  double wave_length_m = 2.5;           // dominant wavelength
-  double wave_slope = 0.12;             // RMS surface slope
-  double wave_direction_rad = 0.5;      // where the waves travel, from north toward east
-  double wave_spread_rad = 0.7;         // half-width of the directions around it
-  double chop_scale = 0.45;             // second, shorter wave layer: wavelength ratio ...
-  double chop_turn_rad = 0.9;           // ... its direction relative to the first ...
-  double chop_weight = 0.6;             // ... and its slope relative to the first
-  double glare_strength = 3.0;          // peak sun glint, relative to sun_rgb
-  double glare_shininess = 300.0;       // Phong exponent: larger, smaller and sharper glints
+  ColourRgb water_rgb{0.08, 0.22, 0.26};
+  ColourRgb water_alt_rgb{0.14, 0.22,
+                          0.12};  // second colour (silt, algae) mixed in by a world-fixed pattern
+  double water_alt_mix = 0.45;    // at most this share of water_alt_rgb
+  double water_feature_m = 10.0;  // size of the world-fixed water texture
+  double water_texture_strength = 0.25;  // relative brightness variation it makes
+  double water_fresnel_f0 = 0.02;        // water's reflectance at normal incidence
+  double wave_length_m = 2.5;            // dominant wavelength
+  double wave_slope = 0.12;              // RMS surface slope
+  double wave_direction_rad = 0.5;       // where the waves travel, from north toward east
+  double wave_spread_rad = 0.7;          // half-width of the directions around it
+  double chop_scale = 0.45;              // second, shorter wave layer: wavelength ratio ...
+  double chop_turn_rad = 0.9;            // ... its direction relative to the first ...
+  double chop_weight = 0.6;              // ... and its slope relative to the first
+  // Sun glint: lobes strength * exp(shininess * (cos - 1)) round the mirror
+  // direction of the sun (cos: between the reflected ray and the sun), a
+  // sharp one (the glints) and a broad, weak one (the glitter's halo).
+  double glare_strength = 2.0;     // peak of the glints, relative to sun_rgb
+  double glare_shininess = 300.0;  // larger: smaller, sharper glints
+  double glare_halo_strength = 0.12;
+  double glare_halo_shininess = 12.0;
   // Light and sensor.
-  double brightness = 1.0;               // exposure multiplier
-  double exposure_jitter = 0.03;         // stddev of the per-frame relative exposure change
-  double cloud_shadow_strength = 0.35;   // share of the direct sun a cloud takes away
-  double cloud_cover = 0.4;              // roughly the share of the ground in cloud shadow
-  double cloud_edge = 0.08;              // softness of the cloud shadows' edge (texture units)
-  double cloud_feature_m = 60.0;         // size of the clouds' shadows
+  double brightness = 1.0;              // exposure multiplier
+  double exposure_jitter = 0.03;        // stddev of the per-frame relative exposure change
+  double cloud_shadow_strength = 0.35;  // share of the direct sun a cloud takes away
+  double cloud_cover = 0.4;             // roughly the share of the ground in cloud shadow
+  double cloud_edge = 0.08;             // softness of the cloud shadows' edge (texture units)
+  double cloud_feature_m = 60.0;        // size of the clouds' shadows
   Eigen::Vector2d cloud_velocity_mps{2.0, 1.0};  // drift of the cloud shadows (north, east)
-  double haze_distance_m = 2000.0;       // distance at which haze has covered 63 % of a colour
-  double vignetting = 0.25;              // relative darkening at the image corners
-  double noise_stddev = 2.5;             // sensor noise per pixel and channel, 8-bit counts
+  double haze_distance_m = 2000.0;  // distance at which haze has covered 63 % of a colour
+  double vignetting = 0.25;         // relative darkening at the image corners
+  double noise_stddev = 2.5;        // sensor noise per pixel and channel, 8-bit counts
   ObstacleStyle obstacles;
 };
 
 struct CameraRendererConfig {
   PinholeIntrinsics intrinsics;
-  double stereo_baseline_m = 0.0;  // > 0: also the right image, camera moved this far along camera x
-  double max_range_m = 500.0;      // rays see nothing farther (depth +inf, label water, haze colour)
-  int tile_px = 16;                // side of the image tiles the prisms are binned into
+  double stereo_baseline_m =
+      0.0;                     // > 0: also the right image, camera moved this far along camera x
+  double max_range_m = 500.0;  // rays see nothing farther (depth +inf, label water, haze colour)
+  int tile_px = 16;            // side of the image tiles the prisms are binned into
   Appearance appearance;
 };
 
@@ -136,10 +142,11 @@ constexpr std::uint8_t kLabelWater = 0;
 constexpr std::uint8_t kLabelObstacle = 1;
 
 struct RenderedFrame {
-  cv::Mat rgb;        // CV_8UC3, R, G, B order
-  cv::Mat depth_m;    // CV_32FC1, along the optical axis; +inf where the ray meets nothing in range
-  cv::Mat label;      // CV_8UC1: kLabelObstacle where the centre ray hits an obstacle, else kLabelWater
-  cv::Mat rgb_right;  // CV_8UC3, right image of the rectified pair; empty unless stereo_baseline_m > 0
+  cv::Mat rgb;      // CV_8UC3, R, G, B order
+  cv::Mat depth_m;  // CV_32FC1, along the optical axis; +inf where the ray meets nothing in range
+  cv::Mat label;  // CV_8UC1: kLabelObstacle where the centre ray hits an obstacle, else kLabelWater
+  cv::Mat
+      rgb_right;  // CV_8UC3, right image of the rectified pair; empty unless stereo_baseline_m > 0
 };
 
 namespace detail {
@@ -153,6 +160,7 @@ class CameraRenderer {
   CameraRenderer(CameraRendererConfig config, std::uint64_t seed);
 
   // The camera's view of `snapshot` (the obstacles at t_s: world.at(t_s)).
+  // Const and without shared mutable state: threads may render at once.
   // `world` gives each prism's kind and colour (Prism::obstacle indexes
   // world.obstacles; throws std::invalid_argument if one does not); t_s moves
   // the waves and the clouds; frame_index seeds the noise and exposure jitter.

@@ -147,7 +147,7 @@ struct OtterEmulatorStats {
   std::uint64_t aborts_without_checksum = 0;  // "$PMARABT" with no "*hh"
   std::uint64_t clients_accepted = 0;
   std::uint64_t clients_replaced = 0;  // a new connection closed the previous one
-  std::uint64_t telemetry_sets_sent = 0;
+  std::uint64_t telemetry_sets_sent = 0;     // handed to the socket (or its backlog)
   std::uint64_t telemetry_sets_dropped = 0;  // the client's backlog was full
 
   std::uint64_t rejected_by(core::NmeaError reason) const {

@@ -1,132 +1,349 @@
-// sim_node: the world. Integrates the Otter hull under the USV's thruster
-// commands and publishes the vessel's state and the mission clock over DDS.
+// sim_node: the world as a DDS participant. It simulates the scenario's
+// obstacles, the Otter, the UAV, the UAV's camera and the USV's range sensor,
+// publishes what real sensors would, and takes the USV's thruster commands
+// and the UAV's setpoints, in real time or in lockstep with the USV.
 #include <spdlog/spdlog.h>
 
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "shared/core/clock.hpp"
 #include "shared/core/shutdown.hpp"
 #include "shared/dds/node_runtime.hpp"
 #include "shared/dds/node_status.hpp"
+#include "sim/sim_messages.hpp"
 #include "sim/sim_node_config.hpp"
 
 namespace tandem {
 namespace {
 
+using Steady = std::chrono::steady_clock;
 
-struct PendingCommand {
+// The mission clock: wall time at start plus simulated time, so stamps read
+// like wall time in real time and stay ordered in lockstep.
+class SimulationClock final : public core::Clock {
+ public:
+  explicit SimulationClock(std::int64_t epoch_ns) : epoch_ns_(epoch_ns) {}
+  std::int64_t now_ns() const override { return epoch_ns_ + sim_ns_.load(); }
+  void set_sim_time(double t_s) { sim_ns_.store(core::seconds_to_ns(t_s)); }
+  std::int64_t stamp_of(double t_s) const { return epoch_ns_ + core::seconds_to_ns(t_s); }
+
+ private:
+  std::int64_t epoch_ns_;
+  std::atomic<std::int64_t> sim_ns_{0};
+};
+
+// What the DDS callbacks hand to the simulation thread.
+struct Inputs {
   std::mutex mutex;
-  core::HullControl tau = core::HullControl::Zero();
-  double valid_for_s = 0.0;
-  bool fresh = false;
+  std::condition_variable command_arrived;
+  std::optional<msg::ThrusterCommand> thrust;
+  std::uint64_t thrust_stamp_ns = 0;
+  std::optional<sim::UavSetpointCommand> setpoint;
+  std::uint64_t thrust_rx = 0;
+  std::uint64_t setpoint_rx = 0;
+};
+
+// Renders camera frames off the simulation thread in real time (one frame in
+// flight; a frame due while one renders is skipped and counted).
+class CameraWorker {
+ public:
+  CameraWorker(const sim::Simulation& simulation, dds::Writer<msg::CameraFrame>& writer,
+               std::string vehicle_id)
+      : sim_(simulation), writer_(writer), vehicle_id_(std::move(vehicle_id)),
+        thread_([this] { loop(); }) {}
+  ~CameraWorker() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  // Returns false (and counts a skip) when the previous frame is still rendering.
+  bool submit(sim::WorldSnapshot snapshot, const Eigen::Isometry3d& pose, double t_s,
+              std::uint64_t stamp_ns, std::uint64_t index) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (job_) {
+      ++skipped_;
+      return false;
+    }
+    job_ = Job{std::move(snapshot), pose, t_s, stamp_ns, index};
+    wake_.notify_all();
+    return true;
+  }
+  std::uint64_t published() const { return published_; }
+  std::uint64_t skipped() const { return skipped_; }
+
+ private:
+  struct Job {
+    sim::WorldSnapshot snapshot;
+    Eigen::Isometry3d pose;
+    double t_s;
+    std::uint64_t stamp_ns;
+    std::uint64_t index;
+  };
+  void loop() {
+    msg::CameraFrame frame;
+    for (;;) {
+      std::optional<Job> job;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        wake_.wait(lock, [&] { return stop_ || job_.has_value(); });
+        if (stop_) return;
+        job = job_;
+      }
+      const sim::RenderedFrame image = sim_.renderer().render(
+          sim_.scenario().world, job->snapshot, job->pose, job->t_s, job->index);
+      sim::fill_camera_frame(image, sim_.camera_config(), job->pose, true, frame);
+      frame.header().stamp_ns(job->stamp_ns);
+      frame.header().frame_id("camera");
+      frame.header().vehicle_id(vehicle_id_);
+      writer_.write(frame);
+      ++published_;
+      std::lock_guard<std::mutex> lock(mutex_);
+      job_.reset();
+    }
+  }
+  const sim::Simulation& sim_;
+  dds::Writer<msg::CameraFrame>& writer_;
+  std::string vehicle_id_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::optional<Job> job_;
+  bool stop_ = false;
+  std::atomic<std::uint64_t> published_{0};
+  std::atomic<std::uint64_t> skipped_{0};
+  std::thread thread_;  // last: starts after everything it uses exists
+};
+
+// Every `period_s` of simulated time (0: never).
+class Schedule {
+ public:
+  explicit Schedule(double period_s) : period_s_(period_s) {}
+  bool due(double t_s) {
+    if (period_s_ <= 0.0 || t_s + 1e-9 < next_s_) return false;
+    next_s_ += period_s_;
+    if (next_s_ <= t_s) next_s_ = t_s + period_s_;
+    return true;
+  }
+
+ private:
+  double period_s_;
+  double next_s_ = 0.0;
 };
 
 int run(const sim::SimNodeConfig& config, double run_for_s) {
-  const core::SystemClock clock;
+  const core::SystemClock wall;
+  SimulationClock clock(wall.now_ns());
   const core::OtterModel model(config.vessel);
-  sim::HullPlant plant(model, config.hull);
-  const std::string& vehicle = config.basics.vehicle_id;
+  sim::Simulation simulation(config.scenario, model, config.simulation);
+  const std::string& usv = config.basics.vehicle_id;
+  const std::string& uav = config.uav_id;
 
   dds::Participant participant(config.basics.node_name, config.basics.dds);
-  dds::Heartbeat heartbeat(participant, config.basics.node_name, vehicle, clock);
+  dds::Heartbeat heartbeat(participant, config.basics.node_name, usv, clock);
   dds::PeerMonitor peers(participant, config.basics.node_name, [](const std::string& n, bool up) {
     spdlog::info("peer {} {}", n, up ? "up" : "lost");
   });
   dds::Writer<msg::VesselState> state_writer(participant, dds::topics::kVesselState);
+  dds::Writer<msg::VesselState> true_state_writer(participant, dds::topics::kVesselStateTrue);
+  dds::Writer<msg::UavState> uav_writer(participant, dds::topics::kUavState);
+  dds::Writer<msg::CameraFrame> camera_writer(participant, dds::topics::kCamera);
+  dds::Writer<msg::RangeScan> scan_writer(participant, dds::topics::kRangeScan);
   dds::Writer<msg::Clock> clock_writer(participant, dds::topics::kClock);
   dds::Writer<msg::MissionGoal> goal_writer(participant, dds::topics::kGoal);
 
-  PendingCommand pending;
-  std::atomic<std::uint64_t> commands_rx{0};
+  Inputs in;
   dds::Reader<msg::ThrusterCommand> thrust_reader(
       participant, dds::topics::kThrust,
       [&](const msg::ThrusterCommand& c, const eprosima::fastdds::dds::SampleInfo&) {
-        std::lock_guard<std::mutex> lock(pending.mutex);
-        pending.tau = core::HullControl(c.tau_u_n(), c.tau_r_nm());
-        pending.valid_for_s = c.valid_for_s();
-        pending.fresh = true;
-        ++commands_rx;
+        if (c.header().vehicle_id() != usv) return;
+        {
+          std::lock_guard<std::mutex> lock(in.mutex);
+          in.thrust = c;
+          in.thrust_stamp_ns = c.header().stamp_ns();
+          ++in.thrust_rx;
+        }
+        in.command_arrived.notify_all();
+      });
+  dds::Reader<msg::UavSetpoint> setpoint_reader(
+      participant, dds::topics::kUavSetpoint,
+      [&](const msg::UavSetpoint& s, const eprosima::fastdds::dds::SampleInfo&) {
+        if (s.header().vehicle_id() != uav) return;
+        sim::UavSetpointCommand sp;
+        for (int i = 0; i < 3; ++i) {
+          sp.position_ned_m(i) = s.position_m()[i];
+          sp.velocity_ff_ned_mps(i) = s.velocity_ff_mps()[i];
+        }
+        sp.yaw_rad = s.yaw_rad();
+        std::lock_guard<std::mutex> lock(in.mutex);
+        in.setpoint = sp;
+        ++in.setpoint_rx;
       });
 
-  if (config.publish_goal) {
-    msg::MissionGoal goal;
-    dds::stamp(goal, clock, "world", vehicle);
-    goal.goal_id(1);
-    goal.x_m(config.goal.x_m);
-    goal.y_m(config.goal.y_m);
-    goal.psi_rad(config.goal.psi_rad);
-    goal.heading_free(config.goal.heading_free);
-    goal.position_tolerance_m(config.goal.tolerance_m);
-    goal.cruise_speed_mps(config.goal.cruise_speed_mps);
-    goal_writer.write(goal);
-    spdlog::info("goal ({:.1f}, {:.1f}) m published", config.goal.x_m, config.goal.y_m);
+  std::unique_ptr<sim::OtterEmulator> emulator;
+  if (config.otter_emulator_enabled) {
+    emulator = std::make_unique<sim::OtterEmulator>(config.otter_emulator, clock);
+    spdlog::info("Otter interface emulated on {}:{} (commands come from it, not from DDS)",
+                 emulator->bound_address(), emulator->port());
   }
 
+  const auto& goal_cfg = config.scenario.goal;
+  if (config.publish_goal) {
+    msg::MissionGoal goal;
+    dds::stamp(goal, clock, "world", usv);
+    goal.goal_id(1);
+    goal.x_m(goal_cfg.pose.x_m);
+    goal.y_m(goal_cfg.pose.y_m);
+    goal.psi_rad(goal_cfg.pose.psi_rad);
+    goal.heading_free(goal_cfg.heading_free);
+    goal.position_tolerance_m(goal_cfg.tolerance_m);
+    goal.cruise_speed_mps(goal_cfg.cruise_speed_mps);
+    goal_writer.write(goal);
+  }
+  const bool lockstep = config.mode == sim::SimMode::kLockstep;
+  spdlog::info("scenario '{}' ({} obstacles), goal ({:.1f}, {:.1f}) m; {} on domain {} ({} profile)",
+               config.scenario.name, config.scenario.world.obstacles.size(), goal_cfg.pose.x_m,
+               goal_cfg.pose.y_m, lockstep ? "lockstep" : "real time", participant.domain_id(),
+               config.basics.dds.profile);
   heartbeat.set_state("running");
-  spdlog::info("simulating the Otter on domain {} ({} profile), real-time factor {}",
-               participant.domain_id(), config.basics.dds.profile, config.real_time_factor);
 
-  const auto wall_period = std::chrono::duration<double>(config.publish_period_s /
-                                                         config.real_time_factor);
-  const auto start = std::chrono::steady_clock::now();
-  auto next_tick = start;
-  auto next_heartbeat = start;
-  msg::VesselState state_msg;
+  std::optional<CameraWorker> camera;
+  if (!lockstep && config.camera_period_s > 0) camera.emplace(simulation, camera_writer, uav);
+  Schedule camera_due(config.camera_period_s), scan_due(config.scan_period_s);
+  std::uint64_t frame_index = 0, lockstep_timeouts = 0;
+  msg::VesselState state_msg, true_msg;
+  msg::UavState uav_msg;
+  msg::RangeScan scan_msg;
+  msg::CameraFrame frame_msg;
   msg::Clock clock_msg;
+
+  const double step_s = lockstep ? config.lockstep_period_s : config.state_period_s;
+  const auto wall_step = std::chrono::duration_cast<Steady::duration>(
+      std::chrono::duration<double>(step_s / config.real_time_factor));
+  const auto start = Steady::now();
+  auto next_tick = start, next_heartbeat = start;
+  std::uint64_t last_thrust_stamp = 0;
   while (!core::Shutdown::requested()) {
-    {
-      std::lock_guard<std::mutex> lock(pending.mutex);
-      if (pending.fresh) {
-        plant.command(pending.tau, plant.time_s() + pending.valid_for_s);
-        pending.fresh = false;
+    const double t = simulation.time_s();
+    clock.set_sim_time(t);
+    const std::uint64_t stamp = static_cast<std::uint64_t>(clock.now_ns());
+
+    // Publish what the sensors see now.
+    dds::stamp(state_msg, clock, "world", usv);
+    sim::fill_vessel_state(simulation.estimated_state(), simulation.hull(), state_msg);
+    state_writer.write(state_msg);
+    dds::stamp(true_msg, clock, "world", usv);
+    sim::fill_vessel_state(simulation.true_state(), simulation.hull(), true_msg);
+    true_state_writer.write(true_msg);
+    dds::stamp(uav_msg, clock, "world", uav);
+    sim::fill_uav_state(simulation.uav(), uav_msg);
+    uav_writer.write(uav_msg);
+    dds::stamp(clock_msg, clock, "", usv);
+    clock_msg.sim_time_ns(static_cast<std::uint64_t>(core::seconds_to_ns(t)));
+    clock_msg.real_time_factor(lockstep ? 0.0 : config.real_time_factor);
+    clock_writer.write(clock_msg);
+    if (scan_due.due(t)) {
+      dds::stamp(scan_msg, clock, "world", usv);
+      sim::fill_range_scan(simulation.scan(), scan_msg);
+      scan_writer.write(scan_msg);
+    }
+    if (camera_due.due(t)) {
+      if (camera) {
+        camera->submit(simulation.snapshot(), simulation.T_world_camera(), t, stamp, frame_index++);
+      } else {
+        const auto image = simulation.render_camera(frame_index++);
+        sim::fill_camera_frame(image, simulation.camera_config(), simulation.T_world_camera(), true,
+                               frame_msg);
+        dds::stamp(frame_msg, clock, "camera", uav);
+        camera_writer.write(frame_msg);
       }
     }
-    plant.advance(config.publish_period_s);
+    if (emulator) {
+      const auto& x = simulation.true_state();
+      sim::OtterEmulatorState e;
+      e.x_m = x(0); e.y_m = x(1); e.psi_rad = x(2); e.u_mps = x(3); e.v_mps = x(4); e.r_radps = x(5);
+      constexpr double kRpmPerRadps = 60.0 / (2.0 * M_PI);
+      e.rpm_port = simulation.hull().n_port_radps() * kRpmPerRadps;
+      e.rpm_stb = simulation.hull().n_starboard_radps() * kRpmPerRadps;
+      e.power_port_w = sim::propulsion_power_w(config.simulation.hull.propulsion,
+                                               simulation.hull().thrusts().port_n, x(3));
+      e.power_stb_w = sim::propulsion_power_w(config.simulation.hull.propulsion,
+                                              simulation.hull().thrusts().starboard_n, x(3));
+      emulator->publish_state(e);
+    }
 
-    const core::HullState& x = plant.state();
-    dds::stamp(state_msg, clock, "world", vehicle);
-    state_msg.x_m(x[0]);
-    state_msg.y_m(x[1]);
-    state_msg.psi_rad(std::remainder(x[2], 2.0 * M_PI));
-    state_msg.u_mps(x[3]);
-    state_msg.v_mps(x[4]);
-    state_msg.r_radps(x[5]);
-    const auto thrusts = model.thrusts_from_tau(plant.applied());
-    state_msg.n_port_radps(model.propeller_speed_from_thrust(thrusts.port_n));
-    state_msg.n_starboard_radps(model.propeller_speed_from_thrust(thrusts.starboard_n));
-    state_writer.write(state_msg);
+    // Lockstep: wait for the USV's answer to this state (unless no one commands).
+    if (lockstep && thrust_reader.matched() > 0) {
+      std::unique_lock<std::mutex> lock(in.mutex);
+      const bool answered = in.command_arrived.wait_for(
+          lock, std::chrono::duration<double>(config.lockstep_timeout_s),
+          [&] { return in.thrust_stamp_ns >= stamp || core::Shutdown::requested(); });
+      if (!answered) ++lockstep_timeouts;
+    }
 
-    dds::stamp(clock_msg, clock, "", vehicle);
-    clock_msg.sim_time_ns(static_cast<std::uint64_t>(core::seconds_to_ns(plant.time_s())));
-    clock_msg.real_time_factor(config.real_time_factor);
-    clock_writer.write(clock_msg);
+    // Take the inputs, then advance the world.
+    {
+      std::lock_guard<std::mutex> lock(in.mutex);
+      if (!emulator && in.thrust && in.thrust_stamp_ns != last_thrust_stamp) {
+        last_thrust_stamp = in.thrust_stamp_ns;
+        simulation.command_thrust(core::HullControl(in.thrust->tau_u_n(), in.thrust->tau_r_nm()),
+                                  std::min(in.thrust->valid_for_s(), config.command_watchdog_s));
+      }
+      if (in.setpoint) {
+        simulation.command_uav(*in.setpoint);
+        in.setpoint.reset();
+      }
+    }
+    if (emulator) {
+      const sim::OtterCommand c = emulator->latest_command();
+      if (c.mode == sim::OtterCommandMode::kManual && !c.timed_out) {
+        simulation.command_thrust(core::HullControl(c.tau_u_n, c.tau_r_nm), config.command_watchdog_s);
+      } else {
+        simulation.command_thrust(core::HullControl::Zero(), 0.0);
+      }
+    }
+    simulation.advance(step_s);
 
-    const auto now = std::chrono::steady_clock::now();
+    const auto now = Steady::now();
     if (now >= next_heartbeat) {
-      heartbeat.set_value("sim_time_s", plant.time_s());
-      heartbeat.set_value("thrust_commands_rx", static_cast<double>(commands_rx.load()));
-      heartbeat.set_value("watchdog_trips", static_cast<double>(plant.watchdog_trips()));
+      heartbeat.set_value("sim_time_s", simulation.time_s());
+      heartbeat.set_value("thrust_commands_rx", static_cast<double>(in.thrust_rx));
+      heartbeat.set_value("watchdog_trips", static_cast<double>(simulation.hull().watchdog_trips()));
+      heartbeat.set_value("energy_j", simulation.hull().energy_j());
+      heartbeat.set_value("camera_frames_tx", camera ? camera->published() : camera_writer.written());
+      if (lockstep) heartbeat.set_value("lockstep_timeouts", static_cast<double>(lockstep_timeouts));
       heartbeat.publish();
-      next_heartbeat = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      next_heartbeat = now + std::chrono::duration_cast<Steady::duration>(
                                  std::chrono::duration<double>(config.basics.heartbeat_period_s));
     }
     if (run_for_s > 0.0 && now - start >= std::chrono::duration<double>(run_for_s)) break;
-    next_tick += std::chrono::duration_cast<std::chrono::steady_clock::duration>(wall_period);
-    core::Shutdown::wait_for(next_tick - std::chrono::steady_clock::now());
+    if (config.duration_s > 0.0 && simulation.time_s() >= config.duration_s - 1e-9) break;
+    if (!lockstep) {
+      next_tick += wall_step;
+      core::Shutdown::wait_for(next_tick - Steady::now());
+    }
   }
 
-  const core::HullState& x = plant.state();
+  const core::HullState& x = simulation.true_state();
+  const double wall_s = std::chrono::duration<double>(Steady::now() - start).count();
   std::string seen;
   for (const auto& p : peers.alive_peers()) seen += (seen.empty() ? "" : ", ") + p;
   spdlog::info(
-      "summary: simulated {:.1f} s; vessel at ({:.1f}, {:.1f}) m, heading {:.0f} deg, "
-      "u {:.2f} m/s; published {} VesselState, received {} ThrusterCommand; peers: {}",
-      plant.time_s(), x[0], x[1], std::remainder(x[2], 2 * M_PI) * 180.0 / M_PI, x[3],
-      state_writer.written(), commands_rx.load(), seen.empty() ? "none" : seen);
+      "summary: simulated {:.1f} s in {:.1f} s wall ({:.1f}x); vessel at ({:.1f}, {:.1f}) m, "
+      "heading {:.0f} deg, u {:.2f} m/s, energy {:.0f} J; published {} VesselState, {} "
+      "CameraFrame, {} RangeScan; received {} ThrusterCommand, {} UavSetpoint; peers: {}",
+      simulation.time_s(), wall_s, simulation.time_s() / std::max(wall_s, 1e-9), x(0), x(1),
+      std::remainder(x(2), 2 * M_PI) * 180.0 / M_PI, x(3), simulation.hull().energy_j(),
+      state_writer.written(), camera ? camera->published() : camera_writer.written(),
+      scan_writer.written(), in.thrust_rx, in.setpoint_rx, seen.empty() ? "none" : seen);
   return dds::kExitOk;
 }
 
@@ -134,12 +351,14 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
 }  // namespace tandem
 
 int main(int argc, char** argv) {
-  CLI::App app{"sim_node: simulates the Otter USV and publishes its state over DDS"};
+  CLI::App app{"sim_node: simulates the world (Otter, UAV, camera, range sensor) over DDS"};
   tandem::dds::CommandLine cli;
   tandem::dds::add_common_options(app, cli, "config/sim_node.yaml");
+  std::string scenario;
+  app.add_option("-s,--scenario", scenario, "scenario YAML (default: the config's)");
   CLI11_PARSE(app, argc, argv);
   return tandem::dds::run_guarded("sim_node", [&] {
-    auto config = tandem::sim::load_sim_node_config(cli.config_path);
+    auto config = tandem::sim::load_sim_node_config(cli.config_path, scenario);
     tandem::dds::apply_command_line(cli, config.basics);
     tandem::dds::setup_logging(config.basics.node_name, cli.log_level);
     tandem::core::Shutdown::install();

@@ -5,6 +5,7 @@ include(GoogleTest)
 add_library(tandem_test_support STATIC
   support/child_process.cpp
   support/dds_test_env.cpp
+  support/temp_config.cpp
 )
 target_link_libraries(tandem_test_support PUBLIC tandem_dds PRIVATE tandem_warnings)
 target_compile_definitions(tandem_test_support PUBLIC
@@ -27,6 +28,8 @@ endfunction()
 
 tandem_add_test(config_reader_test SOURCES shared/config_reader_test.cpp LIBS tandem_core)
 tandem_add_test(otter_model_test SOURCES shared/otter_model_test.cpp LIBS tandem_core)
+tandem_add_test(nmea_test SOURCES shared/nmea_test.cpp LIBS tandem_core)
+tandem_add_test(geodesy_test SOURCES shared/geodesy_test.cpp LIBS tandem_core)
 tandem_add_test(message_roundtrip_test SOURCES idl/message_roundtrip_test.cpp LIBS tandem_dds)
 tandem_add_test(participant_qos_test SOURCES dds/participant_qos_test.cpp LIBS tandem_dds)
 tandem_add_test(hull_plant_test SOURCES sim/hull_plant_test.cpp LIBS tandem_sim)
@@ -34,6 +37,7 @@ tandem_add_test(world_test SOURCES sim/world_test.cpp LIBS tandem_sim)
 tandem_add_test(scenario_test SOURCES sim/scenario_test.cpp LIBS tandem_sim)
 tandem_add_test(range_sensor_test SOURCES sim/range_sensor_test.cpp LIBS tandem_sim)
 tandem_add_test(uav_plant_test SOURCES sim/uav_plant_test.cpp LIBS tandem_sim)
+tandem_add_test(otter_emulator_test SOURCES sim/otter_emulator_test.cpp LIBS tandem_sim)
 tandem_add_test(goal_seeking_controller_test SOURCES usv_node/goal_seeking_controller_test.cpp LIBS tandem_usv)
 tandem_add_test(overhead_guidance_test SOURCES uav_node/overhead_guidance_test.cpp LIBS tandem_uav)
 
@@ -45,6 +49,8 @@ tandem_add_test(dds_discovery_test DDS SOURCES dds/dds_discovery_test.cpp LIBS t
 add_dependencies(dds_discovery_test dds_probe)
 tandem_add_test(node_processes_test DDS SOURCES nodes/node_processes_test.cpp LIBS tandem_test_support)
 add_dependencies(node_processes_test sim_node uav_node usv_node)
+tandem_add_test(sim_node_test DDS SOURCES nodes/sim_node_test.cpp LIBS tandem_test_support)
+add_dependencies(sim_node_test sim_node usv_node dds_probe)
 
 add_executable(shm_leftovers_test dds/shm_leftovers_test.cpp)
 target_link_libraries(shm_leftovers_test PRIVATE tandem_test_support GTest::gtest_main tandem_warnings)

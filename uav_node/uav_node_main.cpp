@@ -4,12 +4,15 @@
 
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <memory>
 #include <mutex>
 #include <optional>
 
 #include "shared/core/clock.hpp"
 #include "shared/core/shutdown.hpp"
 #include "shared/dds/node_runtime.hpp"
+#include "shared/dds/mission_clock.hpp"
 #include "shared/dds/node_status.hpp"
 #include "uav_node/uav_node_config.hpp"
 
@@ -20,16 +23,22 @@ using Steady = std::chrono::steady_clock;
 
 struct VesselInput {
   std::mutex mutex;
+  std::condition_variable arrived;
+  std::uint64_t stamp_ns = 0;
   std::optional<msg::VesselState> state;
   Steady::time_point received;
   std::uint64_t count = 0;
 };
 
 int run(const uav::UavNodeConfig& config, double run_for_s) {
-  const core::SystemClock clock;
+  const bool sim_time = config.basics.time_source == "sim";
   const std::string& vehicle = config.basics.vehicle_id;
 
   dds::Participant participant(config.basics.node_name, config.basics.dds);
+  const core::SystemClock wall_clock;
+  std::unique_ptr<dds::MissionClock> mission_clock;
+  if (sim_time) mission_clock = std::make_unique<dds::MissionClock>(participant);
+  const core::Clock& clock = sim_time ? static_cast<const core::Clock&>(*mission_clock) : wall_clock;
   dds::Heartbeat heartbeat(participant, config.basics.node_name, vehicle, clock);
   dds::PeerMonitor peers(participant, config.basics.node_name, [](const std::string& n, bool up) {
     spdlog::info("peer {} {}", n, up ? "up" : "lost");
@@ -41,10 +50,14 @@ int run(const uav::UavNodeConfig& config, double run_for_s) {
       participant, dds::topics::kVesselState,
       [&](const msg::VesselState& s, const eprosima::fastdds::dds::SampleInfo&) {
         if (s.header().vehicle_id() != config.usv_id) return;
-        std::lock_guard<std::mutex> lock(vessel.mutex);
-        vessel.state = s;
-        vessel.received = Steady::now();
-        ++vessel.count;
+        {
+          std::lock_guard<std::mutex> lock(vessel.mutex);
+          vessel.state = s;
+          vessel.stamp_ns = s.header().stamp_ns();
+          vessel.received = Steady::now();
+          ++vessel.count;
+        }
+        vessel.arrived.notify_all();
       });
   std::atomic<std::uint64_t> plans_rx{0};
   dds::Reader<msg::Trajectory> plan_reader(
@@ -60,14 +73,28 @@ int run(const uav::UavNodeConfig& config, double run_for_s) {
   std::string last_state;
   msg::UavSetpoint setpoint;
   uav::UavTarget target{};
+  std::uint64_t handled_stamp_ns = 0;
   while (!core::Shutdown::requested()) {
     std::optional<msg::VesselState> s;
     bool fresh = false;
     {
-      std::lock_guard<std::mutex> lock(vessel.mutex);
+      std::unique_lock<std::mutex> lock(vessel.mutex);
+      if (sim_time) {
+        // On simulated time: one setpoint per new vessel state.
+        vessel.arrived.wait_for(lock, period, [&] {
+          return vessel.stamp_ns > handled_stamp_ns || core::Shutdown::requested();
+        });
+        fresh = vessel.stamp_ns > handled_stamp_ns;
+        handled_stamp_ns = vessel.stamp_ns;
+      } else {
+        fresh = vessel.state && Steady::now() - vessel.received <
+                                    std::chrono::duration<double>(config.state_timeout_s);
+      }
       s = vessel.state;
-      fresh = s && Steady::now() - vessel.received <
-                       std::chrono::duration<double>(config.state_timeout_s);
+    }
+    if (sim_time && !fresh && s) {
+      if (run_for_s > 0.0 && Steady::now() - start >= std::chrono::duration<double>(run_for_s)) break;
+      continue;
     }
     const std::string state = fresh ? "following_vessel" : (s ? "vessel_lost" : "waiting_for_vessel");
     if (state != last_state) {
@@ -100,8 +127,10 @@ int run(const uav::UavNodeConfig& config, double run_for_s) {
                                  std::chrono::duration<double>(config.basics.heartbeat_period_s));
     }
     if (run_for_s > 0.0 && now - start >= std::chrono::duration<double>(run_for_s)) break;
-    next_tick += period;
-    core::Shutdown::wait_for(next_tick - Steady::now());
+    if (!sim_time) {
+      next_tick += period;
+      core::Shutdown::wait_for(next_tick - Steady::now());
+    }
   }
 
   std::string seen;

@@ -5,12 +5,15 @@
 
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <memory>
 #include <mutex>
 #include <optional>
 
 #include "shared/core/clock.hpp"
 #include "shared/core/shutdown.hpp"
 #include "shared/dds/node_runtime.hpp"
+#include "shared/dds/mission_clock.hpp"
 #include "shared/dds/node_status.hpp"
 #include "usv_node/usv_node_config.hpp"
 
@@ -21,19 +24,25 @@ using Steady = std::chrono::steady_clock;
 
 struct Inputs {
   std::mutex mutex;
+  std::condition_variable state_arrived;
   std::optional<core::HullState> state;
+  std::uint64_t state_stamp_ns = 0;
   Steady::time_point state_received;
   std::optional<msg::MissionGoal> goal;
   std::uint64_t states_rx = 0;
 };
 
 int run(const usv::UsvNodeConfig& config, double run_for_s) {
-  const core::SystemClock clock;
+  const bool sim_time = config.basics.time_source == "sim";
   const core::OtterModel model(config.vessel);
   const usv::GoalSeekingController controller(model, config.goal_seeking);
   const std::string& vehicle = config.basics.vehicle_id;
 
   dds::Participant participant(config.basics.node_name, config.basics.dds);
+  const core::SystemClock wall_clock;
+  std::unique_ptr<dds::MissionClock> mission_clock;
+  if (sim_time) mission_clock = std::make_unique<dds::MissionClock>(participant);
+  const core::Clock& clock = sim_time ? static_cast<const core::Clock&>(*mission_clock) : wall_clock;
   dds::Heartbeat heartbeat(participant, config.basics.node_name, vehicle, clock);
   dds::PeerMonitor peers(participant, config.basics.node_name, [](const std::string& n, bool up) {
     spdlog::info("peer {} {}", n, up ? "up" : "lost");
@@ -47,10 +56,14 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
         if (s.header().vehicle_id() != vehicle) return;
         core::HullState x;
         x << s.x_m(), s.y_m(), s.psi_rad(), s.u_mps(), s.v_mps(), s.r_radps();
-        std::lock_guard<std::mutex> lock(in.mutex);
-        in.state = x;
-        in.state_received = Steady::now();
-        ++in.states_rx;
+        {
+          std::lock_guard<std::mutex> lock(in.mutex);
+          in.state = x;
+          in.state_stamp_ns = s.header().stamp_ns();
+          in.state_received = Steady::now();
+          ++in.states_rx;
+        }
+        in.state_arrived.notify_all();
       });
   dds::Reader<msg::MissionGoal> goal_reader(
       participant, dds::topics::kGoal,
@@ -72,16 +85,31 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
   std::string last_state;
   msg::ThrusterCommand command;
   double distance_to_go = NAN;
+  std::uint64_t handled_stamp_ns = 0;
   while (!core::Shutdown::requested()) {
     std::optional<core::HullState> x;
     std::optional<msg::MissionGoal> goal;
     bool state_fresh = false;
     {
-      std::lock_guard<std::mutex> lock(in.mutex);
+      std::unique_lock<std::mutex> lock(in.mutex);
+      if (sim_time) {
+        // On simulated time every new vessel state is one control step.
+        in.state_arrived.wait_for(lock, period, [&] {
+          return in.state_stamp_ns > handled_stamp_ns || core::Shutdown::requested();
+        });
+        state_fresh = in.state_stamp_ns > handled_stamp_ns;
+        handled_stamp_ns = in.state_stamp_ns;
+      } else {
+        state_fresh = in.state && Steady::now() - in.state_received <
+                                      std::chrono::duration<double>(config.state_timeout_s);
+      }
       x = in.state;
       goal = in.goal;
-      state_fresh = x && Steady::now() - in.state_received <
-                             std::chrono::duration<double>(config.state_timeout_s);
+    }
+    if (sim_time && !state_fresh && x) {
+      // No new state this period: the simulator is paused or gone; nothing to answer.
+      if (run_for_s > 0.0 && Steady::now() - start >= std::chrono::duration<double>(run_for_s)) break;
+      continue;
     }
 
     std::string state;
@@ -111,6 +139,8 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
     // the vessel side's watchdog stop the propellers.
     if (state_fresh) {
       dds::stamp(command, clock, "body", vehicle);
+      // On simulated time the command answers exactly the state it was computed from.
+      if (sim_time) command.header().stamp_ns(handled_stamp_ns);
       command.tau_u_n(tau[0]);
       command.tau_r_nm(tau[1]);
       command.valid_for_s(config.command_valid_for_s);
@@ -135,8 +165,10 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
                                  std::chrono::duration<double>(config.basics.heartbeat_period_s));
     }
     if (run_for_s > 0.0 && now - start >= std::chrono::duration<double>(run_for_s)) break;
-    next_tick += period;
-    core::Shutdown::wait_for(next_tick - Steady::now());
+    if (!sim_time) {
+      next_tick += period;
+      core::Shutdown::wait_for(next_tick - Steady::now());
+    }
   }
 
   std::string seen;

@@ -4,6 +4,8 @@ add_library(tandem_core STATIC
   config_reader.cpp
   shutdown.cpp
   otter_model.cpp
+  nmea.cpp
+  geodesy.cpp
 )
 target_include_directories(tandem_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tandem_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE tandem_warnings)

@@ -18,14 +18,20 @@
 // Accuracy (tests/shared/geodesy_test.cpp, GeodesyAccuracy.*): against the
 // horizontal components of an exact WGS-84 geodetic -> ECEF -> ENU conversion
 // at the same origin, over a 2 km x 2 km square centred on the origin, the
-// largest horizontal error is 0.081 m at lat0 = 45 deg, 0.16 m at lat0 =
-// 63.4 deg (Trondheim) and 0.26 m at lat0 = 70 deg; 0.039 m at the equator.
-// The error grows with the square of the distance d from the origin
-// (~ d^2 tan(lat0) / R for the east/north cross terms), so over the
-// 200 m x 100 m operating area it is below 2 mm at lat0 <= 70 deg, far
-// below GNSS noise. Round trips (geodetic -> local -> geodetic) are exact to
-// floating-point rounding (< 1e-9 m) at any distance, because the inverse is
-// exact. Use a full ENU/geodesic conversion for areas of tens of km.
+// largest horizontal error is 0.18 m at lat0 = 45 deg, 0.35 m at lat0 =
+// 63.4 deg (Trondheim) and 0.48 m at lat0 = 70 deg (below 1 mm at the
+// equator). It is a systematic shear, not noise: the east scale is taken at
+// lat0 (east error ~ east * dlat * tan(lat0)) and the meridians' convergence
+// is ignored (north error ~ east^2 tan(lat0) / 2N), so it grows with the
+// square of the distance from the origin. Over the 200 m x 100 m operating
+// area it is 1.6 mm at 63.4 deg and 2.2 mm at 70 deg with the origin at its
+// centre, 6.5 mm (63.4 deg) with the origin at a corner: far below GNSS
+// noise; over 5 km x 5 km it reaches 2.2 m (lat0 = 63.4 deg).
+// Round trips (geodetic -> local -> geodetic and back) are exact to
+// floating-point rounding (< 1e-8 m) at any distance, because the inverse is
+// exact: two programs that share an origin (a bridge and the OBS emulator)
+// agree exactly.
+// Use a full ENU/geodesic conversion where the area is larger than a few km.
 #pragma once
 
 #include <optional>

@@ -19,7 +19,7 @@ constexpr char kStart = '$';
 constexpr char kChecksumMark = '*';
 constexpr char kSeparator = ',';
 constexpr char kReplacement = '_';  // stands in for bytes that would break the framing
-constexpr const char* kTerminator = "\r\n";
+constexpr std::string_view kTerminator = "\r\n";
 constexpr unsigned char kFirstPrintable = 0x20;  // ' '
 constexpr unsigned char kLastPrintable = 0x7E;   // '~'
 constexpr std::size_t kChecksumDigits = 2;
@@ -61,6 +61,9 @@ constexpr long long kSecondsPerHour = 3600;
 constexpr long long kMinutesPerHour = 60;
 constexpr long long kHoursPerDay = 24;
 constexpr std::size_t kTimeDigits = 6;  // hhmmss
+constexpr std::size_t kHoursAt = 0;     // offsets of hh, mm, ss in hhmmss.ss
+constexpr std::size_t kMinutesAt = 2;
+constexpr std::size_t kSecondsAt = 4;
 constexpr std::size_t kTimeBufferBytes = 32;
 
 // --- field ranges -------------------------------------------------------------
@@ -264,10 +267,10 @@ class FieldReader {
     const auto two_digits = [&text](std::size_t at) {
       return (text[at] - '0') * kDecimalDigitBase + (text[at + 1] - '0');
     };
-    const long long hours = two_digits(0);
-    const long long minutes = two_digits(2);
+    const long long hours = two_digits(kHoursAt);
+    const long long minutes = two_digits(kMinutesAt);
     double seconds = 0.0;
-    const std::string_view seconds_text = std::string_view(text).substr(4);
+    const std::string_view seconds_text = std::string_view(text).substr(kSecondsAt);
     if (parse_number(seconds_text, seconds) != NmeaError::kOk || hours >= kHoursPerDay ||
         minutes >= kMinutesPerHour || seconds >= static_cast<double>(kSecondsPerMinute)) {
       error_ = NmeaError::kBadTime;
@@ -339,7 +342,7 @@ std::string encode_sentence(std::string_view talker_and_id,
     append_sanitised(body, field);
   }
   std::string line;
-  line.reserve(body.size() + kChecksumDigits + 4);
+  line.reserve(1 + body.size() + 1 + kChecksumDigits + kTerminator.size());  // $ body * hh \r\n
   line.push_back(kStart);
   line += body;
   line.push_back(kChecksumMark);
@@ -350,8 +353,9 @@ std::string encode_sentence(std::string_view talker_and_id,
 
 NmeaParseResult parse_sentence(std::string_view line) {
   NmeaParseResult result;
-  if (line.size() >= 2 && line.substr(line.size() - 2) == kTerminator) {
-    line.remove_suffix(2);
+  if (line.size() >= kTerminator.size() &&
+      line.substr(line.size() - kTerminator.size()) == kTerminator) {
+    line.remove_suffix(kTerminator.size());
   } else if (!line.empty() && (line.back() == '\n' || line.back() == '\r')) {
     line.remove_suffix(1);
   }
@@ -415,7 +419,7 @@ NmeaParseResult parse_sentence(std::string_view line) {
 
 NmeaStreamSplitter::NmeaStreamSplitter(std::size_t max_line_bytes)
     : max_line_bytes_(max_line_bytes) {
-  line_.reserve(max_line_bytes_ + 2);
+  line_.reserve(max_line_bytes_ + kTerminator.size());
 }
 
 void NmeaStreamSplitter::end_garbage() {
@@ -559,6 +563,9 @@ std::string encode(const OtterStation& station) {
 }
 
 std::string encode(const OtterAbort&) { return encode_sentence(kPmarAbt, {}); }
+
+// The decoders read fields by their position in the sentence (the reference's
+// field order, shown in nmea.hpp and shared/reference/hardware_interfaces.md).
 
 NmeaError decode(const NmeaSentence& s, OtterGps& out) {
   if (const NmeaError e = check_shape(s, kPmarGps, kGpsFields); e != NmeaError::kOk) return e;

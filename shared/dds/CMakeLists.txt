@@ -5,6 +5,7 @@ add_library(tandem_dds STATIC
   participant.cpp
   node_status.cpp
   node_runtime.cpp
+  mission_clock.cpp
 )
 target_link_libraries(tandem_dds
   PUBLIC tandem_core tandem_msgs fastrtps fastcdr CLI11::CLI11 spdlog::spdlog

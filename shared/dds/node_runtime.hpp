@@ -18,6 +18,9 @@ struct NodeBasics {
   std::string node_name;            // DDS participant and NodeStatus name
   std::string vehicle_id;           // written into every header
   double heartbeat_period_s = 0.5;  // NodeStatus period
+  // "wall": the node's own clock, control on timers. "sim": the mission clock
+  // on tandem/clock, control driven by each new vessel state (lockstep).
+  std::string time_source = "wall";
   DdsConfig dds;                    // the "dds" section
 };
 void read_node_basics(core::ConfigReader& reader, NodeBasics& basics);

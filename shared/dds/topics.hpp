@@ -61,7 +61,8 @@ TANDEM_PUBSUB_TYPE(Clock)
 
 namespace topics {
 // name                                       from -> to
-inline constexpr Topic<msg::VesselState> kVesselState{"tandem/usv/state", QosClass::kState};      // sim / otter bridge -> usv, uav
+inline constexpr Topic<msg::VesselState> kVesselState{"tandem/usv/state", QosClass::kState};      // sim / otter bridge -> usv, uav (the navigation estimate)
+inline constexpr Topic<msg::VesselState> kVesselStateTrue{"tandem/sim/usv_state_true", QosClass::kState};  // sim -> loggers, evaluation (ground truth)
 inline constexpr Topic<msg::UavState> kUavState{"tandem/uav/state", QosClass::kState};            // sim / px4 bridge -> uav
 inline constexpr Topic<msg::CameraFrame> kCamera{"tandem/uav/camera", QosClass::kSensor};         // sim / camera -> uav
 inline constexpr Topic<msg::ObstacleCloud> kObstacles{"tandem/uav/obstacles", QosClass::kObstacles};  // uav -> usv

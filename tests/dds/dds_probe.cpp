@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <thread>
+#include <atomic>
 
 #include "shared/core/clock.hpp"
 #include "shared/core/shutdown.hpp"
@@ -111,6 +112,41 @@ int receive_plan(const Options& o) {
   return kTimeout;
 }
 
+// Listens to everything sim_node publishes; succeeds once each topic has
+// delivered a well-formed sample.
+int sim_topics(const Options& o) {
+  dds::Participant participant("probe_sim_listener", config_of(o));
+  std::atomic<int> states{0}, true_states{0}, uav{0}, frames{0}, scans{0}, clocks{0}, goals{0};
+  std::atomic<int> bad_frames{0};
+  auto count = [](std::atomic<int>& n) { return [&n](const auto&, const auto&) { ++n; }; };
+  dds::Reader<msg::VesselState> r1(participant, dds::topics::kVesselState, count(states));
+  dds::Reader<msg::VesselState> r2(participant, dds::topics::kVesselStateTrue, count(true_states));
+  dds::Reader<msg::UavState> r3(participant, dds::topics::kUavState, count(uav));
+  dds::Reader<msg::CameraFrame> r4(
+      participant, dds::topics::kCamera, [&](const msg::CameraFrame& f, const auto&) {
+        const std::size_t pixels = std::size_t(f.intrinsics().width_px()) * f.intrinsics().height_px();
+        const bool ok = f.encoding() == "rgb8" && f.image().size() == 3 * pixels &&
+                        f.depth_m().size() == pixels && f.T_world_camera()[15] == 1.0;
+        ok ? ++frames : ++bad_frames;
+      });
+  dds::Reader<msg::RangeScan> r5(participant, dds::topics::kRangeScan, count(scans));
+  dds::Reader<msg::Clock> r6(participant, dds::topics::kClock, count(clocks));
+  dds::Reader<msg::MissionGoal> r7(participant, dds::topics::kGoal, count(goals));
+  const auto until = Steady::now() + secs(o.timeout_s);
+  auto all = [&] {
+    return states > 0 && true_states > 0 && uav > 0 && frames > 0 && scans > 0 && clocks > 0 &&
+           goals > 0;
+  };
+  while (!all() && Steady::now() < until && !core::Shutdown::requested()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::printf("state %d, true state %d, uav %d, camera %d (bad %d), scan %d, clock %d, goal %d\n",
+              states.load(), true_states.load(), uav.load(), frames.load(), bad_frames.load(),
+              scans.load(), clocks.load(), goals.load());
+  if (bad_frames > 0) return kWrongContent;
+  return all() ? kOk : kTimeout;
+}
+
 int heartbeat(const Options& o) {
   const core::SystemClock clock;
   dds::Participant participant("probe_heartbeat", config_of(o));
@@ -150,6 +186,7 @@ int main(int argc, char** argv) {
     if (o.mode == "publish-plan") return publish_plan(o);
     if (o.mode == "receive-plan") return receive_plan(o);
     if (o.mode == "heartbeat") return heartbeat(o);
+    if (o.mode == "sim-topics") return sim_topics(o);
   } catch (const std::exception& e) {
     std::printf("error: %s\n", e.what());
     return kDdsError;

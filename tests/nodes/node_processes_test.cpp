@@ -16,6 +16,7 @@
 
 #include "tests/support/child_process.hpp"
 #include "tests/support/dds_test_env.hpp"
+#include "tests/support/temp_config.hpp"
 
 namespace tandem::testing {
 namespace {
@@ -36,19 +37,6 @@ std::string read_file(const std::string& path) {
   s << in.rdbuf();
   return s.str();
 }
-// A config written to a temporary file, its relative vessel path made absolute.
-std::string write_temp(const std::string& stem, std::string text) {
-  const std::string relative = "params_file: vessel/otter.yaml";
-  const auto at = text.find(relative);
-  if (at != std::string::npos) {
-    text.replace(at, relative.size(),
-                 "params_file: " + std::string(TANDEM_SOURCE_DIR) + "/config/vessel/otter.yaml");
-  }
-  const std::string path = temp_path(stem);
-  std::ofstream(path) << text;
-  return path;
-}
-
 TEST(NodeProcesses, HelpExitsZeroAndListsTheOptions) {
   for (const auto& node : kNodes) {
     ChildProcess p({node_path(node), "--help"}, temp_path(node + "_help.log"));
@@ -59,28 +47,32 @@ TEST(NodeProcesses, HelpExitsZeroAndListsTheOptions) {
 }
 
 TEST(NodeProcesses, UnknownKeyIsAClearErrorNamingFileAndKey) {
+  TempConfigDir config;
   for (const auto& node : kNodes) {
-    const std::string path =
-        write_temp(node + "_typo.yaml", read_file(config_path(node)) + "\nheartbeat_perod_s: 0.5\n");
+    config.append(node + ".yaml", "\nheartbeat_perod_s: 0.5\n");
+    const std::string path = config.path(node + ".yaml");
     ChildProcess p({node_path(node), "--config", path}, temp_path(node + "_typo.log"));
     EXPECT_EQ(p.wait(10s), std::optional<int>(2)) << p.output();
     EXPECT_NE(p.output().find(path), std::string::npos) << p.output();
     EXPECT_NE(p.output().find("unknown key 'heartbeat_perod_s'"), std::string::npos) << p.output();
-    ::unlink(path.c_str());
   }
 }
 
 TEST(NodeProcesses, BadValueIsAClearErrorNamingKeyAndExpectation) {
-  std::string text = read_file(config_path("usv_node"));
-  const std::string from = "period_s: 0.1";
-  ASSERT_NE(text.find(from), std::string::npos);
-  text.replace(text.find(from), from.size(), "period_s: fast");
-  const std::string path = write_temp("usv_bad_value.yaml", text);
-  ChildProcess p({node_path("usv_node"), "--config", path}, temp_path("usv_bad_value.log"));
+  TempConfigDir config;
+  config.edit("usv_node.yaml", "period_s: 0.1", "period_s: fast");
+  ChildProcess p({node_path("usv_node"), "--config", config.path("usv_node.yaml")},
+                 temp_path("usv_bad_value.log"));
   EXPECT_EQ(p.wait(10s), std::optional<int>(2)) << p.output();
   EXPECT_NE(p.output().find("key 'control.period_s': expected a number"), std::string::npos)
       << p.output();
-  ::unlink(path.c_str());
+
+  // A broken scenario stops sim_node the same way, naming the scenario's key.
+  config.edit("scenarios/paper.yaml", "height_m: 3.0", "height_m: -3.0");
+  ChildProcess sim({node_path("sim_node"), "--config", config.path("sim_node.yaml")},
+                   temp_path("sim_bad_scenario.log"));
+  EXPECT_EQ(sim.wait(10s), std::optional<int>(2)) << sim.output();
+  EXPECT_NE(sim.output().find("key 'obstacles[0].height_m'"), std::string::npos) << sim.output();
 
   ChildProcess missing({node_path("sim_node"), "--config", "/nonexistent/sim.yaml"},
                        temp_path("sim_missing.log"));

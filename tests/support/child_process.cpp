@@ -46,6 +46,7 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, std::string log_path,
 
 ChildProcess::~ChildProcess() {
   if (pid_ > 0 && !status_) stop();
+  ::unlink(log_path_.c_str());  // tests print what they need from it before this
 }
 
 bool ChildProcess::running() {

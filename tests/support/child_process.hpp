@@ -1,5 +1,6 @@
 // A child process for multi-process tests: started with posix_spawn, its
-// output sent to a file, and never left behind (the destructor stops it).
+// output sent to a file, and never left behind (the destructor stops it and
+// removes the file).
 #pragma once
 
 #include <sys/types.h>

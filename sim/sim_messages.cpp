@@ -1,0 +1,94 @@
+#include "sim/sim_messages.hpp"
+
+#include <cmath>
+#include <cstring>
+
+namespace tandem::sim {
+
+void fill_vessel_state(const core::HullState& x, const HullPlant& plant, msg::VesselState& out) {
+  out.x_m(x(0));
+  out.y_m(x(1));
+  out.psi_rad(std::remainder(x(2), 2.0 * M_PI));
+  out.u_mps(x(3));
+  out.v_mps(x(4));
+  out.r_radps(x(5));
+  out.n_port_radps(plant.n_port_radps());
+  out.n_starboard_radps(plant.n_starboard_radps());
+  out.energy_j(plant.energy_j());
+}
+
+void fill_uav_state(const UavPlant& uav, msg::UavState& out) {
+  const Eigen::Quaterniond q = uav.attitude();
+  for (int i = 0; i < 3; ++i) {
+    out.position_m()[i] = uav.position_ned_m()(i);
+    out.velocity_mps()[i] = uav.velocity_ned_mps()(i);
+    out.angular_rate_radps()[i] = uav.angular_rate_radps()(i);
+  }
+  out.q_world_body({q.w(), q.x(), q.y(), q.z()});
+  out.battery_fraction(uav.battery_fraction());
+  out.airborne(true);
+}
+
+void fill_range_scan(const RangeScanData& scan, msg::RangeScan& out) {
+  out.origin_x_m(scan.origin_x_m);
+  out.origin_y_m(scan.origin_y_m);
+  out.height_m(scan.height_m);
+  out.heading_rad(scan.heading_rad);
+  out.angle_min_rad(scan.angle_min_rad);
+  out.angle_increment_rad(scan.angle_increment_rad);
+  out.range_min_m(scan.range_min_m);
+  out.range_max_m(scan.range_max_m);
+  out.ranges_m(scan.ranges_m);
+}
+
+namespace {
+void copy_pixels(const cv::Mat& image, std::vector<std::uint8_t>& out) {
+  const std::size_t bytes = image.total() * image.elemSize();
+  out.resize(bytes);
+  if (image.isContinuous()) {
+    std::memcpy(out.data(), image.data, bytes);
+  } else {
+    const std::size_t row = image.cols * image.elemSize();
+    for (int r = 0; r < image.rows; ++r) std::memcpy(out.data() + r * row, image.ptr(r), row);
+  }
+}
+}  // namespace
+
+void fill_camera_frame(const RenderedFrame& frame, const CameraRendererConfig& config,
+                       const Eigen::Isometry3d& T_world_camera, bool with_depth,
+                       msg::CameraFrame& out) {
+  const PinholeIntrinsics& in = config.intrinsics;
+  auto& k = out.intrinsics();
+  k.width_px(static_cast<std::uint32_t>(in.width_px));
+  k.height_px(static_cast<std::uint32_t>(in.height_px));
+  k.fx_px(in.fx_px);
+  k.fy_px(in.fy_px);
+  k.cx_px(in.cx_px);
+  k.cy_px(in.cy_px);
+  k.distortion({0, 0, 0, 0, 0});
+  out.encoding("rgb8");
+  copy_pixels(frame.rgb, out.image());
+  if (with_depth) {
+    out.depth_m().resize(frame.depth_m.total());
+    std::memcpy(out.depth_m().data(), frame.depth_m.ptr<float>(), frame.depth_m.total() * sizeof(float));
+    // Unknown depth is NaN on the wire (+inf in the renderer: nothing in range).
+    for (float& d : out.depth_m()) {
+      if (!std::isfinite(d)) d = std::nanf("");
+    }
+  } else {
+    out.depth_m().clear();
+  }
+  if (!frame.rgb_right.empty()) {
+    copy_pixels(frame.rgb_right, out.image_right());
+    out.stereo_baseline_m(config.stereo_baseline_m);
+  } else {
+    out.image_right().clear();
+    out.stereo_baseline_m(0.0);
+  }
+  const Eigen::Matrix4d T = T_world_camera.matrix();
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) out.T_world_camera()[4 * r + c] = T(r, c);
+  }
+}
+
+}  // namespace tandem::sim

@@ -1,0 +1,39 @@
+#include "tests/support/temp_config.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "tests/support/dds_test_env.hpp"
+
+namespace tandem::testing {
+
+namespace fs = std::filesystem;
+
+TempConfigDir::TempConfigDir() : dir_(temp_path("config")) {
+  fs::copy(fs::path(TANDEM_SOURCE_DIR) / "config", dir_, fs::copy_options::recursive);
+}
+
+TempConfigDir::~TempConfigDir() {
+  std::error_code ignored;
+  fs::remove_all(dir_, ignored);
+}
+
+void TempConfigDir::edit(const std::string& relative, const std::string& from,
+                         const std::string& to) const {
+  std::ifstream in(path(relative));
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::string text = buffer.str();
+  const auto at = text.find(from);
+  if (at == std::string::npos) throw std::runtime_error("'" + from + "' not in " + relative);
+  text.replace(at, from.size(), to);
+  std::ofstream(path(relative)) << text;
+}
+
+void TempConfigDir::append(const std::string& relative, const std::string& text) const {
+  std::ofstream(path(relative), std::ios::app) << text;
+}
+
+}  // namespace tandem::testing

@@ -1,0 +1,28 @@
+// A private copy of the repository's config/ folder for one test, so a test
+// can change a setting while every relative path (vessel, scenarios) still
+// resolves. Removed again in the destructor.
+#pragma once
+
+#include <string>
+
+namespace tandem::testing {
+
+class TempConfigDir {
+ public:
+  TempConfigDir();
+  ~TempConfigDir();
+  TempConfigDir(const TempConfigDir&) = delete;
+  TempConfigDir& operator=(const TempConfigDir&) = delete;
+
+  // Absolute path of `relative` (e.g. "usv_node.yaml") inside the copy.
+  std::string path(const std::string& relative) const { return dir_ + "/" + relative; }
+  // Replaces the first `from` in the file by `to`; throws when `from` is absent.
+  void edit(const std::string& relative, const std::string& from, const std::string& to) const;
+  // Appends text to the file.
+  void append(const std::string& relative, const std::string& text) const;
+
+ private:
+  std::string dir_;
+};
+
+}  // namespace tandem::testing
