@@ -5,3 +5,6 @@ target_link_libraries(dds_latency PRIVATE tandem_dds tandem_warnings)
 add_executable(sim_bench sim_bench.cpp)
 target_link_libraries(sim_bench PRIVATE tandem_sim benchmark::benchmark tandem_warnings)
 target_compile_definitions(sim_bench PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE tandem_sim benchmark::benchmark tandem_warnings)

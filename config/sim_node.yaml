@@ -19,7 +19,8 @@ simulation:
   scan_period_s: 0.1          # RangeScan at 10 Hz (0: off)
   command_watchdog_s: 0.5     # no ThrusterCommand this long: zero thrust
   lockstep_period_s: 0.1
-  lockstep_timeout_s: 2.0
+  lockstep_timeout_s: 2.0     # wall time to wait for each answer
+  lockstep_wait_for_usv_s: 10.0  # wall time to wait for usv_node at start
   duration_s: 0               # simulated seconds; 0: until stopped
 camera:                       # the UAV's downward camera
   width_px: 640

@@ -93,6 +93,7 @@ SimNodeConfig load_sim_node_config(const std::string& path, const std::string& s
   sim.read("command_watchdog_s", config.command_watchdog_s, core::in_range(0.05, 10.0));
   sim.read("lockstep_period_s", config.lockstep_period_s, core::in_range(0.01, 1.0));
   sim.read("lockstep_timeout_s", config.lockstep_timeout_s, core::in_range(0.01, 60.0));
+  sim.read("lockstep_wait_for_usv_s", config.lockstep_wait_for_usv_s, core::in_range(0.0, 600.0));
   sim.read("duration_s", config.duration_s, core::in_range(0.0, 1e6));
   if (config.state_period_s < config.simulation.hull.internal_step_s) {
     sim.fail("state_period_s", "a period no shorter than simulation.internal_step_s");

@@ -33,6 +33,7 @@ struct SimNodeConfig {
   double command_watchdog_s = 0.5;      // no ThrusterCommand this long: zero thrust
   double lockstep_period_s = 0.1;       // kLockstep: simulated time between handshakes
   double lockstep_timeout_s = 2.0;      // kLockstep: wall time to wait for a command
+  double lockstep_wait_for_usv_s = 10.0;  // kLockstep: wall time to wait for the USV at start
   double duration_s = 0.0;              // simulated seconds to run; 0: until stopped
   bool publish_goal = true;             // stand in for the operator: publish the scenario's goal
   bool otter_emulator_enabled = false;  // serve the Otter's own TCP interface on 127.0.0.1

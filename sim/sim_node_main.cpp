@@ -225,6 +225,18 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
   msg::CameraFrame frame_msg;
   msg::Clock clock_msg;
 
+  if (lockstep) {
+    // Start only once the USV's controller is there to answer (or give up
+    // waiting and run free): otherwise the first steps would run unanswered.
+    const auto give_up = Steady::now() + std::chrono::duration_cast<Steady::duration>(
+                                             std::chrono::duration<double>(config.lockstep_wait_for_usv_s));
+    while (!core::Shutdown::requested() && Steady::now() < give_up &&
+           (thrust_reader.matched() == 0 || state_writer.matched() == 0)) {
+      core::Shutdown::wait_for(std::chrono::milliseconds(10));
+    }
+    spdlog::info(thrust_reader.matched() > 0 ? "lockstep: the USV's controller is here, starting"
+                                             : "lockstep: no USV controller, running free");
+  }
   const double step_s = lockstep ? config.lockstep_period_s : config.state_period_s;
   const auto wall_step = std::chrono::duration_cast<Steady::duration>(
       std::chrono::duration<double>(step_s / config.real_time_factor));
@@ -320,6 +332,11 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
       heartbeat.set_value("energy_j", simulation.hull().energy_j());
       heartbeat.set_value("camera_frames_tx", camera ? camera->published() : camera_writer.written());
       if (lockstep) heartbeat.set_value("lockstep_timeouts", static_cast<double>(lockstep_timeouts));
+      if (emulator) {
+        const auto stats = emulator->stats();
+        heartbeat.set_value("otter_commands_accepted", static_cast<double>(stats.commands_accepted));
+        heartbeat.set_value("otter_sentences_rejected", static_cast<double>(stats.rejected_total()));
+      }
       heartbeat.publish();
       next_heartbeat = now + std::chrono::duration_cast<Steady::duration>(
                                  std::chrono::duration<double>(config.basics.heartbeat_period_s));
@@ -332,6 +349,13 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
     }
   }
 
+  if (emulator) {
+    const auto stats = emulator->stats();
+    spdlog::info("Otter interface: {} clients, {} commands accepted, {} sentences rejected, {} "
+                 "telemetry sets sent",
+                 stats.clients_accepted, stats.commands_accepted, stats.rejected_total(),
+                 stats.telemetry_sets_sent);
+  }
   const core::HullState& x = simulation.true_state();
   const double wall_s = std::chrono::duration<double>(Steady::now() - start).count();
   std::string seen;

@@ -65,7 +65,7 @@ struct RayHit {
   double distance_m = 0.0;  // along the (unit) ray direction
   int obstacle = -1;        // index into World::obstacles; -1 for the water surface
   Eigen::Vector3d point_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // outward, unit
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit, facing the ray (outward for rays from outside)
   bool top = false;         // hit the obstacle's top face (not a wall)
 };
 

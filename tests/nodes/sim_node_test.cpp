@@ -83,3 +83,102 @@ TEST(SimNode, LockstepWithTheUsvRunsFasterThanRealTime) {
 
 }  // namespace
 }  // namespace tandem::testing
+
+// The Otter's own interface, served by sim_node on 127.0.0.1: a TCP client
+// gets telemetry, drives the simulated hull with manual commands, and a
+// sentence with a bad checksum is rejected without breaking the link.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include "shared/core/nmea.hpp"
+
+namespace tandem::testing {
+namespace {
+
+class TcpClient {
+ public:
+  explicit TcpClient(int port) : fd_(::socket(AF_INET, SOCK_STREAM, 0)) {
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_port = htons(static_cast<std::uint16_t>(port));
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    connected_ = ::connect(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0;
+  }
+  ~TcpClient() { ::close(fd_); }
+  bool connected() const { return connected_; }
+  void send(const std::string& line) { [[maybe_unused]] auto n = ::write(fd_, line.data(), line.size()); }
+  // Lines received within `timeout`.
+  std::vector<std::string> read_for(std::chrono::milliseconds timeout) {
+    std::vector<std::string> lines;
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < until) {
+      pollfd p{fd_, POLLIN, 0};
+      if (::poll(&p, 1, 50) <= 0) continue;
+      char buffer[4096];
+      const ssize_t n = ::read(fd_, buffer, sizeof buffer);
+      if (n <= 0) break;
+      for (auto& l : splitter_.feed(std::string_view(buffer, static_cast<std::size_t>(n)))) {
+        lines.push_back(l);
+      }
+    }
+    return lines;
+  }
+
+ private:
+  int fd_;
+  bool connected_ = false;
+  core::NmeaStreamSplitter splitter_;
+};
+
+std::optional<core::OtterGps> last_gps(const std::vector<std::string>& lines) {
+  std::optional<core::OtterGps> gps;
+  for (const auto& l : lines) {
+    const auto parsed = core::parse_sentence(l);
+    core::OtterGps g;
+    if (parsed.ok() && core::decode(parsed.sentence, g) == core::NmeaError::kOk) gps = g;
+  }
+  return gps;
+}
+
+TEST(SimNode, ServesTheOttersOwnInterfaceOnLoopback) {
+  DomainLease domain;
+  TempConfigDir config;
+  config.edit("sim_node.yaml", "enabled: false", "enabled: true");
+  config.edit("sim_node.yaml", "port: 2009", "port: 0");
+  config.edit("sim_node.yaml", "camera_period_s: 0.1", "camera_period_s: 0");
+  ChildProcess sim({built_executable("sim/sim_node"), "--config", config.path("sim_node.yaml"),
+                    "--domain", std::to_string(domain.id())},
+                   temp_path("sim_otter.log"));
+  std::smatch m;
+  const std::regex bound(R"(emulated on 127\.0\.0\.1:([0-9]+))");
+  const auto until = std::chrono::steady_clock::now() + 15s;
+  std::string out;
+  while (!std::regex_search(out = sim.output(), m, bound) && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(20ms);
+  }
+  ASSERT_TRUE(std::regex_search(out, m, bound)) << out;
+  TcpClient client(std::stoi(m[1]));
+  ASSERT_TRUE(client.connected());
+
+  const auto at_rest = last_gps(client.read_for(1s));
+  ASSERT_TRUE(at_rest) << "no PMARGPS telemetry";
+  EXPECT_LT(at_rest->sog_knots, 0.2);
+
+  client.send("$PMARMAN,0.600,0.000,0.000*00\r\n");  // bad checksum: ignored
+  for (int i = 0; i < 8; ++i) {
+    client.send(core::encode(core::OtterManual{0.6, 0.0, 0.0}));
+    client.read_for(500ms);
+  }
+  const auto moving = last_gps(client.read_for(500ms));
+  ASSERT_TRUE(moving);
+  // 0.6 of the full surge force drives the Otter at well over 1 knot.
+  EXPECT_GT(moving->sog_knots, 1.5);
+  EXPECT_EQ(sim.stop(5s), std::optional<int>(0)) << sim.output();
+  EXPECT_NE(sim.output().find("1 sentences rejected"), std::string::npos) << sim.output();
+}
+
+}  // namespace
+}  // namespace tandem::testing
