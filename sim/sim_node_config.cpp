@@ -22,6 +22,8 @@ void read_camera(core::ConfigReader& r, CameraMount& camera) {
 void read_uav(core::ConfigReader& r, SimulationConfig& s) {
   UavPlantConfig& u = s.uav;
   r.read("start_altitude_m", s.uav_start_altitude_m, core::in_range(1.0, 500.0));
+  r.read("follow_altitude_m", s.uav_follow.altitude_m, core::in_range(1.0, 500.0));
+  r.read("follow_lead_distance_m", s.uav_follow.lead_distance_m, core::in_range(-100.0, 100.0));
   r.read("max_horizontal_speed_mps", u.max_horizontal_speed_mps, core::in_range(0.1, 40.0));
   r.read("max_vertical_speed_mps", u.max_vertical_speed_mps, core::in_range(0.1, 20.0));
   r.read("max_acceleration_mps2", u.max_acceleration_mps2, core::in_range(0.1, 20.0));

@@ -1,5 +1,8 @@
 #include "sim/simulation.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace tandem::sim {
 
 namespace {
@@ -45,11 +48,32 @@ void Simulation::command_thrust(const core::HullControl& tau, double valid_for_s
   hull_.command(tau, hull_.time_s() + valid_for_s);
 }
 
-void Simulation::command_uav(const UavSetpointCommand& setpoint) { uav_.set_setpoint(setpoint); }
+void Simulation::command_uav(const UavSetpointCommand& setpoint) {
+  uav_commanded_ = true;
+  uav_.set_setpoint(setpoint);
+}
 
 void Simulation::advance(double duration_s) {
-  hull_.advance(duration_s);
-  uav_.advance(duration_s);
+  // In slices, so the default UAV follow setpoint tracks the moving USV
+  // (an autopilot gets its setpoints at about this rate).
+  constexpr double kSliceS = 0.05;
+  while (duration_s > 1e-12) {
+    const double slice = std::min(kSliceS, duration_s);
+    if (!uav_commanded_) {
+      const core::HullState& x = hull_.state();
+      const double c = std::cos(x(2)), s = std::sin(x(2));
+      UavSetpointCommand follow;
+      follow.position_ned_m = Eigen::Vector3d(x(0) + config_.uav_follow.lead_distance_m * c,
+                                              x(1) + config_.uav_follow.lead_distance_m * s,
+                                              -config_.uav_follow.altitude_m);
+      follow.velocity_ff_ned_mps = Eigen::Vector3d(x(3) * c - x(4) * s, x(3) * s + x(4) * c, 0.0);
+      follow.yaw_rad = x(2);
+      uav_.set_setpoint(follow);
+    }
+    hull_.advance(slice);
+    uav_.advance(slice);
+    duration_s -= slice;
+  }
 }
 
 core::HullState Simulation::estimated_state() {

@@ -34,6 +34,13 @@ struct CameraMount {
   Eigen::Vector3d offset_body_m = Eigen::Vector3d(0.0, 0.0, 0.1);  // below the UAV's centre
 };
 
+// Until it gets a setpoint of its own, the simulated UAV flies over the USV
+// like this (what uav_node's guidance also does by default).
+struct UavFollowDefault {
+  double altitude_m = 30.0;
+  double lead_distance_m = 10.0;  // ahead of the USV along its heading
+};
+
 struct SimulationConfig {
   HullPlantConfig hull;
   UavPlantConfig uav;
@@ -41,6 +48,7 @@ struct SimulationConfig {
   RangeSensorConfig range_sensor;
   NavigationNoise navigation;
   double uav_start_altitude_m = 30.0;  // the UAV starts above the USV's start
+  UavFollowDefault uav_follow;
 };
 
 class Simulation {
@@ -85,6 +93,7 @@ class Simulation {
   RangeSensor range_sensor_;
   CameraRenderer renderer_;
   Eigen::Isometry3d T_uav_camera_;
+  bool uav_commanded_ = false;
   std::mt19937_64 navigation_rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
 };

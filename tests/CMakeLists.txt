@@ -39,6 +39,7 @@ tandem_add_test(range_sensor_test SOURCES sim/range_sensor_test.cpp LIBS tandem_
 tandem_add_test(uav_plant_test SOURCES sim/uav_plant_test.cpp LIBS tandem_sim)
 tandem_add_test(otter_emulator_test SOURCES sim/otter_emulator_test.cpp LIBS tandem_sim)
 tandem_add_test(camera_renderer_test SOURCES sim/camera_renderer_test.cpp LIBS tandem_sim)
+tandem_add_test(simulation_test SOURCES sim/simulation_test.cpp LIBS tandem_sim)
 tandem_add_test(goal_seeking_controller_test SOURCES usv_node/goal_seeking_controller_test.cpp LIBS tandem_usv)
 tandem_add_test(overhead_guidance_test SOURCES uav_node/overhead_guidance_test.cpp LIBS tandem_uav)
 
