@@ -8,3 +8,5 @@ target_compile_definitions(sim_bench PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE
 
 add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE tandem_sim benchmark::benchmark tandem_warnings)
+
+add_subdirectory(planning)

@@ -10,6 +10,7 @@ add_library(tandem_sim STATIC
   camera_renderer.cpp
   simulation.cpp
   otter_emulator.cpp
+  world_raster.cpp
 )
 target_link_libraries(tandem_sim PUBLIC tandem_core opencv_core opencv_imgproc Threads::Threads
                       PRIVATE tandem_warnings)

@@ -30,6 +30,7 @@ tandem_add_test(config_reader_test SOURCES shared/config_reader_test.cpp LIBS ta
 tandem_add_test(otter_model_test SOURCES shared/otter_model_test.cpp LIBS tandem_core)
 tandem_add_test(nmea_test SOURCES shared/nmea_test.cpp LIBS tandem_core)
 tandem_add_test(geodesy_test SOURCES shared/geodesy_test.cpp LIBS tandem_core)
+tandem_add_test(distance_field_test SOURCES shared/distance_field_test.cpp LIBS tandem_core)
 tandem_add_test(message_roundtrip_test SOURCES idl/message_roundtrip_test.cpp LIBS tandem_dds)
 tandem_add_test(participant_qos_test SOURCES dds/participant_qos_test.cpp LIBS tandem_dds)
 tandem_add_test(hull_plant_test SOURCES sim/hull_plant_test.cpp LIBS tandem_sim)
@@ -42,6 +43,8 @@ tandem_add_test(camera_renderer_test SOURCES sim/camera_renderer_test.cpp LIBS t
 tandem_add_test(simulation_test SOURCES sim/simulation_test.cpp LIBS tandem_sim)
 tandem_add_test(goal_seeking_controller_test SOURCES usv_node/goal_seeking_controller_test.cpp LIBS tandem_usv)
 tandem_add_test(overhead_guidance_test SOURCES uav_node/overhead_guidance_test.cpp LIBS tandem_uav)
+
+add_subdirectory(usv_node/planning)
 
 # Multi-process DDS tests: dds_probe is the far end of each.
 add_executable(dds_probe dds/dds_probe.cpp dds/probe_messages.cpp)

@@ -1,5 +1,8 @@
 # The USV: guidance and control libraries (middleware-free) and usv_node, the
 # executable that wires them to DDS.
+# Path planning: the lattice / Hybrid A* planner inside OMPL (target tandem_planning).
+add_subdirectory(planning)
+
 add_library(tandem_usv STATIC
   goal_seeking_controller.cpp
 )

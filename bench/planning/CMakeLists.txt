@@ -1,0 +1,1 @@
+# planning benchmarks: written next.

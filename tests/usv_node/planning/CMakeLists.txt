@@ -1,0 +1,1 @@
+# planning tests: written next.

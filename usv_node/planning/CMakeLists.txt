@@ -1,0 +1,1 @@
+# tandem_planning: written next.
