@@ -8,6 +8,10 @@ dds:
   profile: loopback           # loopback (default), udp_loopback, or field (real networks)
 scenario: scenarios/paper.yaml   # relative to this file; --scenario overrides
 publish_goal: true            # stand in for the operator: publish the scenario's goal
+ground_truth_obstacles:       # the true obstacles in the camera's view, as ObstacleClouds
+  enabled: true               # (source GROUND_TRUTH): a perfect perception, for the USV side
+  period_s: 0.5
+  spacing_m: 0.25
 vessel:
   params_file: vessel/otter.yaml
 simulation:

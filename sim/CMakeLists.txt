@@ -11,6 +11,7 @@ add_library(tandem_sim STATIC
   simulation.cpp
   otter_emulator.cpp
   world_raster.cpp
+  obstacle_oracle.cpp
 )
 target_link_libraries(tandem_sim PUBLIC tandem_core opencv_core opencv_imgproc Threads::Threads
                       PRIVATE tandem_warnings)

@@ -41,6 +41,28 @@ void fill_range_scan(const RangeScanData& scan, msg::RangeScan& out) {
   out.ranges_m(scan.ranges_m);
 }
 
+void fill_oracle_cloud(const OracleCloud& cloud, const Eigen::Vector3d& sensor_ned_m,
+                       double spacing_m, msg::ObstacleCloud& out) {
+  out.source(msg::OBSTACLE_SOURCE_GROUND_TRUTH);
+  out.sensor_origin_m({sensor_ned_m.x(), sensor_ned_m.y(), sensor_ned_m.z()});
+  out.points_xyz_m().resize(cloud.points_m.size() * 3);
+  for (std::size_t i = 0; i < cloud.points_m.size(); ++i) {
+    for (int a = 0; a < 3; ++a) out.points_xyz_m()[3 * i + a] = cloud.points_m[i](a);
+  }
+  out.cluster_ids(cloud.cluster_ids);
+  std::uint32_t clusters = 0;
+  for (std::size_t i = 0; i < cloud.cluster_ids.size(); ++i) {
+    if (i == 0 || cloud.cluster_ids[i] != cloud.cluster_ids[i - 1]) ++clusters;
+  }
+  out.cluster_count(clusters);
+  out.voxel_size_m(spacing_m);
+  out.observed_region_xy_m().clear();
+  for (const auto& v : cloud.observed_region_m) {
+    out.observed_region_xy_m().push_back(static_cast<float>(v.x()));
+    out.observed_region_xy_m().push_back(static_cast<float>(v.y()));
+  }
+}
+
 namespace {
 void copy_pixels(const cv::Mat& image, std::vector<std::uint8_t>& out) {
   const std::size_t bytes = image.total() * image.elemSize();

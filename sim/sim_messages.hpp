@@ -5,11 +5,13 @@
 #include <string>
 
 #include "CameraFrame.h"
+#include "ObstacleCloud.h"
 #include "RangeScan.h"
 #include "UavState.h"
 #include "VesselState.h"
 #include "sim/camera_renderer.hpp"
 #include "sim/hull_plant.hpp"
+#include "sim/obstacle_oracle.hpp"
 #include "sim/range_sensor.hpp"
 #include "sim/uav_plant.hpp"
 
@@ -18,6 +20,9 @@ namespace tandem::sim {
 void fill_vessel_state(const core::HullState& x, const HullPlant& plant, msg::VesselState& out);
 void fill_uav_state(const UavPlant& uav, msg::UavState& out);
 void fill_range_scan(const RangeScanData& scan, msg::RangeScan& out);
+// The true obstacles in view, as a ground-truth ObstacleCloud seen from `sensor_ned_m`.
+void fill_oracle_cloud(const OracleCloud& cloud, const Eigen::Vector3d& sensor_ned_m,
+                       double spacing_m, msg::ObstacleCloud& out);
 // Fills image, depth (when `with_depth`), the stereo image, intrinsics and pose.
 void fill_camera_frame(const RenderedFrame& frame, const CameraRendererConfig& config,
                        const Eigen::Isometry3d& T_world_camera, bool with_depth,

@@ -117,6 +117,10 @@ SimNodeConfig load_sim_node_config(const std::string& path, const std::string& s
   read_emulator(emulator, config);
 
   reader.read("publish_goal", config.publish_goal);
+  auto truth = reader.section("ground_truth_obstacles");
+  truth.read("enabled", config.ground_truth_obstacles);
+  truth.read("period_s", config.ground_truth_period_s, core::in_range(0.01, 60.0));
+  truth.read("spacing_m", config.ground_truth_spacing_m, core::in_range(0.05, 5.0));
   reader.finish();
   return config;
 }

@@ -159,6 +159,7 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
   dds::Writer<msg::RangeScan> scan_writer(participant, dds::topics::kRangeScan);
   dds::Writer<msg::Clock> clock_writer(participant, dds::topics::kClock);
   dds::Writer<msg::MissionGoal> goal_writer(participant, dds::topics::kGoal);
+  dds::Writer<msg::ObstacleCloud> truth_writer(participant, dds::topics::kObstacles);
 
   Inputs in;
   dds::Reader<msg::ThrusterCommand> thrust_reader(
@@ -218,6 +219,8 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
   std::optional<CameraWorker> camera;
   if (!lockstep && config.camera_period_s > 0) camera.emplace(simulation, camera_writer, uav);
   Schedule camera_due(config.camera_period_s), scan_due(config.scan_period_s);
+  Schedule truth_due(config.ground_truth_obstacles ? config.ground_truth_period_s : 0.0);
+  msg::ObstacleCloud truth_msg;
   std::uint64_t frame_index = 0, lockstep_timeouts = 0;
   msg::VesselState state_msg, true_msg;
   msg::UavState uav_msg;
@@ -266,6 +269,15 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
       dds::stamp(scan_msg, clock, "world", usv);
       sim::fill_range_scan(simulation.scan(), scan_msg);
       scan_writer.write(scan_msg);
+    }
+    if (truth_due.due(t)) {
+      const Eigen::Isometry3d pose = simulation.T_world_camera();
+      const auto region = sim::camera_footprint(simulation.camera_config().intrinsics, pose,
+                                                simulation.camera_config().max_range_m);
+      const auto cloud = sim::oracle_cloud(simulation.snapshot(), region, config.ground_truth_spacing_m);
+      dds::stamp(truth_msg, clock, "world", uav);
+      sim::fill_oracle_cloud(cloud, pose.translation(), config.ground_truth_spacing_m, truth_msg);
+      truth_writer.write(truth_msg);
     }
     if (camera_due.due(t)) {
       if (camera) {

@@ -5,6 +5,7 @@ add_subdirectory(planning)
 
 add_library(tandem_usv STATIC
   goal_seeking_controller.cpp
+  map_fusion.cpp
 )
 target_link_libraries(tandem_usv PUBLIC tandem_core PRIVATE tandem_warnings)
 

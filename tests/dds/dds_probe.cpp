@@ -132,17 +132,20 @@ int sim_topics(const Options& o) {
   dds::Reader<msg::RangeScan> r5(participant, dds::topics::kRangeScan, count(scans));
   dds::Reader<msg::Clock> r6(participant, dds::topics::kClock, count(clocks));
   dds::Reader<msg::MissionGoal> r7(participant, dds::topics::kGoal, count(goals));
+  std::atomic<int> clouds{0};
+  dds::Reader<msg::ObstacleCloud> r8(participant, dds::topics::kObstacles, count(clouds));
   const auto until = Steady::now() + secs(o.timeout_s);
   auto all = [&] {
     return states > 0 && true_states > 0 && uav > 0 && frames > 0 && scans > 0 && clocks > 0 &&
-           goals > 0;
+           goals > 0 && clouds > 0;
   };
   while (!all() && Steady::now() < until && !core::Shutdown::requested()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  std::printf("state %d, true state %d, uav %d, camera %d (bad %d), scan %d, clock %d, goal %d\n",
+  std::printf("state %d, true state %d, uav %d, camera %d (bad %d), scan %d, clock %d, goal %d, "
+              "obstacle clouds %d\n",
               states.load(), true_states.load(), uav.load(), frames.load(), bad_frames.load(),
-              scans.load(), clocks.load(), goals.load());
+              scans.load(), clocks.load(), goals.load(), clouds.load());
   if (bad_frames > 0) return kWrongContent;
   return all() ? kOk : kTimeout;
 }

@@ -1,0 +1,89 @@
+// The USV's map: the UAV's obstacle point sets and the USV's own range scans
+// fused into one log-odds occupancy grid, and the distance field over it.
+//
+//  - An obstacle cloud marks a hit in every cell holding one of its points
+//    (points are first binned per cell, so a cell counts once per cloud), and
+//    a miss in every other cell of the region the sensor saw: obstacles that
+//    move away are cleared within a few clouds.
+//  - A range scan marks misses along each beam (Bresenham) and a hit at its
+//    end; a beam without a return clears up to the sensor's range.
+//  - The distance field is recomputed when the occupancy changed; a planner
+//    treats a position as free when its distance exceeds the hull's
+//    half-width plus a safety margin (inflation by distance, exact).
+// No DDS types here: usv_node converts messages into these inputs.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+#include "shared/core/distance_field.hpp"
+#include "shared/core/occupancy_grid.hpp"
+
+namespace tandem::usv {
+
+struct MapConfig {
+  double resolution_m = 0.25;
+  double margin_m = 5.0;             // the grid extends this far beyond the operating area
+  double max_distance_m = 30.0;      // distance field cap
+  double hull_half_width_m = 0.54;   // Otter beam 1.08 m
+  double safety_margin_m = 1.0;
+  double min_point_height_m = 0.0;   // cloud points lower than this above the water are ignored
+  core::LogOddsParams log_odds;
+  double inflation_radius_m() const { return hull_half_width_m + safety_margin_m; }
+};
+
+struct CloudInput {
+  std::vector<Eigen::Vector2d> points_m;       // world x, y of obstacle points
+  std::vector<Eigen::Vector2d> observed_region_m;  // polygon; empty: unknown (no misses)
+};
+
+struct ScanInput {
+  Eigen::Vector2d origin_m = Eigen::Vector2d::Zero();
+  double heading_rad = 0.0;
+  double angle_min_rad = 0.0;
+  double angle_increment_rad = 0.0;
+  double range_max_m = 0.0;
+  std::vector<float> ranges_m;  // +inf: no return
+};
+
+struct MapStats {
+  std::uint64_t clouds = 0;
+  std::uint64_t scans = 0;
+  std::uint64_t points = 0;
+  std::uint64_t distance_updates = 0;
+};
+
+class ObstacleMap {
+ public:
+  // The map over [x_min, x_max] x [y_min, y_max] (the operating area) plus margin.
+  ObstacleMap(double x_min_m, double x_max_m, double y_min_m, double y_max_m, const MapConfig& config);
+
+  void add_cloud(const CloudInput& cloud);
+  void add_scan(const ScanInput& scan);
+  // Recomputes the distance field if the occupancy changed; true when it did.
+  bool update_distance_field();
+
+  const core::OccupancyGrid& grid() const { return grid_; }
+  core::OccupancyGrid& mutable_grid() { return grid_; }
+  const core::DistanceField& distance_field() const { return field_; }
+  const MapConfig& config() const { return config_; }
+  const MapStats& stats() const { return stats_; }
+  // Increases whenever the distance field changes (planners cache against it).
+  std::uint64_t version() const { return version_; }
+  // Distance to the nearest mapped obstacle minus the inflation radius.
+  double clearance_m(const Eigen::Vector2d& p) const;
+
+ private:
+  void trace_ray(const Eigen::Vector2d& from, const Eigen::Vector2d& to, bool hit_at_end);
+  MapConfig config_;
+  core::OccupancyGrid grid_;
+  core::DistanceField field_;
+  MapStats stats_;
+  std::uint64_t version_ = 0;
+  std::vector<std::uint32_t> cloud_stamp_;  // per cell: the cloud that last hit it
+  std::uint32_t cloud_counter_ = 0;
+};
+
+}  // namespace tandem::usv
