@@ -6,6 +6,7 @@ add_subdirectory(planning)
 add_library(tandem_usv STATIC
   goal_seeking_controller.cpp
   map_fusion.cpp
+  path_follower.cpp
 )
 target_link_libraries(tandem_usv PUBLIC tandem_core PRIVATE tandem_warnings)
 

@@ -29,6 +29,7 @@ class GoalSeekingController {
   // The command for state `x` (saturated to the propellers' limits); zero once arrived.
   core::HullControl command(const core::HullState& x, const GoalSeekingTarget& target) const;
   static bool arrived(const core::HullState& x, const GoalSeekingTarget& target);
+  const GoalSeekingConfig& config() const { return config_; }
 
  private:
   const core::OtterModel& model_;
