@@ -9,4 +9,7 @@ target_compile_definitions(sim_bench PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE
 add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE tandem_sim benchmark::benchmark tandem_warnings)
 
+add_executable(map_bench map_bench.cpp)
+target_link_libraries(map_bench PRIVATE tandem_usv benchmark::benchmark tandem_warnings)
+
 add_subdirectory(planning)

@@ -66,7 +66,8 @@ void DistanceField::compute(const std::vector<std::uint8_t>& mask) {
   const int pad = outside_is_occupied_ ? 1 : 0;
   const int nx = geometry_.size_x + 2 * pad;
   const int ny = geometry_.size_y + 2 * pad;
-  std::vector<float> g(static_cast<std::size_t>(nx) * ny, kInfinity);
+  std::vector<float>& g = padded_;
+  g.assign(static_cast<std::size_t>(nx) * ny, kInfinity);
   auto at = [&](int x, int y) -> float& { return g[static_cast<std::size_t>(y) * nx + x]; };
   for (int y = 0; y < ny; ++y) {
     for (int x = 0; x < nx; ++x) {

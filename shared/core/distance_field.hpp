@@ -42,7 +42,7 @@ class DistanceField {
   bool outside_is_occupied_;
   std::vector<float> distance_m_;
   // Work buffers of the transform, sized once.
-  std::vector<float> f_, d_, z_;
+  std::vector<float> padded_, f_, d_, z_;
   std::vector<int> v_;
 };
 
