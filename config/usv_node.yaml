@@ -20,3 +20,21 @@ control:
     speed_gain_ns_per_m: 80.0
     slowdown_distance_m: 10.0
     max_heading_error_for_speed_rad: 1.2
+  path_following:             # follows the planned path until a trajectory tracker takes over
+    lookahead_m: 6.0
+    search_window_m: 15.0
+map:                          # the operating area and the occupancy grid over it
+  x_min_m: 0.0
+  x_max_m: 200.0
+  y_min_m: 0.0
+  y_max_m: 100.0
+  resolution_m: 0.25
+  margin_m: 5.0               # the grid extends beyond the area (its edge is a wall)
+  max_distance_m: 30.0        # distance field cap
+  min_point_height_m: 0.0     # cloud points lower than this above the water are ignored
+planning:                     # the lattice / Hybrid A* planner (usv_node/planning/README.md)
+  planning_speed_mps: 1.6
+  motion_model: dubins        # dubins (ahead only) or reeds_shepp
+  hull_half_width_m: 0.54
+  safety_margin_m: 1.0        # inflation = half-width + margin, for map and planner
+  time_budget_s: 0.5

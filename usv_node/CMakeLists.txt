@@ -7,8 +7,9 @@ add_library(tandem_usv STATIC
   goal_seeking_controller.cpp
   map_fusion.cpp
   path_follower.cpp
+  planning_worker.cpp
 )
-target_link_libraries(tandem_usv PUBLIC tandem_core PRIVATE tandem_warnings)
+target_link_libraries(tandem_usv PUBLIC tandem_core tandem_planning Threads::Threads PRIVATE tandem_warnings)
 
-add_executable(usv_node usv_node_main.cpp usv_node_config.cpp)
+add_executable(usv_node usv_node_main.cpp usv_node_config.cpp usv_messages.cpp)
 target_link_libraries(usv_node PRIVATE tandem_usv tandem_dds tandem_warnings)

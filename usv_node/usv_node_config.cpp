@@ -1,5 +1,7 @@
 #include "usv_node/usv_node_config.hpp"
 
+#include "usv_node/planning/planner_config.hpp"
+
 namespace tandem::usv {
 
 UsvNodeConfig load_usv_node_config(const std::string& path) {
@@ -32,6 +34,29 @@ UsvNodeConfig load_usv_node_config(const std::string& path) {
   seek.read("slowdown_distance_m", g.slowdown_distance_m, core::positive<double>());
   seek.read("max_heading_error_for_speed_rad", g.max_heading_error_for_speed_rad,
             core::in_range(0.1, 3.2));
+  auto follow = control.section("path_following");
+  follow.read("lookahead_m", config.path_following.lookahead_m, core::in_range(0.5, 50.0));
+  follow.read("search_window_m", config.path_following.search_window_m, core::in_range(1.0, 200.0));
+
+  auto map = reader.section("map");
+  auto& area = config.planning.area;
+  map.require("x_min_m", area.x_min_m);
+  map.require("x_max_m", area.x_max_m);
+  map.require("y_min_m", area.y_min_m);
+  map.require("y_max_m", area.y_max_m);
+  if (area.x_max_m <= area.x_min_m) map.fail("x_max_m", "a value above x_min_m");
+  if (area.y_max_m <= area.y_min_m) map.fail("y_max_m", "a value above y_min_m");
+  auto& m = config.planning.map;
+  map.read("resolution_m", m.resolution_m, core::in_range(0.05, 5.0));
+  map.read("margin_m", m.margin_m, core::in_range(0.0, 100.0));
+  map.read("max_distance_m", m.max_distance_m, core::in_range(1.0, 500.0));
+  map.read("min_point_height_m", m.min_point_height_m, core::in_range(0.0, 10.0));
+
+  auto planning = reader.section("planning");
+  read_planner_config(planning, config.planning.planner);
+  // One inflation for map and planner: the planner's hull half-width and margin.
+  m.hull_half_width_m = config.planning.planner.hull_half_width_m;
+  m.safety_margin_m = config.planning.planner.safety_margin_m;
   reader.finish();
   return config;
 }

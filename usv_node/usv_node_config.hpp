@@ -6,6 +6,8 @@
 #include "shared/core/otter_model.hpp"
 #include "shared/dds/node_runtime.hpp"
 #include "usv_node/goal_seeking_controller.hpp"
+#include "usv_node/path_follower.hpp"
+#include "usv_node/planning_worker.hpp"
 
 namespace tandem::usv {
 
@@ -19,6 +21,8 @@ struct UsvNodeConfig {
   double default_cruise_speed_mps = 1.6;
   double progress_log_period_s = 2.0;  // a progress line in the log this often (0: never)
   GoalSeekingConfig goal_seeking;
+  PathFollowerConfig path_following;
+  PlanningWorkerConfig planning;  // the map (area, resolution, margins) and the planner
 };
 
 UsvNodeConfig load_usv_node_config(const std::string& path);

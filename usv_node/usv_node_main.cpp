@@ -1,6 +1,6 @@
-// usv_node: the vessel's mind. Reads the vessel state and the mission goal,
-// and commands the thrusters (for now by direct goal seeking; the planner,
-// optimiser and NMPC build on this loop).
+// usv_node: the vessel's mind. It fuses the UAV's obstacle clouds and its own
+// range scans into a map, plans a path to the mission goal off the control
+// thread, publishes it, and follows it with thruster commands.
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -12,9 +12,10 @@
 
 #include "shared/core/clock.hpp"
 #include "shared/core/shutdown.hpp"
-#include "shared/dds/node_runtime.hpp"
 #include "shared/dds/mission_clock.hpp"
+#include "shared/dds/node_runtime.hpp"
 #include "shared/dds/node_status.hpp"
+#include "usv_node/usv_messages.hpp"
 #include "usv_node/usv_node_config.hpp"
 
 namespace tandem {
@@ -28,7 +29,6 @@ struct Inputs {
   std::optional<core::HullState> state;
   std::uint64_t state_stamp_ns = 0;
   Steady::time_point state_received;
-  std::optional<msg::MissionGoal> goal;
   std::uint64_t states_rx = 0;
 };
 
@@ -36,6 +36,8 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
   const bool sim_time = config.basics.time_source == "sim";
   const core::OtterModel model(config.vessel);
   const usv::GoalSeekingController controller(model, config.goal_seeking);
+  usv::PathFollower follower(controller, config.path_following);
+  usv::PlanningWorker planning(config.planning, model);
   const std::string& vehicle = config.basics.vehicle_id;
 
   dds::Participant participant(config.basics.node_name, config.basics.dds);
@@ -48,6 +50,7 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
     spdlog::info("peer {} {}", n, up ? "up" : "lost");
   });
   dds::Writer<msg::ThrusterCommand> thrust_writer(participant, dds::topics::kThrust);
+  dds::Writer<msg::Trajectory> plan_writer(participant, dds::topics::kPlan);
 
   Inputs in;
   dds::Reader<msg::VesselState> state_reader(
@@ -56,6 +59,7 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
         if (s.header().vehicle_id() != vehicle) return;
         core::HullState x;
         x << s.x_m(), s.y_m(), s.psi_rad(), s.u_mps(), s.v_mps(), s.r_radps();
+        planning.update_vessel({x(0), x(1), x(2)}, x(3));
         {
           std::lock_guard<std::mutex> lock(in.mutex);
           in.state = x;
@@ -65,30 +69,47 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
         }
         in.state_arrived.notify_all();
       });
+  std::mutex goal_mutex;
+  std::optional<msg::MissionGoal> goal;
   dds::Reader<msg::MissionGoal> goal_reader(
       participant, dds::topics::kGoal,
       [&](const msg::MissionGoal& g, const eprosima::fastdds::dds::SampleInfo&) {
         if (g.header().vehicle_id() != vehicle) return;
         spdlog::info("goal {}: ({:.1f}, {:.1f}) m{}", g.goal_id(), g.x_m(), g.y_m(),
                      g.cancel() ? " cancelled" : "");
-        std::lock_guard<std::mutex> lock(in.mutex);
-        in.goal = g;
+        if (g.cancel()) {
+          planning.cancel_goal();
+        } else {
+          planning.set_goal(g.goal_id(), usv::plan_goal_of(g));
+        }
+        std::lock_guard<std::mutex> lock(goal_mutex);
+        goal = g;
+      });
+  dds::Reader<msg::ObstacleCloud> cloud_reader(
+      participant, dds::topics::kObstacles,
+      [&](const msg::ObstacleCloud& c, const eprosima::fastdds::dds::SampleInfo&) {
+        planning.add_cloud(usv::cloud_input_of(c, config.planning.map.min_point_height_m));
+      });
+  dds::Reader<msg::RangeScan> scan_reader(
+      participant, dds::topics::kRangeScan,
+      [&](const msg::RangeScan& s, const eprosima::fastdds::dds::SampleInfo&) {
+        if (s.header().vehicle_id() != vehicle) return;
+        planning.add_scan(usv::scan_input_of(s));
       });
 
   heartbeat.set_state("waiting_for_state");
   const auto period = std::chrono::duration_cast<Steady::duration>(
       std::chrono::duration<double>(config.control_period_s));
   const auto start = Steady::now();
-  auto next_tick = start;
-  auto next_heartbeat = start;
-  auto next_progress = start;
+  auto next_tick = start, next_heartbeat = start, next_progress = start;
   std::string last_state;
   msg::ThrusterCommand command;
+  msg::Trajectory plan_msg;
+  std::optional<usv::PlanUpdate> plan;
   double distance_to_go = NAN;
   std::uint64_t handled_stamp_ns = 0;
   while (!core::Shutdown::requested()) {
     std::optional<core::HullState> x;
-    std::optional<msg::MissionGoal> goal;
     bool state_fresh = false;
     {
       std::unique_lock<std::mutex> lock(in.mutex);
@@ -104,35 +125,60 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
                                       std::chrono::duration<double>(config.state_timeout_s);
       }
       x = in.state;
-      goal = in.goal;
+    }
+    std::optional<msg::MissionGoal> g;
+    {
+      std::lock_guard<std::mutex> lock(goal_mutex);
+      g = goal;
     }
     if (sim_time && !state_fresh && x) {
-      // No new state this period: the simulator is paused or gone; nothing to answer.
       if (run_for_s > 0.0 && Steady::now() - start >= std::chrono::duration<double>(run_for_s)) break;
       continue;
     }
 
+    // A new plan from the worker: publish it and follow it.
+    if (auto update = planning.take_plan()) {
+      const auto& r = update->result;
+      spdlog::info("plan {} ({}): {} - {}; {:.1f} m, {} samples, {:.1f} ms", update->plan_id,
+                   update->trigger, usv::to_string(r.status), r.reason, r.path.length_m(),
+                   r.trajectory.size(), 1e3 * r.total_time_s);
+      if (r.ok() || !r.path.empty()) {
+        usv::fill_trajectory(*update, msg::TRAJECTORY_KIND_INITIAL, plan_msg);
+        dds::stamp(plan_msg, clock, "world", vehicle);
+        plan_writer.write(plan_msg);
+      }
+      if (r.ok()) {
+        follower.set_path(usv::path_points(r.trajectory));
+        plan = std::move(update);
+      } else {
+        follower.set_path({});
+        plan.reset();
+      }
+    }
+
     std::string state;
     core::HullControl tau = core::HullControl::Zero();
+    const double cruise = g && g->cruise_speed_mps() > 0 ? g->cruise_speed_mps() : config.default_cruise_speed_mps;
     if (!state_fresh) {
       state = x ? "state_lost" : "waiting_for_state";
-    } else if (!goal || goal->cancel()) {
+    } else if (!g || g->cancel()) {
       state = "waiting_for_goal";
     } else {
-      usv::GoalSeekingTarget target;
-      target.x_m = goal->x_m();
-      target.y_m = goal->y_m();
-      target.tolerance_m = goal->position_tolerance_m();
-      target.cruise_speed_mps =
-          goal->cruise_speed_mps() > 0 ? goal->cruise_speed_mps() : config.default_cruise_speed_mps;
-      distance_to_go = std::hypot(target.x_m - (*x)[0], target.y_m - (*x)[1]);
-      const bool arrived = usv::GoalSeekingController::arrived(*x, target);
-      state = arrived ? "arrived" : "seeking_goal";
-      tau = controller.command(*x, target);
+      distance_to_go = std::hypot(g->x_m() - (*x)[0], g->y_m() - (*x)[1]);
+      if (distance_to_go < g->position_tolerance_m()) {
+        state = "arrived";
+      } else if (plan && plan->goal_id == g->goal_id()) {
+        state = "following_plan";
+        tau = follower.command(*x, cruise, g->position_tolerance_m());
+      } else {
+        const auto stats = planning.stats();
+        state = stats.failed_plans > 0 && !plan ? "no_path" : "planning";
+      }
     }
     if (state != last_state) {
       spdlog::info("state: {}", state);
-      heartbeat.set_state(state, state == "state_lost" ? msg::HEALTH_WARN : msg::HEALTH_OK);
+      const bool degraded = state == "state_lost" || state == "no_path";
+      heartbeat.set_state(state, degraded ? msg::HEALTH_WARN : msg::HEALTH_OK);
       last_state = state;
     }
     // Commands go out only while the vessel's state is known: silence lets
@@ -144,21 +190,28 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
       command.tau_u_n(tau[0]);
       command.tau_r_nm(tau[1]);
       command.valid_for_s(config.command_valid_for_s);
+      command.plan_id(plan ? plan->plan_id : 0);
       thrust_writer.write(command);
     }
 
     const auto now = Steady::now();
     if (config.progress_log_period_s > 0 && state_fresh && now >= next_progress) {
       spdlog::info("progress: {}, at ({:.1f}, {:.1f}) m, {:.1f} m to go, speed {:.2f} m/s, "
-                   "tau ({:.0f} N, {:.1f} N m)",
-                   state, (*x)[0], (*x)[1], distance_to_go, std::hypot((*x)[3], (*x)[4]), tau[0],
-                   tau[1]);
+                   "cross-track {:.2f} m",
+                   state, (*x)[0], (*x)[1], distance_to_go, std::hypot((*x)[3], (*x)[4]),
+                   follower.has_path() ? follower.cross_track_m() : 0.0);
       next_progress = now + std::chrono::duration_cast<Steady::duration>(
                                 std::chrono::duration<double>(config.progress_log_period_s));
     }
     if (now >= next_heartbeat) {
+      const auto stats = planning.stats();
       heartbeat.set_value("vessel_states_rx", static_cast<double>(in.states_rx));
       heartbeat.set_value("thrust_commands_tx", thrust_writer.written());
+      heartbeat.set_value("clouds_fused", static_cast<double>(stats.clouds));
+      heartbeat.set_value("scans_fused", static_cast<double>(stats.scans));
+      heartbeat.set_value("plans", static_cast<double>(stats.plans));
+      heartbeat.set_value("plans_failed", static_cast<double>(stats.failed_plans));
+      heartbeat.set_value("last_plan_time_s", stats.last_plan_time_s);
       if (std::isfinite(distance_to_go)) heartbeat.set_value("distance_to_go_m", distance_to_go);
       heartbeat.publish();
       next_heartbeat = now + std::chrono::duration_cast<Steady::duration>(
@@ -171,12 +224,14 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
     }
   }
 
+  const auto stats = planning.stats();
   std::string seen;
   for (const auto& p : peers.alive_peers()) seen += (seen.empty() ? "" : ", ") + p;
-  spdlog::info("summary: final state {}; received {} VesselState, sent {} ThrusterCommand; "
-               "distance to go {:.1f} m; peers: {}",
-               last_state, in.states_rx, thrust_writer.written(), distance_to_go,
-               seen.empty() ? "none" : seen);
+  spdlog::info("summary: final state {}; received {} VesselState, fused {} ObstacleCloud and {} "
+               "RangeScan, made {} plans ({} failed), sent {} ThrusterCommand; distance to go "
+               "{:.1f} m; peers: {}",
+               last_state, in.states_rx, stats.clouds, stats.scans, stats.plans, stats.failed_plans,
+               thrust_writer.written(), distance_to_go, seen.empty() ? "none" : seen);
   return dds::kExitOk;
 }
 
@@ -184,7 +239,7 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
 }  // namespace tandem
 
 int main(int argc, char** argv) {
-  CLI::App app{"usv_node: plans and controls the USV over DDS"};
+  CLI::App app{"usv_node: maps, plans and controls the USV over DDS"};
   tandem::dds::CommandLine cli;
   tandem::dds::add_common_options(app, cli, "config/usv_node.yaml");
   CLI11_PARSE(app, argc, argv);

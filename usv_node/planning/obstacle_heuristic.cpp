@@ -1,0 +1,171 @@
+#include "usv_node/planning/obstacle_heuristic.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tandem::usv {
+
+namespace {
+constexpr std::uint32_t kStraightUnits = 5;
+constexpr std::uint32_t kDiagonalUnits = 7;
+// Worst ratio of the 5/7 metric to the straight-line distance: sqrt(5^2 + 2^2) / 5.
+const double kMetricRatio = std::sqrt(29.0) / 5.0;
+constexpr double kSqrt2 = 1.41421356237309505;
+}  // namespace
+
+ObstacleHeuristic::ObstacleHeuristic(const HeuristicConfig& config, const PenaltyConfig& penalties)
+    : config_(config), penalties_(penalties) {
+  if (!config_.clearance_aware) penalties_.clearance = 0.0;
+  // Weights are at most 7 * (1 + clearance penalty) * quantum: one bucket more.
+  const auto max_weight = static_cast<std::size_t>(
+      std::ceil(kDiagonalUnits * (1.0 + penalties_.clearance) * config_.weight_quantum));
+  buckets_.resize(max_weight + 1);
+  // Start and goal may lie anywhere in their cells: half a diagonal each, at
+  // the highest cost rate.
+  slack_m_ = kSqrt2 * config_.resolution_m * (1.0 + penalties_.clearance);
+}
+
+bool ObstacleHeuristic::prepare(const GridCollisionChecker& checker, const PlanGoal& goal) {
+  const bool same = valid_ && field_ == &checker.field() && radius_m_ == checker.inflation_radius_m() &&
+                    goal_x_m_ == goal.pose.x_m && goal_y_m_ == goal.pose.y_m &&
+                    goal_tolerance_m_ == goal.tolerance_m;
+  if (same) return false;
+  const core::GridGeometry& map = checker.geometry();
+  const double width_m = map.size_x * map.resolution_m;
+  const double height_m = map.size_y * map.resolution_m;
+  const core::GridGeometry wanted = core::GridGeometry::covering(
+      map.origin_x_m, map.origin_x_m + width_m, map.origin_y_m, map.origin_y_m + height_m, config_.resolution_m);
+  if (wanted.size_x != grid_.size_x || wanted.size_y != grid_.size_y || open_.size() != wanted.cells()) {
+    grid_ = wanted;
+    open_.assign(grid_.cells(), 0);
+    factor_.assign(grid_.cells(), 1.0f);
+    units_.assign(grid_.cells(), kUnreached);
+  }
+  grid_ = wanted;
+  compute_open_cells(checker);
+  run_dijkstra(goal);
+  valid_ = true;
+  ++computations_;
+  field_ = &checker.field();
+  radius_m_ = checker.inflation_radius_m();
+  goal_x_m_ = goal.pose.x_m;
+  goal_y_m_ = goal.pose.y_m;
+  goal_tolerance_m_ = goal.tolerance_m;
+  return true;
+}
+
+void ObstacleHeuristic::compute_open_cells(const GridCollisionChecker& checker) {
+  const core::DistanceField& field = checker.field();
+  const core::GridGeometry& map = field.geometry();
+  const double res = map.resolution_m;
+  const float radius = static_cast<float>(checker.inflation_radius_m());
+  // Map cells whose values enter the interpolation inside [a, b) along one
+  // axis: those around the continuous coordinates (a - origin) / res - 0.5 ...
+  auto first_cell = [&](double a_m, double origin_m) {
+    return static_cast<int>(std::floor((a_m - origin_m) / res - 0.5));
+  };
+  auto range = [&](int cell, double origin_m, int size, int* lo, int* hi) {
+    const double a = origin_m + cell * grid_.resolution_m;
+    *lo = std::max(0, first_cell(a, origin_m));
+    *hi = std::min(size - 1, first_cell(a + grid_.resolution_m, origin_m) + 1);
+  };
+  // Max-pooling, separably: along x within every map row, then along y.
+  std::vector<int> x_lo(grid_.size_x), x_hi(grid_.size_x);
+  for (int cx = 0; cx < grid_.size_x; ++cx) range(cx, map.origin_x_m, map.size_x, &x_lo[cx], &x_hi[cx]);
+  row_max_.assign(static_cast<std::size_t>(grid_.size_x) * map.size_y, 0.0f);
+  const std::vector<float>& d = field.data();
+  for (int iy = 0; iy < map.size_y; ++iy) {
+    const float* row = d.data() + map.index(0, iy);
+    float* out = row_max_.data() + static_cast<std::size_t>(iy) * grid_.size_x;
+    for (int cx = 0; cx < grid_.size_x; ++cx) {
+      float m = 0.0f;
+      for (int ix = x_lo[cx]; ix <= x_hi[cx]; ++ix) m = std::max(m, row[ix]);
+      out[cx] = m;
+    }
+  }
+  std::vector<float> column_max(grid_.size_x);
+  for (int cy = 0; cy < grid_.size_y; ++cy) {
+    int lo, hi;
+    range(cy, map.origin_y_m, map.size_y, &lo, &hi);
+    std::fill(column_max.begin(), column_max.end(), 0.0f);
+    for (int iy = lo; iy <= hi; ++iy) {
+      const float* row = row_max_.data() + static_cast<std::size_t>(iy) * grid_.size_x;
+      for (int cx = 0; cx < grid_.size_x; ++cx) column_max[cx] = std::max(column_max[cx], row[cx]);
+    }
+    for (int cx = 0; cx < grid_.size_x; ++cx) {
+      const std::size_t i = grid_.index(cx, cy);
+      open_[i] = column_max[cx] >= radius ? 1 : 0;
+      const double best_clearance = column_max[cx] - radius;
+      factor_[i] = static_cast<float>(
+          1.0 + penalties_.clearance * std::max(0.0, 1.0 - best_clearance / penalties_.clearance_distance_m));
+    }
+  }
+}
+
+void ObstacleHeuristic::run_dijkstra(const PlanGoal& goal) {
+  std::fill(units_.begin(), units_.end(), kUnreached);
+  for (auto& b : buckets_) b.clear();
+  std::size_t pending = 0;
+  // Seeds: open cells that touch the goal disc.
+  const double tol = goal.tolerance_m;
+  const double gx = goal.pose.x_m, gy = goal.pose.y_m;
+  const int x0 = std::max(0, grid_.cell_x(gx - tol)), x1 = std::min(grid_.size_x - 1, grid_.cell_x(gx + tol));
+  const int y0 = std::max(0, grid_.cell_y(gy - tol)), y1 = std::min(grid_.size_y - 1, grid_.cell_y(gy + tol));
+  for (int cy = y0; cy <= y1; ++cy) {
+    for (int cx = x0; cx <= x1; ++cx) {
+      const double ax = grid_.origin_x_m + cx * grid_.resolution_m;
+      const double ay = grid_.origin_y_m + cy * grid_.resolution_m;
+      const double nx = std::clamp(gx, ax, ax + grid_.resolution_m) - gx;
+      const double ny = std::clamp(gy, ay, ay + grid_.resolution_m) - gy;
+      const std::size_t i = grid_.index(cx, cy);
+      if (nx * nx + ny * ny <= tol * tol && open_[i]) {
+        units_[i] = 0;
+        buckets_[0].push_back(static_cast<std::int32_t>(i));
+        ++pending;
+      }
+    }
+  }
+  static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+  static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  static constexpr double kWeight[8] = {kStraightUnits, kStraightUnits, kStraightUnits, kStraightUnits,
+                                       kDiagonalUnits, kDiagonalUnits, kDiagonalUnits, kDiagonalUnits};
+  const double quantum = config_.weight_quantum;
+  const std::size_t bucket_count = buckets_.size();
+  for (std::uint32_t current = 0; pending > 0; ++current) {
+    std::vector<std::int32_t>& bucket = buckets_[current % bucket_count];
+    // Relaxations push into other buckets only (weights >= 1, < bucket count).
+    for (std::size_t k = 0; k < bucket.size(); ++k) {
+      const auto i = static_cast<std::size_t>(bucket[k]);
+      --pending;
+      if (units_[i] != current) continue;  // reached more cheaply since it was queued
+      const int cx = static_cast<int>(i % grid_.size_x);
+      const int cy = static_cast<int>(i / grid_.size_x);
+      for (int n = 0; n < 8; ++n) {
+        const int nx = cx + kDx[n], ny = cy + kDy[n];
+        if (!grid_.contains(nx, ny)) continue;
+        const std::size_t j = grid_.index(nx, ny);
+        if (!open_[j]) continue;
+        // The cheaper of the two cells' rates: a lower bound for the move.
+        const double rate = std::min(factor_[i], factor_[j]);
+        const auto weight = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(kWeight[n] * rate * quantum));
+        const std::uint32_t candidate = current + weight;
+        if (candidate >= units_[j]) continue;
+        units_[j] = candidate;
+        buckets_[candidate % bucket_count].push_back(static_cast<std::int32_t>(j));
+        ++pending;
+      }
+    }
+    bucket.clear();
+  }
+}
+
+double ObstacleHeuristic::cost_to_go(double x_m, double y_m) const {
+  const int cx = grid_.cell_x(x_m), cy = grid_.cell_y(y_m);
+  if (!grid_.contains(cx, cy)) return std::numeric_limits<double>::infinity();
+  const std::uint32_t u = units_[grid_.index(cx, cy)];
+  if (u == kUnreached) return std::numeric_limits<double>::infinity();
+  const double metric_m = u * (grid_.resolution_m / (kStraightUnits * config_.weight_quantum));
+  return std::max(0.0, metric_m / kMetricRatio - slack_m_);
+}
+
+}  // namespace tandem::usv

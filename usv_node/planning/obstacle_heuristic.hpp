@@ -1,0 +1,78 @@
+// The obstacle-aware half of the search heuristic: the 2-D distance to the
+// goal around the obstacles, by Dijkstra on a grid, from the goal outwards,
+// kept until the goal or the map changes.
+//
+// It must not overestimate, so every approximation leans the other way:
+//  - a Dijkstra cell is open when any point in it could be valid: the
+//    largest distance-field value among the map cells whose values enter the
+//    bilinear interpolation anywhere in the cell reaches the hull radius
+//    (a superset of the valid positions, so every real path stays in open
+//    cells);
+//  - moves go to the 8 neighbours (diagonals across corners allowed) with
+//    integer weights 5 and 7 (7/5 < sqrt 2), run as a bucket queue (Dial's
+//    algorithm: O(cells), no heap);
+//  - the 5/7 metric exceeds the straight-line distance by at most
+//    sqrt(29)/5 (at the worst angle), so distances are divided by that, and
+//    one cell diagonal is taken off for the positions of start and goal
+//    within their cells.
+// The seeds are the open cells that touch the goal disc.
+//
+// With HeuristicConfig::clearance_aware the Dijkstra also charges the
+// search's clearance penalty (SearchCost), at the smallest rate any point of
+// a cell could have (from the same largest distance value), so in cluttered
+// water h follows the real cost instead of falling 20 to 40 % short of it.
+// Weights are rounded down to integers of 1 / (5 * weight_quantum) cell.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "usv_node/planning/collision_checker.hpp"
+#include "usv_node/planning/planner_config.hpp"
+#include "usv_node/planning/planning_types.hpp"
+
+namespace tandem::usv {
+
+class ObstacleHeuristic {
+ public:
+  ObstacleHeuristic(const HeuristicConfig& config, const PenaltyConfig& penalties);
+
+  // Makes the distances ready for this goal on the checker's map: recomputes
+  // unless they were computed for the same goal position, tolerance, map and
+  // radius and invalidate() was not called since. Returns true when it
+  // recomputed.
+  bool prepare(const GridCollisionChecker& checker, const PlanGoal& goal);
+  // The map changed: the next prepare() recomputes.
+  void invalidate() { valid_ = false; }
+
+  // Lower bound on the length of a path from (x, y) to the goal disc;
+  // +infinity when no path exists on the Dijkstra grid (then none exists at all).
+  double cost_to_go(double x_m, double y_m) const;
+  int computations() const { return computations_; }
+  const core::GridGeometry& geometry() const { return grid_; }
+
+ private:
+  void compute_open_cells(const GridCollisionChecker& checker);
+  void run_dijkstra(const PlanGoal& goal);
+
+  static constexpr std::uint32_t kUnreached = std::numeric_limits<std::uint32_t>::max();
+
+  HeuristicConfig config_;
+  PenaltyConfig penalties_;
+  core::GridGeometry grid_;
+  std::vector<std::uint8_t> open_;
+  std::vector<float> factor_;         // cost per metre in the cell (>= 1)
+  std::vector<std::uint32_t> units_;  // cost in units of resolution / (5 * quantum)
+  double slack_m_ = 0.0;
+  std::vector<float> row_max_;        // work buffer of the max-pooling
+  std::vector<std::vector<std::int32_t>> buckets_;
+  bool valid_ = false;
+  int computations_ = 0;
+  // What the distances were computed for.
+  const core::DistanceField* field_ = nullptr;
+  double radius_m_ = 0.0;
+  double goal_x_m_ = 0.0, goal_y_m_ = 0.0, goal_tolerance_m_ = 0.0;
+};
+
+}  // namespace tandem::usv

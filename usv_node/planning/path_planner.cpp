@@ -1,0 +1,75 @@
+#include "usv_node/planning/path_planner.hpp"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+
+#include <chrono>
+
+#include "usv_node/planning/ompl_bridge.hpp"
+
+namespace tandem::usv {
+
+namespace ob = ompl::base;
+
+namespace {
+const PlannerConfig& validated(const PlannerConfig& config) {
+  validate(config);
+  return config;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+PathPlanner::PathPlanner(const core::DistanceField& field, const core::OtterModel& model,
+                         const PlannerConfig& config)
+    : config_(validated(config)),
+      model_(model),
+      design_turn_(tightest_steady_turn(model_, config.planning_speed_mps, config.turn)),
+      checker_(field, config.inflation_radius_m(), config.collision_min_step_m) {
+  si_ = make_space_information(checker_, config_.motion_model, turning_radius_m(), config_.ompl_check_resolution_m);
+  planner_ = std::make_shared<LatticePlanner>(si_, config_, turning_radius_m());
+  builder_ = std::make_unique<TrajectoryBuilder>(model_, config_, design_turn_, planner_->primitives().heading_rates());
+}
+
+void PathPlanner::map_changed() { planner_->map_changed(); }
+
+PlanResult PathPlanner::plan(const PlanRequest& request) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
+  ob::State* start = si_->allocState();
+  to_state(request.start, start);
+  pdef->addStartState(start);
+  si_->freeState(start);
+  pdef->setGoal(std::make_shared<PoseGoalRegion>(si_, request.goal));
+  pdef->setOptimizationObjective(std::make_shared<PathLengthObjective>(si_));
+  planner_->setProblemDefinition(pdef);
+  const double budget = request.time_budget_s > 0.0 ? request.time_budget_s : config_.time_budget_s;
+  planner_->solve(ob::timedPlannerTerminationCondition(budget));
+  const LatticeSolveReport& report = planner_->last_report();
+
+  PlanResult result;
+  result.status = report.status;
+  result.reason = report.reason;
+  result.path = report.path;
+  result.expansions = report.search.expansions;
+  result.heuristic_recomputed = report.heuristic_recomputed;
+  result.heuristic_time_s = report.heuristic_time_s;
+  result.search_time_s = report.search_time_s;
+  const auto t1 = std::chrono::steady_clock::now();
+  if (!result.path.empty()) {
+    result.trajectory = builder_->build(result.path, request.start_speed_mps);
+  } else if (result.status == PlanStatus::kAlreadyAtGoal) {
+    TrajectoryPoint p;
+    p.x_m = request.start.x_m;
+    p.y_m = request.start.y_m;
+    p.psi_rad = wrap_angle(request.start.psi_rad);
+    result.trajectory.push_back(p);
+  }
+  result.trajectory_time_s = seconds_since(t1);
+  result.total_time_s = seconds_since(t0);
+  return result;
+}
+
+}  // namespace tandem::usv

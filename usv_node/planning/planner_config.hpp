@@ -1,0 +1,149 @@
+// Every setting of the path planner, with its default and where it comes
+// from, and the loader for the YAML section that holds them (usv_node reads
+// the section "planning" of config/usv_node.yaml; see README.md beside this
+// file for the layout).
+#pragma once
+
+#include <string>
+
+namespace tandem::core {
+class ConfigReader;
+}
+
+namespace tandem::usv {
+
+// The OMPL state space the planner works in.
+//  kDubins: ahead only (the default: reversing an Otter is slow and costly).
+//  kReedsShepp: ahead and astern, the seed paper's option.
+enum class MotionModelKind { kDubins, kReedsShepp };
+const char* to_string(MotionModelKind kind);
+
+// How the lattice's turning radius is derived from the hull model: the
+// steady turn the Otter flies at the planning speed with the largest yaw
+// moment its propellers allow (times `yaw_moment_fraction`).
+struct TurnDerivationConfig {
+  // Fraction of the largest yaw moment at the surge force that holds the
+  // speed. 1.0 plans the tightest turn the hull can fly; less keeps yaw
+  // authority in reserve for the tracking controller.
+  double yaw_moment_fraction = 1.0;
+  double simulation_step_s = 0.05;      // RK4 step (the hull's time constants are ~1 s)
+  double max_settle_time_s = 300.0;     // give up on a steady state after this
+  double steady_rate_tolerance = 1e-7;  // |d nu / dt| below this (SI units) counts as steady
+  double speed_tolerance_mps = 1e-4;    // the bisection on the surge force stops here
+  int max_bisection_steps = 60;
+};
+
+// The state lattice and its motion primitives.
+struct LatticeConfig {
+  int heading_bins = 72;          // 5 degree bins
+  // x-y cell of the search's closed set: about half a primitive, so that a
+  // step always leaves its cell (finer cells: more nodes, slower, rarely better).
+  double resolution_m = 1.0;
+  // Target arc length of a primitive. The tight turn turns a whole number of
+  // heading bins at exactly the hull's radius, so its length is rounded to
+  // the nearest multiple of (radius * bin width); the straight and the gentle
+  // turns get the same length.
+  double step_length_m = 2.0;     // 1.89 m at the Otter's 5.42 m radius (4 bins)
+  bool gentle_turns = true;       // add turns of one heading bin per primitive
+};
+
+// Search limits and the analytic expansion.
+struct SearchConfig {
+  // The open list is ordered by g + weight * h. 1 is plain A* (the cheapest
+  // path on the lattice, slowly); above 1 the search is greedier and the
+  // path costs at most `weight` times the cheapest (weighted A*). The
+  // heuristic h itself stays admissible either way.
+  double heuristic_weight = 1.5;
+  int max_expansions = 300000;            // a limit besides the time budget
+  int termination_check_interval = 32;    // expansions between looks at the clock
+  // The analytic expansion is tried every max(1, floor(h / spacing))
+  // expansions, h the node's heuristic: rarely far away, at every node close in.
+  double analytic_expansion_spacing_m = 3.0;
+  // Heading-free goals: final headings the analytic expansion tries besides
+  // those of the shortest curves to the goal point (evenly spaced).
+  int goal_heading_candidates = 8;
+  // At most this many candidate curves are collision-checked per attempt,
+  // shortest first.
+  int max_analytic_candidates_checked = 4;
+  // Shortcut the found path with Dubins / Reeds-Shepp curves (path_shortcutter.hpp).
+  bool shortcut_path = true;
+};
+
+// Penalties of the cost g (metres). Every one is >= 0, so the cost is never
+// below the path length and the heuristics (lower bounds on length) stay
+// admissible.
+struct PenaltyConfig {
+  double turn = 0.05;               // added fraction of the length of an arc
+  double turn_change = 0.10;        // added fraction when the turn flips side
+  double reverse = 1.0;             // added fraction of the length driven astern
+  double direction_change_m = 10.0; // added at every change between ahead and astern
+  double clearance = 0.5;           // added fraction of the length at zero clearance, ...
+  double clearance_distance_m = 2.0;  // ... tapering linearly to nothing at this clearance
+};
+
+// The 2-D obstacle-aware heuristic.
+struct HeuristicConfig {
+  double resolution_m = 0.5;        // cell of the Dijkstra grid (a multiple of the map's is best)
+  // Charge the clearance penalty in the Dijkstra too (a lower bound of it).
+  bool clearance_aware = true;
+  int weight_quantum = 4;           // move weights in 1 / (5 * quantum) cell: rounding error <= 1/20 cell
+};
+
+// From path to time-parameterised trajectory.
+struct TrajectoryConfig {
+  double dt_s = 0.05;               // the seed's sampling period
+  // Fractions of what the propellers can do: the surge acceleration at the
+  // planning speed with full ahead thrust, and the deceleration of full
+  // astern thrust (drag ignored, so a lower bound).
+  double acceleration_fraction = 0.5;
+  double deceleration_fraction = 0.5;
+  double reverse_speed_mps = 0.5;   // speed astern (Reeds-Shepp only)
+  double end_speed_mps = 0.0;       // speed at the end of the path (0: stop on the goal)
+  double profile_step_m = 0.05;     // arc-length step of the speed profile
+  // On arcs the speed keeps the course rate this fraction below the hull's
+  // turn-rate limit, so that the sideslip can build up without the yaw rate
+  // (course rate + sideslip rate) passing the limit.
+  double yaw_rate_headroom = 0.1;
+  double max_sideslip_rad = 0.6;    // search bracket of the steady-state sway solver
+  int solver_iterations = 60;       // bisection steps of that solver
+  double table_speed_step_mps = 0.05;  // steady-state table: speed spacing
+};
+
+struct PlannerConfig {
+  double planning_speed_mps = 1.6;  // cruise speed the turning radius is derived at
+  MotionModelKind motion_model = MotionModelKind::kDubins;
+  double hull_half_width_m = 0.54;  // Otter beam 1.08 m / 2 (otter_model.md)
+  double safety_margin_m = 1.0;     // clearance kept beyond the half-width
+  double time_budget_s = 0.5;       // of one plan() call (heuristic + search)
+  // Motions are checked at points no further apart than their clearance
+  // allows, and never closer than this; the check is exact up to a
+  // conservatism of sqrt(2) * min_step / 2 (0.07 m by default).
+  double collision_min_step_m = 0.1;
+  // OMPL's motion checks (for its own planners): state spacing in metres.
+  double ompl_check_resolution_m = 0.1;
+  // PathGeometric handed to OMPL: states at most this far apart along the path.
+  double ompl_path_spacing_m = 0.5;
+
+  TurnDerivationConfig turn;
+  LatticeConfig lattice;
+  SearchConfig search;
+  PenaltyConfig penalties;
+  HeuristicConfig heuristic;
+  TrajectoryConfig trajectory;
+
+  double inflation_radius_m() const { return hull_half_width_m + safety_margin_m; }
+};
+
+// Throws std::invalid_argument naming the first setting out of range.
+void validate(const PlannerConfig& config);
+
+// Reads the keys of one YAML mapping (the "planning" section) into `config`;
+// absent keys keep their value. Throws core::ConfigError naming the file, the
+// key and what was expected. The caller calls finish() on the top reader.
+void read_planner_config(core::ConfigReader& reader, PlannerConfig& config);
+
+// from_file + section(section) + read_planner_config + finish(). An empty
+// section name reads the whole file.
+PlannerConfig load_planner_config(const std::string& yaml_path, const std::string& section = "planning");
+
+}  // namespace tandem::usv

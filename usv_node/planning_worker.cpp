@@ -1,0 +1,192 @@
+#include "usv_node/planning_worker.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace tandem::usv {
+
+PlanningWorker::PlanningWorker(const PlanningWorkerConfig& config, const core::OtterModel& model)
+    : PlanningWorker(config, model, true) {}
+
+PlanningWorker::PlanningWorker(const PlanningWorkerConfig& config, const core::OtterModel& model,
+                               bool start_thread)
+    : config_(config),
+      map_(config.area.x_min_m, config.area.x_max_m, config.area.y_min_m, config.area.y_max_m, config.map),
+      planner_(map_.distance_field(), model, config.planner) {
+  if (start_thread) thread_ = std::thread([this] { loop(); });
+}
+
+std::unique_ptr<PlanningWorker> PlanningWorker::synchronous(const PlanningWorkerConfig& config,
+                                                            const core::OtterModel& model) {
+  return std::unique_ptr<PlanningWorker>(new PlanningWorker(config, model, false));
+}
+
+PlanningWorker::~PlanningWorker() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void PlanningWorker::add_cloud(CloudInput cloud) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    clouds_.push_back(std::move(cloud));
+    if (clouds_.size() > config_.max_queued_inputs) {
+      clouds_.pop_front();
+      ++stats_.dropped_inputs;
+    }
+  }
+  wake_.notify_all();
+}
+
+void PlanningWorker::add_scan(ScanInput scan) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    scans_.push_back(std::move(scan));
+    if (scans_.size() > config_.max_queued_inputs) {
+      scans_.pop_front();
+      ++stats_.dropped_inputs;
+    }
+  }
+  wake_.notify_all();
+}
+
+void PlanningWorker::update_vessel(const Pose2& pose, double surge_mps) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  vessel_ = pose;
+  surge_mps_ = surge_mps;
+}
+
+void PlanningWorker::set_goal(std::uint32_t goal_id, const PlanGoal& goal) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    goal_ = std::make_pair(goal_id, goal);
+    goal_changed_ = true;
+  }
+  wake_.notify_all();
+}
+
+void PlanningWorker::cancel_goal() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  goal_.reset();
+  goal_changed_ = false;
+}
+
+std::optional<PlanUpdate> PlanningWorker::take_plan() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::optional<PlanUpdate> plan = std::move(mailbox_);
+  mailbox_.reset();
+  return plan;
+}
+
+WorkerStats PlanningWorker::stats() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stats_;
+}
+
+bool PlanningWorker::remaining_path_blocked() const {
+  if (!current_ || !current_->result.ok()) return false;
+  // Only what lies ahead of the vessel matters: from the closest sample on.
+  const auto samples = current_->result.path.sample(config_.path_check_spacing_m);
+  std::size_t from = 0;
+  if (vessel_) {
+    double best = 1e18;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const double d = std::hypot(samples[i].x_m - vessel_->x_m, samples[i].y_m - vessel_->y_m);
+      if (d < best) {
+        best = d;
+        from = i;
+      }
+    }
+  }
+  for (std::size_t i = from; i < samples.size(); ++i) {
+    if (map_.clearance_m(Eigen::Vector2d(samples[i].x_m, samples[i].y_m)) < 0.0) return true;
+  }
+  return false;
+}
+
+void PlanningWorker::step() {
+  std::deque<CloudInput> clouds;
+  std::deque<ScanInput> scans;
+  std::optional<Pose2> vessel;
+  double surge = 0.0;
+  std::optional<std::pair<std::uint32_t, PlanGoal>> goal;
+  bool goal_changed = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    clouds.swap(clouds_);
+    scans.swap(scans_);
+    vessel = vessel_;
+    surge = surge_mps_;
+    goal = goal_;
+    // A new goal is consumed only once there is a vessel state to plan from.
+    goal_changed = goal_changed_ && vessel_.has_value();
+    if (goal_changed) goal_changed_ = false;
+  }
+  for (const auto& c : clouds) map_.add_cloud(c);
+  for (const auto& s : scans) map_.add_scan(s);
+  const bool map_changed = map_.update_distance_field();
+  if (map_changed) planner_.map_changed();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stats_.clouds += clouds.size();
+    stats_.scans += scans.size();
+  }
+  if (!goal || !vessel) {
+    if (!goal) current_.reset();
+    return;
+  }
+
+  std::string trigger;
+  if (goal_changed) {
+    trigger = "new goal";
+  } else if (map_changed && last_failed_) {
+    trigger = "map changed";
+  } else if (map_changed && remaining_path_blocked()) {
+    trigger = "obstacle on path";
+  }
+  if (trigger.empty()) return;
+
+  PlanRequest request;
+  request.start = *vessel;
+  request.start_speed_mps = std::max(0.0, surge);
+  request.goal = goal->second;
+  PlanUpdate update;
+  update.plan_id = next_plan_id_++;
+  update.goal_id = goal->first;
+  update.trigger = trigger;
+  update.result = planner_.plan(request);
+  update.map_version = map_.version();
+  update.clearance_min_m = map_.distance_field().max_distance_m();
+  for (const auto& p : update.result.path.sample(config_.path_check_spacing_m)) {
+    update.clearance_min_m = std::min(update.clearance_min_m, map_.distance_field().distance(p.x_m, p.y_m));
+  }
+  last_failed_ = !update.result.ok();
+  current_ = update;
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++stats_.plans;
+  if (last_failed_) ++stats_.failed_plans;
+  stats_.last_plan_time_s = update.result.total_time_s;
+  mailbox_ = std::move(update);
+}
+
+void PlanningWorker::loop() {
+  // Mapping work comes in bursts; a short wait keeps latency low without spinning.
+  constexpr auto kIdleWait = std::chrono::milliseconds(50);
+  for (;;) {
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait_for(lock, kIdleWait, [&] {
+        return stop_ || !clouds_.empty() || !scans_.empty() || goal_changed_;
+      });
+      if (stop_) return;
+    }
+    step();
+  }
+}
+
+}  // namespace tandem::usv

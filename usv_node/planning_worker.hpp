@@ -1,0 +1,109 @@
+// Mapping and planning off the control thread.
+//
+// The worker owns the USV's map and planner and runs them on a thread of its
+// own: callers hand it obstacle clouds, range scans, the vessel's latest
+// state and the goal, and collect finished plans from a mailbox. The control
+// loop never waits for it. It plans when
+//  - a new goal arrives,
+//  - the map changed and the remaining path now runs closer to an obstacle
+//    than the inflation radius (an obstacle appeared on it), or
+//  - the last attempt failed and the map has changed since.
+// No DDS types: usv_node converts messages into these inputs.
+#pragma once
+
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "shared/core/otter_model.hpp"
+#include "usv_node/map_fusion.hpp"
+#include "usv_node/planning/path_planner.hpp"
+
+namespace tandem::usv {
+
+struct OperatingArea {
+  double x_min_m = 0.0;
+  double x_max_m = 200.0;
+  double y_min_m = 0.0;
+  double y_max_m = 100.0;
+};
+
+struct PlanningWorkerConfig {
+  OperatingArea area;
+  MapConfig map;
+  PlannerConfig planner;
+  std::size_t max_queued_inputs = 16;   // older clouds / scans are dropped beyond this
+  double path_check_spacing_m = 0.25;   // sampling of the remaining path for the replan check
+};
+
+struct PlanUpdate {
+  std::uint32_t plan_id = 0;   // +1 per plan
+  std::uint32_t goal_id = 0;
+  std::string trigger;         // "new goal", "obstacle on path", "map changed"
+  PlanResult result;
+  std::uint64_t map_version = 0;
+  double clearance_min_m = 0.0;  // smallest distance to a mapped obstacle along the path
+};
+
+struct WorkerStats {
+  std::uint64_t clouds = 0;
+  std::uint64_t scans = 0;
+  std::uint64_t dropped_inputs = 0;
+  std::uint64_t plans = 0;
+  std::uint64_t failed_plans = 0;
+  double last_plan_time_s = 0.0;
+};
+
+class PlanningWorker {
+ public:
+  PlanningWorker(const PlanningWorkerConfig& config, const core::OtterModel& model);
+  ~PlanningWorker();
+  PlanningWorker(const PlanningWorker&) = delete;
+  PlanningWorker& operator=(const PlanningWorker&) = delete;
+
+  void add_cloud(CloudInput cloud);
+  void add_scan(ScanInput scan);
+  void update_vessel(const Pose2& pose, double surge_mps);
+  void set_goal(std::uint32_t goal_id, const PlanGoal& goal);
+  void cancel_goal();
+
+  // The newest plan not yet taken.
+  std::optional<PlanUpdate> take_plan();
+  WorkerStats stats() const;
+  // Runs mapping and planning once on the caller's thread (tests, the
+  // in-process runner); the worker thread is not started then.
+  static std::unique_ptr<PlanningWorker> synchronous(const PlanningWorkerConfig& config,
+                                                     const core::OtterModel& model);
+  void step();
+
+ private:
+  PlanningWorker(const PlanningWorkerConfig& config, const core::OtterModel& model, bool start_thread);
+  void loop();
+  bool remaining_path_blocked() const;
+
+  PlanningWorkerConfig config_;
+  ObstacleMap map_;            // touched by the worker only
+  PathPlanner planner_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<CloudInput> clouds_;
+  std::deque<ScanInput> scans_;
+  std::optional<Pose2> vessel_;
+  double surge_mps_ = 0.0;
+  std::optional<std::pair<std::uint32_t, PlanGoal>> goal_;
+  bool goal_changed_ = false;
+  std::optional<PlanUpdate> mailbox_;
+  WorkerStats stats_;
+  bool stop_ = false;
+  // Worker-thread state.
+  std::optional<PlanUpdate> current_;
+  bool last_failed_ = false;
+  std::uint32_t next_plan_id_ = 1;
+  std::thread thread_;
+};
+
+}  // namespace tandem::usv

@@ -1,0 +1,73 @@
+#include "usv_node/usv_messages.hpp"
+
+#include <cmath>
+
+namespace tandem::usv {
+
+CloudInput cloud_input_of(const msg::ObstacleCloud& cloud, double min_height_m) {
+  CloudInput in;
+  const auto& xyz = cloud.points_xyz_m();
+  in.points_m.reserve(xyz.size() / 3);
+  for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) {
+    const float x = xyz[i], y = xyz[i + 1], z = xyz[i + 2];
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) continue;
+    if (-z < min_height_m) continue;  // NED: height above the water is -z
+    in.points_m.emplace_back(x, y);
+  }
+  const auto& region = cloud.observed_region_xy_m();
+  for (std::size_t i = 0; i + 1 < region.size(); i += 2) {
+    if (std::isfinite(region[i]) && std::isfinite(region[i + 1])) in.observed_region_m.emplace_back(region[i], region[i + 1]);
+  }
+  return in;
+}
+
+ScanInput scan_input_of(const msg::RangeScan& scan) {
+  ScanInput in;
+  in.origin_m = Eigen::Vector2d(scan.origin_x_m(), scan.origin_y_m());
+  in.heading_rad = scan.heading_rad();
+  in.angle_min_rad = scan.angle_min_rad();
+  in.angle_increment_rad = scan.angle_increment_rad();
+  in.range_max_m = scan.range_max_m();
+  in.ranges_m = scan.ranges_m();
+  return in;
+}
+
+PlanGoal plan_goal_of(const msg::MissionGoal& goal) {
+  PlanGoal g;
+  g.pose = {goal.x_m(), goal.y_m(), goal.psi_rad()};
+  g.heading_free = goal.heading_free();
+  if (goal.position_tolerance_m() > 0) g.tolerance_m = goal.position_tolerance_m();
+  if (goal.heading_tolerance_rad() > 0) g.heading_tolerance_rad = goal.heading_tolerance_rad();
+  return g;
+}
+
+void fill_trajectory(const PlanUpdate& plan, msg::TrajectoryKind kind, msg::Trajectory& out) {
+  out.plan_id(plan.plan_id);
+  out.goal_id(plan.goal_id);
+  out.kind(kind);
+  out.clearance_min_m(plan.clearance_min_m);
+  out.solver_status(std::string(to_string(plan.result.status)) + ": " + plan.result.reason);
+  out.points().resize(plan.result.trajectory.size());
+  for (std::size_t i = 0; i < plan.result.trajectory.size(); ++i) {
+    const TrajectoryPoint& p = plan.result.trajectory[i];
+    msg::TrajectoryPoint& q = out.points()[i];
+    q.t_s(p.t_s);
+    q.x_m(p.x_m);
+    q.y_m(p.y_m);
+    q.psi_rad(p.psi_rad);
+    q.u_mps(p.u_mps);
+    q.v_mps(p.v_mps);
+    q.r_radps(p.r_radps);
+    q.tau_u_n(p.tau_u_n);
+    q.tau_r_nm(p.tau_r_nm);
+  }
+}
+
+std::vector<Eigen::Vector2d> path_points(const Trajectory& trajectory) {
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(trajectory.size());
+  for (const auto& p : trajectory) points.emplace_back(p.x_m, p.y_m);
+  return points;
+}
+
+}  // namespace tandem::usv

@@ -1,0 +1,24 @@
+// Tandem's messages <-> usv_node's middleware-free inputs and outputs.
+#pragma once
+
+#include <vector>
+
+#include "MissionGoal.h"
+#include "ObstacleCloud.h"
+#include "RangeScan.h"
+#include "Trajectory.h"
+#include "usv_node/map_fusion.hpp"
+#include "usv_node/planning_worker.hpp"
+
+namespace tandem::usv {
+
+// Obstacle points (x, y) at least `min_height_m` above the water, and the
+// observed region. Non-finite points are dropped.
+CloudInput cloud_input_of(const msg::ObstacleCloud& cloud, double min_height_m);
+ScanInput scan_input_of(const msg::RangeScan& scan);
+PlanGoal plan_goal_of(const msg::MissionGoal& goal);
+// The plan as a Trajectory message (header left to the caller).
+void fill_trajectory(const PlanUpdate& plan, msg::TrajectoryKind kind, msg::Trajectory& out);
+std::vector<Eigen::Vector2d> path_points(const Trajectory& trajectory);
+
+}  // namespace tandem::usv
