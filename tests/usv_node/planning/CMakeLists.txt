@@ -6,3 +6,4 @@ tandem_add_test(dubins_curve_test SOURCES dubins_curve_test.cpp LIBS tandem_plan
 tandem_add_test(collision_checker_test SOURCES collision_checker_test.cpp LIBS tandem_planning tandem_sim)
 tandem_add_test(motion_primitives_test SOURCES motion_primitives_test.cpp LIBS tandem_planning)
 tandem_add_test(trajectory_builder_test SOURCES trajectory_builder_test.cpp LIBS tandem_planning)
+tandem_add_test(heuristics_test SOURCES heuristics_test.cpp LIBS tandem_planning tandem_sim)
