@@ -135,6 +135,11 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
            (thrust_reader.matched() == 0 || state_writer.matched() == 0)) {
       core::Shutdown::wait_for(std::chrono::milliseconds(10));
     }
+    // ... and knows its goal (the goal writer is reliable: wait for the acknowledgement).
+    if (config.publish_goal && thrust_reader.matched() > 0) {
+      goal_writer.native()->wait_for_acknowledgments(
+          eprosima::fastrtps::Duration_t(config.lockstep_timeout_s));
+    }
     spdlog::info(thrust_reader.matched() > 0 ? "lockstep: the USV's controller is here, starting"
                                              : "lockstep: no USV controller, running free");
   }

@@ -6,19 +6,25 @@
 namespace tandem::usv {
 
 namespace {
+// Move weights in units of a fifth of a cell, rounded down: straight 5,
+// diagonal 7 (< 5 sqrt 2), knight's move 11 (< 5 sqrt 5).
 constexpr std::uint32_t kStraightUnits = 5;
 constexpr std::uint32_t kDiagonalUnits = 7;
-// Worst ratio of the 5/7 metric to the straight-line distance: sqrt(5^2 + 2^2) / 5.
-const double kMetricRatio = std::sqrt(29.0) / 5.0;
+constexpr std::uint32_t kKnightUnits = 11;
+constexpr int kMoves = 16;
+// Worst ratio of that metric to 5 x the straight-line distance: on the edge
+// of its unit ball between (1, 0) / 5 and (2, 1) / 11, whose distance from
+// the origin is 1 / (5 ratio): ratio = sqrt(0.0182^2 + 0.0909^2) / 0.01818.
+const double kMetricRatio = std::hypot(2.0 / 11.0 - 1.0 / 5.0, 1.0 / 11.0) / (5.0 * (1.0 / 5.0) * (1.0 / 11.0));
 constexpr double kSqrt2 = 1.41421356237309505;
 }  // namespace
 
 ObstacleHeuristic::ObstacleHeuristic(const HeuristicConfig& config, const PenaltyConfig& penalties)
     : config_(config), penalties_(penalties) {
   if (!config_.clearance_aware) penalties_.clearance = 0.0;
-  // Weights are at most 7 * (1 + clearance penalty) * quantum: one bucket more.
+  // Weights are at most 11 * (1 + clearance penalty) * quantum: one bucket more.
   const auto max_weight = static_cast<std::size_t>(
-      std::ceil(kDiagonalUnits * (1.0 + penalties_.clearance) * config_.weight_quantum));
+      std::ceil(kKnightUnits * (1.0 + penalties_.clearance) * config_.weight_quantum));
   buckets_.resize(max_weight + 1);
   // Start and goal may lie anywhere in their cells: half a diagonal each, at
   // the highest cost rate.
@@ -125,10 +131,14 @@ void ObstacleHeuristic::run_dijkstra(const PlanGoal& goal) {
       }
     }
   }
-  static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-  static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  static constexpr double kWeight[8] = {kStraightUnits, kStraightUnits, kStraightUnits, kStraightUnits,
-                                       kDiagonalUnits, kDiagonalUnits, kDiagonalUnits, kDiagonalUnits};
+  // 8 neighbours and 8 knight's moves; a knight's move passes one of two
+  // cells (mx[0], my[0]) or (mx[1], my[1]) relative to the cell.
+  static constexpr int kDx[kMoves] = {1, -1, 0, 0, 1, 1, -1, -1, 2, 2, -2, -2, 1, 1, -1, -1};
+  static constexpr int kDy[kMoves] = {0, 0, 1, -1, 1, -1, 1, -1, 1, -1, 1, -1, 2, -2, 2, -2};
+  static constexpr std::uint32_t kWeight[kMoves] = {
+      kStraightUnits, kStraightUnits, kStraightUnits, kStraightUnits, kDiagonalUnits, kDiagonalUnits,
+      kDiagonalUnits, kDiagonalUnits, kKnightUnits,   kKnightUnits,   kKnightUnits,   kKnightUnits,
+      kKnightUnits,   kKnightUnits,   kKnightUnits,   kKnightUnits};
   const double quantum = config_.weight_quantum;
   const std::size_t bucket_count = buckets_.size();
   for (std::uint32_t current = 0; pending > 0; ++current) {
@@ -140,13 +150,23 @@ void ObstacleHeuristic::run_dijkstra(const PlanGoal& goal) {
       if (units_[i] != current) continue;  // reached more cheaply since it was queued
       const int cx = static_cast<int>(i % grid_.size_x);
       const int cy = static_cast<int>(i / grid_.size_x);
-      for (int n = 0; n < 8; ++n) {
+      for (int n = 0; n < kMoves; ++n) {
         const int nx = cx + kDx[n], ny = cy + kDy[n];
         if (!grid_.contains(nx, ny)) continue;
         const std::size_t j = grid_.index(nx, ny);
         if (!open_[j]) continue;
-        // The cheaper of the two cells' rates: a lower bound for the move.
-        const double rate = std::min(factor_[i], factor_[j]);
+        // The cheapest rate of the cells the move may pass: a lower bound.
+        float rate = std::min(factor_[i], factor_[j]);
+        if (kWeight[n] == kKnightUnits) {
+          // Passing either of the two cells beside the move is enough (the
+          // permissive choice keeps the bound a bound).
+          const bool wide = std::abs(kDx[n]) == 2;
+          const int ax = cx + (wide ? kDx[n] / 2 : 0), ay = cy + (wide ? 0 : kDy[n] / 2);
+          const int bx = cx + (wide ? kDx[n] / 2 : kDx[n]), by = cy + (wide ? kDy[n] : kDy[n] / 2);
+          const std::size_t a = grid_.index(ax, ay), b = grid_.index(bx, by);
+          if (!open_[a] && !open_[b]) continue;
+          rate = std::min(rate, std::min(open_[a] ? factor_[a] : rate, open_[b] ? factor_[b] : rate));
+        }
         const auto weight = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(kWeight[n] * rate * quantum));
         const std::uint32_t candidate = current + weight;
         if (candidate >= units_[j]) continue;

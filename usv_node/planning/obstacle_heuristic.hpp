@@ -8,13 +8,14 @@
 //    bilinear interpolation anywhere in the cell reaches the hull radius
 //    (a superset of the valid positions, so every real path stays in open
 //    cells);
-//  - moves go to the 8 neighbours (diagonals across corners allowed) with
-//    integer weights 5 and 7 (7/5 < sqrt 2), run as a bucket queue (Dial's
-//    algorithm: O(cells), no heap);
-//  - the 5/7 metric exceeds the straight-line distance by at most
-//    sqrt(29)/5 (at the worst angle), so distances are divided by that, and
-//    one cell diagonal is taken off for the positions of start and goal
-//    within their cells.
+//  - moves go to the 8 neighbours (diagonals across corners allowed) and the
+//    8 knight's moves (when either cell beside one is open), with integer
+//    weights 5, 7 and 11 (below 5, 5 sqrt 2, 5 sqrt 5), run as a bucket
+//    queue (Dial's algorithm: O(cells), no heap);
+//  - that metric exceeds 5 x the straight-line distance by at most 1.98 %
+//    (at the worst angle, between the straight and the knight's move), so
+//    distances are divided by that, and one cell diagonal is taken off for
+//    the positions of start and goal within their cells.
 // The seeds are the open cells that touch the goal disc.
 //
 // With HeuristicConfig::clearance_aware the Dijkstra also charges the

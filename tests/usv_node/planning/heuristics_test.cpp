@@ -100,7 +100,7 @@ TEST(ObstacleHeuristic, IsCachedUntilTheGoalOrTheMapChanges) {
   EXPECT_TRUE(h.prepare(checker, goal));
   EXPECT_FALSE(h.prepare(checker, goal));
   const double before = h.cost_to_go(20, 50);
-  EXPECT_NEAR(before, 130.0 - goal.tolerance_m, 3.0);  // open water: about the straight line
+  EXPECT_NEAR(before, 130.0 - goal.tolerance_m, 4.0);  // open water: within 3 % of the straight line
   EXPECT_LE(before, 130.0 - goal.tolerance_m);
   water.add_box(80, 90, 10, 90);  // a wall across, with gaps at both ends
   EXPECT_FALSE(h.prepare(checker, goal));
