@@ -11,6 +11,9 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen
   # numerics, vision, planning, optimisation
   libeigen3-dev libopencv-dev libompl-dev libnlopt-dev libnlopt-cxx-dev
+  # OMPL's CMake config links these Boost libraries by file name, but its
+  # package does not depend on their -dev packages
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   # configuration, command line, logging, json
   libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
   # tests and benchmarks

@@ -1,6 +1,5 @@
 #include "usv_node/planning/analytic_expansion.hpp"
 
-#include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 
 #include <algorithm>

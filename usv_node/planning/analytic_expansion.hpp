@@ -20,9 +20,10 @@
 
 namespace tandem::usv {
 
-// OMPL's shortest Dubins / Reeds-Shepp curve between two poses as path
-// segments. `space` must be a DubinsStateSpace or ReedsSheppStateSpace of
-// radius radius_m.
+// The shortest Dubins (dubins_curve.hpp) or Reeds-Shepp (OMPL's words)
+// curve between two poses as path segments. For Reeds-Shepp `space` must be
+// OMPL's ReedsSheppStateSpace of radius radius_m (and the scratch states
+// its states); for Dubins they are not used.
 Path shortest_curve(const ompl::base::StateSpace& space, MotionModelKind kind, double radius_m,
                     const Pose2& from, const Pose2& to, ompl::base::State* scratch_from,
                     ompl::base::State* scratch_to);

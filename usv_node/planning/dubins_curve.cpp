@@ -12,10 +12,14 @@ namespace ob = ompl::base;
 
 namespace {
 // OMPL's tolerances: a start and goal this close (in radii and radians) are
-// one pose; angles within half of it of 2 pi wrap to 0.
+// one pose; angles within half of it of 2 pi wrap to 0; a square-root
+// argument down to kDubinsZero is rounding (a pure arc gives exactly 0 and
+// computes to either side of it) and counts as 0.
 constexpr double kDubinsEps = 1e-6;
+constexpr double kDubinsZero = -1e-7;
 
 double mod2pi(double x) {
+  if (x < 0.0 && x > kDubinsZero) return 0.0;
   double m = x - kTwoPi * std::floor(x / kTwoPi);
   if (kTwoPi - m < 0.5 * kDubinsEps) m = 0.0;
   return m;
@@ -29,27 +33,27 @@ struct Trig {
 // when its square-root (or arc-cosine) argument is in range.
 DubinsWord lsl(double d, double alpha, double beta, const Trig& c) {
   const double tmp = 2.0 + d * d - 2.0 * (c.ca * c.cb + c.sa * c.sb - d * (c.sa - c.sb));
-  if (tmp < 0.0) return {};
+  if (tmp < kDubinsZero) return {};
   const double theta = std::atan2(c.cb - c.ca, d + c.sa - c.sb);
-  return {0, mod2pi(-alpha + theta), std::sqrt(tmp), mod2pi(beta - theta)};
+  return {0, mod2pi(-alpha + theta), std::sqrt(std::max(tmp, 0.0)), mod2pi(beta - theta)};
 }
 DubinsWord rsr(double d, double alpha, double beta, const Trig& c) {
   const double tmp = 2.0 + d * d - 2.0 * (c.ca * c.cb + c.sa * c.sb - d * (c.sb - c.sa));
-  if (tmp < 0.0) return {};
+  if (tmp < kDubinsZero) return {};
   const double theta = std::atan2(c.ca - c.cb, d - c.sa + c.sb);
-  return {1, mod2pi(alpha - theta), std::sqrt(tmp), mod2pi(-beta + theta)};
+  return {1, mod2pi(alpha - theta), std::sqrt(std::max(tmp, 0.0)), mod2pi(-beta + theta)};
 }
 DubinsWord rsl(double d, double alpha, double beta, const Trig& c) {
   const double tmp = d * d - 2.0 + 2.0 * (c.ca * c.cb + c.sa * c.sb - d * (c.sa + c.sb));
-  if (tmp < 0.0) return {};
-  const double p = std::sqrt(tmp);
+  if (tmp < kDubinsZero) return {};
+  const double p = std::sqrt(std::max(tmp, 0.0));
   const double theta = std::atan2(c.ca + c.cb, d - c.sa - c.sb) - std::atan2(2.0, p);
   return {2, mod2pi(alpha - theta), p, mod2pi(beta - theta)};
 }
 DubinsWord lsr(double d, double alpha, double beta, const Trig& c) {
   const double tmp = -2.0 + d * d + 2.0 * (c.ca * c.cb + c.sa * c.sb + d * (c.sa + c.sb));
-  if (tmp < 0.0) return {};
-  const double p = std::sqrt(tmp);
+  if (tmp < kDubinsZero) return {};
+  const double p = std::sqrt(std::max(tmp, 0.0));
   const double theta = std::atan2(-c.ca - c.cb, d + c.sa + c.sb) - std::atan2(-2.0, p);
   return {3, mod2pi(-alpha + theta), p, mod2pi(-beta + theta)};
 }

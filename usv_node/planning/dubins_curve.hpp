@@ -1,11 +1,13 @@
-// Shortest Dubins curves (ahead only, bounded curvature), computed without
-// the numerical trap of OMPL 1.5.2: its DubinsStateSpace accepts a word whose
-// square-root argument is slightly negative (down to -1e-7), clamps it to 0
-// and then asserts that the curve closes, which it does not; Debian's build
-// keeps the asserts, so a long search or an RRT* run aborts sooner or later
-// (seen here: dubinsLSR at d ~ 10 radii). Here such a word is simply
-// infeasible. Same words, same conventions as OMPL (lengths in units of the
-// radius, LEFT = increasing yaw = starboard in Tandem's frame).
+// Shortest Dubins curves (ahead only, bounded curvature), with the words and
+// tolerances of OMPL 1.5.2 (lengths in units of the radius, LEFT =
+// increasing yaw = starboard in Tandem's frame) but without its asserts.
+// OMPL rounds as it must (a square-root argument down to -1e-7 counts as 0:
+// a pure arc computes to either side of 0; an angle within 5e-7 of 2 pi
+// counts as 0) and then asserts that the rounded curve closes on the target
+// to 2e-6 radii, which it does not always do; Debian's build keeps the
+// asserts, so a long search or an RRT* run aborts sooner or later (seen
+// here: dubinsLSR at d ~ 10 radii, reproduced in dubins_curve_test). The
+// rounded curves miss by micrometres: here they are simply used.
 //
 // RobustDubinsStateSpace is OMPL's DubinsStateSpace with distance() and
 // interpolate() routed through this solver, so OMPL's own planners run on it

@@ -3,8 +3,10 @@
 //
 // Nodes hold a continuous pose; the lattice only decides which nodes are
 // "the same": one per cell of (x, y) at LatticeConfig::resolution_m and
-// heading bin. The open list is ordered by f = g + h, h the larger of the
-// non-holonomic and the obstacle-aware heuristic. Expanding a node:
+// heading bin. The open list is ordered by f = g + w h (w =
+// SearchConfig::heuristic_weight, 1 for plain A*), h the larger of the
+// non-holonomic and the obstacle-aware heuristic; ties go to the deeper
+// node. Expanding a node:
 //   1. arrived when it lies in the goal region (PlanGoal);
 //   2. every so often (more often near the goal) the analytic expansion tries
 //      a collision-free curve to the goal: success ends the search;

@@ -236,6 +236,29 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
     return finish(true);
   }
 
+  // Algorithm 1 checks the curve to the goal at every node it expands; at
+  // the start that check comes first, before any heuristic is computed: in
+  // open water it is the whole plan.
+  {
+    const auto t = std::chrono::steady_clock::now();
+    Path curve;
+    double cost = 0.0;
+    if (analytic_.connect(start, MotionHistory{}, goal, checker_, SearchCost(config_.penalties), curve, cost)) {
+      report_.search = SearchResult{};
+      report_.search.outcome = SearchOutcome::kReachedGoal;
+      report_.search.path = curve;
+      report_.search.cost = cost;
+      report_.search.analytic_expansion = true;
+      report_.search.analytic_attempts = 1;
+      report_.raw_length_m = curve.length_m();
+      report_.path = std::move(curve);
+      report_.search_time_s = seconds_since(t);
+      report_.status = PlanStatus::kSuccess;
+      report_.reason = "path found (the direct curve from the start is free)";
+      return finish(true);
+    }
+  }
+
   const auto t0 = std::chrono::steady_clock::now();
   report_.heuristic_recomputed = obstacle_heuristic_.prepare(checker_, goal);
   nonholonomic_heuristic_.set_goal(goal);

@@ -57,8 +57,10 @@ struct LatticeSolveReport {
   PlanGoal goal;
   SearchResult search;            // statistics; search.path is the path before shortcutting
   bool heuristic_recomputed = false;
-  double heuristic_time_s = 0.0;  // the obstacle-aware heuristic (when recomputed)
-  double search_time_s = 0.0;     // search and shortcutting
+  // Preparing the obstacle-aware heuristic (open cells, seeds); its Dijkstra
+  // runs lazily during the search and counts there.
+  double heuristic_time_s = 0.0;
+  double search_time_s = 0.0;     // search (with the lazy Dijkstra) and shortcutting
   double raw_length_m = 0.0;      // of the path as the search found it, before shortcutting
 };
 

@@ -12,6 +12,17 @@ constexpr std::uint32_t kStraightUnits = 5;
 constexpr std::uint32_t kDiagonalUnits = 7;
 constexpr std::uint32_t kKnightUnits = 11;
 constexpr int kMoves = 16;
+// The 8 neighbours and the 8 knight's moves.
+constexpr int kDx[kMoves] = {1, -1, 0, 0, 1, 1, -1, -1, 2, 2, -2, -2, 1, 1, -1, -1};
+constexpr int kDy[kMoves] = {0, 0, 1, -1, 1, -1, 1, -1, 1, -1, 1, -1, 2, -2, 2, -2};
+constexpr std::uint32_t kWeight[kMoves] = {
+    kStraightUnits, kStraightUnits, kStraightUnits, kStraightUnits, kDiagonalUnits, kDiagonalUnits,
+    kDiagonalUnits, kDiagonalUnits, kKnightUnits,   kKnightUnits,   kKnightUnits,   kKnightUnits,
+    kKnightUnits,   kKnightUnits,   kKnightUnits,   kKnightUnits};
+static_assert(kMoves == 16, "the header sizes its move tables for 16 moves");
+// Cost rates in fixed point: kRateOne is a rate of 1 (no penalty).
+constexpr std::uint32_t kRateOne = 256;
+constexpr int kRateShift = 8;
 // Worst ratio of that metric to 5 x the straight-line distance: on the edge
 // of its unit ball between (1, 0) / 5 and (2, 1) / 11, whose distance from
 // the origin is 1 / (5 ratio): ratio = sqrt(0.0182^2 + 0.0909^2) / 0.01818.
@@ -44,7 +55,7 @@ bool ObstacleHeuristic::prepare(const GridCollisionChecker& checker, const PlanG
   if (wanted.size_x != grid_.size_x || wanted.size_y != grid_.size_y || open_.size() != wanted.cells()) {
     grid_ = wanted;
     open_.assign(grid_.cells(), 0);
-    factor_.assign(grid_.cells(), 1.0f);
+    rate_.assign(grid_.cells(), kRateOne);
     units_.assign(grid_.cells(), kUnreached);
   }
   grid_ = wanted;
@@ -102,8 +113,9 @@ void ObstacleHeuristic::compute_open_cells(const GridCollisionChecker& checker) 
       const std::size_t i = grid_.index(cx, cy);
       open_[i] = column_max[cx] >= radius ? 1 : 0;
       const double best_clearance = column_max[cx] - radius;
-      factor_[i] = static_cast<float>(
-          1.0 + penalties_.clearance * std::max(0.0, 1.0 - best_clearance / penalties_.clearance_distance_m));
+      const double factor =
+          1.0 + penalties_.clearance * std::max(0.0, 1.0 - best_clearance / penalties_.clearance_distance_m);
+      rate_[i] = static_cast<std::uint16_t>(factor * kRateOne);  // rounded down: still a lower bound
     }
   }
 }
@@ -111,7 +123,8 @@ void ObstacleHeuristic::compute_open_cells(const GridCollisionChecker& checker) 
 void ObstacleHeuristic::run_dijkstra(const PlanGoal& goal) {
   std::fill(units_.begin(), units_.end(), kUnreached);
   for (auto& b : buckets_) b.clear();
-  std::size_t pending = 0;
+  pending_ = 0;
+  current_ = 0;
   // Seeds: open cells that touch the goal disc.
   const double tol = goal.tolerance_m;
   const double gx = goal.pose.x_m, gy = goal.pose.y_m;
@@ -127,62 +140,72 @@ void ObstacleHeuristic::run_dijkstra(const PlanGoal& goal) {
       if (nx * nx + ny * ny <= tol * tol && open_[i]) {
         units_[i] = 0;
         buckets_[0].push_back(static_cast<std::int32_t>(i));
-        ++pending;
+        ++pending_;
       }
     }
   }
-  // 8 neighbours and 8 knight's moves; a knight's move passes one of two
-  // cells (mx[0], my[0]) or (mx[1], my[1]) relative to the cell.
-  static constexpr int kDx[kMoves] = {1, -1, 0, 0, 1, 1, -1, -1, 2, 2, -2, -2, 1, 1, -1, -1};
-  static constexpr int kDy[kMoves] = {0, 0, 1, -1, 1, -1, 1, -1, 1, -1, 1, -1, 2, -2, 2, -2};
-  static constexpr std::uint32_t kWeight[kMoves] = {
-      kStraightUnits, kStraightUnits, kStraightUnits, kStraightUnits, kDiagonalUnits, kDiagonalUnits,
-      kDiagonalUnits, kDiagonalUnits, kKnightUnits,   kKnightUnits,   kKnightUnits,   kKnightUnits,
-      kKnightUnits,   kKnightUnits,   kKnightUnits,   kKnightUnits};
-  const double quantum = config_.weight_quantum;
-  const std::size_t bucket_count = buckets_.size();
-  for (std::uint32_t current = 0; pending > 0; ++current) {
-    std::vector<std::int32_t>& bucket = buckets_[current % bucket_count];
-    // Relaxations push into other buckets only (weights >= 1, < bucket count).
-    for (std::size_t k = 0; k < bucket.size(); ++k) {
-      const auto i = static_cast<std::size_t>(bucket[k]);
-      --pending;
-      if (units_[i] != current) continue;  // reached more cheaply since it was queued
-      const int cx = static_cast<int>(i % grid_.size_x);
-      const int cy = static_cast<int>(i / grid_.size_x);
-      for (int n = 0; n < kMoves; ++n) {
-        const int nx = cx + kDx[n], ny = cy + kDy[n];
-        if (!grid_.contains(nx, ny)) continue;
-        const std::size_t j = grid_.index(nx, ny);
-        if (!open_[j]) continue;
-        // The cheapest rate of the cells the move may pass: a lower bound.
-        float rate = std::min(factor_[i], factor_[j]);
-        if (kWeight[n] == kKnightUnits) {
-          // Passing either of the two cells beside the move is enough (the
-          // permissive choice keeps the bound a bound).
-          const bool wide = std::abs(kDx[n]) == 2;
-          const int ax = cx + (wide ? kDx[n] / 2 : 0), ay = cy + (wide ? 0 : kDy[n] / 2);
-          const int bx = cx + (wide ? kDx[n] / 2 : kDx[n]), by = cy + (wide ? kDy[n] : kDy[n] / 2);
-          const std::size_t a = grid_.index(ax, ay), b = grid_.index(bx, by);
-          if (!open_[a] && !open_[b]) continue;
-          rate = std::min(rate, std::min(open_[a] ? factor_[a] : rate, open_[b] ? factor_[b] : rate));
-        }
-        const auto weight = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(kWeight[n] * rate * quantum));
-        const std::uint32_t candidate = current + weight;
-        if (candidate >= units_[j]) continue;
-        units_[j] = candidate;
-        buckets_[candidate % bucket_count].push_back(static_cast<std::int32_t>(j));
-        ++pending;
-      }
-    }
-    bucket.clear();
+  // The moves, as index offsets too, so that cells away from the edge need
+  // no bounds checks. A knight's move passes one of the two cells
+  // (kDx, kDy) - (kSideX, kSideY) and that one mirrored.
+  const int sx = grid_.size_x;
+  for (int n = 0; n < kMoves; ++n) {
+    move_offset_[n] = kDy[n] * sx + kDx[n];
+    const bool knight = std::abs(kDx[n]) + std::abs(kDy[n]) == 3;
+    const bool wide = std::abs(kDx[n]) == 2;
+    side_offset_[n][0] = knight ? (wide ? kDx[n] / 2 : 0) + (wide ? 0 : kDy[n] / 2) * sx : 0;
+    side_offset_[n][1] = knight ? (wide ? kDx[n] / 2 : kDx[n]) + (wide ? kDy[n] : kDy[n] / 2) * sx : 0;
+    scaled_weight_[n] = kWeight[n] * static_cast<std::uint32_t>(config_.weight_quantum);
   }
+}
+
+void ObstacleHeuristic::expand_bucket() const {
+  std::vector<std::int32_t>& bucket = buckets_[current_ % buckets_.size()];
+  const int sx = grid_.size_x, sy = grid_.size_y;
+  // Relaxations push into other buckets only (weights >= 1, < bucket count).
+  for (std::size_t k = 0; k < bucket.size(); ++k) {
+    const auto i = static_cast<std::size_t>(bucket[k]);
+    --pending_;
+    if (units_[i] != current_) continue;  // reached more cheaply since it was queued
+    const int cx = static_cast<int>(i % sx);
+    const int cy = static_cast<int>(i / sx);
+    const bool interior = cx >= 2 && cy >= 2 && cx < sx - 2 && cy < sy - 2;
+    for (int n = 0; n < kMoves; ++n) {
+      if (!interior && !grid_.contains(cx + kDx[n], cy + kDy[n])) continue;
+      const std::size_t j = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + move_offset_[n]);
+      // No rate is below 1: when even the unpenalised move does not improve
+      // on j, nothing will (the common case once the front has passed).
+      if (current_ + scaled_weight_[n] >= units_[j] || !open_[j]) continue;
+      // The cheapest rate of the cells the move may pass: a lower bound.
+      std::uint32_t rate = std::min(rate_[i], rate_[j]);
+      if (side_offset_[n][0] != side_offset_[n][1]) {
+        // A knight's move: passing either cell beside it will do (the
+        // permissive choice keeps the bound a bound).
+        const std::size_t a = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + side_offset_[n][0]);
+        const std::size_t b = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + side_offset_[n][1]);
+        if (!open_[a] && !open_[b]) continue;
+        if (open_[a]) rate = std::min<std::uint32_t>(rate, rate_[a]);
+        if (open_[b]) rate = std::min<std::uint32_t>(rate, rate_[b]);
+      }
+      const std::uint32_t weight = std::max<std::uint32_t>(1, (scaled_weight_[n] * rate) >> kRateShift);
+      const std::uint32_t candidate = current_ + weight;
+      if (candidate >= units_[j]) continue;
+      units_[j] = candidate;
+      buckets_[candidate % buckets_.size()].push_back(static_cast<std::int32_t>(j));
+      ++pending_;
+    }
+  }
+  bucket.clear();
+  ++current_;
 }
 
 double ObstacleHeuristic::cost_to_go(double x_m, double y_m) const {
   const int cx = grid_.cell_x(x_m), cy = grid_.cell_y(y_m);
   if (!grid_.contains(cx, cy)) return std::numeric_limits<double>::infinity();
-  const std::uint32_t u = units_[grid_.index(cx, cy)];
+  const std::size_t i = grid_.index(cx, cy);
+  // Lazily: run the Dijkstra on until this cell is final (its cost below the
+  // bucket being worked on) or nothing is left to do.
+  while (pending_ > 0 && !(units_[i] < current_)) expand_bucket();
+  const std::uint32_t u = units_[i];
   if (u == kUnreached) return std::numeric_limits<double>::infinity();
   const double metric_m = u * (grid_.resolution_m / (kStraightUnits * config_.weight_quantum));
   return std::max(0.0, metric_m / kMetricRatio - slack_m_);

@@ -47,15 +47,17 @@ class ObstacleHeuristic {
   // The map changed: the next prepare() recomputes.
   void invalidate() { valid_ = false; }
 
-  // Lower bound on the length of a path from (x, y) to the goal disc;
-  // +infinity when no path exists on the Dijkstra grid (then none exists at all).
+  // Lower bound on the cost of a path from (x, y) to the goal disc;
+  // +infinity when no path exists on the Dijkstra grid (then none exists at
+  // all). Not thread-safe (it may carry the lazy Dijkstra on).
   double cost_to_go(double x_m, double y_m) const;
   int computations() const { return computations_; }
   const core::GridGeometry& geometry() const { return grid_; }
 
  private:
   void compute_open_cells(const GridCollisionChecker& checker);
-  void run_dijkstra(const PlanGoal& goal);
+  void run_dijkstra(const PlanGoal& goal);  // seeds the queue
+  void expand_bucket() const;               // settles the cells of one cost
 
   static constexpr std::uint32_t kUnreached = std::numeric_limits<std::uint32_t>::max();
 
@@ -63,11 +65,19 @@ class ObstacleHeuristic {
   PenaltyConfig penalties_;
   core::GridGeometry grid_;
   std::vector<std::uint8_t> open_;
-  std::vector<float> factor_;         // cost per metre in the cell (>= 1)
-  std::vector<std::uint32_t> units_;  // cost in units of resolution / (5 * quantum)
+  std::vector<std::uint16_t> rate_;   // cost per metre in the cell, fixed point (>= 1)
+  // The Dijkstra runs lazily: cost_to_go() carries it on until the cell it
+  // asks for is final, so a search near the goal never pays for the whole map.
+  mutable std::vector<std::uint32_t> units_;  // cost in units of resolution / (5 * quantum)
+  mutable std::vector<std::vector<std::int32_t>> buckets_;
+  mutable std::uint32_t current_ = 0;          // the bucket being worked on
+  mutable std::size_t pending_ = 0;            // queue entries left
+  static constexpr int kMoveCount = 16;
+  std::ptrdiff_t move_offset_[kMoveCount] = {};
+  std::ptrdiff_t side_offset_[kMoveCount][2] = {};
+  std::uint32_t scaled_weight_[kMoveCount] = {};
   double slack_m_ = 0.0;
   std::vector<float> row_max_;        // work buffer of the max-pooling
-  std::vector<std::vector<std::int32_t>> buckets_;
   bool valid_ = false;
   int computations_ = 0;
   // What the distances were computed for.

@@ -6,7 +6,6 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 
 #include <cmath>
-#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -42,8 +41,8 @@ double GridValidityChecker::clearance(const ob::State* state) const {
   return checker_.clearance(s->getX(), s->getY());
 }
 
-PoseGoalRegion::PoseGoalRegion(const ob::SpaceInformationPtr& si, const PlanGoal& goal)
-    : ob::GoalSampleableRegion(si), goal_(goal) {
+PoseGoalRegion::PoseGoalRegion(const ob::SpaceInformationPtr& si, const PlanGoal& goal, unsigned int max_samples)
+    : ob::GoalSampleableRegion(si), goal_(goal), max_samples_(max_samples) {
   setThreshold(goal.tolerance_m);
 }
 
@@ -75,7 +74,7 @@ void PoseGoalRegion::sampleGoal(ob::State* state) const {
   to_state(p, state);
 }
 
-unsigned int PoseGoalRegion::maxSampleCount() const { return std::numeric_limits<unsigned int>::max(); }
+unsigned int PoseGoalRegion::maxSampleCount() const { return max_samples_; }
 
 PathLengthObjective::PathLengthObjective(const ob::SpaceInformationPtr& si)
     : ob::PathLengthOptimizationObjective(si) {

@@ -41,10 +41,15 @@ class GridValidityChecker : public ompl::base::StateValidityChecker {
 // cost-to-go heuristic, distance - threshold, is admissible); with a fixed
 // heading a state must also be within the heading tolerance. Sampling
 // (for RRTConnect, BIT*, goal biasing) is uniform over the disc and over the
-// allowed headings, from OMPL's seeded RNG.
+// allowed headings, from OMPL's seeded RNG. maxSampleCount() is finite:
+// planners that draw goal states through PlannerInputStates take at most
+// that many (BIT* takes them all at setup and runs out of memory on an
+// unbounded count).
 class PoseGoalRegion : public ompl::base::GoalSampleableRegion {
  public:
-  PoseGoalRegion(const ompl::base::SpaceInformationPtr& si, const PlanGoal& goal);
+  static constexpr unsigned int kDefaultMaxSamples = 100;
+  PoseGoalRegion(const ompl::base::SpaceInformationPtr& si, const PlanGoal& goal,
+                 unsigned int max_samples = kDefaultMaxSamples);
   const PlanGoal& goal() const { return goal_; }
 
   double distanceGoal(const ompl::base::State* state) const override;
@@ -55,6 +60,7 @@ class PoseGoalRegion : public ompl::base::GoalSampleableRegion {
 
  private:
   PlanGoal goal_;
+  unsigned int max_samples_;
   mutable ompl::RNG rng_;
 };
 

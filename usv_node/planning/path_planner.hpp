@@ -18,7 +18,8 @@
 // OMPL's Dubins / Reeds-Shepp space with the grid behind its validity
 // checker (ompl_bridge.hpp), the LatticePlanner (an OMPL planner) and the
 // TrajectoryBuilder. space_information() gives OMPL's own planners the very
-// same problem.
+// same problem. One plan() at a time (not thread-safe); buffers are sized at
+// construction and reused.
 #pragma once
 
 #include <ompl/base/SpaceInformation.h>

@@ -83,7 +83,10 @@ struct PenaltyConfig {
 
 // The 2-D obstacle-aware heuristic.
 struct HeuristicConfig {
-  double resolution_m = 0.5;        // cell of the Dijkstra grid (a multiple of the map's is best)
+  // Cell of the Dijkstra grid (a multiple of the map's is best). Finer cells
+  // guide the search better through tight gaps but cost more: 0.5 m takes
+  // about 4 times as long as 1 m on a 200 x 100 m map.
+  double resolution_m = 1.0;
   // Charge the clearance penalty in the Dijkstra too (a lower bound of it).
   bool clearance_aware = true;
   int weight_quantum = 4;           // move weights in 1 / (5 * quantum) cell: rounding error <= 1/20 cell
@@ -114,15 +117,18 @@ struct PlannerConfig {
   MotionModelKind motion_model = MotionModelKind::kDubins;
   double hull_half_width_m = 0.54;  // Otter beam 1.08 m / 2 (otter_model.md)
   double safety_margin_m = 1.0;     // clearance kept beyond the half-width
-  double time_budget_s = 0.5;       // of one plan() call (heuristic + search)
+  double time_budget_s = 0.5;       // of the search in one plan() call (then: the best partial path)
   // Motions are checked at points no further apart than their clearance
   // allows, and never closer than this; the check is exact up to a
   // conservatism of sqrt(2) * min_step / 2 (0.07 m by default).
   double collision_min_step_m = 0.1;
   // OMPL's motion checks (for its own planners): state spacing in metres.
   double ompl_check_resolution_m = 0.1;
-  // PathGeometric handed to OMPL: states at most this far apart along the path.
-  double ompl_path_spacing_m = 0.5;
+  // PathGeometric handed to OMPL: the segment ends, and states at most this
+  // far apart along the path (OMPL measures the path by the Dubins curves
+  // between consecutive states: these are the segments themselves, bar a
+  // millimetre on gentle arcs; every state costs OMPL two curve lengths).
+  double ompl_path_spacing_m = 2.0;
 
   TurnDerivationConfig turn;
   LatticeConfig lattice;

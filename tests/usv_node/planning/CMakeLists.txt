@@ -7,3 +7,5 @@ tandem_add_test(collision_checker_test SOURCES collision_checker_test.cpp LIBS t
 tandem_add_test(motion_primitives_test SOURCES motion_primitives_test.cpp LIBS tandem_planning)
 tandem_add_test(trajectory_builder_test SOURCES trajectory_builder_test.cpp LIBS tandem_planning)
 tandem_add_test(heuristics_test SOURCES heuristics_test.cpp LIBS tandem_planning tandem_sim)
+tandem_add_test(lattice_planner_test SOURCES lattice_planner_test.cpp LIBS tandem_planning tandem_sim)
+tandem_add_test(path_planner_test SOURCES path_planner_test.cpp LIBS tandem_planning tandem_sim)

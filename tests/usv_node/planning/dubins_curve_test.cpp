@@ -84,6 +84,24 @@ TEST(DubinsCurveDeathTest, Ompl152AbortsWhereTheRobustSolverDoesNot) {
   robust.freeState(b);
 }
 
+// Two poses on one arc of the turning radius: the arc itself (its word has
+// a straight of length 0, whose square-root argument rounds to either side
+// of 0; on the wrong side a solver that refuses it answers with a loop).
+TEST(DubinsCurve, PosesOnATurningCircleAreJoinedByTheArc) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> pos(0, 200), ang(-kPi, kPi), len(0.05, 10.0);
+  for (int i = 0; i < 20000; ++i) {
+    const Pose2 a{pos(rng), pos(rng), ang(rng)};
+    const double s = len(rng);
+    const double rate = (i % 2 ? 1.0 : -1.0) / kRadiusM;
+    const Pose2 b = advance(a, s, rate, Direction::kForward);
+    EXPECT_NEAR(dubins_length(a, b, kRadiusM), s, 1e-6) << i;
+    // And along a straight line.
+    const Pose2 c = advance(a, s, 0.0, Direction::kForward);
+    EXPECT_NEAR(dubins_length(a, c, kRadiusM), s, 1e-6) << i;
+  }
+}
+
 TEST(DubinsCurve, InterpolationFollowsTheCurve) {
   RobustDubinsStateSpace space(kRadiusM);
   ob::State* a = space.allocState();

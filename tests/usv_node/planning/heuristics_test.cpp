@@ -100,8 +100,11 @@ TEST(ObstacleHeuristic, IsCachedUntilTheGoalOrTheMapChanges) {
   EXPECT_TRUE(h.prepare(checker, goal));
   EXPECT_FALSE(h.prepare(checker, goal));
   const double before = h.cost_to_go(20, 50);
-  EXPECT_NEAR(before, 130.0 - goal.tolerance_m, 4.0);  // open water: within 3 % of the straight line
-  EXPECT_LE(before, 130.0 - goal.tolerance_m);
+  // Open water: within 2 % of the straight line, less a cell diagonal for
+  // where start and goal lie in their cells (at the highest cost rate).
+  const double straight = 130.0 - goal.tolerance_m;
+  EXPECT_LE(before, straight);
+  EXPECT_GE(before, straight / 1.02 - 1.5 * std::sqrt(2.0) * HeuristicConfig{}.resolution_m - 1e-9);
   water.add_box(80, 90, 10, 90);  // a wall across, with gaps at both ends
   EXPECT_FALSE(h.prepare(checker, goal));
   EXPECT_DOUBLE_EQ(h.cost_to_go(20, 50), before);  // stale until told
