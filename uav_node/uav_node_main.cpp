@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "shared/core/clock.hpp"
+#include "shared/core/latest_sample.hpp"
 #include "shared/core/shutdown.hpp"
 #include "shared/dds/node_runtime.hpp"
 #include "shared/dds/mission_clock.hpp"
@@ -21,14 +22,6 @@ namespace {
 
 using Steady = std::chrono::steady_clock;
 
-struct VesselInput {
-  std::mutex mutex;
-  std::condition_variable arrived;
-  std::uint64_t stamp_ns = 0;
-  std::optional<msg::VesselState> state;
-  Steady::time_point received;
-  std::uint64_t count = 0;
-};
 
 int run(const uav::UavNodeConfig& config, double run_for_s) {
   const bool sim_time = config.basics.time_source == "sim";
@@ -45,19 +38,11 @@ int run(const uav::UavNodeConfig& config, double run_for_s) {
   });
   dds::Writer<msg::UavSetpoint> setpoint_writer(participant, dds::topics::kUavSetpoint);
 
-  VesselInput vessel;
+  core::LatestSample<msg::VesselState> vessel;
   dds::Reader<msg::VesselState> vessel_reader(
       participant, dds::topics::kVesselState,
       [&](const msg::VesselState& s, const eprosima::fastdds::dds::SampleInfo&) {
-        if (s.header().vehicle_id() != config.usv_id) return;
-        {
-          std::lock_guard<std::mutex> lock(vessel.mutex);
-          vessel.state = s;
-          vessel.stamp_ns = s.header().stamp_ns();
-          vessel.received = Steady::now();
-          ++vessel.count;
-        }
-        vessel.arrived.notify_all();
+        if (s.header().vehicle_id() == config.usv_id) vessel.put(s, s.header().stamp_ns());
       });
   std::atomic<std::uint64_t> plans_rx{0};
   dds::Reader<msg::Trajectory> plan_reader(
@@ -73,25 +58,12 @@ int run(const uav::UavNodeConfig& config, double run_for_s) {
   std::string last_state;
   msg::UavSetpoint setpoint;
   uav::UavTarget target{};
-  std::uint64_t handled_stamp_ns = 0;
   while (!core::Shutdown::requested()) {
-    std::optional<msg::VesselState> s;
-    bool fresh = false;
-    {
-      std::unique_lock<std::mutex> lock(vessel.mutex);
-      if (sim_time) {
-        // On simulated time: one setpoint per new vessel state.
-        vessel.arrived.wait_for(lock, period, [&] {
-          return vessel.stamp_ns > handled_stamp_ns || core::Shutdown::requested();
-        });
-        fresh = vessel.stamp_ns > handled_stamp_ns;
-        handled_stamp_ns = vessel.stamp_ns;
-      } else {
-        fresh = vessel.state && Steady::now() - vessel.received <
-                                    std::chrono::duration<double>(config.state_timeout_s);
-      }
-      s = vessel.state;
-    }
+    // On simulated time: one setpoint per new vessel state.
+    const auto taken = sim_time ? vessel.take_next(period)
+                                : vessel.take_newest(std::chrono::duration<double>(config.state_timeout_s));
+    const std::optional<msg::VesselState>& s = taken.value;
+    const bool fresh = taken.fresh;
     if (sim_time && !fresh && s) {
       if (run_for_s > 0.0 && Steady::now() - start >= std::chrono::duration<double>(run_for_s)) break;
       continue;
@@ -119,7 +91,7 @@ int run(const uav::UavNodeConfig& config, double run_for_s) {
 
     const auto now = Steady::now();
     if (now >= next_heartbeat) {
-      heartbeat.set_value("vessel_states_rx", static_cast<double>(vessel.count));
+      heartbeat.set_value("vessel_states_rx", static_cast<double>(vessel.count()));
       heartbeat.set_value("setpoints_tx", setpoint_writer.written());
       heartbeat.set_value("plans_rx", static_cast<double>(plans_rx.load()));
       heartbeat.publish();
@@ -137,7 +109,7 @@ int run(const uav::UavNodeConfig& config, double run_for_s) {
   for (const auto& p : peers.alive_peers()) seen += (seen.empty() ? "" : ", ") + p;
   spdlog::info("summary: final state {}; received {} VesselState, sent {} UavSetpoint "
                "(last at ({:.1f}, {:.1f}, {:.1f}) m NED); peers: {}",
-               last_state, vessel.count, setpoint_writer.written(), target.position_ned_m.x(),
+               last_state, vessel.count(), setpoint_writer.written(), target.position_ned_m.x(),
                target.position_ned_m.y(), target.position_ned_m.z(), seen.empty() ? "none" : seen);
   return dds::kExitOk;
 }

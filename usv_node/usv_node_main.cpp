@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "shared/core/clock.hpp"
+#include "shared/core/latest_sample.hpp"
 #include "shared/core/shutdown.hpp"
 #include "shared/dds/mission_clock.hpp"
 #include "shared/dds/node_runtime.hpp"
@@ -23,14 +24,6 @@ namespace {
 
 using Steady = std::chrono::steady_clock;
 
-struct Inputs {
-  std::mutex mutex;
-  std::condition_variable state_arrived;
-  std::optional<core::HullState> state;
-  std::uint64_t state_stamp_ns = 0;
-  Steady::time_point state_received;
-  std::uint64_t states_rx = 0;
-};
 
 int run(const usv::UsvNodeConfig& config, double run_for_s) {
   const bool sim_time = config.basics.time_source == "sim";
@@ -52,7 +45,7 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
   dds::Writer<msg::ThrusterCommand> thrust_writer(participant, dds::topics::kThrust);
   dds::Writer<msg::Trajectory> plan_writer(participant, dds::topics::kPlan);
 
-  Inputs in;
+  core::LatestSample<core::HullState> vessel;
   dds::Reader<msg::VesselState> state_reader(
       participant, dds::topics::kVesselState,
       [&](const msg::VesselState& s, const eprosima::fastdds::dds::SampleInfo&) {
@@ -60,14 +53,7 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
         core::HullState x;
         x << s.x_m(), s.y_m(), s.psi_rad(), s.u_mps(), s.v_mps(), s.r_radps();
         planning.update_vessel({x(0), x(1), x(2)}, x(3));
-        {
-          std::lock_guard<std::mutex> lock(in.mutex);
-          in.state = x;
-          in.state_stamp_ns = s.header().stamp_ns();
-          in.state_received = Steady::now();
-          ++in.states_rx;
-        }
-        in.state_arrived.notify_all();
+        vessel.put(x, s.header().stamp_ns());
       });
   std::mutex goal_mutex;
   std::optional<msg::MissionGoal> goal;
@@ -107,25 +93,12 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
   msg::Trajectory plan_msg;
   std::optional<usv::PlanUpdate> plan;
   double distance_to_go = NAN;
-  std::uint64_t handled_stamp_ns = 0;
   while (!core::Shutdown::requested()) {
-    std::optional<core::HullState> x;
-    bool state_fresh = false;
-    {
-      std::unique_lock<std::mutex> lock(in.mutex);
-      if (sim_time) {
-        // On simulated time every new vessel state is one control step.
-        in.state_arrived.wait_for(lock, period, [&] {
-          return in.state_stamp_ns > handled_stamp_ns || core::Shutdown::requested();
-        });
-        state_fresh = in.state_stamp_ns > handled_stamp_ns;
-        handled_stamp_ns = in.state_stamp_ns;
-      } else {
-        state_fresh = in.state && Steady::now() - in.state_received <
-                                      std::chrono::duration<double>(config.state_timeout_s);
-      }
-      x = in.state;
-    }
+    // On simulated time every new vessel state is one control step.
+    const auto taken = sim_time ? vessel.take_next(period)
+                                : vessel.take_newest(std::chrono::duration<double>(config.state_timeout_s));
+    const std::optional<core::HullState>& x = taken.value;
+    const bool state_fresh = taken.fresh;
     std::optional<msg::MissionGoal> g;
     {
       std::lock_guard<std::mutex> lock(goal_mutex);
@@ -186,7 +159,7 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
     if (state_fresh) {
       dds::stamp(command, clock, "body", vehicle);
       // On simulated time the command answers exactly the state it was computed from.
-      if (sim_time) command.header().stamp_ns(handled_stamp_ns);
+      if (sim_time) command.header().stamp_ns(taken.stamp_ns);
       command.tau_u_n(tau[0]);
       command.tau_r_nm(tau[1]);
       command.valid_for_s(config.command_valid_for_s);
@@ -205,7 +178,7 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
     }
     if (now >= next_heartbeat) {
       const auto stats = planning.stats();
-      heartbeat.set_value("vessel_states_rx", static_cast<double>(in.states_rx));
+      heartbeat.set_value("vessel_states_rx", static_cast<double>(vessel.count()));
       heartbeat.set_value("thrust_commands_tx", thrust_writer.written());
       heartbeat.set_value("clouds_fused", static_cast<double>(stats.clouds));
       heartbeat.set_value("scans_fused", static_cast<double>(stats.scans));
@@ -230,7 +203,7 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
   spdlog::info("summary: final state {}; received {} VesselState, fused {} ObstacleCloud and {} "
                "RangeScan, made {} plans ({} failed), sent {} ThrusterCommand; distance to go "
                "{:.1f} m; peers: {}",
-               last_state, in.states_rx, stats.clouds, stats.scans, stats.plans, stats.failed_plans,
+               last_state, vessel.count(), stats.clouds, stats.scans, stats.plans, stats.failed_plans,
                thrust_writer.written(), distance_to_go, seen.empty() ? "none" : seen);
   return dds::kExitOk;
 }
