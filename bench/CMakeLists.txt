@@ -13,3 +13,5 @@ add_executable(map_bench map_bench.cpp)
 target_link_libraries(map_bench PRIVATE tandem_usv benchmark::benchmark tandem_warnings)
 
 add_subdirectory(planning)
+add_subdirectory(optimisation)
+add_subdirectory(control)

@@ -31,6 +31,7 @@ tandem_add_test(otter_model_test SOURCES shared/otter_model_test.cpp LIBS tandem
 tandem_add_test(nmea_test SOURCES shared/nmea_test.cpp LIBS tandem_core)
 tandem_add_test(geodesy_test SOURCES shared/geodesy_test.cpp LIBS tandem_core)
 tandem_add_test(distance_field_test SOURCES shared/distance_field_test.cpp LIBS tandem_core)
+tandem_add_test(metrics_test SOURCES shared/metrics_test.cpp LIBS tandem_core)
 tandem_add_test(message_roundtrip_test SOURCES idl/message_roundtrip_test.cpp LIBS tandem_dds)
 tandem_add_test(participant_qos_test SOURCES dds/participant_qos_test.cpp LIBS tandem_dds)
 tandem_add_test(hull_plant_test SOURCES sim/hull_plant_test.cpp LIBS tandem_sim)
@@ -48,6 +49,8 @@ tandem_add_test(path_follower_test SOURCES usv_node/path_follower_test.cpp LIBS 
 tandem_add_test(overhead_guidance_test SOURCES uav_node/overhead_guidance_test.cpp LIBS tandem_uav)
 
 add_subdirectory(usv_node/planning)
+add_subdirectory(usv_node/optimisation)
+add_subdirectory(usv_node/control)
 
 # Multi-process DDS tests: dds_probe is the far end of each.
 add_executable(dds_probe dds/dds_probe.cpp dds/probe_messages.cpp)

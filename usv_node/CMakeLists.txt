@@ -2,6 +2,10 @@
 # executable that wires them to DDS.
 # Path planning: the lattice / Hybrid A* planner inside OMPL (target tandem_planning).
 add_subdirectory(planning)
+# Trajectory optimisation against the hull dynamics (target tandem_optimisation).
+add_subdirectory(optimisation)
+# Trajectory tracking: NMPC and the PID baseline (target tandem_control).
+add_subdirectory(control)
 
 add_library(tandem_usv STATIC
   goal_seeking_controller.cpp
