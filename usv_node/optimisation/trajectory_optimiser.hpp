@@ -1,0 +1,206 @@
+// The seed's global trajectory optimisation (GOP, algorithm 2): the
+// planner's initial trajectory X_ref refined against the Otter's hull
+// dynamics with NLopt.
+//
+//   min 1/2 { sum_i (X_i - X_i^ref)^T W_x (X_i - X_i^ref) + tau_i^T W_tau tau_i
+//             + sum_i (tau_i - tau_{i-1})^T W_u (tau_i - tau_{i-1}) }
+//   s.t. X_{i+1} = RK4 step of the Otter model (dt of X_ref, 0.05 s),
+//        X_0 = the vessel's state, X_N at the goal (X_ref's last sample),
+//        per-propeller thrust bounds, surge speed and yaw rate bounds,
+//        distance field >= inflation radius at every sample.
+//
+// Formulation (single shooting): the decision variables are the two
+// propeller thrusts of every control block (one block = control_block_steps
+// samples, the control held over the block), so the thrust bounds are box
+// bounds and the sway force is zero by construction; tau = allocation(T).
+// States come from rolling OtterModel::step out from X_0, so re-simulating
+// the returned controls reproduces the returned states exactly. Cost and
+// gradient come from one forward rollout and one reverse (adjoint) pass
+// through the exact RK4 Jacobians (step_with_jacobians); no finite
+// differences. The constraints other than the thrust boxes enter as
+// squared-hinge penalties on slightly tightened constraints (a buffer), with
+// continuation (weights x penalty_growth) while the solution violates the
+// true constraints; every evaluation is checked against the true constraints
+// and the cheapest feasible one is kept, so a time-out still returns the best
+// feasible trajectory found. Solver: NLopt L-BFGS (NLOPT_LD_LBFGS), whose
+// cost per iteration is linear in the number of variables (SLSQP's is
+// cubic: 1300 variables for the 50 m crossing).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+#include "shared/core/distance_field.hpp"
+#include "shared/core/otter_model.hpp"
+#include "usv_node/planning/trajectory_builder.hpp"
+
+namespace tandem::core {
+class ConfigReader;
+}
+
+namespace tandem::usv {
+
+// The NLopt algorithm that solves the problem. kLbfgs uses the adjoint
+// gradient; the others are the ablation baselines: kLbfgsFiniteDifference
+// is the same solver with central finite-difference gradients, kSubplex and
+// kBobyqa are derivative-free.
+enum class OptimiserAlgorithm { kMma, kLbfgs, kMmaFiniteDifference, kLbfgsFiniteDifference, kSubplex, kBobyqa };
+const char* to_string(OptimiserAlgorithm algorithm);
+
+struct OptimiserConfig {
+  // Seed weights (diagonals): W_x over [x, y, psi, u, v, r], W_tau and W_u
+  // over (tau_u, tau_r) (their sway entries are 0 and the sway force is 0).
+  Eigen::Matrix<double, 6, 1> w_state = (Eigen::Matrix<double, 6, 1>() << 50, 50, 20, 15, 15, 15).finished();
+  Eigen::Vector2d w_tau = Eigen::Vector2d(5.0, 5.0);
+  Eigen::Vector2d w_tau_rate = Eigen::Vector2d(3.0, 3.0);
+  // Controls are held over this many samples (1: one control per dt).
+  int control_block_steps = 1;
+
+  // Bounds on the states (the thrust bounds are the model's).
+  double max_surge_speed_mps = 2.5;
+  double min_surge_speed_mps = -0.5;
+  double max_yaw_rate_radps = 0.6;
+  // Final state at the goal: within this distance of X_ref's last position,
+  // and its speeds (u, v) within terminal_speed_tolerance_mps of X_ref's.
+  double terminal_position_tolerance_m = 0.25;
+  double terminal_speed_tolerance_mps = 0.1;
+
+  // Penalties: weight * max(0, violation of the constraint tightened by its
+  // buffer)^2, weights multiplied by penalty_growth per round while the
+  // result violates the true constraints.
+  double clearance_penalty_weight = 1e4;    // per m^2
+  double clearance_buffer_m = 0.05;
+  double terminal_penalty_weight = 1e4;     // per m^2 (and per (m/s)^2)
+  double terminal_buffer = 0.5;             // fraction of the tolerances kept as buffer
+  double speed_penalty_weight = 1e4;        // per (m/s)^2 and (rad/s)^2
+  double speed_buffer = 0.02;               // m/s and rad/s
+  double penalty_growth = 10.0;
+  int max_penalty_rounds = 3;
+
+  // Solver.
+  OptimiserAlgorithm algorithm = OptimiserAlgorithm::kMma;
+  double max_time_s = 0.5;        // all rounds together
+  int max_evaluations = 2000;     // per round
+  double relative_tolerance = 1e-6;  // on the cost (ftol_rel)
+  int lbfgs_memory = 10;
+  double finite_difference_step_n = 1e-3;  // kLbfgsFiniteDifference only
+  // Warm-start tracking feedback (0 gains: X_ref's controls open loop):
+  // surge speed command u_ref + along_gain * along-track error, surge force
+  // M11 * surge_gain * (speed error); heading command psi_ref +
+  // atan(cross_gain * cross-track error), yaw moment M33 * (heading_gain *
+  // heading error + yaw_rate_gain * (r_ref - r)).
+  double warm_start_along_gain_1ps = 0.5;
+  double warm_start_surge_gain_1ps = 2.0;
+  double warm_start_cross_gain_1pm = 0.5;
+  double warm_start_heading_gain_1ps2 = 4.0;
+  double warm_start_yaw_rate_gain_1ps = 4.0;
+  // Maximal re-simulation error accepted by the feasibility check.
+  double max_resimulation_error_m = 0.01;
+};
+
+// Throws std::invalid_argument naming the first setting out of range.
+void validate(const OptimiserConfig& config);
+// Reads the keys of the "optimisation" section into `config` (absent keys
+// keep their value); throws core::ConfigError for a bad value. The caller
+// calls finish() on the top reader.
+void read_optimiser_config(core::ConfigReader& reader, OptimiserConfig& config);
+
+enum class OptimiserStatus {
+  kSuccess,        // converged; feasible
+  kStoppedEarly,   // time or evaluation limit: the best feasible trajectory found
+  kInfeasible,     // no feasible trajectory found: `trajectory` is the least
+                   // infeasible one and must not be used as a plan
+  kInvalidInput,   // empty X_ref, mismatched dt, non-finite numbers
+};
+const char* to_string(OptimiserStatus status);
+
+struct FeasibilityReport {
+  double max_resimulation_error_m = 0.0;  // over all samples
+  double min_clearance_m = 0.0;           // distance field at the samples (inf without a field)
+  double max_thrust_violation_n = 0.0;    // beyond [min_thrust_n, max_thrust_n]
+  double max_speed_violation = 0.0;       // m/s or rad/s beyond the speed bounds
+  double terminal_position_error_m = 0.0;
+  double terminal_speed_error_mps = 0.0;
+  bool feasible = false;
+};
+
+struct OptimiserResult {
+  OptimiserStatus status = OptimiserStatus::kInvalidInput;
+  std::string reason;        // always set
+  Trajectory trajectory;     // states and reference controls, every dt
+  double cost_reference = 0.0;  // the seed's cost of the warm start (X_ref's controls rolled out)
+  double cost_optimised = 0.0;  // the seed's cost of `trajectory`
+  FeasibilityReport feasibility;
+  double solve_time_s = 0.0;
+  int iterations = 0;        // objective evaluations, all rounds
+  int penalty_rounds = 0;
+  bool ok() const { return status == OptimiserStatus::kSuccess || status == OptimiserStatus::kStoppedEarly; }
+};
+
+class TrajectoryOptimiser {
+ public:
+  // Keeps a reference to `model`. Throws std::invalid_argument for a bad config.
+  TrajectoryOptimiser(const core::OtterModel& model, const OptimiserConfig& config);
+
+  // x_ref: the planner's trajectory (uniform dt, at least 2 samples); x0 the
+  // vessel's state; field may be null (no clearance constraint).
+  OptimiserResult optimise(const Trajectory& x_ref, const core::HullState& x0, const core::DistanceField* field,
+                           double inflation_radius_m);
+
+  // --- exposed for tests -------------------------------------------------
+  // The number of decision variables for x_ref (2 per control block).
+  int variable_count(const Trajectory& x_ref) const;
+  // The warm start: X_ref's controls (propeller thrusts, clamped to their
+  // bounds) plus a tracking feedback on the rolled-out state (gains below),
+  // so that the rollout follows X_ref instead of drifting open loop.
+  Eigen::VectorXd warm_start(const Trajectory& x_ref, const core::HullState& x0) const;
+  // The penalised objective at `thrusts` and (when non-null) its adjoint
+  // gradient, with the penalty weights multiplied by `penalty_scale`.
+  double objective(const Trajectory& x_ref, const core::HullState& x0, const core::DistanceField* field,
+                   double inflation_radius_m, const Eigen::VectorXd& thrusts, Eigen::VectorXd* gradient,
+                   double penalty_scale = 1.0);
+  // The trajectory that `thrusts` produce (rolled out from x0).
+  Trajectory rollout(const Trajectory& x_ref, const core::HullState& x0, const Eigen::VectorXd& thrusts) const;
+  // The seed's cost of a trajectory (its states and controls) against x_ref.
+  double seed_cost(const Trajectory& trajectory, const Trajectory& x_ref) const;
+  // Checks a trajectory: re-simulates its controls from x0, bounds, clearance, goal.
+  FeasibilityReport check(const Trajectory& trajectory, const Trajectory& x_ref, const core::HullState& x0,
+                          const core::DistanceField* field, double inflation_radius_m) const;
+
+  const OptimiserConfig& config() const { return config_; }
+
+ private:
+  struct Evaluation;  // one rollout's cost, constraint terms and feasibility
+  struct Problem;     // the context NLopt's callbacks see
+  // The weights of the seed cost and of the three aggregated constraint terms.
+  struct TermWeights {
+    double seed = 1.0;
+    double clearance = 0.0;
+    double speed = 0.0;
+    double terminal = 0.0;
+  };
+
+  // Rolls `thrusts` out from x0 into states_ (with the Jacobians when
+  // `gradient`; reused while the thrusts stay the same) and evaluates the
+  // weighted sum of the terms and its adjoint gradient.
+  void evaluate(const Trajectory& x_ref, const core::HullState& x0, const core::DistanceField* field,
+                double inflation_radius_m, const double* thrusts, double* gradient, const TermWeights& weights,
+                Evaluation& out);
+  TermWeights penalty_weights(double penalty_scale) const;
+
+  const core::OtterModel& model_;
+  OptimiserConfig config_;
+  // Work buffers, grown to the longest X_ref seen and reused.
+  std::vector<core::HullState> states_;
+  std::vector<core::HullStateJacobian> a_;
+  std::vector<core::HullControlJacobian> b_;
+  std::vector<core::HullControl> taus_;
+  std::vector<core::HullControl> tau_gradient_;
+  std::vector<double> cached_thrusts_;
+  bool cache_valid_ = false;
+  bool cache_has_jacobians_ = false;
+};
+
+}  // namespace tandem::usv
