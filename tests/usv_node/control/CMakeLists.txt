@@ -1,1 +1,1 @@
-# written next
+tandem_add_test(nmpc_tracker_test SOURCES nmpc_tracker_test.cpp LIBS tandem_control tandem_sim)

@@ -1,0 +1,211 @@
+#include "usv_node/control/nmpc_tracker.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "shared/core/config_reader.hpp"
+#include "tests/usv_node/control/closed_loop.hpp"
+#include "usv_node/control/pid_los_tracker.hpp"
+#include "usv_node/control/reference_generators.hpp"
+
+namespace tandem::usv {
+namespace {
+
+using test::ClosedLoopResult;
+using test::run_closed_loop;
+
+struct Fixture : ::testing::Test {
+  core::OtterModel model;
+  ReferenceShape shape() const {
+    ReferenceShape s;
+    s.speed_mps = 1.2;
+    s.duration_s = 60.0;
+    return s;
+  }
+  ClosedLoopResult run_nmpc(const Trajectory& ref, const sim::DisturbanceConfig& d = {},
+                            NmpcConfig cfg = NmpcConfig{}) {
+    NmpcTracker nmpc(model, cfg);
+    return run_closed_loop(model, ref, [&](const core::HullState& x, double t) { return nmpc.step(x, t, ref).tau; }, d);
+  }
+  ClosedLoopResult run_pid(const Trajectory& ref, const sim::DisturbanceConfig& d = {}) {
+    PidLosTracker pid(model, PidConfig{});
+    return run_closed_loop(model, ref, [&](const core::HullState& x, double t) { return pid.step(x, t, ref).tau; }, d);
+  }
+  static void print(const char* name, const ClosedLoopResult& n, const ClosedLoopResult& p) {
+    std::printf("[ref %-12s] NMPC rmse %.4f m max %.4f m | PID rmse %.4f m max %.4f m\n", name, n.rmse_m,
+                n.max_error_m, p.rmse_m, p.max_error_m);
+  }
+};
+
+TEST_F(Fixture, GradientMatchesFiniteDifferences) {
+  NmpcTracker nmpc(model, NmpcConfig{});
+  nmpc.set_current_estimate(Eigen::Vector2d(0.2, -0.1));
+  const Trajectory ref = make_figure_eight_reference(model, shape(), 10.0, 3.0);
+  core::HullState x = test::reference_state(sample_trajectory(ref, 12.0));
+  x(0) += 0.4;
+  x(1) -= 0.3;
+  x(2) += 0.2;
+  x(3) -= 0.1;
+  x(5) += 0.05;
+  nmpc.prepare(x, 12.0, ref, core::HullControl(40.0, -5.0));
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> th(-40.0, 90.0);
+  const auto n = static_cast<std::size_t>(nmpc.num_variables());
+  std::vector<double> v(n), g(n), vp(n);
+  for (auto& e : v) e = th(rng);
+  const double j0 = nmpc.cost(v.data(), g.data());
+  ASSERT_TRUE(std::isfinite(j0));
+  double max_rel = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double h = 1e-4;
+    vp = v;
+    vp[k] += h;
+    const double jp = nmpc.cost(vp.data(), nullptr);
+    vp[k] -= 2 * h;
+    const double jm = nmpc.cost(vp.data(), nullptr);
+    const double fd = (jp - jm) / (2 * h);
+    const double rel = std::abs(fd - g[k]) / std::max(1e-6, std::abs(fd) + std::abs(g[k]));
+    max_rel = std::max(max_rel, rel);
+    EXPECT_NEAR(g[k], fd, 1e-6 + 1e-5 * std::abs(fd)) << "variable " << k;
+  }
+  std::printf("max relative gradient error %.3g\n", max_rel);
+}
+
+TEST_F(Fixture, ReadsConfigFromYaml) {
+  auto reader = core::ConfigReader::from_string(
+      "nmpc:\n  horizon_steps: 20\n  algorithm: lbfgs\n  state_weights: [1, 1, 1, 1, 1, 1]\n", "test.yaml");
+  auto section = reader.section("nmpc");
+  NmpcConfig cfg;
+  read_nmpc_config(section, cfg);
+  reader.finish();
+  EXPECT_EQ(cfg.horizon_steps, 20);
+  EXPECT_EQ(cfg.algorithm, "lbfgs");
+  auto bad = core::ConfigReader::from_string("nmpc:\n  state_weights: [1, 2]\n", "bad.yaml");
+  auto bad_section = bad.section("nmpc");
+  EXPECT_THROW(read_nmpc_config(bad_section, cfg), core::ConfigError);
+  NmpcConfig wrong;
+  wrong.algorithm = "newton";
+  EXPECT_THROW(NmpcTracker(model, wrong), std::invalid_argument);
+}
+
+TEST_F(Fixture, TracksStraightCircleAndFigureEightInCalmWater) {
+  const Trajectory straight = make_straight_reference(model, [&] { auto s = shape(); s.speed_mps = 1.5; return s; }());
+  const Trajectory circle = make_circle_reference(model, shape(), 10.0);
+  const Trajectory eight = make_figure_eight_reference(model, shape(), 10.0, 3.0);
+  struct Case { const char* name; const Trajectory* ref; };
+  for (const Case& c : {Case{"straight", &straight}, Case{"circle10", &circle}, Case{"figure8", &eight}}) {
+    const ClosedLoopResult n = run_nmpc(*c.ref);
+    const ClosedLoopResult p = run_pid(*c.ref);
+    print(c.name, n, p);
+    EXPECT_TRUE(n.finite) << c.name;
+    EXPECT_LE(n.rmse_m, 0.05) << c.name;
+    EXPECT_TRUE(p.finite) << c.name;
+    EXPECT_LE(p.rmse_m, 0.5) << c.name << ": the PID baseline works";
+    if (std::string(c.name) != "straight") {
+      EXPECT_GT(p.rmse_m, n.rmse_m) << c.name << ": NMPC beats PID";
+    } else {
+      EXPECT_GE(p.rmse_m + 1e-3, n.rmse_m) << c.name;
+    }
+  }
+}
+
+TEST_F(Fixture, StaysBoundedInACurrent) {
+  sim::DisturbanceConfig d;
+  d.current.mean_world_mps = Eigen::Vector2d(0.3 * std::cos(0.7), 0.3 * std::sin(0.7));
+  const Trajectory circle = make_circle_reference(model, shape(), 10.0);
+  const Trajectory eight = make_figure_eight_reference(model, shape(), 10.0, 3.0);
+  for (const Trajectory* ref : {&circle, &eight}) {
+    const ClosedLoopResult n = run_nmpc(*ref, d);
+    const ClosedLoopResult p = run_pid(*ref, d);
+    print("current0.3", n, p);
+    EXPECT_TRUE(n.finite);
+    EXPECT_LE(n.max_error_m, 1.0);
+    EXPECT_LE(n.rmse_m, 0.5);
+    EXPECT_LE(n.final_error_m, 0.5) << "the current estimate removes most of the offset";
+  }
+}
+
+TEST_F(Fixture, SharpCornerDegradesGracefully) {
+  auto s = shape();
+  s.speed_mps = 1.5;
+  s.duration_s = 40.0;
+  const Trajectory corner = make_corner_reference(model, s, 10.0, 1.5707963);
+  const ClosedLoopResult n = run_nmpc(corner);
+  const ClosedLoopResult p = run_pid(corner);
+  print("corner90", n, p);
+  EXPECT_TRUE(n.finite);
+  EXPECT_LE(n.max_error_m, 6.0);
+  EXPECT_LE(n.final_error_m, 0.3) << "re-converges after the corner";
+  const double tau_u_max = 2.0 * model.max_thrust_n() + 1e-6;
+  EXPECT_LE(n.max_abs_tau_u_n, tau_u_max);
+}
+
+TEST_F(Fixture, TimeGuardStopsTheSolver) {
+  // NLopt's LD_LBFGS was seen to take 0.4-5 ms to return after a forced stop
+  // at this 20 us budget (one evaluation done); SLSQP and MMA return at once.
+  for (const char* alg : {"slsqp", "mma", "lbfgs"}) {
+    NmpcConfig cfg;
+    cfg.algorithm = alg;
+    cfg.max_solve_time_s = 2e-5;
+    cfg.max_evaluations = 100000;
+    cfg.relative_tolerance = 0.0;
+    NmpcTracker nmpc(model, cfg);
+    const Trajectory circle = make_circle_reference(model, shape(), 10.0);
+    core::HullState x = test::reference_state(circle.front());
+    x(1) += 1.0;
+    const double limit_s = std::string(alg) == "lbfgs" ? 2e-2 : 1e-3;
+    for (int k = 0; k < 5; ++k) {
+      const NmpcOutput o = nmpc.step(x, 0.1 * k, circle);
+      EXPECT_EQ(o.status, NmpcStatus::kTimeLimit) << alg;
+      EXPECT_LT(o.solve_time_s, limit_s) << alg << ": " << o.evaluations << " evaluations";
+      EXPECT_TRUE(o.tau.allFinite());
+    }
+  }
+}
+
+TEST_F(Fixture, RepeatedFailuresFallBackToHoldHeadingSlowDownAndStop) {
+  NmpcTracker nmpc(model, NmpcConfig{});
+  const Trajectory straight = make_straight_reference(model, shape());
+  core::HullState bad = core::HullState::Constant(std::numeric_limits<double>::quiet_NaN());
+  core::HullState good = test::reference_state(straight.front());
+  EXPECT_NE(nmpc.step(good, 0.0, straight).status, NmpcStatus::kSolverFailure);
+  EXPECT_EQ(nmpc.step(bad, 0.1, straight).status, NmpcStatus::kSolverFailure);
+  EXPECT_EQ(nmpc.step(bad, 0.2, straight).status, NmpcStatus::kSolverFailure);
+  const NmpcOutput stop = nmpc.step(bad, 0.3, straight);
+  EXPECT_EQ(stop.status, NmpcStatus::kStopped);
+  EXPECT_EQ(stop.tau, core::HullControl::Zero());
+  // In the fallback: brakes and holds the heading, then stops.
+  sim::HullPlantConfig pc;
+  pc.initial_state = good;
+  sim::HullPlant plant(model, pc);
+  plant.reset(good);
+  NmpcStatus last = NmpcStatus::kConverged;
+  for (int k = 0; k < 300; ++k) {
+    const NmpcOutput o = nmpc.step(plant.state(), 0.4 + 0.1 * k, straight);
+    last = o.status;
+    EXPECT_TRUE(o.status == NmpcStatus::kFallback || o.status == NmpcStatus::kStopped);
+    if (k == 0) {
+      EXPECT_LT(o.tau(0), 0.0);
+    }
+    plant.command(o.tau, plant.time_s() + 0.2);
+    plant.advance(0.1);
+  }
+  EXPECT_EQ(last, NmpcStatus::kStopped);
+  EXPECT_LT(std::abs(plant.state()(3)), 0.1);
+  EXPECT_LT(std::abs(wrap_angle(plant.state()(2) - good(2))), 0.1);
+  nmpc.reset();
+  EXPECT_NE(nmpc.step(good, 0.0, straight).status, NmpcStatus::kFallback);
+}
+
+TEST_F(Fixture, EmptyReferenceThrows) {
+  NmpcTracker nmpc(model, NmpcConfig{});
+  EXPECT_THROW(nmpc.step(core::HullState::Zero(), 0.0, Trajectory{}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tandem::usv
