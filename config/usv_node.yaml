@@ -20,7 +20,8 @@ control:
     speed_gain_ns_per_m: 80.0
     slowdown_distance_m: 10.0
     max_heading_error_for_speed_rad: 1.2
-  path_following:             # follows the planned path until a trajectory tracker takes over
+  tracker: nmpc               # nmpc (the seed's tracker), pid (its PID + LOS baseline), path_follower
+  path_following:             # look-ahead on the path (tracker: path_follower)
     lookahead_m: 6.0
     search_window_m: 15.0
 map:                          # the operating area and the occupancy grid over it

@@ -34,6 +34,11 @@ UsvNodeConfig load_usv_node_config(const std::string& path) {
   seek.read("slowdown_distance_m", g.slowdown_distance_m, core::positive<double>());
   seek.read("max_heading_error_for_speed_rad", g.max_heading_error_for_speed_rad,
             core::in_range(0.1, 3.2));
+  control.read("tracker", config.tracker, core::one_of({"nmpc", "pid", "path_follower"}));
+  auto nmpc = control.section("nmpc");
+  read_nmpc_config(nmpc, config.nmpc);
+  auto pid = control.section("pid");
+  read_pid_config(pid, config.pid);
   auto follow = control.section("path_following");
   follow.read("lookahead_m", config.path_following.lookahead_m, core::in_range(0.5, 50.0));
   follow.read("search_window_m", config.path_following.search_window_m, core::in_range(1.0, 200.0));

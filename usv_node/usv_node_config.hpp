@@ -5,6 +5,8 @@
 
 #include "shared/core/otter_model.hpp"
 #include "shared/dds/node_runtime.hpp"
+#include "usv_node/control/nmpc_tracker.hpp"
+#include "usv_node/control/pid_los_tracker.hpp"
 #include "usv_node/goal_seeking_controller.hpp"
 #include "usv_node/path_follower.hpp"
 #include "usv_node/planning_worker.hpp"
@@ -22,6 +24,11 @@ struct UsvNodeConfig {
   double progress_log_period_s = 2.0;  // a progress line in the log this often (0: never)
   GoalSeekingConfig goal_seeking;
   PathFollowerConfig path_following;
+  // How the plan is tracked: "nmpc" (the seed's tracker), "pid" (its PID +
+  // line-of-sight baseline) or "path_follower" (look-ahead on the path only).
+  std::string tracker = "nmpc";
+  NmpcConfig nmpc;
+  PidConfig pid;
   PlanningWorkerConfig planning;  // the map (area, resolution, margins) and the planner
 };
 

@@ -1,6 +1,6 @@
 // usv_node: the vessel's mind. It fuses the UAV's obstacle clouds and its own
 // range scans into a map, plans a path to the mission goal off the control
-// thread, publishes it, and follows it with thruster commands.
+// thread, publishes it, and tracks it (NMPC by default) with thruster commands.
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -16,6 +16,8 @@
 #include "shared/dds/mission_clock.hpp"
 #include "shared/dds/node_runtime.hpp"
 #include "shared/dds/node_status.hpp"
+#include "usv_node/control/nmpc_tracker.hpp"
+#include "usv_node/control/pid_los_tracker.hpp"
 #include "usv_node/usv_messages.hpp"
 #include "usv_node/usv_node_config.hpp"
 
@@ -30,6 +32,9 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
   const core::OtterModel model(config.vessel);
   const usv::GoalSeekingController controller(model, config.goal_seeking);
   usv::PathFollower follower(controller, config.path_following);
+  usv::NmpcTracker nmpc(model, config.nmpc);
+  usv::PidLosTracker pid(model, config.pid);
+  double plan_start_s = 0.0;  // mission time at which the followed plan's t = 0 is
   usv::PlanningWorker planning(config.planning, model);
   const std::string& vehicle = config.basics.vehicle_id;
 
@@ -93,6 +98,8 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
   msg::Trajectory plan_msg;
   std::optional<usv::PlanUpdate> plan;
   double distance_to_go = NAN;
+  std::uint64_t tracker_calls = 0;
+  double tracker_time_s = 0.0;
   while (!core::Shutdown::requested()) {
     // On simulated time every new vessel state is one control step.
     const auto taken = sim_time ? vessel.take_next(period)
@@ -122,6 +129,9 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
       }
       if (r.ok()) {
         follower.set_path(usv::path_points(r.trajectory));
+        nmpc.reset();
+        pid.reset();
+        plan_start_s = clock.now_s();
         plan = std::move(update);
       } else {
         follower.set_path({});
@@ -142,7 +152,21 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
         state = "arrived";
       } else if (plan && plan->goal_id == g->goal_id()) {
         state = "following_plan";
-        tau = follower.command(*x, cruise, g->position_tolerance_m());
+        const double t_ref = clock.now_s() - plan_start_s;
+        const auto& ref = plan->result.trajectory;
+        if (config.tracker == "nmpc") {
+          const usv::NmpcOutput out = nmpc.step(*x, t_ref, ref);
+          tau = out.tau;
+          ++tracker_calls;
+          tracker_time_s += out.solve_time_s;
+          if (out.status == usv::NmpcStatus::kFallback || out.status == usv::NmpcStatus::kStopped) {
+            state = "tracking_fallback";
+          }
+        } else if (config.tracker == "pid") {
+          tau = pid.step(*x, t_ref, ref).tau;
+        } else {
+          tau = follower.command(*x, cruise, g->position_tolerance_m());
+        }
       } else {
         const auto stats = planning.stats();
         state = stats.failed_plans > 0 && !plan ? "no_path" : "planning";
@@ -150,7 +174,7 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
     }
     if (state != last_state) {
       spdlog::info("state: {}", state);
-      const bool degraded = state == "state_lost" || state == "no_path";
+      const bool degraded = state == "state_lost" || state == "no_path" || state == "tracking_fallback";
       heartbeat.set_state(state, degraded ? msg::HEALTH_WARN : msg::HEALTH_OK);
       last_state = state;
     }
@@ -185,6 +209,7 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
       heartbeat.set_value("plans", static_cast<double>(stats.plans));
       heartbeat.set_value("plans_failed", static_cast<double>(stats.failed_plans));
       heartbeat.set_value("last_plan_time_s", stats.last_plan_time_s);
+      if (tracker_calls > 0) heartbeat.set_value("nmpc_mean_solve_s", tracker_time_s / tracker_calls);
       if (std::isfinite(distance_to_go)) heartbeat.set_value("distance_to_go_m", distance_to_go);
       heartbeat.publish();
       next_heartbeat = now + std::chrono::duration_cast<Steady::duration>(
@@ -201,9 +226,11 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
   std::string seen;
   for (const auto& p : peers.alive_peers()) seen += (seen.empty() ? "" : ", ") + p;
   spdlog::info("summary: final state {}; received {} VesselState, fused {} ObstacleCloud and {} "
-               "RangeScan, made {} plans ({} failed), sent {} ThrusterCommand; distance to go "
-               "{:.1f} m; peers: {}",
+               "RangeScan, made {} plans ({} failed), tracked with {}{}, sent {} ThrusterCommand; "
+               "distance to go {:.1f} m; peers: {}",
                last_state, vessel.count(), stats.clouds, stats.scans, stats.plans, stats.failed_plans,
+               config.tracker,
+               tracker_calls > 0 ? fmt::format(" (mean solve {:.2f} ms)", 1e3 * tracker_time_s / tracker_calls) : "",
                thrust_writer.written(), distance_to_go, seen.empty() ? "none" : seen);
   return dds::kExitOk;
 }
