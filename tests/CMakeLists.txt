@@ -46,6 +46,7 @@ tandem_add_test(obstacle_oracle_test SOURCES sim/obstacle_oracle_test.cpp LIBS t
 tandem_add_test(goal_seeking_controller_test SOURCES usv_node/goal_seeking_controller_test.cpp LIBS tandem_usv)
 tandem_add_test(map_fusion_test SOURCES usv_node/map_fusion_test.cpp LIBS tandem_usv)
 tandem_add_test(path_follower_test SOURCES usv_node/path_follower_test.cpp LIBS tandem_usv)
+tandem_add_test(planning_worker_test SOURCES usv_node/planning_worker_test.cpp LIBS tandem_usv tandem_sim)
 tandem_add_test(overhead_guidance_test SOURCES uav_node/overhead_guidance_test.cpp LIBS tandem_uav)
 
 add_subdirectory(usv_node/planning)

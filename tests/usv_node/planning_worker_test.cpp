@@ -1,0 +1,100 @@
+// The USV side end to end without DDS: obstacle clouds -> map -> plan, in
+// every scenario, and a replan when an obstacle appears on the path.
+#include "usv_node/planning_worker.hpp"
+
+#include <gtest/gtest.h>
+
+#include "sim/obstacle_oracle.hpp"
+#include "sim/scenario.hpp"
+
+namespace tandem::usv {
+namespace {
+
+const char* kScenarios[] = {"paper", "paper_long", "sparse_blocks", "dense_blocks",
+                            "narrow_channel", "harbour", "crossing_vessels", "random"};
+
+PlanningWorkerConfig config_for(const sim::Scenario& s) {
+  PlanningWorkerConfig c;
+  c.area = {s.world.area.x_min_m, s.world.area.x_max_m, s.world.area.y_min_m, s.world.area.y_max_m};
+  return c;
+}
+
+// A cloud of every true obstacle, seen over the whole area at once.
+CloudInput whole_area_cloud(const sim::Scenario& s, double t_s) {
+  const auto& a = s.world.area;
+  const std::vector<Eigen::Vector2d> region{{a.x_min_m, a.y_min_m}, {a.x_max_m, a.y_min_m},
+                                            {a.x_max_m, a.y_max_m}, {a.x_min_m, a.y_max_m}};
+  const sim::OracleCloud oracle = sim::oracle_cloud(s.world.at(t_s), region, 0.2);
+  CloudInput c;
+  for (const auto& p : oracle.points_m) c.points_m.emplace_back(p.x(), p.y());
+  c.observed_region_m = region;
+  return c;
+}
+
+TEST(PlanningWorker, CloudsBecomeAMapAndAPlanInEveryScenario) {
+  const core::OtterModel model;
+  for (const char* name : kScenarios) {
+    SCOPED_TRACE(name);
+    const sim::Scenario s = sim::load_scenario(std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml");
+    auto worker = PlanningWorker::synchronous(config_for(s), model);
+    worker->add_cloud(whole_area_cloud(s, 0.0));
+    worker->update_vessel({s.start.x_m, s.start.y_m, s.start.psi_rad}, 0.0);
+    PlanGoal goal;
+    goal.pose = {s.goal.pose.x_m, s.goal.pose.y_m, s.goal.pose.psi_rad};
+    goal.tolerance_m = s.goal.tolerance_m;
+    worker->set_goal(1, goal);
+    worker->step();
+    const auto plan = worker->take_plan();
+    ASSERT_TRUE(plan.has_value());
+    ASSERT_TRUE(plan->result.ok()) << plan->result.reason;
+    EXPECT_EQ(plan->trigger, "new goal");
+    // Clear of the true obstacles (not only of the map) along the whole trajectory.
+    const auto truth = s.world.at(0.0);
+    double closest = 1e9;
+    for (const auto& p : plan->result.trajectory) {
+      closest = std::min(closest, truth.distance_to_obstacles(Eigen::Vector2d(p.x_m, p.y_m)));
+    }
+    EXPECT_GT(closest, 0.54 + 0.5) << "hull half-width plus half the margin";
+    const auto& end = plan->result.trajectory.back();
+    EXPECT_LT(std::hypot(end.x_m - goal.pose.x_m, end.y_m - goal.pose.y_m), goal.tolerance_m);
+  }
+}
+
+TEST(PlanningWorker, ReplansWhenAnObstacleAppearsOnThePath) {
+  const core::OtterModel model;
+  sim::Scenario s = sim::load_scenario(std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/sparse_blocks.yaml");
+  auto worker = PlanningWorker::synchronous(config_for(s), model);
+  worker->add_cloud(whole_area_cloud(s, 0.0));
+  worker->update_vessel({s.start.x_m, s.start.y_m, s.start.psi_rad}, 0.0);
+  PlanGoal goal;
+  goal.pose = {s.goal.pose.x_m, s.goal.pose.y_m, 0.0};
+  worker->set_goal(1, goal);
+  worker->step();
+  const auto first = worker->take_plan();
+  ASSERT_TRUE(first && first->result.ok());
+  // A new block in the middle of the planned path.
+  const auto& mid = first->result.trajectory[first->result.trajectory.size() / 2];
+  sim::Obstacle block;
+  block.footprint_m = sim::box_footprint(Eigen::Vector2d(mid.x_m, mid.y_m), 6, 6, 0.0);
+  s.world.obstacles.push_back(block);
+  // Two sightings: those cells were seen free before (log-odds below zero).
+  worker->add_cloud(whole_area_cloud(s, 0.0));
+  worker->add_cloud(whole_area_cloud(s, 0.0));
+  worker->step();
+  const auto second = worker->take_plan();
+  ASSERT_TRUE(second.has_value());
+  EXPECT_EQ(second->trigger, "obstacle on path");
+  ASSERT_TRUE(second->result.ok()) << second->result.reason;
+  EXPECT_GT(second->plan_id, first->plan_id);
+  const auto truth = s.world.at(0.0);
+  for (const auto& p : second->result.trajectory) {
+    ASSERT_GT(truth.distance_to_obstacles(Eigen::Vector2d(p.x_m, p.y_m)), 1.0);
+  }
+  // Nothing new on the path: no replan.
+  worker->add_cloud(whole_area_cloud(s, 0.0));
+  worker->step();
+  EXPECT_FALSE(worker->take_plan().has_value());
+}
+
+}  // namespace
+}  // namespace tandem::usv
