@@ -10,35 +10,13 @@
 #include "sim/world_raster.hpp"
 #include "usv_node/planning/obstacle_heuristic.hpp"
 #include "usv_node/planning/path_planner.hpp"
+#include "tests/usv_node/planning/planning_test_support.hpp"
 
 namespace tandem::usv {
 namespace {
 
-constexpr double kMapResolutionM = 0.25;
-constexpr const char* kScenarios[] = {"paper",        "paper_long",     "sparse_blocks",    "dense_blocks",
-                                      "narrow_channel", "harbour", "crossing_vessels", "random"};
-
-struct Map {
-  sim::Scenario scenario;
-  core::GridGeometry geometry;
-  core::OccupancyGrid grid;
-  core::DistanceField field;
-  explicit Map(const std::string& name)
-      : scenario(sim::load_scenario(std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml")),
-        geometry(sim::grid_for_area(scenario.world.area, kMapResolutionM)),
-        grid(sim::rasterize_obstacles(scenario.world.at(0.0), geometry)),
-        field(geometry) {
-    field.compute(grid);
-  }
-  PlanRequest request() const {
-    PlanRequest r;
-    r.start = {scenario.start.x_m, scenario.start.y_m, scenario.start.psi_rad};
-    r.goal.pose = {scenario.goal.pose.x_m, scenario.goal.pose.y_m, scenario.goal.pose.psi_rad};
-    r.goal.heading_free = scenario.goal.heading_free;
-    r.goal.tolerance_m = scenario.goal.tolerance_m;
-    return r;
-  }
-};
+// The scenario maps the planner's tests use (true obstacles at 0.25 m).
+using Map = test::ScenarioMap;
 
 // The exact EDT of the 800 x 400 map (paper scenario).
 void BM_DistanceField800x400(benchmark::State& state) {
@@ -81,7 +59,7 @@ void BM_Plan(benchmark::State& state, const char* name) {
 }
 
 int register_plans() {
-  for (const char* name : kScenarios) {
+  for (const char* name : test::kScenarioNames) {
     benchmark::RegisterBenchmark((std::string("BM_Plan/") + name).c_str(), BM_Plan, name)
         ->Unit(benchmark::kMillisecond);
   }
