@@ -21,8 +21,8 @@ int main(int argc, char** argv) {
     names = {"paper", "paper_long", "sparse_blocks", "dense_blocks", "narrow_channel", "harbour", "crossing_vessels",
              "random"};
   }
-  const usv::OptimiserAlgorithm algorithms[] = {usv::OptimiserAlgorithm::kMma, usv::OptimiserAlgorithm::kLbfgs,
-                                                usv::OptimiserAlgorithm::kMmaFiniteDifference,
+  const usv::OptimiserAlgorithm algorithms[] = {usv::OptimiserAlgorithm::kLbfgs,
+                                                usv::OptimiserAlgorithm::kLbfgsFiniteDifference,
                                                 usv::OptimiserAlgorithm::kSubplex};
   std::printf("| scenario | samples | algorithm | status | time ms | evaluations | cost warm start | cost result | min clearance m |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");

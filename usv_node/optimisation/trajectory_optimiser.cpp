@@ -10,12 +10,14 @@
 #include <stdexcept>
 
 #include "shared/core/config_reader.hpp"
+#include "usv_node/planning/planning_types.hpp"
 
 namespace tandem::usv {
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
 // Uniform-dt check on X_ref's time stamps (s).
 constexpr double kDtTolerance = 1e-6;
 // Allocation round-trip slack of the thrust-bound check (N).
@@ -41,13 +43,14 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+const OptimiserAlgorithm kAllAlgorithms[] = {OptimiserAlgorithm::kLbfgs, OptimiserAlgorithm::kLbfgsFiniteDifference,
+                                             OptimiserAlgorithm::kSubplex, OptimiserAlgorithm::kBobyqa};
+
 }  // namespace
 
 const char* to_string(OptimiserAlgorithm algorithm) {
   switch (algorithm) {
     case OptimiserAlgorithm::kLbfgs: return "lbfgs";
-    case OptimiserAlgorithm::kMma: return "mma";
-    case OptimiserAlgorithm::kMmaFiniteDifference: return "mma_finite_difference";
     case OptimiserAlgorithm::kLbfgsFiniteDifference: return "lbfgs_finite_difference";
     case OptimiserAlgorithm::kSubplex: return "subplex";
     case OptimiserAlgorithm::kBobyqa: return "bobyqa";
@@ -72,6 +75,10 @@ void validate(const OptimiserConfig& c) {
   need(c.w_state.minCoeff() >= 0.0 && c.w_tau.minCoeff() >= 0.0 && c.w_tau_rate.minCoeff() >= 0.0,
        "weights must be >= 0");
   need(c.control_block_steps >= 1, "control_block_steps must be >= 1");
+  need(c.feedback_along_gain_1ps >= 0.0 && c.feedback_surge_gain_1ps >= 0.0 && c.feedback_cross_gain_radpm >= 0.0 &&
+           c.feedback_heading_gain_1ps2 >= 0.0 && c.feedback_yaw_rate_gain_1ps >= 0.0,
+       "feedback gains must be >= 0");
+  need(c.thrust_softening_n > 0.0, "thrust_softening_n must be > 0");
   need(c.max_surge_speed_mps > c.min_surge_speed_mps, "max_surge_speed_mps must exceed min_surge_speed_mps");
   need(c.max_yaw_rate_radps > 0.0, "max_yaw_rate_radps must be > 0");
   need(c.terminal_position_tolerance_m > 0.0, "terminal_position_tolerance_m must be > 0");
@@ -104,6 +111,12 @@ void read_optimiser_config(core::ConfigReader& reader, OptimiserConfig& c) {
   read_vector("w_tau", c.w_tau);
   read_vector("w_tau_rate", c.w_tau_rate);
   reader.read("control_block_steps", c.control_block_steps, core::positive<int>());
+  reader.read("feedback_along_gain_1ps", c.feedback_along_gain_1ps, core::non_negative<double>());
+  reader.read("feedback_surge_gain_1ps", c.feedback_surge_gain_1ps, core::non_negative<double>());
+  reader.read("feedback_cross_gain_radpm", c.feedback_cross_gain_radpm, core::non_negative<double>());
+  reader.read("feedback_heading_gain_1ps2", c.feedback_heading_gain_1ps2, core::non_negative<double>());
+  reader.read("feedback_yaw_rate_gain_1ps", c.feedback_yaw_rate_gain_1ps, core::non_negative<double>());
+  reader.read("thrust_softening_n", c.thrust_softening_n, core::positive<double>());
   reader.read("max_surge_speed_mps", c.max_surge_speed_mps);
   reader.read("min_surge_speed_mps", c.min_surge_speed_mps);
   reader.read("max_yaw_rate_radps", c.max_yaw_rate_radps, core::positive<double>());
@@ -119,13 +132,8 @@ void read_optimiser_config(core::ConfigReader& reader, OptimiserConfig& c) {
   reader.read("max_penalty_rounds", c.max_penalty_rounds, core::positive<int>());
   if (reader.has("algorithm")) {
     std::string name;
-    reader.read("algorithm", name,
-                core::one_of({"lbfgs", "mma", "mma_finite_difference", "lbfgs_finite_difference", "subplex",
-                              "bobyqa"}));
-    for (OptimiserAlgorithm a : {OptimiserAlgorithm::kLbfgs, OptimiserAlgorithm::kMma,
-                                 OptimiserAlgorithm::kMmaFiniteDifference,
-                                 OptimiserAlgorithm::kLbfgsFiniteDifference, OptimiserAlgorithm::kSubplex,
-                                 OptimiserAlgorithm::kBobyqa}) {
+    reader.read("algorithm", name, core::one_of({"lbfgs", "lbfgs_finite_difference", "subplex", "bobyqa"}));
+    for (OptimiserAlgorithm a : kAllAlgorithms) {
       if (name == to_string(a)) c.algorithm = a;
     }
   }
@@ -145,7 +153,7 @@ void read_optimiser_config(core::ConfigReader& reader, OptimiserConfig& c) {
 // ---------------------------------------------------------------------------
 
 struct TrajectoryOptimiser::Evaluation {
-  double seed_cost = 0.0;     // the seed's cost (no penalties)
+  double seed_cost = 0.0;     // the seed's cost (no penalties, not normalised)
   double clearance = 0.0;     // sum of squared hinges of the tightened clearance constraints (m^2)
   double speed = 0.0;         // the same for the speed bounds ((m/s)^2, (rad/s)^2)
   double terminal = 0.0;      // the same for the goal, normalised by the tolerances
@@ -157,6 +165,9 @@ struct TrajectoryOptimiser::Evaluation {
 TrajectoryOptimiser::TrajectoryOptimiser(const core::OtterModel& model, const OptimiserConfig& config)
     : model_(model), config_(config) {
   validate(config_);
+  if (model_.max_thrust_n() - model_.min_thrust_n() <= 4.0 * config_.thrust_softening_n) {
+    throw std::invalid_argument("OptimiserConfig: thrust_softening_n too large for the propellers' range");
+  }
 }
 
 int TrajectoryOptimiser::variable_count(const Trajectory& x_ref) const {
@@ -166,79 +177,114 @@ int TrajectoryOptimiser::variable_count(const Trajectory& x_ref) const {
   return 2 * blocks;
 }
 
-Eigen::VectorXd TrajectoryOptimiser::warm_start(const Trajectory& x_ref, const core::HullState& x0) const {
-  const OptimiserConfig& c = config_;
-  const int n = variable_count(x_ref);
-  Eigen::VectorXd t(n);
-  const int k = c.control_block_steps;
-  const double dt = x_ref[1].t_s - x_ref[0].t_s;
-  const double m11 = model_.params().mass_matrix(0, 0);
-  const double m33 = model_.params().mass_matrix(2, 2);
-  core::HullState x = x0;
-  for (int b = 0; b < n / 2; ++b) {
-    const std::size_t i0 = static_cast<std::size_t>(b * k);
-    const TrajectoryPoint& p = x_ref[i0];
-    const double ex = p.x_m - x[0];
-    const double ey = p.y_m - x[1];
-    const double along = std::cos(x[2]) * ex + std::sin(x[2]) * ey;
-    const double cross = -std::sin(p.psi_rad) * ex + std::cos(p.psi_rad) * ey;
-    const double u_cmd = p.u_mps + c.warm_start_along_gain_1ps * along;
-    const double psi_cmd = p.psi_rad + std::atan(c.warm_start_cross_gain_1pm * cross);
-    core::HullControl tau(p.tau_u_n + m11 * c.warm_start_surge_gain_1ps * (u_cmd - x[3]),
-                          p.tau_r_nm + m33 * (c.warm_start_heading_gain_1ps2 * (psi_cmd - x[2]) +
-                                              c.warm_start_yaw_rate_gain_1ps * (p.r_radps - x[5])));
-    const core::PropellerThrusts pt = model_.thrusts_from_tau(tau);
-    t[2 * b] = std::clamp(pt.port_n, model_.min_thrust_n(), model_.max_thrust_n());
-    t[2 * b + 1] = std::clamp(pt.starboard_n, model_.min_thrust_n(), model_.max_thrust_n());
-    const core::HullControl applied = model_.tau_from_thrusts({t[2 * b], t[2 * b + 1]});
-    for (std::size_t i = i0; i < std::min(i0 + static_cast<std::size_t>(k), x_ref.size() - 1); ++i) {
-      x = model_.step(x, applied, dt);
-    }
+double TrajectoryOptimiser::soft_clip(double t, double& slope) const {
+  // Identity inside [lo + w, hi - w], constant outside [lo - w, hi + w],
+  // quadratic blends between: C1, never outside [lo, hi].
+  const double w = config_.thrust_softening_n;
+  const double hi = model_.max_thrust_n();
+  const double lo = model_.min_thrust_n();
+  if (t >= hi + w) {
+    slope = 0.0;
+    return hi;
   }
+  if (t > hi - w) {
+    const double d = hi + w - t;
+    slope = d / (2.0 * w);
+    return hi - d * d / (4.0 * w);
+  }
+  if (t <= lo - w) {
+    slope = 0.0;
+    return lo;
+  }
+  if (t < lo + w) {
+    const double d = t - lo + w;
+    slope = d / (2.0 * w);
+    return lo + d * d / (4.0 * w);
+  }
+  slope = 1.0;
   return t;
 }
 
-void TrajectoryOptimiser::evaluate(const Trajectory& x_ref, const core::HullState& x0,
-                                   const core::DistanceField* field, double inflation_radius_m,
-                                   const double* thrusts, double* gradient, const TermWeights& w,
-                                   Evaluation& out) {
+void TrajectoryOptimiser::prepare(const Trajectory& x_ref, const core::HullState& x0) {
   const OptimiserConfig& c = config_;
-  const std::size_t steps = x_ref.size() - 1;
-  const int k = c.control_block_steps;
-  const int n = variable_count(x_ref);
-  const double dt = x_ref[1].t_s - x_ref[0].t_s;
-  const double lever = model_.params().lever_arm_m;
-  // Forward rollout, reused while the thrusts (and the problem) stay the same.
-  const bool need_jacobians = gradient != nullptr;
-  const bool cached = cache_valid_ && (cache_has_jacobians_ || !need_jacobians) &&
-                      cached_thrusts_.size() == static_cast<std::size_t>(n) &&
-                      std::equal(cached_thrusts_.begin(), cached_thrusts_.end(), thrusts);
-  if (!cached) {
-    states_.resize(steps + 1);
-    taus_.resize(steps);
-    a_.resize(steps);
-    b_.resize(steps);
-    for (std::size_t i = 0; i < steps; ++i) {
-      const std::size_t blk = i / static_cast<std::size_t>(k);
-      taus_[i] = model_.tau_from_thrusts({thrusts[2 * blk], thrusts[2 * blk + 1]});
-    }
-    states_[0] = x0;
-    const Eigen::Vector2d no_current = Eigen::Vector2d::Zero();
-    for (std::size_t i = 0; i < steps; ++i) {
-      if (need_jacobians) {
-        states_[i + 1] = model_.step_with_jacobians(states_[i], taus_[i], dt, no_current, a_[i], b_[i]);
-      } else {
-        states_[i + 1] = model_.step(states_[i], taus_[i], dt);
-      }
-    }
-    cached_thrusts_.assign(thrusts, thrusts + n);
-    cache_valid_ = true;
-    cache_has_jacobians_ = need_jacobians;
+  steps_ = x_ref.size() - 1;
+  dt_ = x_ref[1].t_s - x_ref[0].t_s;
+  x_ref_.resize(steps_ + 1);
+  thrust_ref_.resize(steps_);
+  gain_.resize(steps_);
+  states_.resize(steps_ + 1);
+  taus_.resize(steps_);
+  clip_slope_.resize(steps_);
+  a_.resize(steps_);
+  b_.resize(steps_);
+  for (std::size_t i = 0; i <= steps_; ++i) {
+    x_ref_[i] = state_of(x_ref[i]);
+    if (i > 0) x_ref_[i][2] = x_ref_[i - 1][2] + wrap_angle(x_ref_[i][2] - x_ref_[i - 1][2]);
   }
-  tau_gradient_.resize(steps);
+  x0_ = x0;
+  x0_[2] = x_ref_[0][2] + wrap_angle(x0[2] - x_ref_[0][2]);
+  psi_shift_ = x0_[2] - x0[2];
 
+  const double m11 = model_.params().mass_matrix(0, 0);
+  const double m33 = model_.params().mass_matrix(2, 2);
+  const double l = model_.params().lever_arm_m;
+  Eigen::Matrix2d to_thrusts;  // (tau_u, tau_r) -> (port, starboard)
+  to_thrusts << 0.5, 0.5 / l, 0.5, -0.5 / l;
+  for (std::size_t i = 0; i < steps_; ++i) {
+    const core::PropellerThrusts t = model_.thrusts_from_tau({x_ref[i].tau_u_n, x_ref[i].tau_r_nm});
+    thrust_ref_[i] = Thrusts(t.port_n, t.starboard_n);
+    const double cs = std::cos(x_ref_[i][2]);
+    const double sn = std::sin(x_ref_[i][2]);
+    Eigen::Matrix<double, 2, 6> k = Eigen::Matrix<double, 2, 6>::Zero();
+    const double ku = m11 * c.feedback_surge_gain_1ps;
+    k(0, 0) = ku * c.feedback_along_gain_1ps * cs;
+    k(0, 1) = ku * c.feedback_along_gain_1ps * sn;
+    k(0, 3) = ku;
+    const double kh = m33 * c.feedback_heading_gain_1ps2;
+    k(1, 0) = -kh * c.feedback_cross_gain_radpm * sn;
+    k(1, 1) = kh * c.feedback_cross_gain_radpm * cs;
+    k(1, 2) = kh;
+    k(1, 5) = m33 * c.feedback_yaw_rate_gain_1ps;
+    gain_[i] = to_thrusts * k;
+  }
+  // The warm start's seed cost normalises the objective.
+  normaliser_ = 1.0;
+  const std::vector<double> zero(static_cast<std::size_t>(variable_count(x_ref)), 0.0);
+  Evaluation e;
+  evaluate(nullptr, 0.0, zero.data(), nullptr, TermWeights{}, e);
+  normaliser_ = std::isfinite(e.seed_cost) && e.seed_cost > 1e-9 ? e.seed_cost : 1.0;
+}
+
+void TrajectoryOptimiser::evaluate(const core::DistanceField* field, double inflation_radius_m, const double* p,
+                                   double* gradient, const TermWeights& w, Evaluation& out) {
+  const OptimiserConfig& c = config_;
+  const std::size_t steps = steps_;
+  const auto k = static_cast<std::size_t>(c.control_block_steps);
+  const double l = model_.params().lever_arm_m;
+  const bool need_jacobians = gradient != nullptr;
+  const Eigen::Vector2d no_current = Eigen::Vector2d::Zero();
+
+  // Forward rollout with the tracking feedback closed.
+  states_[0] = x0_;
+  for (std::size_t i = 0; i < steps; ++i) {
+    const std::size_t blk = i / k;
+    const Thrusts raw = thrust_ref_[i] + Thrusts(p[2 * blk], p[2 * blk + 1]) + gain_[i] * (x_ref_[i] - states_[i]);
+    double s0 = 0.0;
+    double s1 = 0.0;
+    const double tp = soft_clip(raw[0], s0);
+    const double ts = soft_clip(raw[1], s1);
+    clip_slope_[i] = Thrusts(s0, s1);
+    taus_[i] = core::HullControl(tp + ts, (tp - ts) * l);
+    if (need_jacobians) {
+      states_[i + 1] = model_.step_with_jacobians(states_[i], taus_[i], dt_, no_current, a_[i], b_[i]);
+    } else {
+      states_[i + 1] = model_.step(states_[i], taus_[i], dt_);
+    }
+  }
+
+  const double seed_scale = w.seed / normaliser_;
   const double clear_target = inflation_radius_m + c.clearance_buffer_m;
-  const core::HullState x_final = state_of(x_ref.back());
+  const core::HullState& x_final = x_ref_.back();
   const double pos_tol = c.terminal_position_tolerance_m * (1.0 - c.terminal_buffer);
   const double spd_tol = c.terminal_speed_tolerance_mps * (1.0 - c.terminal_buffer);
   const double u_hi = c.max_surge_speed_mps - c.speed_buffer;
@@ -250,12 +296,12 @@ void TrajectoryOptimiser::evaluate(const Trajectory& x_ref, const core::HullStat
   double g_speed = 0.0;
   double g_term = 0.0;
   double violation = 0.0;
-  // dl/dX_i of the weighted sum of the terms at sample i.
+  // The terms at sample i and dl/dX_i of their weighted sum.
   const auto stage = [&](std::size_t i, core::HullState& dl) {
     const core::HullState& x = states_[i];
-    const core::HullState e = x - state_of(x_ref[i]);
+    const core::HullState e = x - x_ref_[i];
     seed += 0.5 * e.dot(c.w_state.cwiseProduct(e));
-    dl = w.seed * c.w_state.cwiseProduct(e);
+    dl = seed_scale * c.w_state.cwiseProduct(e);
     if (i == 0) return;  // the initial state is given: no constraint on it
     double dv = 0.0;
     if (field != nullptr) {
@@ -304,52 +350,50 @@ void TrajectoryOptimiser::evaluate(const Trajectory& x_ref, const core::HullStat
     }
   }
 
-  // Reverse pass: lambda_i = dl_i/dX_i + A_i^T lambda_{i+1}; dJ/dtau_i = dl/dtau_i + B_i^T lambda_{i+1}.
+  // Reverse pass. With mu_i the adjoint of the thrust before the clip:
+  //   mu_tau_i = dl/dtau_i + B_i^T lambda_{i+1},
+  //   mu_i     = slope_i .* (allocation^T mu_tau_i),
+  //   lambda_i = dl/dX_i + A_i^T lambda_{i+1} - G_i^T mu_i,
+  //   dJ/dp_b  = sum over the block's samples of mu_i.
+  if (gradient != nullptr) std::fill(gradient, gradient + 2 * ((steps + k - 1) / k), 0.0);
   core::HullState lambda = core::HullState::Zero();
   core::HullState dl;
   for (std::size_t i = steps + 1; i-- > 0;) {
     stage(i, dl);
     if (gradient == nullptr) continue;
     if (i < steps) {
-      core::HullControl g = b_[i].transpose() * lambda;
-      if (w.seed != 0.0) {
-        core::HullControl gs = c.w_tau.cwiseProduct(taus_[i]);
-        if (i > 0) gs += c.w_tau_rate.cwiseProduct(taus_[i] - taus_[i - 1]);
-        if (i + 1 < steps) gs -= c.w_tau_rate.cwiseProduct(taus_[i + 1] - taus_[i]);
-        g += w.seed * gs;
-      }
-      tau_gradient_[i] = g;
-      lambda = dl + a_[i].transpose() * lambda;
+      core::HullControl mu_tau = b_[i].transpose() * lambda;
+      core::HullControl gs = c.w_tau.cwiseProduct(taus_[i]);
+      if (i > 0) gs += c.w_tau_rate.cwiseProduct(taus_[i] - taus_[i - 1]);
+      if (i + 1 < steps) gs -= c.w_tau_rate.cwiseProduct(taus_[i + 1] - taus_[i]);
+      mu_tau += seed_scale * gs;
+      // tau_u = Tp + Ts, tau_r = (Tp - Ts) l.
+      const Thrusts mu(clip_slope_[i][0] * (mu_tau[0] + l * mu_tau[1]),
+                       clip_slope_[i][1] * (mu_tau[0] - l * mu_tau[1]));
+      const std::size_t blk = i / k;
+      gradient[2 * blk] += mu[0];
+      gradient[2 * blk + 1] += mu[1];
+      lambda = dl + a_[i].transpose() * lambda - gain_[i].transpose() * mu;
     } else {
       lambda = dl;
-    }
-  }
-  if (gradient != nullptr) {
-    std::fill(gradient, gradient + n, 0.0);
-    // tau_u = Tp + Ts, tau_r = (Tp - Ts) l.
-    for (std::size_t i = 0; i < steps; ++i) {
-      const std::size_t blk = i / static_cast<std::size_t>(k);
-      gradient[2 * blk] += tau_gradient_[i][0] + lever * tau_gradient_[i][1];
-      gradient[2 * blk + 1] += tau_gradient_[i][0] - lever * tau_gradient_[i][1];
     }
   }
   out.seed_cost = seed;
   out.clearance = g_clear;
   out.speed = g_speed;
   out.terminal = g_term;
-  out.value = w.seed * seed + w.clearance * g_clear + w.speed * g_speed + w.terminal * g_term;
+  out.value = seed_scale * seed + w.clearance * g_clear + w.speed * g_speed + w.terminal * g_term;
   out.violation = violation;
   out.feasible = violation <= 0.0 && std::isfinite(seed);
 }
 
 double TrajectoryOptimiser::objective(const Trajectory& x_ref, const core::HullState& x0,
                                       const core::DistanceField* field, double inflation_radius_m,
-                                      const Eigen::VectorXd& thrusts, Eigen::VectorXd* gradient,
-                                      double penalty_scale) {
-  if (gradient != nullptr) gradient->resize(thrusts.size());
+                                      const Eigen::VectorXd& p, Eigen::VectorXd* gradient, double penalty_scale) {
+  prepare(x_ref, x0);
+  if (gradient != nullptr) gradient->resize(p.size());
   Evaluation e;
-  cache_valid_ = false;  // another problem than the cached one, maybe
-  evaluate(x_ref, x0, field, inflation_radius_m, thrusts.data(), gradient != nullptr ? gradient->data() : nullptr,
+  evaluate(field, inflation_radius_m, p.data(), gradient != nullptr ? gradient->data() : nullptr,
            penalty_weights(penalty_scale), e);
   return e.value;
 }
@@ -362,39 +406,41 @@ TrajectoryOptimiser::TermWeights TrajectoryOptimiser::penalty_weights(double pen
   return w;
 }
 
-Trajectory TrajectoryOptimiser::rollout(const Trajectory& x_ref, const core::HullState& x0,
-                                        const Eigen::VectorXd& thrusts) const {
-  const std::size_t steps = x_ref.size() - 1;
-  const int k = config_.control_block_steps;
-  const double dt = x_ref[1].t_s - x_ref[0].t_s;
+Trajectory TrajectoryOptimiser::trajectory_of_rollout(const Trajectory& x_ref) const {
   Trajectory out(x_ref.size());
-  core::HullState x = x0;
   double s = x_ref.front().s_m;
-  for (std::size_t i = 0; i <= steps; ++i) {
-    const std::size_t blk = std::min(i, steps - 1) / static_cast<std::size_t>(k);
-    const core::HullControl tau = model_.tau_from_thrusts({thrusts[2 * blk], thrusts[2 * blk + 1]});
-    TrajectoryPoint& p = out[i];
-    if (i > 0) s += std::hypot(x[0] - out[i - 1].x_m, x[1] - out[i - 1].y_m);
-    p.t_s = x_ref[i].t_s;
-    p.s_m = s;
-    p.x_m = x[0];
-    p.y_m = x[1];
-    p.psi_rad = x[2];
-    p.u_mps = x[3];
-    p.v_mps = x[4];
-    p.r_radps = x[5];
-    p.tau_u_n = tau[0];
-    p.tau_r_nm = tau[1];
-    if (i < steps) x = model_.step(x, tau, dt);
+  for (std::size_t i = 0; i <= steps_; ++i) {
+    const core::HullState& x = states_[i];
+    const core::HullControl& tau = taus_[std::min(i, steps_ - 1)];
+    TrajectoryPoint& q = out[i];
+    if (i > 0) s += std::hypot(x[0] - states_[i - 1][0], x[1] - states_[i - 1][1]);
+    q.t_s = x_ref[i].t_s;
+    q.s_m = s;
+    q.x_m = x[0];
+    q.y_m = x[1];
+    q.psi_rad = x[2] - psi_shift_;
+    q.u_mps = x[3];
+    q.v_mps = x[4];
+    q.r_radps = x[5];
+    q.tau_u_n = tau[0];
+    q.tau_r_nm = tau[1];
   }
   return out;
+}
+
+Trajectory TrajectoryOptimiser::rollout(const Trajectory& x_ref, const core::HullState& x0, const Eigen::VectorXd& p) {
+  prepare(x_ref, x0);
+  Evaluation e;
+  evaluate(nullptr, 0.0, p.data(), nullptr, TermWeights{}, e);
+  return trajectory_of_rollout(x_ref);
 }
 
 double TrajectoryOptimiser::seed_cost(const Trajectory& t, const Trajectory& x_ref) const {
   const OptimiserConfig& c = config_;
   double j = 0.0;
   for (std::size_t i = 0; i < t.size(); ++i) {
-    const core::HullState e = state_of(t[i]) - state_of(x_ref[i]);
+    core::HullState e = state_of(t[i]) - state_of(x_ref[i]);
+    e[2] = wrap_angle(e[2]);
     j += 0.5 * e.dot(c.w_state.cwiseProduct(e));
     if (i + 1 < t.size()) {
       const core::HullControl tau(t[i].tau_u_n, t[i].tau_r_nm);
@@ -416,20 +462,19 @@ FeasibilityReport TrajectoryOptimiser::check(const Trajectory& t, const Trajecto
   if (t.size() != x_ref.size() || t.size() < 2) return r;
   const double dt = x_ref[1].t_s - x_ref[0].t_s;
   core::HullState x = x0;
-  bool ok = true;
   for (std::size_t i = 0; i < t.size(); ++i) {
-    const TrajectoryPoint& p = t[i];
-    r.max_resimulation_error_m = std::max(r.max_resimulation_error_m, std::hypot(p.x_m - x[0], p.y_m - x[1]));
-    const core::HullControl tau(p.tau_u_n, p.tau_r_nm);
+    const TrajectoryPoint& q = t[i];
+    r.max_resimulation_error_m = std::max(r.max_resimulation_error_m, std::hypot(q.x_m - x[0], q.y_m - x[1]));
+    const core::HullControl tau(q.tau_u_n, q.tau_r_nm);
     const core::PropellerThrusts th = model_.thrusts_from_tau(tau);
     for (double v : {th.port_n, th.starboard_n}) {
-      r.max_thrust_violation_n = std::max(
-          {r.max_thrust_violation_n, v - model_.max_thrust_n(), model_.min_thrust_n() - v});
+      r.max_thrust_violation_n =
+          std::max({r.max_thrust_violation_n, v - model_.max_thrust_n(), model_.min_thrust_n() - v});
     }
     if (i > 0) {
-      r.max_speed_violation = std::max({r.max_speed_violation, p.u_mps - c.max_surge_speed_mps,
-                                        c.min_surge_speed_mps - p.u_mps, std::abs(p.r_radps) - c.max_yaw_rate_radps});
-      if (field != nullptr) r.min_clearance_m = std::min(r.min_clearance_m, field->distance(p.x_m, p.y_m));
+      r.max_speed_violation = std::max({r.max_speed_violation, q.u_mps - c.max_surge_speed_mps,
+                                        c.min_surge_speed_mps - q.u_mps, std::abs(q.r_radps) - c.max_yaw_rate_radps});
+      if (field != nullptr) r.min_clearance_m = std::min(r.min_clearance_m, field->distance(q.x_m, q.y_m));
     }
     if (i + 1 < t.size()) x = model_.step(x, tau, dt);
   }
@@ -437,11 +482,10 @@ FeasibilityReport TrajectoryOptimiser::check(const Trajectory& t, const Trajecto
   const TrajectoryPoint& f = x_ref.back();
   r.terminal_position_error_m = std::hypot(e.x_m - f.x_m, e.y_m - f.y_m);
   r.terminal_speed_error_mps = std::max(std::abs(e.u_mps - f.u_mps), std::abs(e.v_mps - f.v_mps));
-  ok = r.max_resimulation_error_m <= c.max_resimulation_error_m && r.max_thrust_violation_n <= kThrustSlackN &&
-       r.max_speed_violation <= 0.0 && (field == nullptr || r.min_clearance_m >= inflation_radius_m) &&
-       r.terminal_position_error_m <= c.terminal_position_tolerance_m &&
-       r.terminal_speed_error_mps <= c.terminal_speed_tolerance_mps;
-  r.feasible = ok;
+  r.feasible = r.max_resimulation_error_m <= c.max_resimulation_error_m && r.max_thrust_violation_n <= kThrustSlackN &&
+               r.max_speed_violation <= 0.0 && (field == nullptr || r.min_clearance_m >= inflation_radius_m) &&
+               r.terminal_position_error_m <= c.terminal_position_tolerance_m &&
+               r.terminal_speed_error_mps <= c.terminal_speed_tolerance_mps;
   return r;
 }
 
@@ -449,11 +493,9 @@ FeasibilityReport TrajectoryOptimiser::check(const Trajectory& t, const Trajecto
 
 struct TrajectoryOptimiser::Problem {
   TrajectoryOptimiser* self = nullptr;
-  const Trajectory* x_ref = nullptr;
-  const core::HullState* x0 = nullptr;
   const core::DistanceField* field = nullptr;
   double inflation = 0.0;
-  TermWeights objective_weights;
+  TermWeights weights;
   bool finite_difference = false;
   int evaluations = 0;
   // The cheapest feasible point seen, and the least infeasible one.
@@ -462,36 +504,6 @@ struct TrajectoryOptimiser::Problem {
   Eigen::VectorXd least_violation;
   double least_violation_value = kInf;
   std::vector<double> work;
-
-  // One aggregated constraint of the constrained form: term - bound <= 0.
-  struct Constraint {
-    Problem* problem = nullptr;
-    TermWeights weights;
-    double bound = 0.0;
-  };
-  Constraint constraints[3];
-
-  double value(unsigned n, const double* x, double* grad, const TermWeights& w, bool record_it) {
-    Evaluation e;
-    self->evaluate(*x_ref, *x0, field, inflation, x, grad != nullptr && !finite_difference ? grad : nullptr, w, e);
-    if (record_it) record(n, x, e);
-    const double f = e.value;
-    if (grad != nullptr && finite_difference) {
-      work.assign(x, x + n);
-      const double h = self->config_.finite_difference_step_n;
-      for (unsigned j = 0; j < n; ++j) {
-        Evaluation ep;
-        Evaluation em;
-        work[j] = x[j] + h;
-        self->evaluate(*x_ref, *x0, field, inflation, work.data(), nullptr, w, ep);
-        work[j] = x[j] - h;
-        self->evaluate(*x_ref, *x0, field, inflation, work.data(), nullptr, w, em);
-        work[j] = x[j];
-        grad[j] = (ep.value - em.value) / (2.0 * h);
-      }
-    }
-    return std::isfinite(f) ? f : std::numeric_limits<double>::max();
-  }
 
   void record(unsigned n, const double* x, const Evaluation& e) {
     if (e.feasible && e.seed_cost < best_feasible_cost) {
@@ -508,11 +520,25 @@ struct TrajectoryOptimiser::Problem {
   static double objective(unsigned n, const double* x, double* grad, void* data) {
     Problem* p = static_cast<Problem*>(data);
     ++p->evaluations;
-    return p->value(n, x, grad, p->objective_weights, true);
-  }
-  static double constraint(unsigned n, const double* x, double* grad, void* data) {
-    Constraint* c = static_cast<Constraint*>(data);
-    return c->problem->value(n, x, grad, c->weights, false) - c->bound;
+    Evaluation e;
+    p->self->evaluate(p->field, p->inflation, x, grad != nullptr && !p->finite_difference ? grad : nullptr,
+                      p->weights, e);
+    p->record(n, x, e);
+    if (grad != nullptr && p->finite_difference) {
+      p->work.assign(x, x + n);
+      const double h = p->self->config_.finite_difference_step_n;
+      for (unsigned j = 0; j < n; ++j) {
+        Evaluation ep;
+        Evaluation em;
+        p->work[j] = x[j] + h;
+        p->self->evaluate(p->field, p->inflation, p->work.data(), nullptr, p->weights, ep);
+        p->work[j] = x[j] - h;
+        p->self->evaluate(p->field, p->inflation, p->work.data(), nullptr, p->weights, em);
+        p->work[j] = x[j];
+        grad[j] = (ep.value - em.value) / (2.0 * h);
+      }
+    }
+    return std::isfinite(e.value) ? e.value : std::numeric_limits<double>::max();
   }
 };
 
@@ -530,9 +556,10 @@ OptimiserResult TrajectoryOptimiser::optimise(const Trajectory& x_ref, const cor
     result.reason = "non-positive dt, or a non-finite initial state or inflation radius";
     return result;
   }
-  for (std::size_t i = 1; i < x_ref.size(); ++i) {
-    const double dti = x_ref[i].t_s - x_ref[i - 1].t_s;
-    if (std::abs(dti - dt) > kDtTolerance || !state_of(x_ref[i]).allFinite()) {
+  for (std::size_t i = 0; i < x_ref.size(); ++i) {
+    const double dti = i > 0 ? x_ref[i].t_s - x_ref[i - 1].t_s : dt;
+    if (std::abs(dti - dt) > kDtTolerance || !state_of(x_ref[i]).allFinite() || !std::isfinite(x_ref[i].tau_u_n) ||
+        !std::isfinite(x_ref[i].tau_r_nm)) {
       result.reason = "X_ref is not uniformly sampled or holds non-finite numbers (sample " + std::to_string(i) + ")";
       return result;
     }
@@ -540,58 +567,41 @@ OptimiserResult TrajectoryOptimiser::optimise(const Trajectory& x_ref, const cor
 
   const OptimiserConfig& c = config_;
   const int n = variable_count(x_ref);
+  prepare(x_ref, x0);
+  result.cost_reference = normaliser_;
   Problem problem;
   problem.self = this;
-  problem.x_ref = &x_ref;
-  problem.x0 = &x0;
   problem.field = field;
   problem.inflation = inflation_radius_m;
-  problem.finite_difference = c.algorithm == OptimiserAlgorithm::kLbfgsFiniteDifference ||
-                              c.algorithm == OptimiserAlgorithm::kMmaFiniteDifference;
-  const bool constrained =
-      c.algorithm == OptimiserAlgorithm::kMma || c.algorithm == OptimiserAlgorithm::kMmaFiniteDifference;
-  cache_valid_ = false;
-  // Constrained form: each aggregated term (a sum of squared hinges of the
-  // tightened constraints) at most (buffer / 2)^2, so that every single
-  // constraint holds with half its buffer to spare.
-  for (int j = 0; j < 3; ++j) problem.constraints[j].problem = &problem;
-  problem.constraints[0].weights = TermWeights{0.0, 1.0, 0.0, 0.0};
-  problem.constraints[0].bound = 0.25 * c.clearance_buffer_m * c.clearance_buffer_m;
-  problem.constraints[1].weights = TermWeights{0.0, 0.0, 1.0, 0.0};
-  problem.constraints[1].bound = 0.25 * c.speed_buffer * c.speed_buffer;
-  problem.constraints[2].weights = TermWeights{0.0, 0.0, 0.0, 1.0};
-  problem.constraints[2].bound = 0.25 * c.terminal_buffer * c.terminal_buffer;
-  Eigen::VectorXd x = warm_start(x_ref, x0);
-  const Trajectory warm = rollout(x_ref, x0, x);
-  result.cost_reference = seed_cost(warm, x_ref);
+  problem.finite_difference = c.algorithm == OptimiserAlgorithm::kLbfgsFiniteDifference;
+  Eigen::VectorXd p = Eigen::VectorXd::Zero(n);
   {
     Evaluation e;
-    evaluate(x_ref, x0, field, inflation_radius_m, x.data(), nullptr, TermWeights{}, e);
-    problem.record(static_cast<unsigned>(n), x.data(), e);
+    evaluate(field, inflation_radius_m, p.data(), nullptr, TermWeights{}, e);
+    problem.record(static_cast<unsigned>(n), p.data(), e);
   }
 
   nlopt_algorithm algorithm = NLOPT_LD_LBFGS;
   switch (c.algorithm) {
     case OptimiserAlgorithm::kLbfgs:
     case OptimiserAlgorithm::kLbfgsFiniteDifference: algorithm = NLOPT_LD_LBFGS; break;
-    case OptimiserAlgorithm::kMma:
-    case OptimiserAlgorithm::kMmaFiniteDifference: algorithm = NLOPT_LD_MMA; break;
     case OptimiserAlgorithm::kSubplex: algorithm = NLOPT_LN_SBPLX; break;
     case OptimiserAlgorithm::kBobyqa: algorithm = NLOPT_LN_BOBYQA; break;
   }
-  const std::vector<double> lower(static_cast<std::size_t>(n), model_.min_thrust_n());
-  const std::vector<double> upper(static_cast<std::size_t>(n), model_.max_thrust_n());
+  // The corrections never need to exceed the propellers' range.
+  const double range = model_.max_thrust_n() - model_.min_thrust_n();
+  const std::vector<double> lower(static_cast<std::size_t>(n), -range);
+  const std::vector<double> upper(static_cast<std::size_t>(n), range);
 
   nlopt_result last = NLOPT_SUCCESS;
   bool converged_feasible = false;
-  std::string nlopt_words;
   for (int round = 0; round < c.max_penalty_rounds; ++round) {
     const double remaining = c.max_time_s - seconds_since(t0);
     if (remaining <= 0.0) {
       last = NLOPT_MAXTIME_REACHED;
       break;
     }
-    problem.objective_weights = constrained ? TermWeights{} : penalty_weights(std::pow(c.penalty_growth, round));
+    problem.weights = penalty_weights(std::pow(c.penalty_growth, round));
     nlopt_opt opt = nlopt_create(algorithm, static_cast<unsigned>(n));
     if (opt == nullptr) {
       result.status = OptimiserStatus::kInvalidInput;
@@ -599,30 +609,26 @@ OptimiserResult TrajectoryOptimiser::optimise(const Trajectory& x_ref, const cor
       return result;
     }
     nlopt_set_min_objective(opt, &Problem::objective, &problem);
-    if (constrained) {
-      for (Problem::Constraint& con : problem.constraints) {
-        nlopt_add_inequality_constraint(opt, &Problem::constraint, &con, 0.0);
-      }
-    }
     nlopt_set_lower_bounds(opt, lower.data());
     nlopt_set_upper_bounds(opt, upper.data());
     nlopt_set_maxtime(opt, remaining);
     nlopt_set_maxeval(opt, c.max_evaluations);
     nlopt_set_ftol_rel(opt, c.relative_tolerance);
     if (algorithm == NLOPT_LD_LBFGS) nlopt_set_vector_storage(opt, static_cast<unsigned>(c.lbfgs_memory));
-    std::vector<double> xv(x.data(), x.data() + n);
+    if (algorithm != NLOPT_LD_LBFGS) nlopt_set_initial_step1(opt, 2.0);
+    std::vector<double> xv(p.data(), p.data() + n);
     double f = 0.0;
     last = nlopt_optimize(opt, xv.data(), &f);
     nlopt_destroy(opt);
     ++result.penalty_rounds;
     if (last < 0 && last != NLOPT_ROUNDOFF_LIMITED) break;  // failure: keep what was recorded
-    x = Eigen::Map<Eigen::VectorXd>(xv.data(), n);
+    p = Eigen::Map<Eigen::VectorXd>(xv.data(), n);
     Evaluation e;
-    evaluate(x_ref, x0, field, inflation_radius_m, x.data(), nullptr, TermWeights{}, e);
-    problem.record(static_cast<unsigned>(n), x.data(), e);
-    if (last == NLOPT_MAXTIME_REACHED || last == NLOPT_MAXEVAL_REACHED) break;
+    evaluate(field, inflation_radius_m, p.data(), nullptr, TermWeights{}, e);
+    problem.record(static_cast<unsigned>(n), p.data(), e);
+    if (last == NLOPT_MAXTIME_REACHED) break;
     if (e.feasible) {
-      converged_feasible = true;
+      converged_feasible = last != NLOPT_MAXEVAL_REACHED;
       break;
     }
   }
@@ -633,7 +639,11 @@ OptimiserResult TrajectoryOptimiser::optimise(const Trajectory& x_ref, const cor
 
   const bool have_feasible = std::isfinite(problem.best_feasible_cost);
   const Eigen::VectorXd& chosen = have_feasible ? problem.best_feasible : problem.least_violation;
-  result.trajectory = rollout(x_ref, x0, chosen);
+  {
+    Evaluation e;
+    evaluate(field, inflation_radius_m, chosen.data(), nullptr, TermWeights{}, e);
+  }
+  result.trajectory = trajectory_of_rollout(x_ref);
   result.cost_optimised = seed_cost(result.trajectory, x_ref);
   result.feasibility = check(result.trajectory, x_ref, x0, field, inflation_radius_m);
   result.solve_time_s = seconds_since(t0);

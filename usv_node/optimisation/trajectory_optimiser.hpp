@@ -9,22 +9,36 @@
 //        per-propeller thrust bounds, surge speed and yaw rate bounds,
 //        distance field >= inflation radius at every sample.
 //
-// Formulation (single shooting): the decision variables are the two
-// propeller thrusts of every control block (one block = control_block_steps
-// samples, the control held over the block), so the thrust bounds are box
-// bounds and the sway force is zero by construction; tau = allocation(T).
-// States come from rolling OtterModel::step out from X_0, so re-simulating
-// the returned controls reproduces the returned states exactly. Cost and
-// gradient come from one forward rollout and one reverse (adjoint) pass
-// through the exact RK4 Jacobians (step_with_jacobians); no finite
-// differences. The constraints other than the thrust boxes enter as
-// squared-hinge penalties on slightly tightened constraints (a buffer), with
-// continuation (weights x penalty_growth) while the solution violates the
-// true constraints; every evaluation is checked against the true constraints
-// and the cheapest feasible one is kept, so a time-out still returns the best
-// feasible trajectory found. Solver: NLopt L-BFGS (NLOPT_LD_LBFGS), whose
-// cost per iteration is linear in the number of variables (SLSQP's is
-// cubic: 1300 variables for the 50 m crossing).
+// Formulation: feedback-stabilised single shooting. The states come from
+// rolling OtterModel::step out from X_0, so re-simulating the returned
+// controls reproduces the returned states exactly (same arithmetic). The
+// control applied at sample i is
+//
+//   T_i = softclip( T_i^ref + p_b(i) + G_i (X_i^ref - X_i) )
+//
+// per propeller: X_ref's own thrusts, plus the decision variables p (a
+// thrust correction per propeller, held over a block of control_block_steps
+// samples), plus a fixed tracking feedback G_i (surge speed and along-track
+// position on the surge force, heading, cross-track and yaw rate on the yaw
+// moment, in X_ref's frame), clipped smoothly into the propellers' range, so
+// the thrust bounds hold by construction and the sway force is zero. The
+// feedback makes the rollout follow X_ref, so the sensitivity of late states
+// to early controls decays and the problem is well conditioned; p = 0 is the
+// warm start (X_ref's controls with the tracking loop closed). The feedback
+// is part of the parameterisation only: the result is a plain sequence of
+// controls and states.
+//
+// Cost and exact gradient come from one forward rollout and one reverse
+// (adjoint) pass through the RK4 Jacobians (step_with_jacobians) and the
+// feedback; no finite differences. The solver minimises the seed's cost
+// divided by that of the warm start (the same minimiser, values near 1)
+// plus squared-hinge penalties on the clearance, speed and goal constraints
+// tightened by a buffer, with continuation (weights x penalty_growth) while
+// the result violates the true constraints. Every evaluation is checked
+// against the true constraints and the cheapest feasible one is kept, so a
+// time-out still returns the best feasible trajectory found. Solver: NLopt
+// L-BFGS (NLOPT_LD_LBFGS), whose cost per iteration is linear in the number
+// of variables.
 #pragma once
 
 #include <Eigen/Core>
@@ -46,7 +60,7 @@ namespace tandem::usv {
 // gradient; the others are the ablation baselines: kLbfgsFiniteDifference
 // is the same solver with central finite-difference gradients, kSubplex and
 // kBobyqa are derivative-free.
-enum class OptimiserAlgorithm { kMma, kLbfgs, kMmaFiniteDifference, kLbfgsFiniteDifference, kSubplex, kBobyqa };
+enum class OptimiserAlgorithm { kLbfgs, kLbfgsFiniteDifference, kSubplex, kBobyqa };
 const char* to_string(OptimiserAlgorithm algorithm);
 
 struct OptimiserConfig {
@@ -55,8 +69,20 @@ struct OptimiserConfig {
   Eigen::Matrix<double, 6, 1> w_state = (Eigen::Matrix<double, 6, 1>() << 50, 50, 20, 15, 15, 15).finished();
   Eigen::Vector2d w_tau = Eigen::Vector2d(5.0, 5.0);
   Eigen::Vector2d w_tau_rate = Eigen::Vector2d(3.0, 3.0);
-  // Controls are held over this many samples (1: one control per dt).
-  int control_block_steps = 1;
+  // Thrust corrections are held over this many samples (1: one per dt).
+  int control_block_steps = 4;
+
+  // The rollout's tracking feedback (see above), in X_ref's frame: surge
+  // force M11 * surge_gain * (u_ref - u + along_gain * along-track error);
+  // yaw moment M33 * (heading_gain * (psi_ref - psi + cross_gain *
+  // cross-track error) + yaw_rate_gain * (r_ref - r)).
+  double feedback_along_gain_1ps = 0.5;
+  double feedback_surge_gain_1ps = 2.0;
+  double feedback_cross_gain_radpm = 0.5;
+  double feedback_heading_gain_1ps2 = 4.0;
+  double feedback_yaw_rate_gain_1ps = 4.0;
+  // Half width of the soft clip's rounded corner at each thrust bound (N).
+  double thrust_softening_n = 2.0;
 
   // Bounds on the states (the thrust bounds are the model's).
   double max_surge_speed_mps = 2.5;
@@ -67,12 +93,12 @@ struct OptimiserConfig {
   double terminal_position_tolerance_m = 0.25;
   double terminal_speed_tolerance_mps = 0.1;
 
-  // Penalties: weight * max(0, violation of the constraint tightened by its
-  // buffer)^2, weights multiplied by penalty_growth per round while the
-  // result violates the true constraints.
+  // Penalties on the normalised cost: weight * max(0, violation of the
+  // constraint tightened by its buffer)^2, weights multiplied by
+  // penalty_growth per round while the result violates the true constraints.
   double clearance_penalty_weight = 1e4;    // per m^2
   double clearance_buffer_m = 0.05;
-  double terminal_penalty_weight = 1e4;     // per m^2 (and per (m/s)^2)
+  double terminal_penalty_weight = 1e2;     // per (error / tolerance)^2
   double terminal_buffer = 0.5;             // fraction of the tolerances kept as buffer
   double speed_penalty_weight = 1e4;        // per (m/s)^2 and (rad/s)^2
   double speed_buffer = 0.02;               // m/s and rad/s
@@ -80,22 +106,12 @@ struct OptimiserConfig {
   int max_penalty_rounds = 3;
 
   // Solver.
-  OptimiserAlgorithm algorithm = OptimiserAlgorithm::kMma;
-  double max_time_s = 0.5;        // all rounds together
-  int max_evaluations = 2000;     // per round
-  double relative_tolerance = 1e-6;  // on the cost (ftol_rel)
+  OptimiserAlgorithm algorithm = OptimiserAlgorithm::kLbfgs;
+  double max_time_s = 0.2;        // all rounds together
+  int max_evaluations = 400;      // per round
+  double relative_tolerance = 1e-5;  // on the cost (ftol_rel)
   int lbfgs_memory = 10;
   double finite_difference_step_n = 1e-3;  // kLbfgsFiniteDifference only
-  // Warm-start tracking feedback (0 gains: X_ref's controls open loop):
-  // surge speed command u_ref + along_gain * along-track error, surge force
-  // M11 * surge_gain * (speed error); heading command psi_ref +
-  // atan(cross_gain * cross-track error), yaw moment M33 * (heading_gain *
-  // heading error + yaw_rate_gain * (r_ref - r)).
-  double warm_start_along_gain_1ps = 0.5;
-  double warm_start_surge_gain_1ps = 2.0;
-  double warm_start_cross_gain_1pm = 0.5;
-  double warm_start_heading_gain_1ps2 = 4.0;
-  double warm_start_yaw_rate_gain_1ps = 4.0;
   // Maximal re-simulation error accepted by the feasibility check.
   double max_resimulation_error_m = 0.01;
 };
@@ -130,7 +146,7 @@ struct OptimiserResult {
   OptimiserStatus status = OptimiserStatus::kInvalidInput;
   std::string reason;        // always set
   Trajectory trajectory;     // states and reference controls, every dt
-  double cost_reference = 0.0;  // the seed's cost of the warm start (X_ref's controls rolled out)
+  double cost_reference = 0.0;  // the seed's cost of the warm start (X_ref's controls, tracking loop closed)
   double cost_optimised = 0.0;  // the seed's cost of `trajectory`
   FeasibilityReport feasibility;
   double solve_time_s = 0.0;
@@ -149,20 +165,17 @@ class TrajectoryOptimiser {
   OptimiserResult optimise(const Trajectory& x_ref, const core::HullState& x0, const core::DistanceField* field,
                            double inflation_radius_m);
 
-  // --- exposed for tests -------------------------------------------------
+  // --- exposed for tests and benchmarks -----------------------------------
   // The number of decision variables for x_ref (2 per control block).
   int variable_count(const Trajectory& x_ref) const;
-  // The warm start: X_ref's controls (propeller thrusts, clamped to their
-  // bounds) plus a tracking feedback on the rolled-out state (gains below),
-  // so that the rollout follows X_ref instead of drifting open loop.
-  Eigen::VectorXd warm_start(const Trajectory& x_ref, const core::HullState& x0) const;
-  // The penalised objective at `thrusts` and (when non-null) its adjoint
-  // gradient, with the penalty weights multiplied by `penalty_scale`.
+  // The penalised, normalised objective at the thrust corrections `p` and
+  // (when non-null) its adjoint gradient, with the penalty weights
+  // multiplied by `penalty_scale`.
   double objective(const Trajectory& x_ref, const core::HullState& x0, const core::DistanceField* field,
-                   double inflation_radius_m, const Eigen::VectorXd& thrusts, Eigen::VectorXd* gradient,
+                   double inflation_radius_m, const Eigen::VectorXd& p, Eigen::VectorXd* gradient,
                    double penalty_scale = 1.0);
-  // The trajectory that `thrusts` produce (rolled out from x0).
-  Trajectory rollout(const Trajectory& x_ref, const core::HullState& x0, const Eigen::VectorXd& thrusts) const;
+  // The trajectory that the corrections `p` produce (rolled out from x0).
+  Trajectory rollout(const Trajectory& x_ref, const core::HullState& x0, const Eigen::VectorXd& p);
   // The seed's cost of a trajectory (its states and controls) against x_ref.
   double seed_cost(const Trajectory& trajectory, const Trajectory& x_ref) const;
   // Checks a trajectory: re-simulates its controls from x0, bounds, clearance, goal.
@@ -174,33 +187,45 @@ class TrajectoryOptimiser {
  private:
   struct Evaluation;  // one rollout's cost, constraint terms and feasibility
   struct Problem;     // the context NLopt's callbacks see
-  // The weights of the seed cost and of the three aggregated constraint terms.
   struct TermWeights {
-    double seed = 1.0;
+    double seed = 1.0;  // on the seed's cost divided by its warm-start value
     double clearance = 0.0;
     double speed = 0.0;
     double terminal = 0.0;
   };
+  using FeedbackGain = Eigen::Matrix<double, 2, 6>;
+  using Thrusts = Eigen::Vector2d;  // (port, starboard)
 
-  // Rolls `thrusts` out from x0 into states_ (with the Jacobians when
-  // `gradient`; reused while the thrusts stay the same) and evaluates the
-  // weighted sum of the terms and its adjoint gradient.
-  void evaluate(const Trajectory& x_ref, const core::HullState& x0, const core::DistanceField* field,
-                double inflation_radius_m, const double* thrusts, double* gradient, const TermWeights& weights,
-                Evaluation& out);
+  // Fills the per-problem buffers: X_ref's states with psi unwrapped, its
+  // thrusts, the feedback gains, x0 with psi next to X_ref's, and the seed
+  // cost of the warm start (the normaliser).
+  void prepare(const Trajectory& x_ref, const core::HullState& x0);
+  // Rolls `p` out from the prepared x0 into states_ and taus_ (with the
+  // Jacobians when `gradient`) and evaluates the weighted sum of the terms
+  // and its adjoint gradient.
+  void evaluate(const core::DistanceField* field, double inflation_radius_m, const double* p, double* gradient,
+                const TermWeights& weights, Evaluation& out);
+  Trajectory trajectory_of_rollout(const Trajectory& x_ref) const;
   TermWeights penalty_weights(double penalty_scale) const;
+  double soft_clip(double thrust, double& slope) const;
 
   const core::OtterModel& model_;
   OptimiserConfig config_;
-  // Work buffers, grown to the longest X_ref seen and reused.
+  // Per-problem buffers, grown to the longest X_ref seen and reused.
+  std::size_t steps_ = 0;
+  double dt_ = 0.0;
+  double normaliser_ = 1.0;
+  core::HullState x0_ = core::HullState::Zero();
+  double psi_shift_ = 0.0;  // x0_'s heading minus the caller's (a multiple of 2 pi)
+  std::vector<core::HullState> x_ref_;
+  std::vector<Thrusts> thrust_ref_;
+  std::vector<FeedbackGain> gain_;
+  // Per-evaluation buffers.
   std::vector<core::HullState> states_;
+  std::vector<core::HullControl> taus_;
+  std::vector<Thrusts> clip_slope_;
   std::vector<core::HullStateJacobian> a_;
   std::vector<core::HullControlJacobian> b_;
-  std::vector<core::HullControl> taus_;
-  std::vector<core::HullControl> tau_gradient_;
-  std::vector<double> cached_thrusts_;
-  bool cache_valid_ = false;
-  bool cache_has_jacobians_ = false;
 };
 
 }  // namespace tandem::usv

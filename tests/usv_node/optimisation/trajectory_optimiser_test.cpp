@@ -69,9 +69,10 @@ TEST_F(Short, AdjointGradientMatchesFiniteDifferences) {
     config.clearance_penalty_weight = 50.0;
     TrajectoryOptimiser opt(model, config);
     const core::HullState x0 = start_state(x_ref);
-    Eigen::VectorXd t = opt.warm_start(x_ref, x0);
-    // Perturb so that the speed, terminal and clearance penalties are all exercised.
-    for (Eigen::Index i = 0; i < t.size(); ++i) t[i] = std::clamp(t[i] + 15.0 * std::sin(0.37 * i), -60.0, 110.0);
+    // Thrust corrections large enough that the speed, terminal and
+    // clearance penalties and the thrust clip are all exercised.
+    Eigen::VectorXd t(opt.variable_count(x_ref));
+    for (Eigen::Index i = 0; i < t.size(); ++i) t[i] = 40.0 * std::sin(0.37 * i) + 20.0;
     const double inflation = 3.0;
     Eigen::VectorXd g;
     const double f = opt.objective(x_ref, x0, &water.field, inflation, t, &g);
@@ -122,7 +123,7 @@ TEST(TrajectoryOptimiser, RejectsBadInput) {
 
 TEST(TrajectoryOptimiser, ReadsConfig) {
   auto reader = core::ConfigReader::from_string(
-      "optimisation:\n  w_state: [1, 2, 3, 4, 5, 6]\n  control_block_steps: 2\n  algorithm: mma\n  max_time_s: 0.1\n",
+      "optimisation:\n  w_state: [1, 2, 3, 4, 5, 6]\n  control_block_steps: 2\n  algorithm: subplex\n  max_time_s: 0.1\n",
       "test");
   auto section = reader.section("optimisation");
   OptimiserConfig c;
@@ -130,11 +131,50 @@ TEST(TrajectoryOptimiser, ReadsConfig) {
   reader.finish();
   EXPECT_EQ(c.w_state[5], 6.0);
   EXPECT_EQ(c.control_block_steps, 2);
-  EXPECT_EQ(c.algorithm, OptimiserAlgorithm::kMma);
+  EXPECT_EQ(c.algorithm, OptimiserAlgorithm::kSubplex);
   EXPECT_EQ(c.max_time_s, 0.1);
   auto bad = core::ConfigReader::from_string("optimisation:\n  w_state: [1, 2]\n", "test");
   auto bad_section = bad.section("optimisation");
   EXPECT_THROW(read_optimiser_config(bad_section, c), core::ConfigError);
+}
+
+TEST(TrajectoryOptimiser, EvaluationLimitReturnsTheBestFeasibleTrajectoryAndSaysSo) {
+  const Planned& p = planned("paper");
+  ASSERT_TRUE(p.plan.ok()) << p.plan.reason;
+  core::OtterModel model;
+  OptimiserConfig config;
+  config.max_evaluations = 3;
+  config.max_penalty_rounds = 1;
+  TrajectoryOptimiser opt(model, config);
+  const Trajectory& x_ref = p.plan.trajectory;
+  const double inflation = p.planner_config.inflation_radius_m();
+  const OptimiserResult r = opt.optimise(x_ref, start_state(x_ref), &p.map->field, inflation);
+  EXPECT_EQ(r.status, OptimiserStatus::kStoppedEarly) << r.reason;
+  EXPECT_TRUE(r.ok());
+  EXPECT_TRUE(r.feasibility.feasible);
+  EXPECT_LE(r.cost_optimised, r.cost_reference);
+  EXPECT_NE(r.reason.find("MAXEVAL"), std::string::npos) << r.reason;
+}
+
+TEST(TrajectoryOptimiser, ReportsInfeasibleWhenAnObstacleSitsOnTheReference) {
+  // An X_ref straight through a block: no trajectory near it keeps the
+  // clearance, and the result says so instead of passing as a plan.
+  core::OtterModel model;
+  test::OpenWater water(60.0, 40.0);
+  PathPlanner planner(water.field, model, PlannerConfig{});
+  PlanRequest request;
+  request.start = {5.0, 20.0, 0.0};
+  request.goal.pose = {45.0, 20.0, 0.0};
+  const PlanResult plan = planner.plan(request);
+  ASSERT_TRUE(plan.ok()) << plan.reason;
+  water.add_box(20.0, 30.0, 15.0, 25.0);
+  TrajectoryOptimiser opt(model, OptimiserConfig{});
+  const OptimiserResult r = opt.optimise(plan.trajectory, start_state(plan.trajectory), &water.field, 1.5);
+  EXPECT_EQ(r.status, OptimiserStatus::kInfeasible) << r.reason;
+  EXPECT_FALSE(r.ok());
+  EXPECT_FALSE(r.feasibility.feasible);
+  EXPECT_LT(r.feasibility.min_clearance_m, 1.5);
+  EXPECT_NE(r.reason.find("no feasible"), std::string::npos) << r.reason;
 }
 
 class EveryScenario : public ::testing::TestWithParam<const char*> {};
@@ -182,12 +222,9 @@ TEST_P(EveryScenario, LowersCostAndIsFeasible) {
             config.terminal_position_tolerance_m);
 }
 
-// The scenarios where the optimiser does what it must today. Not yet:
-// sparse_blocks (the warm start is infeasible and MMA does not recover) and
-// narrow_channel, random (feasible, but the cost does not drop).
-const char* const kOptimisedScenarios[] = {"paper", "paper_long", "dense_blocks", "harbour",
-                                           "crossing_vessels"};
-INSTANTIATE_TEST_SUITE_P(Scenarios, EveryScenario, ::testing::ValuesIn(kOptimisedScenarios));
+const char* const kScenarios[] = {"paper",          "paper_long", "sparse_blocks",    "dense_blocks",
+                                  "narrow_channel", "harbour",    "crossing_vessels", "random"};
+INSTANTIATE_TEST_SUITE_P(Scenarios, EveryScenario, ::testing::ValuesIn(kScenarios));
 
 }  // namespace
 }  // namespace tandem::usv
