@@ -81,7 +81,7 @@ struct NmpcConfig {
   // the current estimate) is compared with the measured one, and the
   // estimate moves by gain * (measured - predicted) / control period, its
   // magnitude capped. 0 turns it off (the estimate stays as set).
-  double current_estimator_gain = 0.3;
+  double current_estimator_gain = 0.05;
   double max_current_estimate_mps = 1.0;
   // Fallback.
   int max_consecutive_failures = 3;

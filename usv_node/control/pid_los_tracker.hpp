@@ -31,26 +31,30 @@ class ConfigReader;
 
 namespace tandem::usv {
 
-// Tuning (the defaults): the heading loop is placed by pole placement on the
-// linearised yaw dynamics M33 r' + d_r r = tau_r (M33 = 42.65 kg m^2,
-// d_r = 42.65 N m s): omega_n = 1.2 rad/s, zeta = 1 gives kp = M33 omega_n^2
-// = 61 N m/rad and kd = 2 zeta omega_n M33 - d_r = 60 N m s/rad; the surge loop
-// likewise on M11 u' + d_u u = tau_u (M11 = 85.5 kg, d_u = 77.6 N s/m) with a
-// closed-loop time constant of about 0.3 s (kp = 250 N s/m). The integral
-// gains, the look-ahead distance (2 m) and the along-track gain (0.5 1/s)
-// were set by hand (NOT yet by a systematic search: a grid search on the
-// circle and the figure eight in the simulator's plant is still to do); with
-// them the PID tracks the straight line and the 10 m circle to < 1 cm RMSE
-// (tests/usv_node/control/nmpc_tracker_test.cpp prints the figures).
+// Tuning (the defaults), reproduced by build/bench/control/pid_tuning: a
+// grid search (560 gain sets) in closed loop with the simulator's plant and
+// its navigation noise (RTK-grade), on a tuning set of the 10 m circle, the
+// figure eight and the paper scenario's optimised trajectory (the other
+// scenarios are the test set). The heading loop is parameterised by pole
+// placement on the linearised yaw dynamics M33 r' + d_r r = tau_r (M33 =
+// 42.65 kg m^2, d_r = 42.65 N m s) with zeta = 1: kp = M33 wn^2, kd = 2 wn M33
+// - d_r; searched: wn, the surge kp, the look-ahead distance and the
+// along-track gain. Chosen: the lowest mean tracking RMSE among the gain
+// sets whose actuator activity (integrated squared thrust rate) is at most
+// twice the NMPC's on the same runs; without such a cap the search runs to
+// ever higher gains, which a noiseless, lag-free simulation rewards and a
+// real hull does not. Result: wn = 2 rad/s (kp 170.6 N m/rad, kd 128 N m
+// s/rad), surge kp 150 N s/m, look-ahead 5 m, along-track gain 0.5 1/s. The
+// integral gains were set by hand and not searched.
 struct PidConfig {
   double control_period_s = 0.1;
-  double surge_kp_n_per_mps = 250.0;
+  double surge_kp_n_per_mps = 150.0;
   double surge_ki_n_per_m = 60.0;
   double surge_kd_ns2_per_m = 0.0;
-  double heading_kp_nm_per_rad = 61.0;
+  double heading_kp_nm_per_rad = 170.6;
   double heading_ki_nm_per_rads = 10.0;
-  double heading_kd_nms_per_rad = 60.0;
-  double lookahead_m = 2.0;
+  double heading_kd_nms_per_rad = 128.0;
+  double lookahead_m = 5.0;
   double along_track_gain_1ps = 0.5;
   double max_speed_correction_mps = 0.5;
 

@@ -1,13 +1,16 @@
 // Closed-loop runs of a tracker against the simulator's plant (propeller
 // dynamics, RK4 at 0.01 s, optional disturbances): the tracker is called
 // every control period with the plant's state and its command is held until
-// the next call.
+// the next call. With `noise`, the tracker sees the state as the
+// simulator's navigation estimate would give it (white noise, fixed seed).
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "sim/hull_plant.hpp"
+#include "sim/simulation.hpp"
 #include "usv_node/control/reference_sampler.hpp"
 #include "usv_node/planning/trajectory_builder.hpp"
 
@@ -19,6 +22,8 @@ struct ClosedLoopResult {
   double final_error_m = 0.0;
   double max_abs_tau_u_n = 0.0;
   double max_abs_tau_r_nm = 0.0;
+  // Integrated squared rate of the propeller thrusts, sum over both (N^2/s).
+  double thrust_rate_sq_n2ps = 0.0;
   bool finite = true;
   int steps = 0;
 };
@@ -33,7 +38,8 @@ inline core::HullState reference_state(const TrajectoryPoint& p) {
 template <class Control>
 ClosedLoopResult run_closed_loop(const core::OtterModel& model, const Trajectory& ref, Control&& control,
                                  const sim::DisturbanceConfig& disturbances = sim::DisturbanceConfig{},
-                                 double period_s = 0.1, double stop_before_end_s = 3.0) {
+                                 double period_s = 0.1, double stop_before_end_s = 3.0,
+                                 const sim::NavigationNoise* noise = nullptr) {
   sim::HullPlantConfig cfg;
   cfg.initial_state = reference_state(ref.front());
   sim::HullPlant plant(model, cfg, disturbances, 7);
@@ -41,6 +47,10 @@ ClosedLoopResult run_closed_loop(const core::OtterModel& model, const Trajectory
   ClosedLoopResult res;
   double sum_sq = 0.0;
   int counted = 0;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  core::PropellerThrusts previous{0.0, 0.0};
+  bool have_previous = false;
   // Stop a horizon before the reference's end: beyond it the last point is
   // held (a reference that stops dead), which no hull can track.
   const double t_end = ref.back().t_s - stop_before_end_s;
@@ -56,11 +66,28 @@ ClosedLoopResult run_closed_loop(const core::OtterModel& model, const Trajectory
     ++counted;
     res.max_error_m = std::max(res.max_error_m, err);
     res.final_error_m = err;
-    const core::HullControl tau = control(x, t);
+    core::HullState measured = x;
+    if (noise != nullptr) {
+      measured(0) += noise->position_stddev_m * normal(rng);
+      measured(1) += noise->position_stddev_m * normal(rng);
+      measured(2) += noise->heading_stddev_rad * normal(rng);
+      measured(3) += noise->velocity_stddev_mps * normal(rng);
+      measured(4) += noise->velocity_stddev_mps * normal(rng);
+      measured(5) += noise->yaw_rate_stddev_radps * normal(rng);
+    }
+    const core::HullControl tau = control(measured, t);
     if (!tau.allFinite()) {
       res.finite = false;
       break;
     }
+    const core::PropellerThrusts thrusts = model.thrusts_from_tau(tau);
+    if (have_previous) {
+      const double dp = thrusts.port_n - previous.port_n;
+      const double ds = thrusts.starboard_n - previous.starboard_n;
+      res.thrust_rate_sq_n2ps += (dp * dp + ds * ds) / period_s;
+    }
+    previous = thrusts;
+    have_previous = true;
     res.max_abs_tau_u_n = std::max(res.max_abs_tau_u_n, std::abs(tau(0)));
     res.max_abs_tau_r_nm = std::max(res.max_abs_tau_r_nm, std::abs(tau(1)));
     plant.command(tau, t + 2.0 * period_s);
