@@ -39,3 +39,10 @@ planning:                     # the lattice / Hybrid A* planner (usv_node/planni
   hull_half_width_m: 0.54
   safety_margin_m: 1.0        # inflation = half-width + margin, for map and planner
   time_budget_s: 0.5
+optimisation:                 # the seed's GOP against the hull dynamics (usv_node/optimisation/trajectory_optimiser.hpp)
+  enabled: true               # false: track the planner's trajectory as it is
+  w_state: [50, 50, 20, 15, 15, 15]   # W_x over x, y, psi, u, v, r
+  w_tau: [5, 5]               # W_tau over tau_u, tau_r
+  w_tau_rate: [3, 3]          # W_u over the control's change per step
+  control_block_steps: 4      # thrust corrections held over 4 x 0.05 s
+  max_time_s: 0.2             # a time-out returns the best feasible trajectory found

@@ -13,7 +13,7 @@ add_library(tandem_usv STATIC
   path_follower.cpp
   planning_worker.cpp
 )
-target_link_libraries(tandem_usv PUBLIC tandem_core tandem_planning Threads::Threads PRIVATE tandem_warnings)
+target_link_libraries(tandem_usv PUBLIC tandem_core tandem_planning tandem_optimisation Threads::Threads PRIVATE tandem_warnings)
 
 add_executable(usv_node usv_node_main.cpp usv_node_config.cpp usv_messages.cpp)
 target_link_libraries(usv_node PRIVATE tandem_usv tandem_control tandem_dds tandem_warnings)

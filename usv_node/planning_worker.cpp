@@ -12,6 +12,7 @@ PlanningWorker::PlanningWorker(const PlanningWorkerConfig& config, const core::O
 PlanningWorker::PlanningWorker(const PlanningWorkerConfig& config, const core::OtterModel& model,
                                bool start_thread)
     : config_(config),
+      model_(model),
       map_(config.area.x_min_m, config.area.x_max_m, config.area.y_min_m, config.area.y_max_m, config.map),
       planner_(map_.distance_field(), model, config.planner) {
   if (start_thread) thread_ = std::thread([this] { loop(); });
@@ -78,6 +79,14 @@ void PlanningWorker::cancel_goal() {
 
 std::optional<PlanUpdate> PlanningWorker::take_plan() {
   std::lock_guard<std::mutex> lock(mutex_);
+  std::optional<PlanUpdate> plan = std::move(mailbox_);
+  mailbox_.reset();
+  return plan;
+}
+
+std::optional<PlanUpdate> PlanningWorker::wait_for_plan(std::chrono::milliseconds timeout) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  plan_ready_.wait_for(lock, timeout, [&] { return mailbox_.has_value() || stop_; });
   std::optional<PlanUpdate> plan = std::move(mailbox_);
   mailbox_.reset();
   return plan;
@@ -166,12 +175,26 @@ void PlanningWorker::step() {
     update.clearance_min_m = std::min(update.clearance_min_m, map_.distance_field().distance(p.x_m, p.y_m));
   }
   last_failed_ = !update.result.ok();
+  if (!last_failed_ && config_.optimise && update.result.trajectory.size() >= 2) {
+    const TrajectoryPoint& p = update.result.trajectory.front();
+    core::HullState x0;
+    x0 << p.x_m, p.y_m, p.psi_rad, p.u_mps, p.v_mps, p.r_radps;
+    TrajectoryOptimiser optimiser(model_, config_.optimiser);
+    update.optimised = optimiser.optimise(update.result.trajectory, x0, &map_.distance_field(),
+                                          config_.planner.inflation_radius_m());
+  }
   current_ = update;
   std::lock_guard<std::mutex> lock(mutex_);
   ++stats_.plans;
   if (last_failed_) ++stats_.failed_plans;
   stats_.last_plan_time_s = update.result.total_time_s;
+  if (update.optimised) {
+    ++stats_.optimisations;
+    if (!update.optimised->ok()) ++stats_.failed_optimisations;
+    stats_.last_optimisation_time_s = update.optimised->solve_time_s;
+  }
   mailbox_ = std::move(update);
+  plan_ready_.notify_all();
 }
 
 void PlanningWorker::loop() {

@@ -8,9 +8,14 @@
 //  - the map changed and the remaining path now runs closer to an obstacle
 //    than the inflation radius (an obstacle appeared on it), or
 //  - the last attempt failed and the map has changed since.
+// After a successful plan it optimises the planner's trajectory against the
+// hull dynamics (the seed's GOP; `optimise`), on the same thread, and the
+// update carries both: the initial trajectory and the optimised one, which
+// is the one to track when the optimiser found a feasible trajectory.
 // No DDS types: usv_node converts messages into these inputs.
 #pragma once
 
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -21,6 +26,7 @@
 
 #include "shared/core/otter_model.hpp"
 #include "usv_node/map_fusion.hpp"
+#include "usv_node/optimisation/trajectory_optimiser.hpp"
 #include "usv_node/planning/path_planner.hpp"
 
 namespace tandem::usv {
@@ -36,6 +42,8 @@ struct PlanningWorkerConfig {
   OperatingArea area;
   MapConfig map;
   PlannerConfig planner;
+  bool optimise = true;                 // run the trajectory optimiser after each plan
+  OptimiserConfig optimiser;
   std::size_t max_queued_inputs = 16;   // older clouds / scans are dropped beyond this
   double path_check_spacing_m = 0.25;   // sampling of the remaining path for the replan check
 };
@@ -45,8 +53,15 @@ struct PlanUpdate {
   std::uint32_t goal_id = 0;
   std::string trigger;         // "new goal", "obstacle on path", "map changed"
   PlanResult result;
+  // The optimiser's result on result.trajectory (absent: optimisation off or
+  // the plan failed). Only an ok() result is a trajectory to track.
+  std::optional<OptimiserResult> optimised;
   std::uint64_t map_version = 0;
   double clearance_min_m = 0.0;  // smallest distance to a mapped obstacle along the path
+
+  bool has_optimised() const { return optimised.has_value() && optimised->ok(); }
+  // The trajectory to track: the optimised one when feasible, else the initial one.
+  const Trajectory& tracked() const { return has_optimised() ? optimised->trajectory : result.trajectory; }
 };
 
 struct WorkerStats {
@@ -56,6 +71,9 @@ struct WorkerStats {
   std::uint64_t plans = 0;
   std::uint64_t failed_plans = 0;
   double last_plan_time_s = 0.0;
+  std::uint64_t optimisations = 0;
+  std::uint64_t failed_optimisations = 0;  // no feasible trajectory: the initial one is tracked
+  double last_optimisation_time_s = 0.0;
 };
 
 class PlanningWorker {
@@ -73,6 +91,10 @@ class PlanningWorker {
 
   // The newest plan not yet taken.
   std::optional<PlanUpdate> take_plan();
+  // The same, waiting up to `timeout` for one (on simulated time the node
+  // waits for the first plan of a goal instead of letting the simulation
+  // run on while the planner works).
+  std::optional<PlanUpdate> wait_for_plan(std::chrono::milliseconds timeout);
   WorkerStats stats() const;
   // Runs mapping and planning once on the caller's thread (tests, the
   // in-process runner); the worker thread is not started then.
@@ -86,10 +108,12 @@ class PlanningWorker {
   bool remaining_path_blocked() const;
 
   PlanningWorkerConfig config_;
+  const core::OtterModel& model_;
   ObstacleMap map_;            // touched by the worker only
   PathPlanner planner_;
   mutable std::mutex mutex_;
   std::condition_variable wake_;
+  std::condition_variable plan_ready_;
   std::deque<CloudInput> clouds_;
   std::deque<ScanInput> scans_;
   std::optional<Pose2> vessel_;

@@ -42,14 +42,21 @@ PlanGoal plan_goal_of(const msg::MissionGoal& goal) {
 }
 
 void fill_trajectory(const PlanUpdate& plan, msg::TrajectoryKind kind, msg::Trajectory& out) {
+  const bool optimised = kind == msg::TRAJECTORY_KIND_OPTIMISED && plan.optimised.has_value();
+  const Trajectory& trajectory = optimised ? plan.optimised->trajectory : plan.result.trajectory;
   out.plan_id(plan.plan_id);
   out.goal_id(plan.goal_id);
   out.kind(kind);
-  out.clearance_min_m(plan.clearance_min_m);
-  out.solver_status(std::string(to_string(plan.result.status)) + ": " + plan.result.reason);
-  out.points().resize(plan.result.trajectory.size());
-  for (std::size_t i = 0; i < plan.result.trajectory.size(); ++i) {
-    const TrajectoryPoint& p = plan.result.trajectory[i];
+  if (optimised) {
+    out.clearance_min_m(plan.optimised->feasibility.min_clearance_m);
+    out.solver_status(std::string(to_string(plan.optimised->status)) + ": " + plan.optimised->reason);
+  } else {
+    out.clearance_min_m(plan.clearance_min_m);
+    out.solver_status(std::string(to_string(plan.result.status)) + ": " + plan.result.reason);
+  }
+  out.points().resize(trajectory.size());
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    const TrajectoryPoint& p = trajectory[i];
     msg::TrajectoryPoint& q = out.points()[i];
     q.t_s(p.t_s);
     q.x_m(p.x_m);

@@ -17,7 +17,9 @@ namespace tandem::usv {
 CloudInput cloud_input_of(const msg::ObstacleCloud& cloud, double min_height_m);
 ScanInput scan_input_of(const msg::RangeScan& scan);
 PlanGoal plan_goal_of(const msg::MissionGoal& goal);
-// The plan as a Trajectory message (header left to the caller).
+// The plan as a Trajectory message (header left to the caller): the
+// planner's trajectory for TRAJECTORY_KIND_INITIAL, the optimiser's for
+// TRAJECTORY_KIND_OPTIMISED (with its status and clearance).
 void fill_trajectory(const PlanUpdate& plan, msg::TrajectoryKind kind, msg::Trajectory& out);
 std::vector<Eigen::Vector2d> path_points(const Trajectory& trajectory);
 

@@ -59,6 +59,9 @@ UsvNodeConfig load_usv_node_config(const std::string& path) {
 
   auto planning = reader.section("planning");
   read_planner_config(planning, config.planning.planner);
+  auto optimisation = reader.section("optimisation");
+  optimisation.read("enabled", config.planning.optimise);
+  read_optimiser_config(optimisation, config.planning.optimiser);
   // One inflation for map and planner: the planner's hull half-width and margin.
   m.hull_half_width_m = config.planning.planner.hull_half_width_m;
   m.safety_margin_m = config.planning.planner.safety_margin_m;

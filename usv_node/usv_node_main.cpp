@@ -99,6 +99,7 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
   std::optional<usv::PlanUpdate> plan;
   double distance_to_go = NAN;
   std::uint64_t tracker_calls = 0;
+  std::optional<std::uint32_t> awaited_goal_id;  // sim time: the goal whose first plan was waited for
   double tracker_time_s = 0.0;
   while (!core::Shutdown::requested()) {
     // On simulated time every new vessel state is one control step.
@@ -116,8 +117,16 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
       continue;
     }
 
-    // A new plan from the worker: publish it and follow it.
-    if (auto update = planning.take_plan()) {
+    // A new plan from the worker: publish it (initial and optimised) and
+    // track the optimised trajectory, or the initial one when the optimiser
+    // found no feasible trajectory.
+    // On simulated time the first plan of a goal is waited for, once per
+    // goal and up to 2 s of wall time: the simulation does not run on while
+    // the planner works.
+    const bool await_first_plan = sim_time && g && !g->cancel() && x && g->goal_id() != awaited_goal_id;
+    if (await_first_plan) awaited_goal_id = g->goal_id();
+    if (auto update = await_first_plan ? planning.wait_for_plan(std::chrono::milliseconds(2000))
+                                       : planning.take_plan()) {
       const auto& r = update->result;
       spdlog::info("plan {} ({}): {} - {}; {:.1f} m, {} samples, {:.1f} ms", update->plan_id,
                    update->trigger, usv::to_string(r.status), r.reason, r.path.length_m(),
@@ -127,8 +136,21 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
         dds::stamp(plan_msg, clock, "world", vehicle);
         plan_writer.write(plan_msg);
       }
+      if (update->optimised) {
+        const usv::OptimiserResult& o = *update->optimised;
+        const auto log = o.ok() ? spdlog::level::info : spdlog::level::warn;
+        spdlog::log(log, "plan {} optimised: {} - {}; cost {:.4g} -> {:.4g}, min clearance {:.2f} m, {:.1f} ms{}",
+                    update->plan_id, usv::to_string(o.status), o.reason, o.cost_reference, o.cost_optimised,
+                    o.feasibility.min_clearance_m, 1e3 * o.solve_time_s,
+                    o.ok() ? "" : "; tracking the initial trajectory");
+        if (o.ok()) {
+          usv::fill_trajectory(*update, msg::TRAJECTORY_KIND_OPTIMISED, plan_msg);
+          dds::stamp(plan_msg, clock, "world", vehicle);
+          plan_writer.write(plan_msg);
+        }
+      }
       if (r.ok()) {
-        follower.set_path(usv::path_points(r.trajectory));
+        follower.set_path(usv::path_points(update->tracked()));
         nmpc.reset();
         pid.reset();
         plan_start_s = clock.now_s();
@@ -153,7 +175,7 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
       } else if (plan && plan->goal_id == g->goal_id()) {
         state = "following_plan";
         const double t_ref = clock.now_s() - plan_start_s;
-        const auto& ref = plan->result.trajectory;
+        const auto& ref = plan->tracked();
         if (config.tracker == "nmpc") {
           const usv::NmpcOutput out = nmpc.step(*x, t_ref, ref);
           tau = out.tau;
@@ -209,6 +231,9 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
       heartbeat.set_value("plans", static_cast<double>(stats.plans));
       heartbeat.set_value("plans_failed", static_cast<double>(stats.failed_plans));
       heartbeat.set_value("last_plan_time_s", stats.last_plan_time_s);
+      heartbeat.set_value("optimisations", static_cast<double>(stats.optimisations));
+      heartbeat.set_value("optimisations_failed", static_cast<double>(stats.failed_optimisations));
+      heartbeat.set_value("last_optimisation_time_s", stats.last_optimisation_time_s);
       if (tracker_calls > 0) heartbeat.set_value("nmpc_mean_solve_s", tracker_time_s / tracker_calls);
       if (std::isfinite(distance_to_go)) heartbeat.set_value("distance_to_go_m", distance_to_go);
       heartbeat.publish();
@@ -226,10 +251,11 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
   std::string seen;
   for (const auto& p : peers.alive_peers()) seen += (seen.empty() ? "" : ", ") + p;
   spdlog::info("summary: final state {}; received {} VesselState, fused {} ObstacleCloud and {} "
-               "RangeScan, made {} plans ({} failed), tracked with {}{}, sent {} ThrusterCommand; "
+               "RangeScan, made {} plans ({} failed), {} optimisations ({} infeasible), tracked with {}{}, sent {} "
+               "ThrusterCommand; "
                "distance to go {:.1f} m; peers: {}",
                last_state, vessel.count(), stats.clouds, stats.scans, stats.plans, stats.failed_plans,
-               config.tracker,
+               stats.optimisations, stats.failed_optimisations, config.tracker,
                tracker_calls > 0 ? fmt::format(" (mean solve {:.2f} ms)", 1e3 * tracker_time_s / tracker_calls) : "",
                thrust_writer.written(), distance_to_go, seen.empty() ? "none" : seen);
   return dds::kExitOk;

@@ -1,5 +1,11 @@
 // optimiser_bench [max_time_s] [scenario...]: per scenario and algorithm,
 // the optimiser's status, time, evaluations and cost (warm start -> result).
+// lbfgs is the optimiser as configured by default (exact adjoint gradient,
+// its own 0.2 s time-out; the time is the median of 5 runs); the ablation
+// rows solve the same problem with max_time_s (default 1 s) and no
+// evaluation limit: lbfgs_finite_difference (central differences, 2n
+// rollouts per gradient) and subplex (derivative-free).
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -52,9 +58,20 @@ int main(int argc, char** argv) {
     for (usv::OptimiserAlgorithm a : algorithms) {
       usv::OptimiserConfig config;
       config.algorithm = a;
-      config.max_time_s = max_time_s;
+      const bool ablation = a != usv::OptimiserAlgorithm::kLbfgs;
+      if (ablation) {
+        config.max_time_s = max_time_s;
+        config.max_evaluations = 100000000;
+      }
       usv::TrajectoryOptimiser opt(model, config);
-      const usv::OptimiserResult res = opt.optimise(plan.trajectory, x0, &field, pc.inflation_radius_m());
+      usv::OptimiserResult res;
+      std::vector<double> times;
+      for (int rep = 0; rep < (ablation ? 1 : 5); ++rep) {
+        res = opt.optimise(plan.trajectory, x0, &field, pc.inflation_radius_m());
+        times.push_back(res.solve_time_s);
+      }
+      std::sort(times.begin(), times.end());
+      res.solve_time_s = times[times.size() / 2];
       std::printf("| %s | %zu | %s | %s | %.1f | %d | %.4g | %.4g | %.3f |\n", name.c_str(), plan.trajectory.size(),
                   usv::to_string(a), usv::to_string(res.status), res.solve_time_s * 1e3, res.iterations,
                   res.cost_reference, res.cost_optimised, res.feasibility.min_clearance_m);
