@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <thread>
 #include <atomic>
 
@@ -112,6 +113,37 @@ int receive_plan(const Options& o) {
   return kTimeout;
 }
 
+// A late joiner of usv_node's plan topic: succeeds once it holds an initial
+// and an optimised trajectory of the same plan, both non-empty, the optimised
+// one with a usable solver status.
+int receive_plan_pair(const Options& o) {
+  dds::Participant participant("probe_plan_pair_reader", config_of(o));
+  dds::Reader<msg::Trajectory> reader(participant, dds::topics::kPlan);
+  std::map<std::uint32_t, std::pair<bool, bool>> seen;  // plan_id -> (initial, optimised)
+  msg::Trajectory plan;
+  const auto until = Steady::now() + secs(o.timeout_s);
+  while (Steady::now() < until && !core::Shutdown::requested()) {
+    if (!reader.wait_for_data(std::chrono::milliseconds(100))) continue;
+    while (reader.take(plan)) {
+      if (plan.points().empty()) continue;
+      auto& s = seen[plan.plan_id()];
+      if (plan.kind() == msg::TRAJECTORY_KIND_INITIAL) s.first = true;
+      const std::string& status = plan.solver_status();
+      if (plan.kind() == msg::TRAJECTORY_KIND_OPTIMISED &&
+          (status.rfind("success", 0) == 0 || status.rfind("stopped_early", 0) == 0)) {
+        s.second = true;
+      }
+      if (s.first && s.second) {
+        std::printf("plan %u: initial and optimised (%zu points; %s)\n", plan.plan_id(), plan.points().size(),
+                    status.c_str());
+        return kOk;
+      }
+    }
+  }
+  std::printf("no initial + optimised pair received in %.1f s\n", o.timeout_s);
+  return kTimeout;
+}
+
 // Listens to everything sim_node publishes; succeeds once each topic has
 // delivered a well-formed sample.
 int sim_topics(const Options& o) {
@@ -170,7 +202,7 @@ int main(int argc, char** argv) {
   using namespace tandem::testing;
   Options o;
   CLI::App app{"dds_probe: one end of a multi-process DDS test"};
-  app.add_option("mode", o.mode, "publish-cloud, receive-cloud, publish-plan, receive-plan, heartbeat")
+  app.add_option("mode", o.mode, "publish-cloud, receive-cloud, publish-plan, receive-plan, receive-plan-pair, heartbeat, sim-topics")
       ->required();
   app.add_option("--domain", o.domain)->required();
   app.add_option("--profile", o.profile);
@@ -188,6 +220,7 @@ int main(int argc, char** argv) {
     if (o.mode == "receive-cloud") return receive_cloud(o);
     if (o.mode == "publish-plan") return publish_plan(o);
     if (o.mode == "receive-plan") return receive_plan(o);
+    if (o.mode == "receive-plan-pair") return receive_plan_pair(o);
     if (o.mode == "heartbeat") return heartbeat(o);
     if (o.mode == "sim-topics") return sim_topics(o);
   } catch (const std::exception& e) {

@@ -70,6 +70,12 @@ TEST(SimNode, LockstepWithTheUsvRunsFasterThanRealTime) {
   const auto rc = sim.wait(60s);
   ASSERT_TRUE(rc.has_value()) << sim.output();
   EXPECT_EQ(*rc, 0) << sim.output();
+  // A late joiner gets the last plan's initial and optimised trajectory
+  // (transient-local, depth 2).
+  ChildProcess plans({built_executable("tests/dds_probe"), "receive-plan-pair", "--domain", d, "--timeout-s", "10"},
+                     temp_path("lockstep_plans.log"));
+  const auto plans_rc = plans.wait(20s);
+  EXPECT_EQ(plans_rc, std::optional<int>(0)) << plans.output();
   EXPECT_EQ(usv.stop(5s), std::optional<int>(0)) << usv.output();
   const std::string out = sim.output();
   EXPECT_NE(out.find("simulated 20.0 s"), std::string::npos) << out;

@@ -57,7 +57,36 @@ TEST(PlanningWorker, CloudsBecomeAMapAndAPlanInEveryScenario) {
     EXPECT_GT(closest, 0.54 + 0.5) << "hull half-width plus half the margin";
     const auto& end = plan->result.trajectory.back();
     EXPECT_LT(std::hypot(end.x_m - goal.pose.x_m, end.y_m - goal.pose.y_m), goal.tolerance_m);
+    // The update carries the optimised trajectory, feasible on the map, and
+    // that is the one to track; it too stays clear of the true obstacles.
+    ASSERT_TRUE(plan->optimised.has_value());
+    EXPECT_TRUE(plan->has_optimised()) << plan->optimised->reason;
+    EXPECT_EQ(&plan->tracked(), &plan->optimised->trajectory);
+    EXPECT_TRUE(plan->optimised->feasibility.feasible);
+    closest = 1e9;
+    for (const auto& p : plan->tracked()) {
+      closest = std::min(closest, truth.distance_to_obstacles(Eigen::Vector2d(p.x_m, p.y_m)));
+    }
+    EXPECT_GT(closest, 0.54 + 0.5) << "optimised: hull half-width plus half the margin";
   }
+}
+
+TEST(PlanningWorker, OptimisationCanBeTurnedOff) {
+  const core::OtterModel model;
+  const sim::Scenario s = sim::load_scenario(std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/paper.yaml");
+  PlanningWorkerConfig config = config_for(s);
+  config.optimise = false;
+  auto worker = PlanningWorker::synchronous(config, model);
+  worker->add_cloud(whole_area_cloud(s, 0.0));
+  worker->update_vessel({s.start.x_m, s.start.y_m, s.start.psi_rad}, 0.0);
+  PlanGoal goal;
+  goal.pose = {s.goal.pose.x_m, s.goal.pose.y_m, s.goal.pose.psi_rad};
+  worker->set_goal(1, goal);
+  worker->step();
+  const auto plan = worker->take_plan();
+  ASSERT_TRUE(plan && plan->result.ok());
+  EXPECT_FALSE(plan->optimised.has_value());
+  EXPECT_EQ(&plan->tracked(), &plan->result.trajectory);
 }
 
 TEST(PlanningWorker, ReplansWhenAnObstacleAppearsOnThePath) {
