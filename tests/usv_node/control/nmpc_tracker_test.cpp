@@ -158,11 +158,14 @@ TEST_F(Fixture, TimeGuardStopsTheSolver) {
     const Trajectory circle = make_circle_reference(model, shape(), 10.0);
     core::HullState x = test::reference_state(circle.front());
     x(1) += 1.0;
-    const double limit_s = std::string(alg) == "lbfgs" ? 2e-2 : 1e-3;
     for (int k = 0; k < 5; ++k) {
       const NmpcOutput o = nmpc.step(x, 0.1 * k, circle);
       EXPECT_EQ(o.status, NmpcStatus::kTimeLimit) << alg;
-      EXPECT_LT(o.solve_time_s, limit_s) << alg << ": " << o.evaluations << " evaluations";
+      // The guard stops the solver after a handful of evaluations (run to
+      // convergence it takes hundreds); the wall-time bound is loose on
+      // purpose: this machine is shared, the figures are in nmpc_bench.
+      EXPECT_LE(o.evaluations, 5) << alg;
+      EXPECT_LT(o.solve_time_s, 0.05) << alg << ": " << o.evaluations << " evaluations";
       EXPECT_TRUE(o.tau.allFinite());
     }
   }
