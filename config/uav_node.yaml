@@ -12,3 +12,16 @@ guidance:
   state_timeout_s: 1.0
   altitude_m: 30.0            # above the water
   lead_distance_m: 10.0       # ahead of the USV along its heading
+perception:                   # segmentation -> image expansion -> clusters -> world points (uav_node/perception/)
+  enabled: true
+  source: dds                 # dds (CameraFrame from the simulator), video (video_uri), folder (images + poses.csv)
+  calibration: camera/sim_downward.yaml   # intrinsics and T_uav_camera, for video and folder sources
+  segmenter:
+    kind: auto                # network (models/segmenter.onnx), classical, or auto (network if present)
+    model_config: ../models/segmenter.yaml
+    classical_config: ../models/classical_segmenter.yaml
+    threads: 2
+  expansion_margin_m: 0.25    # the seed's image expansion: the obstacle mask grown by this on the water
+  min_cluster_px: 4           # smaller connected components are noise
+  voxel_m: 0.25               # the published points are thinned on this grid
+  depth_source: auto          # depth map of the frame, else stereo, else the water plane

@@ -115,9 +115,6 @@ Eigen::Array3f to_array(const ColourRgb& c) {
                         static_cast<float>(c[2]));
 }
 // The camera-frame unit ray through image point (u, v).
-Eigen::Vector3d camera_ray(const PinholeIntrinsics& k, double u_px, double v_px) {
-  return Eigen::Vector3d((u_px - k.cx_px) / k.fx_px, (v_px - k.cy_px) / k.fy_px, 1.0).normalized();
-}
 double distance_to_edges(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
@@ -745,7 +742,7 @@ void render_view(const FrameContext& f, const CameraRendererConfig& config,
     const int tile_row = (v / bins.tile_px) * bins.cols;
     const double dv = v - k.cy_px;
     for (int u = 0; u < k.width_px; ++u) {
-      const Eigen::Vector3d ray = camera_ray(k, u, v);
+      const Eigen::Vector3d ray = core::camera_ray(k, u, v);
       const Eigen::Vector3d dir = R * ray;
       const std::size_t tile = static_cast<std::size_t>(tile_row + u / bins.tile_px);
       const std::optional<RayHit> hit = bins.hits[tile].raycast(origin, dir, config.max_range_m);
@@ -828,21 +825,6 @@ RenderedFrame CameraRenderer::render(const World& world, const WorldSnapshot& sn
     render_view(f, config_, stereo_right_pose(T_world_camera, config_.stereo_baseline_m),
                 hash(f.noise_key, 1), out.rgb_right, nullptr, nullptr);
   return out;
-}
-
-Eigen::Vector3d pixel_ray_world(const PinholeIntrinsics& intrinsics,
-                                const Eigen::Isometry3d& T_world_camera, double u_px, double v_px) {
-  const Eigen::Matrix3d R = T_world_camera.linear();
-  return R * camera_ray(intrinsics, u_px, v_px);
-}
-
-std::optional<Eigen::Vector2d> project_to_pixel(const PinholeIntrinsics& intrinsics,
-                                                const Eigen::Isometry3d& T_world_camera,
-                                                const Eigen::Vector3d& p_world_m) {
-  const Eigen::Vector3d c = T_world_camera.inverse() * p_world_m;
-  if (!(c.z() > 0.0)) return std::nullopt;
-  return Eigen::Vector2d(intrinsics.fx_px * c.x() / c.z() + intrinsics.cx_px,
-                         intrinsics.fy_px * c.y() / c.z() + intrinsics.cy_px);
 }
 
 Eigen::Isometry3d stereo_right_pose(const Eigen::Isometry3d& T_world_camera, double baseline_m) {

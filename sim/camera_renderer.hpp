@@ -34,18 +34,15 @@
 #include <opencv2/core.hpp>
 #include <optional>
 
+#include "shared/core/pinhole.hpp"
 #include "sim/world.hpp"
 
 namespace tandem::sim {
 
-struct PinholeIntrinsics {
-  int width_px = 640;
-  int height_px = 480;
-  double fx_px = 500.0;
-  double fy_px = 500.0;
-  double cx_px = 319.5;
-  double cy_px = 239.5;
-};
+// The pinhole model is shared with the UAV's perception (shared/core/pinhole.hpp).
+using core::PinholeIntrinsics;
+using core::pixel_ray_world;
+using core::project_to_pixel;
 
 using ColourRgb = std::array<double, 3>;  // display colour, 0..1 per channel
 
@@ -177,17 +174,7 @@ class CameraRenderer {
   std::shared_ptr<const detail::RendererTextures> textures_;  // built once from the seed
 };
 
-// Unit direction, in the world, of the ray through image point (u_px, v_px);
-// the ray starts at T_world_camera.translation(). The renderer casts exactly
-// this ray for pixel (u, v).
-Eigen::Vector3d pixel_ray_world(const PinholeIntrinsics& intrinsics,
-                                const Eigen::Isometry3d& T_world_camera, double u_px, double v_px);
-
-// The image point (u, v) a world point projects to; nullopt when the point is
-// not in front of the camera (its camera z <= 0). Not clipped to the image.
-std::optional<Eigen::Vector2d> project_to_pixel(const PinholeIntrinsics& intrinsics,
-                                                const Eigen::Isometry3d& T_world_camera,
-                                                const Eigen::Vector3d& p_world_m);
+// The renderer casts exactly core::pixel_ray_world's ray for pixel (u, v).
 
 // The right camera of the rectified pair: translated by +baseline_m along the
 // left camera's x, same orientation. A point at depth Z has disparity

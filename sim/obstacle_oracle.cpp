@@ -5,26 +5,6 @@
 
 namespace tandem::sim {
 
-std::vector<Eigen::Vector2d> camera_footprint(const PinholeIntrinsics& k,
-                                              const Eigen::Isometry3d& T_world_camera,
-                                              double max_range_m) {
-  const double corners[4][2] = {{0.0, 0.0},
-                                {k.width_px - 1.0, 0.0},
-                                {k.width_px - 1.0, k.height_px - 1.0},
-                                {0.0, k.height_px - 1.0}};
-  std::vector<Eigen::Vector2d> polygon;
-  const Eigen::Vector3d origin = T_world_camera.translation();
-  for (const auto& c : corners) {
-    const Eigen::Vector3d ray_camera((c[0] - k.cx_px) / k.fx_px, (c[1] - k.cy_px) / k.fy_px, 1.0);
-    const Eigen::Vector3d dir = (T_world_camera.linear() * ray_camera).normalized();
-    // Water at z = 0 (NED, the camera above it has z < 0).
-    double t = max_range_m;
-    if (dir.z() > 1e-9) t = std::min(t, -origin.z() / dir.z());
-    polygon.push_back((origin + t * dir).head<2>());
-  }
-  return polygon;
-}
-
 OracleCloud oracle_cloud(const WorldSnapshot& world, const std::vector<Eigen::Vector2d>& region,
                          double spacing_m) {
   OracleCloud cloud;

@@ -21,11 +21,8 @@ struct OracleCloud {
   std::vector<Eigen::Vector2d> observed_region_m;  // the camera footprint on the water
 };
 
-// The polygon where the camera's view meets the water (the four image
-// corners' rays; a ray above the horizon is cut at `max_range_m`).
-std::vector<Eigen::Vector2d> camera_footprint(const PinholeIntrinsics& intrinsics,
-                                              const Eigen::Isometry3d& T_world_camera,
-                                              double max_range_m);
+// The camera's footprint on the water (shared with the perception).
+using core::camera_footprint;
 
 OracleCloud oracle_cloud(const WorldSnapshot& world, const std::vector<Eigen::Vector2d>& region,
                          double spacing_m);

@@ -1,9 +1,10 @@
-# The UAV: guidance (and, later, perception) libraries, middleware-free, and
-# uav_node, the executable that wires them to DDS.
+# The UAV: guidance and perception libraries, middleware-free, and uav_node,
+# the executable that wires them to DDS.
+add_subdirectory(perception)
 add_library(tandem_uav STATIC
   overhead_guidance.cpp
 )
 target_link_libraries(tandem_uav PUBLIC tandem_core PRIVATE tandem_warnings)
 
-add_executable(uav_node uav_node_main.cpp uav_node_config.cpp)
-target_link_libraries(uav_node PRIVATE tandem_uav tandem_dds tandem_warnings)
+add_executable(uav_node uav_node_main.cpp uav_node_config.cpp camera_frame_source.cpp)
+target_link_libraries(uav_node PRIVATE tandem_uav tandem_perception tandem_dds tandem_warnings)

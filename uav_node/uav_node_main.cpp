@@ -1,13 +1,17 @@
-// uav_node: the flying sensor. Follows the USV from above (for now without
-// perception: the segmentation pipeline builds on this loop).
+// uav_node: the flying sensor. Follows the USV from above (guidance, on the
+// main loop) and turns its downward camera into obstacle point sets
+// (perception, on a thread of its own: segmentation, image expansion,
+// clusters, pixels to world), published as ObstacleCloud.
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <memory>
+#include <map>
 #include <mutex>
 #include <optional>
+#include <thread>
 
 #include "shared/core/clock.hpp"
 #include "shared/core/latest_sample.hpp"
@@ -15,12 +19,42 @@
 #include "shared/dds/node_runtime.hpp"
 #include "shared/dds/mission_clock.hpp"
 #include "shared/dds/node_status.hpp"
+#include "uav_node/camera_frame_source.hpp"
 #include "uav_node/uav_node_config.hpp"
 
 namespace tandem {
 namespace {
 
 using Steady = std::chrono::steady_clock;
+
+// The perception loop's counters, read by the main loop for NodeStatus.
+struct PerceptionStats {
+  std::mutex mutex;
+  std::uint64_t frames = 0;
+  std::uint64_t clouds = 0;
+  std::uint64_t points = 0;
+  double total_ms = 0.0;    // summed over frames
+  double segment_ms = 0.0;
+  std::map<std::string, std::uint64_t> rejected;  // by reason
+};
+
+// One ObstacleCloud from a perception result.
+void fill_cloud(const uav::PerceptionResult& r, double voxel_m, msg::ObstacleCloud& out) {
+  out.source(msg::OBSTACLE_SOURCE_UAV_CAMERA);
+  for (int i = 0; i < 3; ++i) out.sensor_origin_m()[static_cast<std::size_t>(i)] = r.sensor_origin_m[i];
+  out.points_xyz_m().resize(3 * r.cloud.points_m.size());
+  for (std::size_t i = 0; i < r.cloud.points_m.size(); ++i) {
+    for (int j = 0; j < 3; ++j) out.points_xyz_m()[3 * i + static_cast<std::size_t>(j)] = r.cloud.points_m[i][j];
+  }
+  out.cluster_ids(r.cloud.cluster_ids);
+  out.cluster_count(r.cluster_count);
+  out.voxel_size_m(voxel_m);
+  out.observed_region_xy_m().clear();
+  for (const auto& p : r.observed_region_m) {
+    out.observed_region_xy_m().push_back(static_cast<float>(p.x()));
+    out.observed_region_xy_m().push_back(static_cast<float>(p.y()));
+  }
+}
 
 
 int run(const uav::UavNodeConfig& config, double run_for_s) {
@@ -44,6 +78,76 @@ int run(const uav::UavNodeConfig& config, double run_for_s) {
       [&](const msg::VesselState& s, const eprosima::fastdds::dds::SampleInfo&) {
         if (s.header().vehicle_id() == config.usv_id) vessel.put(s, s.header().stamp_ns());
       });
+  // The UAV's own pose, for camera sources that do not carry one (video).
+  core::LatestSample<Eigen::Isometry3d> uav_pose;
+  dds::Reader<msg::UavState> uav_reader(
+      participant, dds::topics::kUavState, [&](const msg::UavState& s, const eprosima::fastdds::dds::SampleInfo&) {
+        if (s.header().vehicle_id() != vehicle) return;
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.linear() = Eigen::Quaterniond(s.q_world_body()[0], s.q_world_body()[1], s.q_world_body()[2],
+                                        s.q_world_body()[3]).normalized().toRotationMatrix();
+        T.translation() = Eigen::Vector3d(s.position_m()[0], s.position_m()[1], s.position_m()[2]);
+        uav_pose.put(T, s.header().stamp_ns());
+      });
+
+  // Perception: its own thread, newest frame first (frames that arrive while
+  // one is processed are skipped), one ObstacleCloud per frame.
+  const uav::PerceptionNodeConfig& pc = config.perception;
+  std::unique_ptr<uav::CameraSource> source;
+  uav::DdsCameraSource* dds_source = nullptr;
+  std::unique_ptr<uav::PerceptionPipeline> pipeline;
+  if (pc.enabled) {
+    pipeline = std::make_unique<uav::PerceptionPipeline>(pc.pipeline);
+    if (pc.source == "dds") {
+      auto s = std::make_unique<uav::DdsCameraSource>(participant, vehicle);
+      dds_source = s.get();
+      source = std::move(s);
+    } else if (pc.source == "video") {
+      source = std::make_unique<uav::VideoSource>(
+          pc.video_uri, uav::load_camera_calibration(pc.calibration),
+          [&uav_pose](std::int64_t) -> std::optional<Eigen::Isometry3d> {
+            return uav_pose.take_newest(std::chrono::seconds(1)).value;
+          });
+    } else {
+      source = std::make_unique<uav::FolderSource>(pc.folder, uav::load_camera_calibration(pc.calibration));
+    }
+    spdlog::info("perception: {} from {}", pipeline->segmenter_note(), source->describe());
+  }
+  dds::Writer<msg::ObstacleCloud> cloud_writer(participant, dds::topics::kObstacles);
+  PerceptionStats pstats;
+  std::thread perception_thread;
+  if (pipeline) {
+    perception_thread = std::thread([&] {
+      msg::ObstacleCloud cloud;
+      while (!core::Shutdown::requested()) {
+        std::optional<uav::Frame> frame = source->next(std::chrono::milliseconds(200));
+        if (!frame) {
+          if (source->finished()) {
+            spdlog::info("perception: {} has no more frames", source->describe());
+            break;
+          }
+          continue;
+        }
+        try {
+          const uav::PerceptionResult r = pipeline->process(*frame);
+          fill_cloud(r, pc.pipeline.voxel_m, cloud);
+          dds::stamp(cloud, clock, "world", vehicle);
+          cloud.header().stamp_ns(static_cast<std::uint64_t>(frame->stamp_ns));  // the image's time
+          cloud_writer.write(cloud);
+          std::lock_guard<std::mutex> lock(pstats.mutex);
+          ++pstats.frames;
+          ++pstats.clouds;
+          pstats.points += r.cloud.points_m.size();
+          pstats.total_ms += r.total_ms;
+          pstats.segment_ms += r.segment_ms;
+        } catch (const std::invalid_argument& e) {
+          std::lock_guard<std::mutex> lock(pstats.mutex);
+          ++pstats.rejected[e.what()];
+        }
+      }
+    });
+  }
+
   std::atomic<std::uint64_t> plans_rx{0};
   dds::Reader<msg::Trajectory> plan_reader(
       participant, dds::topics::kPlan,
@@ -94,6 +198,22 @@ int run(const uav::UavNodeConfig& config, double run_for_s) {
       heartbeat.set_value("vessel_states_rx", static_cast<double>(vessel.count()));
       heartbeat.set_value("setpoints_tx", setpoint_writer.written());
       heartbeat.set_value("plans_rx", static_cast<double>(plans_rx.load()));
+      if (pipeline) {
+        std::lock_guard<std::mutex> lock(pstats.mutex);
+        std::uint64_t rejected = 0;
+        for (const auto& [reason, n] : pstats.rejected) rejected += n;
+        if (dds_source != nullptr) {
+          for (const auto& [reason, n] : dds_source->rejections()) rejected += n;
+          heartbeat.set_value("camera_frames_rx", static_cast<double>(dds_source->received()));
+        }
+        heartbeat.set_value("frames_processed", static_cast<double>(pstats.frames));
+        heartbeat.set_value("frames_rejected", static_cast<double>(rejected));
+        heartbeat.set_value("clouds_tx", static_cast<double>(pstats.clouds));
+        if (pstats.frames > 0) {
+          heartbeat.set_value("perception_mean_ms", pstats.total_ms / static_cast<double>(pstats.frames));
+          heartbeat.set_value("segmentation_mean_ms", pstats.segment_ms / static_cast<double>(pstats.frames));
+        }
+      }
       heartbeat.publish();
       next_heartbeat = now + std::chrono::duration_cast<Steady::duration>(
                                  std::chrono::duration<double>(config.basics.heartbeat_period_s));
@@ -105,12 +225,28 @@ int run(const uav::UavNodeConfig& config, double run_for_s) {
     }
   }
 
+  if (perception_thread.joinable()) perception_thread.join();
   std::string seen;
   for (const auto& p : peers.alive_peers()) seen += (seen.empty() ? "" : ", ") + p;
+  std::string perception_words = "perception off";
+  if (pipeline) {
+    std::map<std::string, std::uint64_t> rejected = pstats.rejected;
+    if (dds_source != nullptr) {
+      for (const auto& [reason, n] : dds_source->rejections()) rejected[reason] += n;
+    }
+    std::string reasons;
+    for (const auto& [reason, n] : rejected) reasons += fmt::format("{}{} x {}", reasons.empty() ? "" : "; ", n, reason);
+    perception_words = fmt::format(
+        "perception ({}): {} frames, {} ObstacleCloud, mean {:.1f} ms per frame; rejected: {}",
+        pipeline->segmenter().name(), pstats.frames, pstats.clouds,
+        pstats.frames > 0 ? pstats.total_ms / static_cast<double>(pstats.frames) : 0.0,
+        reasons.empty() ? "none" : reasons);
+  }
   spdlog::info("summary: final state {}; received {} VesselState, sent {} UavSetpoint "
-               "(last at ({:.1f}, {:.1f}, {:.1f}) m NED); peers: {}",
+               "(last at ({:.1f}, {:.1f}, {:.1f}) m NED); {}; peers: {}",
                last_state, vessel.count(), setpoint_writer.written(), target.position_ned_m.x(),
-               target.position_ned_m.y(), target.position_ned_m.z(), seen.empty() ? "none" : seen);
+               target.position_ned_m.y(), target.position_ned_m.z(), perception_words,
+               seen.empty() ? "none" : seen);
   return dds::kExitOk;
 }
 

@@ -9,6 +9,7 @@ add_library(tandem_core STATIC
   occupancy_grid.cpp
   distance_field.cpp
   metrics.cpp
+  pinhole.cpp
 )
 target_include_directories(tandem_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tandem_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE tandem_warnings)

@@ -1,0 +1,12 @@
+# Tools around the perception network.
+# The scenes it is trained and tested on (shared with its benchmark and tests).
+add_library(tandem_dataset STATIC dataset_scenes.cpp)
+target_link_libraries(tandem_dataset PUBLIC tandem_sim PRIVATE tandem_warnings)
+
+# The labelled data set (used by tools/train_segmenter.sh).
+add_executable(render_dataset render_dataset.cpp)
+target_link_libraries(render_dataset PRIVATE tandem_dataset CLI11::CLI11 ${OpenCV_LIBS} tandem_warnings)
+
+# Fits the classical baseline segmenter to the same training images.
+add_executable(fit_classical_segmenter fit_classical_segmenter.cpp)
+target_link_libraries(fit_classical_segmenter PRIVATE tandem_perception CLI11::CLI11 tandem_warnings)

@@ -1,0 +1,130 @@
+// render_dataset: the segmentation network's labelled images, rendered with
+// the simulator's own camera (sim/camera_renderer.hpp).
+//
+//   render_dataset --out DIR --split train|test --scenes N [--frames-per-scene K]
+//                  [--seed S] [--width W --height H]
+//
+// Each scene is a terrain made up at random (seeded): concrete blocks, piers,
+// a shoreline with banks and vegetation, and boats, in a 200 m x 200 m area,
+// seen under a random sky (sun azimuth and elevation, clouds), water (colour,
+// silt, waves, glare), exposure and sensor noise. The test split also renders
+// the scenario files of config/scenarios/ (terrains the training split never
+// shows) and uses its own seeds, disjoint from the training split's. Every
+// frame is a nadir camera on a UAV at 15 to 60 m with up to 6 deg of roll and
+// pitch sway and any yaw, rendered at the simulator's 640 x 480 and reduced
+// to W x H (the network's input size): the RGB image by area averaging (what
+// uav_node does), the label by nearest neighbour.
+//
+// Writes DIR/images/NNNNNN.png (RGB), DIR/labels/NNNNNN.png (0 water,
+// 1 obstacle) and DIR/frames.csv (one line per frame: what it shows).
+#include <CLI/CLI.hpp>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "sim/camera_renderer.hpp"
+#include "sim/scenario.hpp"
+#include "sim/world.hpp"
+#include "tools/dataset_scenes.hpp"
+
+namespace {
+
+using namespace tandem;
+using dataset::Rng;
+constexpr double kPi = 3.14159265358979323846;
+
+struct Options {
+  std::string out;
+  std::string split = "train";
+  int scenes = 100;
+  int frames_per_scene = 8;
+  std::uint64_t seed = 1;
+  int width = 320;
+  int height = 240;
+  std::string scenarios_dir;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app{"render_dataset: labelled downward camera images for the segmentation network"};
+  app.add_option("--out", o.out, "output folder")->required();
+  app.add_option("--split", o.split, "train or test (the test split also renders config/scenarios/)")
+      ->check(CLI::IsMember({"train", "test"}));
+  app.add_option("--scenes", o.scenes, "random terrains")->check(CLI::PositiveNumber);
+  app.add_option("--frames-per-scene", o.frames_per_scene, "frames of each terrain")->check(CLI::PositiveNumber);
+  app.add_option("--seed", o.seed, "base seed (the splits use disjoint seed ranges)");
+  app.add_option("--width", o.width, "output width (the network's input)")->check(CLI::PositiveNumber);
+  app.add_option("--height", o.height, "output height")->check(CLI::PositiveNumber);
+  app.add_option("--scenarios", o.scenarios_dir, "scenario folder for the test split")->check(CLI::ExistingDirectory);
+  CLI11_PARSE(app, argc, argv);
+
+  namespace fs = std::filesystem;
+  fs::create_directories(fs::path(o.out) / "images");
+  fs::create_directories(fs::path(o.out) / "labels");
+  std::ofstream csv(fs::path(o.out) / "frames.csv");
+  csv << "frame,split,terrain,altitude_m,roll_deg,pitch_deg,yaw_deg,sun_elevation_deg,obstacle_share\n";
+
+  // Disjoint seed ranges: train terrains/looks from seed * 1e6 + scene,
+  // test ones from a range offset by 5e5.
+  const std::uint64_t base = o.seed * 1000000ULL + (o.split == "test" ? 500000ULL : 0ULL);
+  std::vector<std::pair<std::string, sim::World>> terrains;
+  for (int s = 0; s < o.scenes; ++s) {
+    Rng rng(base + static_cast<std::uint64_t>(s));
+    terrains.emplace_back("random" + std::to_string(base + static_cast<std::uint64_t>(s)), dataset::make_terrain(rng));
+  }
+  if (o.split == "test" && !o.scenarios_dir.empty()) {
+    for (const auto& entry : fs::directory_iterator(o.scenarios_dir)) {
+      if (entry.path().extension() != ".yaml") continue;
+      const sim::Scenario sc = sim::load_scenario(entry.path().string());
+      terrains.emplace_back("scenario:" + sc.name, sc.world);
+    }
+    std::sort(terrains.begin() + o.scenes, terrains.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+  }
+
+  int frame = 0;
+  for (std::size_t t = 0; t < terrains.size(); ++t) {
+    const sim::World& world = terrains[t].second;
+    Rng rng(base + 100000ULL + t);
+    sim::CameraRendererConfig cfg;
+    cfg.appearance = dataset::random_appearance(rng);
+    const sim::CameraRenderer renderer(cfg, base + 200000ULL + t);
+    const double time_s = std::uniform_real_distribution<double>(0.0, 100.0)(rng);
+    const sim::WorldSnapshot snapshot = world.at(time_s);
+    for (int f = 0; f < o.frames_per_scene; ++f) {
+      const dataset::CameraDraw cam = dataset::random_camera(rng, world.area, 15.0, 60.0, 6.0 * kPi / 180.0);
+      const Eigen::Isometry3d& T = cam.T_world_camera;
+      const double altitude = cam.altitude_m, roll = cam.roll_rad, pitch = cam.pitch_rad, yaw = cam.yaw_rad;
+      const sim::RenderedFrame r = renderer.render(world, snapshot, T, time_s + 0.1 * f, static_cast<std::uint64_t>(f));
+      cv::Mat rgb, label, bgr;
+      cv::resize(r.rgb, rgb, cv::Size(o.width, o.height), 0, 0, cv::INTER_AREA);
+      cv::resize(r.label, label, cv::Size(o.width, o.height), 0, 0, cv::INTER_NEAREST);
+      cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+      char name[32];
+      std::snprintf(name, sizeof(name), "%06d.png", frame);
+      cv::imwrite((fs::path(o.out) / "images" / name).string(), bgr);
+      cv::imwrite((fs::path(o.out) / "labels" / name).string(), label);
+      const double share = cv::mean(label)[0];
+      csv << frame << ',' << o.split << ',' << terrains[t].first << ',' << altitude << ',' << roll * 180 / kPi << ','
+          << pitch * 180 / kPi << ',' << yaw * 180 / kPi << ',' << cfg.appearance.sun_elevation_rad * 180 / kPi << ','
+          << share << '\n';
+      ++frame;
+    }
+    if ((t + 1) % 20 == 0 || t + 1 == terrains.size()) {
+      std::printf("%s: %zu / %zu terrains, %d frames\n", o.split.c_str(), t + 1, terrains.size(), frame);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}

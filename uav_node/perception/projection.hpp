@@ -1,0 +1,38 @@
+// From obstacle pixels to world points (the seed's equation): for pixel
+// (u, v) with depth s along the optical axis,
+//   p_world = T_world_camera * (s K^-1 [u v 1]^T),  T_world_camera = T_world_uav * T_uav_camera,
+// and where the depth is missing the pixel's ray meets the water plane z = 0
+// (exact for a flat sea). Then a voxel grid thins the points, each voxel
+// keeping the cluster most of its points came from.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "uav_node/perception/frame.hpp"
+
+namespace tandem::uav {
+
+struct ProjectedPoints {
+  std::vector<Eigen::Vector3f> points_m;   // world NED
+  std::vector<std::uint32_t> cluster_ids;  // one per point
+  int from_depth = 0;        // pixels placed by their depth
+  int from_water_plane = 0;  // pixels placed on the water plane (no depth)
+  int dropped = 0;           // pixels whose ray meets neither (above the horizon, beyond range)
+};
+
+// Projects every pixel with a cluster label (CV_32SC1, > 0) of a mask made at
+// labels.size() from `frame` (whose image may be larger: each mask pixel takes
+// the depth of the full-size pixel at its centre and that pixel's ray).
+// `depth_m` is the frame's depth (or one from stereo; empty: none).
+ProjectedPoints project_clusters(const cv::Mat& labels, const Frame& frame, const cv::Mat& depth_m,
+                                 double min_depth_m, double max_range_m);
+
+// One point per occupied voxel of side voxel_m (the mean of its points),
+// with the cluster most of them came from; voxel_m <= 0 keeps every point.
+// The output is ordered by voxel (deterministic).
+ProjectedPoints voxel_downsample(const ProjectedPoints& in, double voxel_m);
+
+}  // namespace tandem::uav
