@@ -15,3 +15,4 @@ target_link_libraries(map_bench PRIVATE tandem_usv benchmark::benchmark tandem_w
 add_subdirectory(planning)
 add_subdirectory(optimisation)
 add_subdirectory(control)
+add_subdirectory(perception)

@@ -9,7 +9,7 @@ dds:
 scenario: scenarios/paper.yaml   # relative to this file; --scenario overrides
 publish_goal: true            # stand in for the operator: publish the scenario's goal
 ground_truth_obstacles:       # the true obstacles in the camera's view, as ObstacleClouds
-  enabled: true               # (source GROUND_TRUTH): a perfect perception, for the USV side
+  enabled: false              # (source GROUND_TRUTH): a perfect perception, for runs without uav_node's
   period_s: 0.5
   spacing_m: 0.25
 vessel:

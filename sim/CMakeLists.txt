@@ -16,5 +16,9 @@ add_library(tandem_sim STATIC
 target_link_libraries(tandem_sim PUBLIC tandem_core opencv_core opencv_imgproc Threads::Threads
                       PRIVATE tandem_warnings)
 
-add_executable(sim_node sim_node_main.cpp sim_node_config.cpp sim_messages.cpp)
-target_link_libraries(sim_node PRIVATE tandem_sim tandem_dds tandem_warnings)
+# The simulation's messages (what sim_node publishes), also used by benchmarks.
+add_library(tandem_sim_dds STATIC sim_messages.cpp)
+target_link_libraries(tandem_sim_dds PUBLIC tandem_sim tandem_dds PRIVATE tandem_warnings)
+
+add_executable(sim_node sim_node_main.cpp sim_node_config.cpp)
+target_link_libraries(sim_node PRIVATE tandem_sim_dds tandem_warnings)

@@ -37,7 +37,7 @@ struct SimNodeConfig {
   double duration_s = 0.0;              // simulated seconds to run; 0: until stopped
   bool publish_goal = true;             // stand in for the operator: publish the scenario's goal
   // Ground-truth obstacle clouds of what the camera sees (a perfect perception).
-  bool ground_truth_obstacles = true;
+  bool ground_truth_obstacles = false;
   double ground_truth_period_s = 0.5;
   double ground_truth_spacing_m = 0.25;
   bool otter_emulator_enabled = false;  // serve the Otter's own TCP interface on 127.0.0.1

@@ -55,12 +55,12 @@ add_subdirectory(usv_node/control)
 
 # Multi-process DDS tests: dds_probe is the far end of each.
 add_executable(dds_probe dds/dds_probe.cpp dds/probe_messages.cpp)
-target_link_libraries(dds_probe PRIVATE tandem_dds tandem_warnings)
+target_link_libraries(dds_probe PRIVATE tandem_dds tandem_sim tandem_warnings)
 set_target_properties(dds_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 tandem_add_test(dds_discovery_test DDS SOURCES dds/dds_discovery_test.cpp LIBS tandem_test_support)
 add_dependencies(dds_discovery_test dds_probe)
 tandem_add_test(node_processes_test DDS SOURCES nodes/node_processes_test.cpp LIBS tandem_test_support)
-add_dependencies(node_processes_test sim_node uav_node usv_node)
+add_dependencies(node_processes_test sim_node uav_node usv_node dds_probe)
 tandem_add_test(sim_node_test DDS SOURCES nodes/sim_node_test.cpp LIBS tandem_test_support)
 add_dependencies(sim_node_test sim_node usv_node dds_probe)
 
@@ -68,3 +68,7 @@ add_executable(shm_leftovers_test dds/shm_leftovers_test.cpp)
 target_link_libraries(shm_leftovers_test PRIVATE tandem_test_support GTest::gtest_main tandem_warnings)
 add_test(NAME shm_leftovers COMMAND shm_leftovers_test)
 set_tests_properties(shm_leftovers PROPERTIES LABELS "dds" FIXTURES_CLEANUP dds_shm TIMEOUT 30)
+
+# The UAV's perception (uav_node/perception, uav_node/camera_frame_source).
+tandem_add_test(perception_test SOURCES uav_node/perception/perception_test.cpp
+                LIBS tandem_uav_dds tandem_sim_dds tandem_dataset)

@@ -1,9 +1,13 @@
 #include "tools/dataset_scenes.hpp"
 
 #include <algorithm>
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
 #include <array>
 #include <string>
 #include <vector>
+
+#include "sim/scenario.hpp"
 
 namespace tandem::dataset {
 
@@ -149,6 +153,57 @@ CameraDraw random_camera(Rng& rng, const sim::Area& a, double altitude_min_m, do
                             -d.altitude_m);
   d.T_world_camera = swayed_nadir_pose(pos, d.yaw_rad, d.roll_rad, d.pitch_rad);
   return d;
+}
+
+void render_split(const SplitSpec& spec, const std::function<void(const LabelledFrame&)>& sink) {
+  namespace fs = std::filesystem;
+  const std::uint64_t base = spec.seed * 1000000ULL + (spec.test ? 500000ULL : 0ULL);
+  std::vector<std::pair<std::string, sim::World>> terrains;
+  for (int s = 0; s < spec.scenes; ++s) {
+    Rng rng(base + static_cast<std::uint64_t>(s));
+    terrains.emplace_back("random" + std::to_string(base + static_cast<std::uint64_t>(s)), make_terrain(rng));
+  }
+  if (spec.test && !spec.scenarios_dir.empty()) {
+    std::vector<std::string> files;
+    for (const auto& entry : fs::directory_iterator(spec.scenarios_dir)) {
+      if (entry.path().extension() == ".yaml") files.push_back(entry.path().string());
+    }
+    std::vector<std::pair<std::string, sim::World>> scenario_terrains;
+    for (const auto& f : files) {
+      const sim::Scenario sc = sim::load_scenario(f);
+      scenario_terrains.emplace_back("scenario:" + sc.name, sc.world);
+    }
+    std::sort(scenario_terrains.begin(), scenario_terrains.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    terrains.insert(terrains.end(), scenario_terrains.begin(), scenario_terrains.end());
+  }
+  for (std::size_t t = 0; t < terrains.size(); ++t) {
+    const sim::World& world = terrains[t].second;
+    Rng rng(base + 100000ULL + t);
+    sim::CameraRendererConfig cfg;
+    cfg.appearance = random_appearance(rng);
+    const sim::CameraRenderer renderer(cfg, base + 200000ULL + t);
+    const double time_s = std::uniform_real_distribution<double>(0.0, 100.0)(rng);
+    const sim::WorldSnapshot snapshot = world.at(time_s);
+    for (int f = 0; f < spec.frames_per_scene; ++f) {
+      LabelledFrame out;
+      out.camera = random_camera(rng, world.area, 15.0, 60.0, 6.0 * kPi / 180.0);
+      out.time_s = time_s + 0.1 * f;
+      sim::RenderedFrame r = renderer.render(world, snapshot, out.camera.T_world_camera, out.time_s,
+                                             static_cast<std::uint64_t>(f));
+      cv::resize(r.rgb, out.rgb, cv::Size(spec.width_px, spec.height_px), 0, 0, cv::INTER_AREA);
+      cv::resize(r.label, out.label, cv::Size(spec.width_px, spec.height_px), 0, 0, cv::INTER_NEAREST);
+      if (spec.keep_full_size) out.full = std::move(r);
+      out.intrinsics = cfg.intrinsics;
+      out.world = &world;
+      out.terrain = terrains[t].first;
+      out.sun_elevation_rad = cfg.appearance.sun_elevation_rad;
+      out.terrain_index = t;
+      out.terrain_count = terrains.size();
+      out.last_of_terrain = f + 1 == spec.frames_per_scene;
+      sink(out);
+    }
+  }
 }
 
 }  // namespace tandem::dataset

@@ -39,7 +39,6 @@
 namespace {
 
 using namespace tandem;
-using dataset::Rng;
 constexpr double kPi = 3.14159265358979323846;
 
 struct Options {
@@ -75,56 +74,31 @@ int main(int argc, char** argv) {
   std::ofstream csv(fs::path(o.out) / "frames.csv");
   csv << "frame,split,terrain,altitude_m,roll_deg,pitch_deg,yaw_deg,sun_elevation_deg,obstacle_share\n";
 
-  // Disjoint seed ranges: train terrains/looks from seed * 1e6 + scene,
-  // test ones from a range offset by 5e5.
-  const std::uint64_t base = o.seed * 1000000ULL + (o.split == "test" ? 500000ULL : 0ULL);
-  std::vector<std::pair<std::string, sim::World>> terrains;
-  for (int s = 0; s < o.scenes; ++s) {
-    Rng rng(base + static_cast<std::uint64_t>(s));
-    terrains.emplace_back("random" + std::to_string(base + static_cast<std::uint64_t>(s)), dataset::make_terrain(rng));
-  }
-  if (o.split == "test" && !o.scenarios_dir.empty()) {
-    for (const auto& entry : fs::directory_iterator(o.scenarios_dir)) {
-      if (entry.path().extension() != ".yaml") continue;
-      const sim::Scenario sc = sim::load_scenario(entry.path().string());
-      terrains.emplace_back("scenario:" + sc.name, sc.world);
-    }
-    std::sort(terrains.begin() + o.scenes, terrains.end(),
-              [](const auto& a, const auto& b) { return a.first < b.first; });
-  }
-
+  dataset::SplitSpec spec;
+  spec.test = o.split == "test";
+  spec.scenes = o.scenes;
+  spec.frames_per_scene = o.frames_per_scene;
+  spec.seed = o.seed;
+  spec.width_px = o.width;
+  spec.height_px = o.height;
+  spec.scenarios_dir = o.scenarios_dir;
   int frame = 0;
-  for (std::size_t t = 0; t < terrains.size(); ++t) {
-    const sim::World& world = terrains[t].second;
-    Rng rng(base + 100000ULL + t);
-    sim::CameraRendererConfig cfg;
-    cfg.appearance = dataset::random_appearance(rng);
-    const sim::CameraRenderer renderer(cfg, base + 200000ULL + t);
-    const double time_s = std::uniform_real_distribution<double>(0.0, 100.0)(rng);
-    const sim::WorldSnapshot snapshot = world.at(time_s);
-    for (int f = 0; f < o.frames_per_scene; ++f) {
-      const dataset::CameraDraw cam = dataset::random_camera(rng, world.area, 15.0, 60.0, 6.0 * kPi / 180.0);
-      const Eigen::Isometry3d& T = cam.T_world_camera;
-      const double altitude = cam.altitude_m, roll = cam.roll_rad, pitch = cam.pitch_rad, yaw = cam.yaw_rad;
-      const sim::RenderedFrame r = renderer.render(world, snapshot, T, time_s + 0.1 * f, static_cast<std::uint64_t>(f));
-      cv::Mat rgb, label, bgr;
-      cv::resize(r.rgb, rgb, cv::Size(o.width, o.height), 0, 0, cv::INTER_AREA);
-      cv::resize(r.label, label, cv::Size(o.width, o.height), 0, 0, cv::INTER_NEAREST);
-      cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-      char name[32];
-      std::snprintf(name, sizeof(name), "%06d.png", frame);
-      cv::imwrite((fs::path(o.out) / "images" / name).string(), bgr);
-      cv::imwrite((fs::path(o.out) / "labels" / name).string(), label);
-      const double share = cv::mean(label)[0];
-      csv << frame << ',' << o.split << ',' << terrains[t].first << ',' << altitude << ',' << roll * 180 / kPi << ','
-          << pitch * 180 / kPi << ',' << yaw * 180 / kPi << ',' << cfg.appearance.sun_elevation_rad * 180 / kPi << ','
-          << share << '\n';
-      ++frame;
-    }
-    if ((t + 1) % 20 == 0 || t + 1 == terrains.size()) {
-      std::printf("%s: %zu / %zu terrains, %d frames\n", o.split.c_str(), t + 1, terrains.size(), frame);
+  dataset::render_split(spec, [&](const dataset::LabelledFrame& f) {
+    cv::Mat bgr;
+    cv::cvtColor(f.rgb, bgr, cv::COLOR_RGB2BGR);
+    char name[32];
+    std::snprintf(name, sizeof(name), "%06d.png", frame);
+    cv::imwrite((fs::path(o.out) / "images" / name).string(), bgr);
+    cv::imwrite((fs::path(o.out) / "labels" / name).string(), f.label);
+    const double share = cv::mean(f.label)[0];
+    csv << frame << ',' << o.split << ',' << f.terrain << ',' << f.camera.altitude_m << ','
+        << f.camera.roll_rad * 180 / kPi << ',' << f.camera.pitch_rad * 180 / kPi << ','
+        << f.camera.yaw_rad * 180 / kPi << ',' << f.sun_elevation_rad * 180 / kPi << ',' << share << '\n';
+    ++frame;
+    if (f.last_of_terrain && ((f.terrain_index + 1) % 20 == 0 || f.terrain_index + 1 == f.terrain_count)) {
+      std::printf("%s: %zu / %zu terrains, %d frames\n", o.split.c_str(), f.terrain_index + 1, f.terrain_count, frame);
       std::fflush(stdout);
     }
-  }
+  });
   return 0;
 }

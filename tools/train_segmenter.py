@@ -58,10 +58,12 @@ class Aspp(nn.Module):
         self.pool = ConvBnRelu(cin, cout, 1)
         self.project = ConvBnRelu(cout * (len(rates) + 2), cout, 1)
 
-    def forward(self, x):
+    def forward(self, x, size):
         outs = [b(x) for b in self.branches]
         pooled = self.pool(torch.mean(x, dim=(2, 3), keepdim=True))
-        outs.append(pooled.expand(-1, -1, x.shape[2], x.shape[3]))
+        # Broadcast by upsampling (what torchvision's ASPP does): an Expand
+        # would not load in OpenCV 4.6.
+        outs.append(F.interpolate(pooled, size=size, mode="nearest"))
         return self.project(torch.cat(outs, dim=1))
 
 
@@ -84,14 +86,19 @@ class SlimDeepLab(nn.Module):
         self.decoder = nn.Sequential(ConvBnRelu(aspp_channels + 24, 64, 3), ConvBnRelu(64, 64, 3))
         self.classifier = nn.Conv2d(64, classes, 1)
 
+        self.static_size = None  # (H, W) at export: every resize gets constant sizes
+
     def forward(self, x):
-        size = x.shape[2:]
+        h, w = self.static_size if self.static_size else (int(x.shape[2]), int(x.shape[3]))
         low = self.low(x)
-        y = self.aspp(self.high(low))
-        y = F.interpolate(y, size=low.shape[2:], mode="bilinear", align_corners=False)
+        high = self.high(low)
+        low_size = (math.ceil(h / 4), math.ceil(w / 4))
+        high_size = (math.ceil(h / 16), math.ceil(w / 16))
+        y = self.aspp(high, high_size)
+        y = F.interpolate(y, size=low_size, mode="bilinear", align_corners=False)
         y = self.decoder(torch.cat([y, self.low_project(low)], dim=1))
         y = self.classifier(y)
-        return F.interpolate(y, size=size, mode="bilinear", align_corners=False)
+        return F.interpolate(y, size=(h, w), mode="bilinear", align_corners=False)
 
 
 class Exported(nn.Module):
@@ -189,6 +196,30 @@ def replace_identities_with_initializers(model):
     return model
 
 
+def clip_inputs_to_attributes(model):
+    """OpenCV 4.6 reads Clip (ReLU6) only in its opset-6 form, min and max as
+    attributes; torch exports them as inputs (opset 11). Move constant ones
+    into attributes. (The graph then no longer passes onnx.checker for opset
+    11; OpenCV dispatches on the operator, not the opset.)"""
+    values = {i.name: numpy_helper.to_array(i) for i in model.graph.initializer}
+    for node in model.graph.node:
+        if node.op_type == "Constant":
+            for a in node.attribute:
+                if a.name == "value":
+                    values[node.output[0]] = numpy_helper.to_array(a.t)
+    for node in model.graph.node:
+        if node.op_type != "Clip" or len(node.input) == 1:
+            continue
+        bounds = list(node.input[1:])
+        if not all(b == "" or b in values for b in bounds):
+            raise RuntimeError(f"Clip {node.name}: bounds are not constants")
+        for name, b in zip(("min", "max"), bounds):
+            if b:
+                node.attribute.append(onnx.helper.make_attribute(name, float(values[b])))
+        del node.input[1:]
+    return model
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--data", required=True, help="folder with train/ and test/ from render_dataset")
@@ -199,6 +230,8 @@ def main():
     ap.add_argument("--lr", type=float, default=4e-3)
     ap.add_argument("--seed", type=int, default=7)
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--export-only", action="store_true",
+                    help="skip training: export DATA/segmenter.pt (the last run's weights) again")
     args = ap.parse_args()
 
     torch.manual_seed(args.seed)
@@ -215,6 +248,7 @@ def main():
     net = SlimDeepLab()
     params = sum(p.numel() for p in net.parameters())
     print(f"network: {params / 1e6:.2f} M parameters", flush=True)
+    checkpoint = os.path.join(args.data, "segmenter.pt")
     opt = torch.optim.AdamW(net.parameters(), lr=args.lr, weight_decay=1e-4)
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, max_lr=args.lr, total_steps=args.steps, pct_start=0.1)
     # Obstacles are the minority class: weigh them up a little.
@@ -222,6 +256,9 @@ def main():
     weights = torch.tensor([1.0, min(4.0, max(1.0, 0.5 / max(share, 1e-3)))])
     t_train = time.time()
     running = 0.0
+    if args.export_only:
+        net.load_state_dict(torch.load(checkpoint))
+        args.steps = 0
     for step in range(1, args.steps + 1):
         x, y = random_batch(train_x, train_y, args.batch, args.crop, rng)
         loss = F.cross_entropy(net(x), y, weight=weights)
@@ -235,6 +272,8 @@ def main():
             print(f"step {step}/{args.steps}: loss {running:.4f}, {elapsed / step:.2f} s/step, "
                   f"{elapsed / 60:.1f} min", flush=True)
     train_minutes = (time.time() - t_train) / 60.0
+    if not args.export_only:
+        torch.save(net.state_dict(), checkpoint)
 
     test_m = metrics(confusion(net, test_x, test_y))
     scen = [i for i, r in enumerate(test_rows) if r["terrain"].startswith("scenario:")]
@@ -246,12 +285,14 @@ def main():
     # Export: fixed input size, normalisation inside, Identity nodes folded.
     os.makedirs(args.out, exist_ok=True)
     onnx_path = os.path.join(args.out, "segmenter.onnx")
+    net.static_size = (height, width)
     exported = Exported(net).eval()
     dummy = torch.zeros(1, 3, height, width)
     torch.onnx.export(exported, dummy, onnx_path, opset_version=11, input_names=["rgb"], output_names=["logits"],
                       do_constant_folding=True)
     model = replace_identities_with_initializers(onnx.load(onnx_path))
     onnx.checker.check_model(model)
+    model = clip_inputs_to_attributes(model)
     onnx.save(model, onnx_path)
     size_mib = os.path.getsize(onnx_path) / 2**20
     total_minutes = (time.time() - t_start) / 60.0
@@ -295,6 +336,8 @@ DeepLab-style, {params / 1e6:.2f} M parameters, {size_mib:.1f} MiB as ONNX (opse
   frame resized with area averaging); the ImageNet normalisation (mean
   {MEAN}, std {STD}) is inside the graph;
 - output `logits`: 1 x 2 x {height} x {width}; class 0 water, class 1 obstacle.
+- for OpenCV 4.6's importer: no Identity nodes, Clip (ReLU6) with its bounds as
+  attributes, constant resize sizes.
 
 ## Data
 Synthetic: rendered by the project's own camera renderer
@@ -312,7 +355,8 @@ in the same layout (images/, labels/) and retrain with the same script.
 Seed {args.seed}; {args.steps} steps of AdamW (one-cycle learning rate, peak {args.lr}),
 batch {args.batch} of random {args.crop} x {args.crop} crops with rotations by 90 deg and flips;
 cross-entropy with obstacle weight {weights[1].item():.2f}. {train_minutes:.1f} min of training
-({total_minutes:.1f} min for the whole script) on {args.threads} CPU threads, torch {torch.__version__}.
+({total_minutes:.1f} min for train_segmenter.py; rendering the data takes about 1.5 min more) on
+{args.threads} CPU threads, torch {torch.__version__}.
 
 ## Metrics (held-out test set, whole frames at {width} x {height})
 | set | mIoU | IoU water | IoU obstacle | obstacle precision | obstacle recall | obstacle F1 |

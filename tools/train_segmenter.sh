@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Retrains the perception network from nothing: installs what is missing
 # (Debian's python3-torch and friends), builds the data set renderer, renders
-# the labelled training and held-out test sets, trains, and writes
+# the labelled training and held-out test sets, fits the classical baseline
+# (models/classical_segmenter.yaml and its built-in copy in
+# uav_node/perception/classical_defaults.cpp), trains the network, and writes
 # models/segmenter.onnx, models/segmenter.yaml and models/MODEL_CARD.md.
 # Usage (as root on Debian 12): bash tools/train_segmenter.sh [data_dir]
 # Environment: TRAIN_STEPS (default 4000), TRAIN_SCENES (default 150).
@@ -21,7 +23,7 @@ if [ ${#need[@]} -gt 0 ]; then
   apt-get install -y --no-install-recommends "${need[@]}"
 fi
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build -j2 --target render_dataset
+cmake --build build -j2 --target render_dataset fit_classical_segmenter
 
 start=$(date +%s)
 rm -rf "$data"
@@ -29,6 +31,8 @@ build/tools/render_dataset --out "$data/train" --split train --scenes "$scenes" 
 build/tools/render_dataset --out "$data/test" --split test --scenes 40 --frames-per-scene 8 --seed 1 \
   --scenarios config/scenarios
 echo "rendered in $(( $(date +%s) - start )) s"
+build/tools/fit_classical_segmenter --data "$data/train" --out models/classical_segmenter.yaml \
+  --cpp uav_node/perception/classical_defaults.cpp
 # Debian's interpreter: the one on PATH may not see Debian's torch.
 /usr/bin/python3 tools/train_segmenter.py --data "$data" --out models --steps "$steps"
 echo "done in $(( $(date +%s) - start )) s"

@@ -6,5 +6,9 @@ add_library(tandem_uav STATIC
 )
 target_link_libraries(tandem_uav PUBLIC tandem_core PRIVATE tandem_warnings)
 
-add_executable(uav_node uav_node_main.cpp uav_node_config.cpp camera_frame_source.cpp)
-target_link_libraries(uav_node PRIVATE tandem_uav tandem_perception tandem_dds tandem_warnings)
+# The perception's DDS side: CameraFrame in, ObstacleCloud out.
+add_library(tandem_uav_dds STATIC camera_frame_source.cpp)
+target_link_libraries(tandem_uav_dds PUBLIC tandem_perception tandem_dds PRIVATE tandem_warnings)
+
+add_executable(uav_node uav_node_main.cpp uav_node_config.cpp)
+target_link_libraries(uav_node PRIVATE tandem_uav tandem_uav_dds tandem_warnings)

@@ -45,6 +45,24 @@ std::optional<std::string> decode(const std::vector<std::uint8_t>& bytes, const 
 
 }  // namespace
 
+void fill_cloud(const PerceptionResult& r, double voxel_m, msg::ObstacleCloud& out) {
+  out.source(msg::OBSTACLE_SOURCE_UAV_CAMERA);
+  for (int i = 0; i < 3; ++i) out.sensor_origin_m()[static_cast<std::size_t>(i)] = r.sensor_origin_m[i];
+  out.points_xyz_m().resize(3 * r.cloud.points_m.size());
+  for (std::size_t i = 0; i < r.cloud.points_m.size(); ++i) {
+    for (int j = 0; j < 3; ++j) out.points_xyz_m()[3 * i + static_cast<std::size_t>(j)] = r.cloud.points_m[i][j];
+  }
+  out.cluster_ids(r.cloud.cluster_ids);
+  out.cluster_count(r.cluster_count);
+  out.voxel_size_m(voxel_m);
+  out.observed_region_xy_m().clear();
+  for (const auto& p : r.observed_region_m) {
+    out.observed_region_xy_m().push_back(static_cast<float>(p.x()));
+    out.observed_region_xy_m().push_back(static_cast<float>(p.y()));
+  }
+}
+
+
 std::optional<std::string> frame_from_message(const msg::CameraFrame& m, Frame& out) {
   const auto& k = m.intrinsics();
   if (k.width_px() == 0 || k.height_px() == 0 || k.width_px() > kMaxImageSidePx || k.height_px() > kMaxImageSidePx) {

@@ -1,6 +1,6 @@
-// The simulator's (or a camera driver's) CameraFrame over DDS as a camera
-// source, and the checks that turn a message into a Frame or refuse it with
-// a reason.
+// uav_node's perception on DDS: the simulator's (or a camera driver's)
+// CameraFrame as a camera source, the checks that turn a message into a Frame
+// or refuse it with a reason, and the ObstacleCloud made of a result.
 #pragma once
 
 #include <atomic>
@@ -9,11 +9,13 @@
 #include <string>
 
 #include "CameraFrame.h"
+#include "ObstacleCloud.h"
 #include "shared/core/latest_sample.hpp"
 #include "shared/dds/participant.hpp"
 #include "shared/dds/reader.hpp"
 #include "shared/dds/topics.hpp"
 #include "uav_node/perception/camera_source.hpp"
+#include "uav_node/perception/perception_pipeline.hpp"
 
 namespace tandem::uav {
 
@@ -22,6 +24,9 @@ namespace tandem::uav {
 // image that does not decode, a non-finite pose. Encodings: rgb8, bgr8,
 // mono8, jpeg, png (the right image of a pair in the same encoding).
 std::optional<std::string> frame_from_message(const msg::CameraFrame& message, Frame& out);
+
+// The ObstacleCloud of a perception result (header left to the caller).
+void fill_cloud(const PerceptionResult& result, double voxel_m, msg::ObstacleCloud& out);
 
 // Largest accepted image side (px).
 constexpr std::uint32_t kMaxImageSidePx = 8192;

@@ -38,25 +38,6 @@ struct PerceptionStats {
   std::map<std::string, std::uint64_t> rejected;  // by reason
 };
 
-// One ObstacleCloud from a perception result.
-void fill_cloud(const uav::PerceptionResult& r, double voxel_m, msg::ObstacleCloud& out) {
-  out.source(msg::OBSTACLE_SOURCE_UAV_CAMERA);
-  for (int i = 0; i < 3; ++i) out.sensor_origin_m()[static_cast<std::size_t>(i)] = r.sensor_origin_m[i];
-  out.points_xyz_m().resize(3 * r.cloud.points_m.size());
-  for (std::size_t i = 0; i < r.cloud.points_m.size(); ++i) {
-    for (int j = 0; j < 3; ++j) out.points_xyz_m()[3 * i + static_cast<std::size_t>(j)] = r.cloud.points_m[i][j];
-  }
-  out.cluster_ids(r.cloud.cluster_ids);
-  out.cluster_count(r.cluster_count);
-  out.voxel_size_m(voxel_m);
-  out.observed_region_xy_m().clear();
-  for (const auto& p : r.observed_region_m) {
-    out.observed_region_xy_m().push_back(static_cast<float>(p.x()));
-    out.observed_region_xy_m().push_back(static_cast<float>(p.y()));
-  }
-}
-
-
 int run(const uav::UavNodeConfig& config, double run_for_s) {
   const bool sim_time = config.basics.time_source == "sim";
   const std::string& vehicle = config.basics.vehicle_id;
@@ -130,7 +111,7 @@ int run(const uav::UavNodeConfig& config, double run_for_s) {
         }
         try {
           const uav::PerceptionResult r = pipeline->process(*frame);
-          fill_cloud(r, pc.pipeline.voxel_m, cloud);
+          uav::fill_cloud(r, pc.pipeline.voxel_m, cloud);
           dds::stamp(cloud, clock, "world", vehicle);
           cloud.header().stamp_ns(static_cast<std::uint64_t>(frame->stamp_ns));  // the image's time
           cloud_writer.write(cloud);

@@ -16,6 +16,7 @@
 #include "shared/dds/node_status.hpp"
 #include "shared/dds/reader.hpp"
 #include "shared/dds/writer.hpp"
+#include "sim/scenario.hpp"
 #include "tests/dds/probe_messages.hpp"
 
 namespace tandem::testing {
@@ -35,6 +36,10 @@ struct Options {
   double for_s = 0.0;
   double timeout_s = 10.0;
   double lease_s = 1.0;
+  int bad = 0;
+  std::string scenario;
+  int clouds = 10;
+  double within_m = 0.6;
 };
 
 dds::DdsConfig config_of(const Options& o) {
@@ -84,6 +89,49 @@ int receive_cloud(const Options& o) {
   return kTimeout;
 }
 
+// Receives the UAV camera's ObstacleClouds and checks them against the
+// scenario's true obstacles: succeeds after `--clouds` clouds with points of
+// which at least 90 % lie within `--within-m` (in the plane) of a true
+// obstacle, and every cloud has its observed region.
+int check_camera_clouds(const Options& o) {
+  const sim::Scenario sc = sim::load_scenario(o.scenario);
+  dds::Participant participant("probe_cloud_checker", config_of(o));
+  dds::Reader<msg::ObstacleCloud> reader(participant, dds::topics::kObstacles);
+  msg::ObstacleCloud cloud;
+  int clouds = 0, with_points = 0;
+  long points = 0, near = 0;
+  const auto until = Steady::now() + secs(o.timeout_s);
+  while (Steady::now() < until && !core::Shutdown::requested()) {
+    if (!reader.wait_for_data(std::chrono::milliseconds(100))) continue;
+    while (reader.take(cloud)) {
+      if (cloud.source() != msg::OBSTACLE_SOURCE_UAV_CAMERA) continue;
+      ++clouds;
+      if (cloud.observed_region_xy_m().size() != 8) {
+        std::printf("cloud without its observed region\n");
+        return kWrongContent;
+      }
+      // Obstacles move (crossing vessels): compare with the world at the cloud's time is not
+      // possible here; the scenarios used are static.
+      const sim::WorldSnapshot snap = sc.world.at(0.0);
+      const std::size_t n = cloud.points_xyz_m().size() / 3;
+      if (n > 0) ++with_points;
+      for (std::size_t i = 0; i < n; ++i) {
+        const Eigen::Vector2d p(cloud.points_xyz_m()[3 * i], cloud.points_xyz_m()[3 * i + 1]);
+        ++points;
+        if (snap.distance_to_obstacles(p) <= o.within_m) ++near;
+      }
+    }
+    if (with_points >= o.clouds) {
+      const double share = static_cast<double>(near) / static_cast<double>(std::max(1L, points));
+      std::printf("%d clouds (%d with points), %ld points, %.1f %% within %.2f m of a true obstacle\n", clouds,
+                  with_points, points, 100.0 * share, o.within_m);
+      return share >= 0.9 ? kOk : kWrongContent;
+    }
+  }
+  std::printf("only %d camera clouds with points in %.1f s\n", with_points, o.timeout_s);
+  return kTimeout;
+}
+
 int publish_plan(const Options& o) {
   dds::Participant participant("probe_plan_writer", config_of(o));
   dds::Writer<msg::Trajectory> writer(participant, dds::topics::kPlan);
@@ -111,6 +159,63 @@ int receive_plan(const Options& o) {
   }
   std::printf("no plan received in %.1f s\n", o.timeout_s);
   return kTimeout;
+}
+
+// Publishes CameraFrames for uav1 as a camera would: first `--bad` malformed
+// ones (an image of the wrong length, an unknown encoding, a NaN pose, in
+// turn), then good ones (64 x 48 RGB, no depth, a nadir camera at 20 m),
+// every period_s for for_s seconds.
+int publish_camera(const Options& o) {
+  dds::Participant participant("probe_camera", config_of(o));
+  dds::Writer<msg::CameraFrame> writer(participant, dds::topics::kCamera);
+  if (!writer.wait_for_readers(1, std::chrono::milliseconds(int(o.wait_reader_s * 1000)))) {
+    std::printf("no reader matched within %.1f s\n", o.wait_reader_s);
+    return kTimeout;
+  }
+  msg::CameraFrame good;
+  good.header().vehicle_id("uav1");
+  good.header().frame_id("camera");
+  auto& k = good.intrinsics();
+  k.width_px(64);
+  k.height_px(48);
+  k.fx_px(50.0);
+  k.fy_px(50.0);
+  k.cx_px(31.5);
+  k.cy_px(23.5);
+  good.encoding("rgb8");
+  good.image().assign(64 * 48 * 3, 0);
+  for (std::size_t i = 0; i < good.image().size(); i += 3) {
+    good.image()[i] = 20;
+    good.image()[i + 1] = 60;
+    good.image()[i + 2] = 70;  // water-coloured
+  }
+  // Nadir at (10, 10, -20): camera x east, y south, z down.
+  const double T[16] = {0, -1, 0, 10, 1, 0, 0, 10, 0, 0, 1, -20, 0, 0, 0, 1};
+  for (int i = 0; i < 16; ++i) good.T_world_camera()[static_cast<std::size_t>(i)] = T[i];
+  std::uint64_t seq = 0;
+  auto send = [&](msg::CameraFrame m) {
+    m.header().sequence_number(++seq);
+    m.header().stamp_ns(static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                       std::chrono::system_clock::now().time_since_epoch())
+                                                       .count()));
+    writer.write(m);
+    std::this_thread::sleep_for(secs(o.period_s));
+  };
+  for (int i = 0; i < o.bad; ++i) {
+    msg::CameraFrame bad = good;
+    if (i % 3 == 0) bad.image().resize(100);
+    if (i % 3 == 1) bad.encoding("yuv422");
+    if (i % 3 == 2) bad.T_world_camera()[3] = std::nan("");
+    send(bad);
+  }
+  const auto start = Steady::now();
+  int sent = 0;
+  while (Steady::now() - start < secs(o.for_s) && !core::Shutdown::requested()) {
+    send(good);
+    ++sent;
+  }
+  std::printf("sent %d malformed and %d good frames\n", o.bad, sent);
+  return kOk;
 }
 
 // A late joiner of usv_node's plan topic: succeeds once it holds an initial
@@ -202,7 +307,7 @@ int main(int argc, char** argv) {
   using namespace tandem::testing;
   Options o;
   CLI::App app{"dds_probe: one end of a multi-process DDS test"};
-  app.add_option("mode", o.mode, "publish-cloud, receive-cloud, publish-plan, receive-plan, receive-plan-pair, heartbeat, sim-topics")
+  app.add_option("mode", o.mode, "publish-cloud, receive-cloud, publish-plan, receive-plan, receive-plan-pair, publish-camera, check-camera-clouds, heartbeat, sim-topics")
       ->required();
   app.add_option("--domain", o.domain)->required();
   app.add_option("--profile", o.profile);
@@ -213,6 +318,10 @@ int main(int argc, char** argv) {
   app.add_option("--for-s", o.for_s);
   app.add_option("--timeout-s", o.timeout_s);
   app.add_option("--lease-s", o.lease_s);
+  app.add_option("--bad", o.bad);
+  app.add_option("--scenario", o.scenario);
+  app.add_option("--clouds", o.clouds);
+  app.add_option("--within-m", o.within_m);
   CLI11_PARSE(app, argc, argv);
   tandem::core::Shutdown::install();
   try {
@@ -221,6 +330,8 @@ int main(int argc, char** argv) {
     if (o.mode == "publish-plan") return publish_plan(o);
     if (o.mode == "receive-plan") return receive_plan(o);
     if (o.mode == "receive-plan-pair") return receive_plan_pair(o);
+    if (o.mode == "publish-camera") return publish_camera(o);
+    if (o.mode == "check-camera-clouds") return check_camera_clouds(o);
     if (o.mode == "heartbeat") return heartbeat(o);
     if (o.mode == "sim-topics") return sim_topics(o);
   } catch (const std::exception& e) {

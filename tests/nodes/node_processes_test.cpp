@@ -10,6 +10,7 @@
 #include <chrono>
 #include <fstream>
 #include <memory>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -170,6 +171,61 @@ TEST(NodeProcesses, ThreeNodesDiscoverEachOtherOnLoopbackOnlyAndStopCleanly) {
   EXPECT_EQ(nodes[2]->output().find("received 0 VesselState"), std::string::npos);
   EXPECT_EQ(nodes[0]->output().find("received 0 ThrusterCommand"), std::string::npos);
   EXPECT_TRUE(shm_port_files(domain.id()).empty());
+}
+
+}  // namespace
+}  // namespace tandem::testing
+
+namespace tandem::testing {
+namespace {
+
+// uav_node fed by sim_node over DDS: its ObstacleClouds (the trained
+// network's segmentation, projected with the frame's depth) line up with the
+// scenario's true obstacles.
+TEST(NodeProcesses, UavNodeCloudsFromTheSimulatorsCameraLineUpWithTheObstacles) {
+  DomainLease domain;
+  TempConfigDir config;
+  const std::string d = std::to_string(domain.id());
+  ChildProcess checker({built_executable("tests/dds_probe"), "check-camera-clouds", "--domain", d, "--scenario",
+                        config.path("scenarios/paper.yaml"), "--clouds", "15", "--within-m", "0.6", "--timeout-s",
+                        "40"},
+                       temp_path("cloud_checker.log"));
+  ChildProcess uav({node_path("uav_node"), "--config", config.path("uav_node.yaml"), "--domain", d},
+                   temp_path("uav_clouds.log"));
+  ChildProcess sim({node_path("sim_node"), "--config", config.path("sim_node.yaml"), "--domain", d},
+                   temp_path("sim_clouds.log"));
+  const auto rc = checker.wait(60s);
+  EXPECT_EQ(rc, std::optional<int>(0)) << checker.output() << uav.output();
+  EXPECT_EQ(sim.stop(10s), std::optional<int>(0)) << sim.output();
+  EXPECT_EQ(uav.stop(10s), std::optional<int>(0)) << uav.output();
+  EXPECT_NE(uav.output().find("perception (network)"), std::string::npos) << uav.output();
+}
+
+// uav_node's perception refuses malformed CameraFrames with a counted reason
+// and goes on: good frames after them are segmented and become clouds.
+TEST(NodeProcesses, UavNodeRefusesMalformedCameraFramesAndGoesOn) {
+  DomainLease domain;
+  TempConfigDir config;
+  const std::string d = std::to_string(domain.id());
+  ChildProcess uav({node_path("uav_node"), "--config", config.path("uav_node.yaml"), "--domain", d},
+                   temp_path("uav_camera.log"));
+  ChildProcess camera({built_executable("tests/dds_probe"), "publish-camera", "--domain", d, "--bad", "6", "--for-s",
+                       "2", "--period-s", "0.1"},
+                      temp_path("camera_probe.log"));
+  EXPECT_EQ(camera.wait(30s), std::optional<int>(0)) << camera.output();
+  std::this_thread::sleep_for(500ms);
+  EXPECT_EQ(uav.stop(10s), std::optional<int>(0)) << uav.output();
+  const std::string out = uav.output();
+  EXPECT_NE(out.find("perception (network)"), std::string::npos) << out;
+  // Two of each malformed kind, counted by reason.
+  EXPECT_NE(out.find("2 x image of 100 bytes"), std::string::npos) << out;
+  EXPECT_NE(out.find("2 x unknown encoding 'yuv422'"), std::string::npos) << out;
+  EXPECT_NE(out.find("2 x non-finite camera pose"), std::string::npos) << out;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(out, m, std::regex(R"(perception \(network\): ([0-9]+) frames, ([0-9]+) ObstacleCloud)")))
+      << out;
+  EXPECT_GE(std::stoi(m[1]), 5) << "good frames after the bad ones are processed";
+  EXPECT_EQ(m[1], m[2]);
 }
 
 }  // namespace

@@ -22,8 +22,12 @@ std::string sim_node() { return built_executable("sim/sim_node"); }
 
 // Each scenario: another process receives every topic sim_node publishes
 // (estimated and true vessel state, UAV state, camera frames with depth,
-// range scans, the clock and the scenario's goal).
+// range scans, the clock, the scenario's goal and, switched on here, the
+// ground-truth obstacle clouds).
 TEST(SimNode, ServesEveryScenarioOverDds) {
+  TempConfigDir config;
+  config.edit("sim_node.yaml", "  enabled: false              # (source GROUND_TRUTH)",
+              "  enabled: true               # (source GROUND_TRUTH)");
   for (const char* name : kScenarios) {
     SCOPED_TRACE(name);
     DomainLease domain;
@@ -31,8 +35,7 @@ TEST(SimNode, ServesEveryScenarioOverDds) {
     ChildProcess listener({built_executable("tests/dds_probe"), "sim-topics", "--domain",
                            std::to_string(domain.id()), "--timeout-s", "20"},
                           temp_path(std::string("sim_listener_") + name + ".log"));
-    ChildProcess sim({sim_node(), "--config", std::string(TANDEM_SOURCE_DIR) + "/config/sim_node.yaml",
-                      "--scenario", scenario, "--domain", std::to_string(domain.id())},
+    ChildProcess sim({sim_node(), "--config", config.path("sim_node.yaml"), "--scenario", scenario, "--domain", std::to_string(domain.id())},
                      temp_path(std::string("sim_") + name + ".log"));
     const auto rc = listener.wait(30s);
     ASSERT_TRUE(rc.has_value());

@@ -11,13 +11,18 @@ namespace tandem::testing {
 
 namespace fs = std::filesystem;
 
-TempConfigDir::TempConfigDir() : dir_(temp_path("config")) {
+TempConfigDir::TempConfigDir() : root_(temp_path("config")), dir_(root_ + "/config") {
+  // config/ and, beside it, models/ (the configs name ../models/...).
+  fs::create_directories(root_);
   fs::copy(fs::path(TANDEM_SOURCE_DIR) / "config", dir_, fs::copy_options::recursive);
+  if (fs::exists(fs::path(TANDEM_SOURCE_DIR) / "models")) {
+    fs::copy(fs::path(TANDEM_SOURCE_DIR) / "models", root_ + "/models", fs::copy_options::recursive);
+  }
 }
 
 TempConfigDir::~TempConfigDir() {
   std::error_code ignored;
-  fs::remove_all(dir_, ignored);
+  fs::remove_all(root_, ignored);
 }
 
 void TempConfigDir::edit(const std::string& relative, const std::string& from,

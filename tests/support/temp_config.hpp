@@ -1,6 +1,6 @@
-// A private copy of the repository's config/ folder for one test, so a test
-// can change a setting while every relative path (vessel, scenarios) still
-// resolves. Removed again in the destructor.
+// A private copy of the repository's config/ folder (and models/ beside it)
+// for one test, so a test can change a setting while every relative path
+// (vessel, scenarios, the perception model) still resolves. Removed again in the destructor.
 #pragma once
 
 #include <string>
@@ -22,7 +22,8 @@ class TempConfigDir {
   void append(const std::string& relative, const std::string& text) const;
 
  private:
-  std::string dir_;
+  std::string root_;  // holds config/ and models/
+  std::string dir_;   // root_/config
 };
 
 }  // namespace tandem::testing

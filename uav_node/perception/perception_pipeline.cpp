@@ -37,6 +37,7 @@ void read_perception_config(core::ConfigReader& r, const std::string& base_dir, 
   r.read("depth_source", c.depth_source, core::one_of({"auto", "depth_map", "stereo", "water_plane"}));
   r.read("min_depth_m", c.min_depth_m, core::in_range(0.0, 100.0));
   r.read("max_range_m", c.max_range_m, core::in_range(1.0, 10000.0));
+  r.read("silhouette_jump_m", c.silhouette_jump_m, core::in_range(0.0, 100.0));
   auto st = r.section("stereo");
   st.read("num_disparities", c.stereo.num_disparities, core::in_range(16, 512));
   if (c.stereo.num_disparities % 16 != 0) st.fail("num_disparities", "a multiple of 16");
@@ -80,6 +81,12 @@ PerceptionResult PerceptionPipeline::process(const Frame& frame) {
     out.depth_used = "stereo";
   } else {
     out.depth_used = "water_plane";
+  }
+
+  if (!depth.empty()) {
+    // The expansion grows each obstacle at its own distance.
+    depth = expansion_depth(out.mask, expanded, depth_at_mask(depth, out.mask.size()), out.expansion_px,
+                            config_.silhouette_jump_m);
   }
   out.depth_ms = ms_since(t);
 

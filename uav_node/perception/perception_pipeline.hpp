@@ -3,8 +3,9 @@
 // the obstacle mask by the safety margin, split it into connected clusters,
 // put every cluster pixel into the world with its depth (the frame's depth
 // map, or stereo matching of the rectified pair; the water plane where there
-// is none), thin the points on a voxel grid, and say which water the camera
-// saw (its footprint on the water plane). No middleware: uav_node turns the
+// is none; the expansion ring at the depth of the obstacle it grows), thin
+// the points on a voxel grid, and say which water the camera saw (its
+// footprint on the water plane). No middleware: uav_node turns the
 // result into an ObstacleCloud.
 #pragma once
 
@@ -34,6 +35,9 @@ struct PerceptionConfig {
   std::string depth_source = "auto";
   StereoConfig stereo;
   double min_depth_m = 0.5;
+  // An obstacle pixel whose depth lies this far behind its obstacle
+  // neighbours is a silhouette edge (see expansion_depth).
+  double silhouette_jump_m = 1.0;
   double max_range_m = 300.0;        // farther rays and depths are ignored
 };
 

@@ -23,10 +23,24 @@ struct ProjectedPoints {
   int dropped = 0;           // pixels whose ray meets neither (above the horizon, beyond range)
 };
 
+// The depth of each mask pixel: the full-size depth of the pixel at its centre.
+cv::Mat depth_at_mask(const cv::Mat& depth_full_m, const cv::Size& mask_size);
+
+// Depths for the expanded mask, so that the expansion grows an obstacle at
+// its own distance instead of reaching the water behind it: a pixel of the
+// expansion ring takes the nearest (smallest) depth of the raw obstacle
+// pixels within radius_px + 1, and so does a raw obstacle pixel whose own
+// depth lies more than jump_m behind that (a silhouette edge, where the
+// centre ray just missed the top and met the water far behind). Pixels with
+// no obstacle depth nearby keep their own (or NaN).
+cv::Mat expansion_depth(const cv::Mat& raw_mask, const cv::Mat& expanded_mask, const cv::Mat& depth_at_mask_m,
+                        int radius_px, double jump_m);
+
 // Projects every pixel with a cluster label (CV_32SC1, > 0) of a mask made at
-// labels.size() from `frame` (whose image may be larger: each mask pixel takes
-// the depth of the full-size pixel at its centre and that pixel's ray).
-// `depth_m` is the frame's depth (or one from stereo; empty: none).
+// labels.size() from `frame` (whose image may be larger: each mask pixel
+// takes the ray of the full-size pixel at its centre). `depth_m` is at the
+// frame's size (sampled at those pixels) or at the labels' size (used as it
+// is); empty: none.
 ProjectedPoints project_clusters(const cv::Mat& labels, const Frame& frame, const cv::Mat& depth_m,
                                  double min_depth_m, double max_range_m);
 

@@ -1,0 +1,4 @@
+# Perception quality (segmentation, projection) and speed, end to end.
+add_executable(perception_bench perception_bench.cpp)
+target_link_libraries(perception_bench PRIVATE tandem_uav_dds tandem_sim_dds tandem_dataset tandem_warnings)
+target_compile_definitions(perception_bench PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
