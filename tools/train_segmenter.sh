@@ -2,8 +2,8 @@
 # Retrains the perception network from nothing: installs what is missing
 # (Debian's python3-torch and friends), builds the data set renderer, renders
 # the labelled training and held-out test sets, fits the classical baseline
-# (models/classical_segmenter.yaml and its built-in copy in
-# uav_node/perception/classical_defaults.cpp), trains the network, and writes
+# (models/classical_segmenter.yaml, which the build embeds as its built-in
+# parameters), trains the network, and writes
 # models/segmenter.onnx, models/segmenter.yaml and models/MODEL_CARD.md.
 # Usage (as root on Debian 12): bash tools/train_segmenter.sh [data_dir]
 # Environment: TRAIN_STEPS (default 4000), TRAIN_SCENES (default 150).
@@ -31,8 +31,7 @@ build/tools/render_dataset --out "$data/train" --split train --scenes "$scenes" 
 build/tools/render_dataset --out "$data/test" --split test --scenes 40 --frames-per-scene 8 --seed 1 \
   --scenarios config/scenarios
 echo "rendered in $(( $(date +%s) - start )) s"
-build/tools/fit_classical_segmenter --data "$data/train" --out models/classical_segmenter.yaml \
-  --cpp uav_node/perception/classical_defaults.cpp
+build/tools/fit_classical_segmenter --data "$data/train" --out models/classical_segmenter.yaml
 # Debian's interpreter: the one on PATH may not see Debian's torch.
 /usr/bin/python3 tools/train_segmenter.py --data "$data" --out models --steps "$steps"
 echo "done in $(( $(date +%s) - start )) s"

@@ -182,6 +182,10 @@ void save_classical_model(const ClassicalModel& m, const std::string& path) {
 
 ClassicalModel load_classical_model(const std::string& path) {
   core::ConfigReader reader = core::ConfigReader::from_file(path);
+  return read_classical_model(reader);
+}
+
+ClassicalModel read_classical_model(core::ConfigReader& reader) {
   ClassicalModel m;
   reader.require("scale", m.scale, core::in_range(0.05, 1.0));
   reader.require("contrast_window_px", m.contrast_window_px, core::in_range(3, 31));

@@ -13,6 +13,10 @@
 #include <vector>
 #include <string>
 
+namespace tandem::core {
+class ConfigReader;
+}
+
 namespace tandem::uav {
 
 class Segmenter {
@@ -69,10 +73,13 @@ struct ClassicalModel {
   double log_normaliser[2] = {};  // -0.5 log det(cov) + log prior
 };
 
-// The built-in parameters (fitted by tools/fit_classical_segmenter to the
-// shipped training set; models/classical_segmenter.yaml holds the same).
+// The built-in parameters: models/classical_segmenter.yaml (fitted by
+// tools/fit_classical_segmenter to the shipped training set), embedded at
+// build time.
 ClassicalModel default_classical_model();
 ClassicalModel load_classical_model(const std::string& path);
+// The same from an open reader (calls finish()).
+ClassicalModel read_classical_model(core::ConfigReader& reader);
 void save_classical_model(const ClassicalModel& model, const std::string& path);
 // Features of one RGB image at the model's scale (CV_32FC4).
 cv::Mat classical_features(const ClassicalModel& model, const cv::Mat& rgb);
