@@ -1,52 +1,99 @@
 #!/usr/bin/env bash
 # The demo from nothing: installs what is missing, builds, then starts
 # sim_node, uav_node and usv_node as three processes talking over Fast DDS on
-# loopback, shows them find each other and work together until the USV reaches
-# the scenario's goal (or a timeout), stops them cleanly and says what happened.
-# Usage (as root on Debian 12): bash scripts/run_demo.sh [timeout_s]
-# Environment: TANDEM_DOMAIN_ID (default 0), REPORT_DIR (default report/demo).
+# loopback (and a recorder of the mission's topics), shows a live line while
+# the USV sails to the scenario's goal, stops everything cleanly at the goal
+# or on timeout, and writes a report: map.png, states.png, metrics.md, the
+# record (CSV) and each node's log.
+# Usage (as root on Debian 12):
+#   bash scripts/run_demo.sh [--scenario NAME] [--fast] [--report DIR] [--timeout S]
+#     --scenario NAME  a file of config/scenarios/ (default: paper)
+#     --fast           lockstep: the nodes run on the simulator's clock, as fast as they can
+#     --report DIR     where the report goes (default: report/demo)
+#     --timeout S      give up after S seconds of wall time (default: 120)
+# Environment: TANDEM_DOMAIN_ID (default 0).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 root=$(pwd)
-timeout_s=${1:-90}
+scenario=paper
+fast=0
+report=$root/report/demo
+timeout_s=120
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --scenario) scenario=$2; shift 2 ;;
+    --fast) fast=1; shift ;;
+    --report) report=$(realpath -m "$2"); shift 2 ;;
+    --timeout) timeout_s=$2; shift 2 ;;
+    [0-9]*) timeout_s=$1; shift ;;
+    *) echo "unknown option $1 (see the usage at the top of $0)" >&2; exit 2 ;;
+  esac
+done
+scenario_file=$root/config/scenarios/$scenario.yaml
+[ -f "$scenario_file" ] || { echo "no scenario $scenario_file" >&2; exit 2; }
 
 bash scripts/install_deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build -j2 --target sim_node uav_node usv_node
+cmake --build build -j2 --target sim_node uav_node usv_node recorder make_report
 
 domain=${TANDEM_DOMAIN_ID:-0}
-report=${REPORT_DIR:-$root/report/demo}
 mkdir -p "$report"
-rm -f "$report"/*.log
+rm -rf "$report"/*.log "$report/record" "$report/config" "$report/models"
+# The nodes' configuration, adjusted for this run, beside the report.
+cp -r config "$report/config"
+ln -s "$root/models" "$report/models"
+if [ "$fast" = 1 ]; then
+  sed -i 's/^  mode: realtime/  mode: lockstep/' "$report/config/sim_node.yaml"
+  sed -i 's/^time_source: wall/time_source: sim/' "$report/config/usv_node.yaml" "$report/config/uav_node.yaml"
+fi
 shm_before=$(ls /dev/shm | grep -c fastrtps || true)
 
 declare -A pids
-start_node() {  # name, binary
-  "$2" --config "config/$1.yaml" --domain "$domain" >"$report/$1.log" 2>&1 &
-  pids[$1]=$!
+start_node() {  # name, binary, extra arguments
+  local name=$1 binary=$2
+  shift 2
+  "$binary" --config "$report/config/$name.yaml" --domain "$domain" "$@" >"$report/$name.log" 2>&1 &
+  pids[$name]=$!
 }
 stop_all() {
   for n in "${!pids[@]}"; do kill -INT "${pids[$n]}" 2>/dev/null || true; done
   for n in "${!pids[@]}"; do wait "${pids[$n]}" 2>/dev/null || true; done
-  [ -n "${tail_pid:-}" ] && kill "$tail_pid" 2>/dev/null || true
+  [ -n "${recorder_pid:-}" ] && kill -INT "$recorder_pid" 2>/dev/null || true
 }
 trap stop_all EXIT
 
-echo "== Tandem demo on DDS domain $domain (loopback + shared memory only); logs in $report"
-start_node sim_node build/sim/sim_node
-start_node uav_node build/uav_node/uav_node
+echo "== Tandem demo: scenario '$scenario'$([ "$fast" = 1 ] && echo ", lockstep (faster than real time)") on DDS domain $domain (loopback + shared memory only)"
+echo "   report in $report"
+build/tools/recorder --out "$report/record" --domain "$domain" >"$report/recorder.log" 2>&1 &
+recorder_pid=$!
 start_node usv_node build/usv_node/usv_node
-tail -q -n +1 -F "$report"/sim_node.log "$report"/uav_node.log "$report"/usv_node.log 2>/dev/null &
-tail_pid=$!
+start_node uav_node build/uav_node/uav_node
+sleep 1  # in lockstep the simulator waits for the USV's reader: let it exist first
+start_node sim_node build/sim/sim_node --scenario "$scenario_file"
 
+# A live line from usv_node's progress: state, distance to go, speed, tracking error.
 outcome="timeout after ${timeout_s} s"
-for ((i = 0; i < timeout_s * 10; i++)); do
+start=$(date +%s)
+last_print=0
+while true; do
   if grep -q "state: arrived" "$report/usv_node.log" 2>/dev/null; then outcome="arrived"; break; fi
   for n in "${!pids[@]}"; do
     if ! kill -0 "${pids[$n]}" 2>/dev/null; then outcome="$n exited early"; break 2; fi
   done
-  sleep 0.1
+  now=$(date +%s)
+  if [ $((now - start)) -ge "$timeout_s" ]; then break; fi
+  if [ "$now" != "$last_print" ]; then
+    line=$(grep -h "progress:" "$report/usv_node.log" 2>/dev/null | tail -n 1 | sed 's/.*progress: //')
+    if [ -t 1 ]; then
+      printf '\r  [%3ds] %-110.110s' $((now - start)) "${line:-starting}"
+    elif [ $(((now - start) % 5)) = 0 ]; then
+      printf '  [%3ds] %s\n' $((now - start)) "${line:-starting}"
+    fi
+    last_print=$now
+  fi
+  sleep 0.2
 done
+[ -t 1 ] && echo
 sleep 1  # a moment at the goal, then stop
 
 declare -A codes
@@ -54,12 +101,15 @@ for n in "${!pids[@]}"; do kill -INT "${pids[$n]}" 2>/dev/null || true; done
 for n in "${!pids[@]}"; do
   if wait "${pids[$n]}"; then codes[$n]=0; else codes[$n]=$?; fi
 done
-kill "$tail_pid" 2>/dev/null || true
-wait "$tail_pid" 2>/dev/null || true
+kill -INT "$recorder_pid" 2>/dev/null || true
+wait "$recorder_pid" || true
 pids=()
+recorder_pid=
 trap - EXIT
 
 shm_after=$(ls /dev/shm | grep -c fastrtps || true)
+report_ok=0
+build/tools/make_report --record "$report/record" --scenario "$scenario_file" --out "$report" >/dev/null && report_ok=1
 {
   echo "== What happened"
   echo "outcome: $outcome"
@@ -68,7 +118,14 @@ shm_after=$(ls /dev/shm | grep -c fastrtps || true)
     grep -h "summary:" "$report/$n.log" | sed "s/.*summary: /  /"
   done
   echo "shared-memory files in /dev/shm: $shm_before before, $shm_after after"
+  if [ "$report_ok" = 1 ]; then
+    echo
+    echo "== Report ($report: map.png, states.png, metrics.md, record/, logs)"
+    sed -n '/^| figure/,/^$/p' "$report/metrics.md"
+  else
+    echo "report: make_report failed (see above)"
+  fi
 } | tee "$report/summary.txt"
 
 [ "$outcome" = "arrived" ] && [ "${codes[sim_node]}" = 0 ] && [ "${codes[uav_node]}" = 0 ] &&
-  [ "${codes[usv_node]}" = 0 ]
+  [ "${codes[usv_node]}" = 0 ] && [ "$report_ok" = 1 ]

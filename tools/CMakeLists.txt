@@ -10,3 +10,12 @@ target_link_libraries(render_dataset PRIVATE tandem_dataset CLI11::CLI11 ${OpenC
 # Fits the classical baseline segmenter to the same training images.
 add_executable(fit_classical_segmenter fit_classical_segmenter.cpp)
 target_link_libraries(fit_classical_segmenter PRIVATE tandem_perception CLI11::CLI11 tandem_warnings)
+
+# A mission's record and its report (plots, figures), the same for a run over
+# DDS (recorder) and an in-process one.
+add_library(tandem_report STATIC mission_log.cpp mission_report.cpp)
+target_link_libraries(tandem_report PUBLIC tandem_sim ${OpenCV_LIBS} PRIVATE tandem_warnings)
+add_executable(recorder recorder.cpp)
+target_link_libraries(recorder PRIVATE tandem_report tandem_dds tandem_warnings)
+add_executable(make_report make_report.cpp)
+target_link_libraries(make_report PRIVATE tandem_report CLI11::CLI11 tandem_warnings)

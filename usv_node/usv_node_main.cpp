@@ -17,6 +17,7 @@
 #include "shared/dds/node_runtime.hpp"
 #include "shared/dds/node_status.hpp"
 #include "usv_node/control/nmpc_tracker.hpp"
+#include "usv_node/control/reference_sampler.hpp"
 #include "usv_node/control/pid_los_tracker.hpp"
 #include "usv_node/usv_messages.hpp"
 #include "usv_node/usv_node_config.hpp"
@@ -99,6 +100,7 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
   std::optional<usv::PlanUpdate> plan;
   double distance_to_go = NAN;
   std::uint64_t tracker_calls = 0;
+  double last_tracking_error_m = NAN;  // distance to the tracked reference at the last control step
   std::optional<std::uint32_t> awaited_goal_id;  // sim time: the goal whose first plan was waited for
   double tracker_time_s = 0.0;
   while (!core::Shutdown::requested()) {
@@ -163,6 +165,7 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
 
     std::string state;
     core::HullControl tau = core::HullControl::Zero();
+    double control_time_s = 0.0;
     const double cruise = g && g->cruise_speed_mps() > 0 ? g->cruise_speed_mps() : config.default_cruise_speed_mps;
     if (!state_fresh) {
       state = x ? "state_lost" : "waiting_for_state";
@@ -176,6 +179,9 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
         state = "following_plan";
         const double t_ref = clock.now_s() - plan_start_s;
         const auto& ref = plan->tracked();
+        const usv::TrajectoryPoint here = usv::sample_trajectory(ref, t_ref);
+        last_tracking_error_m = std::hypot((*x)[0] - here.x_m, (*x)[1] - here.y_m);
+        const auto control_start = Steady::now();
         if (config.tracker == "nmpc") {
           const usv::NmpcOutput out = nmpc.step(*x, t_ref, ref);
           tau = out.tau;
@@ -189,6 +195,7 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
         } else {
           tau = follower.command(*x, cruise, g->position_tolerance_m());
         }
+        control_time_s = std::chrono::duration<double>(Steady::now() - control_start).count();
       } else {
         const auto stats = planning.stats();
         state = stats.failed_plans > 0 && !plan ? "no_path" : "planning";
@@ -210,15 +217,16 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
       command.tau_r_nm(tau[1]);
       command.valid_for_s(config.command_valid_for_s);
       command.plan_id(plan ? plan->plan_id : 0);
+      command.compute_time_s(control_time_s);
       thrust_writer.write(command);
     }
 
     const auto now = Steady::now();
     if (config.progress_log_period_s > 0 && state_fresh && now >= next_progress) {
       spdlog::info("progress: {}, at ({:.1f}, {:.1f}) m, {:.1f} m to go, speed {:.2f} m/s, "
-                   "cross-track {:.2f} m",
+                   "tracking error {:.2f} m",
                    state, (*x)[0], (*x)[1], distance_to_go, std::hypot((*x)[3], (*x)[4]),
-                   follower.has_path() ? follower.cross_track_m() : 0.0);
+                   std::isfinite(last_tracking_error_m) ? last_tracking_error_m : 0.0);
       next_progress = now + std::chrono::duration_cast<Steady::duration>(
                                 std::chrono::duration<double>(config.progress_log_period_s));
     }
@@ -236,6 +244,7 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
       heartbeat.set_value("last_optimisation_time_s", stats.last_optimisation_time_s);
       if (tracker_calls > 0) heartbeat.set_value("nmpc_mean_solve_s", tracker_time_s / tracker_calls);
       if (std::isfinite(distance_to_go)) heartbeat.set_value("distance_to_go_m", distance_to_go);
+      if (std::isfinite(last_tracking_error_m)) heartbeat.set_value("tracking_error_m", last_tracking_error_m);
       heartbeat.publish();
       next_heartbeat = now + std::chrono::duration_cast<Steady::duration>(
                                  std::chrono::duration<double>(config.basics.heartbeat_period_s));

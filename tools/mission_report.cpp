@@ -1,0 +1,343 @@
+#include "tools/mission_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <stdexcept>
+
+namespace tandem::report {
+
+namespace {
+
+// The tracked trajectory of each plan (its optimised one when published), by start time.
+std::vector<const PlanRecord*> tracked_plans(const MissionLog& log) {
+  std::map<std::uint32_t, const PlanRecord*> by_id;
+  for (const PlanRecord& p : log.plans) {
+    auto& slot = by_id[p.plan_id];
+    if (slot == nullptr || (p.optimised && !slot->optimised)) slot = &p;
+  }
+  std::vector<const PlanRecord*> out;
+  for (const auto& [id, p] : by_id) {
+    if (!p->points.empty()) out.push_back(p);
+  }
+  std::sort(out.begin(), out.end(), [](const auto* a, const auto* b) { return a->start_s < b->start_s; });
+  return out;
+}
+
+PlanPoint sample(const PlanRecord& p, double t) {
+  const auto& pts = p.points;
+  if (t <= pts.front().t_s) return pts.front();
+  if (t >= pts.back().t_s) return pts.back();
+  const auto it = std::upper_bound(pts.begin(), pts.end(), t, [](double v, const PlanPoint& q) { return v < q.t_s; });
+  const PlanPoint& b = *it;
+  const PlanPoint& a = *(it - 1);
+  const double w = (t - a.t_s) / std::max(1e-12, b.t_s - a.t_s);
+  auto mix = [w](double x, double y) { return x + w * (y - x); };
+  PlanPoint q;
+  q.t_s = t;
+  q.x_m = mix(a.x_m, b.x_m);
+  q.y_m = mix(a.y_m, b.y_m);
+  q.psi_rad = a.psi_rad + w * std::remainder(b.psi_rad - a.psi_rad, 2.0 * M_PI);
+  q.u_mps = mix(a.u_mps, b.u_mps);
+  q.v_mps = mix(a.v_mps, b.v_mps);
+  q.r_radps = mix(a.r_radps, b.r_radps);
+  q.tau_u_n = a.tau_u_n;
+  q.tau_r_nm = a.tau_r_nm;
+  return q;
+}
+
+// Mission window: from the first plan's start to arrival (or the last sample).
+struct Window {
+  double begin = 0.0;
+  double end = 0.0;
+  bool arrived = false;
+};
+
+Window mission_window(const ReportInputs& in) {
+  Window w;
+  const auto plans = tracked_plans(in.log);
+  if (in.log.vessel.empty()) return w;
+  w.begin = plans.empty() ? in.log.vessel.front().t_s : plans.front()->start_s;
+  w.end = in.log.vessel.back().t_s;
+  for (const VesselSample& v : in.log.vessel) {
+    if (v.t_s < w.begin) continue;
+    if (std::hypot(v.x_m - in.goal_m.x(), v.y_m - in.goal_m.y()) <= in.goal_tolerance_m) {
+      w.end = v.t_s;
+      w.arrived = true;
+      break;
+    }
+  }
+  return w;
+}
+
+// --- drawing ----------------------------------------------------------------------
+
+const cv::Scalar kBlack(20, 20, 20), kGrey(150, 150, 150), kLight(225, 225, 225);
+const cv::Scalar kBlue(200, 90, 30), kGreen(60, 160, 40), kRed(40, 40, 220), kOrange(0, 140, 255),
+    kPurple(160, 60, 150);
+
+// A rectangle of the canvas with data limits and nice ticks.
+struct Axes {
+  cv::Rect box;
+  double x0, x1, y0, y1;
+  cv::Point px(double x, double y) const {
+    return cv::Point(box.x + static_cast<int>(std::lround((x - x0) / (x1 - x0) * box.width)),
+                     box.y + box.height - static_cast<int>(std::lround((y - y0) / (y1 - y0) * box.height)));
+  }
+};
+
+double nice_step(double span, int target) {
+  const double raw = span / std::max(1, target);
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0}) {
+    if (m * mag >= raw) return m * mag;
+  }
+  return 10.0 * mag;
+}
+
+std::string label(double v) {
+  char b[32];
+  std::snprintf(b, sizeof(b), std::abs(v) >= 100 || v == std::round(v) ? "%.0f" : "%.1f", v);
+  return b;
+}
+
+void draw_axes(cv::Mat& img, const Axes& a, const std::string& xlabel, const std::string& ylabel) {
+  cv::rectangle(img, a.box, kGrey, 1);
+  const double sx = nice_step(a.x1 - a.x0, 8), sy = nice_step(a.y1 - a.y0, 5);
+  for (double x = std::ceil(a.x0 / sx) * sx; x <= a.x1 + 1e-9; x += sx) {
+    const cv::Point p = a.px(x, a.y0);
+    cv::line(img, cv::Point(p.x, a.box.y), cv::Point(p.x, a.box.y + a.box.height), kLight, 1);
+    cv::putText(img, label(x), cv::Point(p.x - 12, p.y + 18), cv::FONT_HERSHEY_SIMPLEX, 0.45, kBlack, 1, cv::LINE_AA);
+  }
+  for (double y = std::ceil(a.y0 / sy) * sy; y <= a.y1 + 1e-9; y += sy) {
+    const cv::Point p = a.px(a.x0, y);
+    cv::line(img, cv::Point(a.box.x, p.y), cv::Point(a.box.x + a.box.width, p.y), kLight, 1);
+    cv::putText(img, label(y), cv::Point(a.box.x - 48, p.y + 5), cv::FONT_HERSHEY_SIMPLEX, 0.45, kBlack, 1,
+                cv::LINE_AA);
+  }
+  cv::rectangle(img, a.box, kGrey, 1);
+  cv::putText(img, xlabel, cv::Point(a.box.x + a.box.width / 2 - 40, a.box.y + a.box.height + 38),
+              cv::FONT_HERSHEY_SIMPLEX, 0.5, kBlack, 1, cv::LINE_AA);
+  cv::putText(img, ylabel, cv::Point(a.box.x, a.box.y - 8), cv::FONT_HERSHEY_SIMPLEX, 0.5, kBlack, 1, cv::LINE_AA);
+}
+
+void polyline(cv::Mat& img, const Axes& a, const std::vector<cv::Point2d>& pts, const cv::Scalar& c, int w) {
+  std::vector<cv::Point> p;
+  p.reserve(pts.size());
+  for (const auto& q : pts) p.push_back(a.px(q.x, q.y));
+  if (p.size() >= 2) cv::polylines(img, p, false, c, w, cv::LINE_AA);
+}
+
+}  // namespace
+
+bool tracked_reference_at(const MissionLog& log, double t_s, PlanPoint& out) {
+  const auto plans = tracked_plans(log);
+  const PlanRecord* now = nullptr;
+  for (const PlanRecord* p : plans) {
+    if (p->start_s <= t_s) now = p;
+  }
+  if (now == nullptr) return false;
+  out = sample(*now, t_s - now->start_s);
+  return true;
+}
+
+MissionFigures compute_figures(const ReportInputs& in) {
+  MissionFigures f;
+  const Window w = mission_window(in);
+  f.arrived = w.arrived;
+  f.mission_time_s = w.end - w.begin;
+  std::map<std::uint32_t, bool> ids;
+  for (const PlanRecord& p : in.log.plans) ids[p.plan_id] = ids[p.plan_id] || p.optimised;
+  f.plans = static_cast<int>(ids.size());
+  f.replans = std::max(0, f.plans - 1);
+  for (const auto& [id, opt] : ids) f.optimised_plans += opt ? 1 : 0;
+  f.mapped_points = in.log.mapped.size();
+
+  std::vector<core::RunSample> run;
+  std::vector<core::ReferenceSample> ref;
+  const VesselSample* prev = nullptr;
+  std::size_t ci = 0;
+  for (const VesselSample& v : in.log.vessel) {
+    if (v.t_s < w.begin || v.t_s > w.end) continue;
+    PlanPoint r;
+    if (!tracked_reference_at(in.log, v.t_s, r)) continue;
+    core::RunSample s;
+    s.t_s = v.t_s;
+    s.x_m = v.x_m;
+    s.y_m = v.y_m;
+    s.speed_mps = std::hypot(v.u_mps, v.v_mps);
+    while (ci + 1 < in.log.commands.size() && in.log.commands[ci + 1].t_s <= v.t_s) ++ci;
+    if (!in.log.commands.empty()) {
+      s.tau_u_n = in.log.commands[ci].tau_u_n;
+      s.tau_r_nm = in.log.commands[ci].tau_r_nm;
+    }
+    s.power_w = prev != nullptr && v.t_s > prev->t_s ? (v.energy_j - prev->energy_j) / (v.t_s - prev->t_s) : 0.0;
+    s.clearance_m = in.world != nullptr ? in.world->at(v.t_s - in.log.world_time_offset_s).distance_to_obstacles({v.x_m, v.y_m})
+                                        : std::numeric_limits<double>::infinity();
+    run.push_back(s);
+    ref.push_back({v.t_s, r.x_m, r.y_m});
+    prev = &v;
+  }
+  std::vector<double> times;
+  for (const CommandSample& c : in.log.commands) {
+    if (c.t_s >= w.begin && c.t_s <= w.end && c.compute_time_s > 0.0) times.push_back(c.compute_time_s);
+  }
+  if (!run.empty()) f.metrics = core::compute_metrics(run, ref, times);
+  f.min_clearance_m = f.metrics.min_clearance_m;
+  return f;
+}
+
+std::string figures_markdown(const MissionFigures& f) {
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  auto row = [&o](const char* name, double v, int digits, const char* unit) {
+    o.precision(digits);
+    o << "| " << name << " | " << v << " " << unit << " |\n";
+  };
+  o << "| figure | value |\n|---|---|\n";
+  o << "| arrived | " << (f.arrived ? "yes" : "no") << " |\n";
+  row("mission time (first plan to arrival)", f.mission_time_s, 1, "s");
+  row("path length sailed", f.metrics.length_m, 2, "m");
+  row("tracking error to the timed reference, RMSE", f.metrics.tracking_rmse_m, 3, "m");
+  row("tracking error, maximum", f.metrics.tracking_max_m, 3, "m");
+  row("cross-track error to the reference path, RMSE", f.metrics.cross_track_rmse_m, 3, "m");
+  row("mean speed (length / time)", f.metrics.mean_speed_mps, 3, "m/s");
+  row("control time per call, mean", 1e3 * f.metrics.control_time_mean_s, 3, "ms");
+  row("control time per call, p99", 1e3 * f.metrics.control_time_p99_s, 3, "ms");
+  row("propulsion energy", f.metrics.energy_j, 0, "J");
+  row("minimum clearance (hull centre to the nearest obstacle)", f.min_clearance_m, 2, "m");
+  o << "| plans (replans) | " << f.plans << " (" << f.replans << ") |\n";
+  o << "| plans tracked on an optimised trajectory | " << f.optimised_plans << " |\n";
+  o << "| obstacle points mapped by the UAV | " << f.mapped_points << " |\n";
+  return o.str();
+}
+
+void draw_map(const ReportInputs& in, const std::string& png_path) {
+  // North up, east right.
+  const sim::Area area = in.world != nullptr ? in.world->area : sim::Area{};
+  const double scale = 1500.0 / std::max(1.0, area.y_max_m - area.y_min_m);
+  const int w = static_cast<int>((area.y_max_m - area.y_min_m) * scale);
+  const int h = static_cast<int>((area.x_max_m - area.x_min_m) * scale);
+  cv::Mat img(h + 150, w + 120, CV_8UC3, cv::Scalar(255, 255, 255));
+  Axes a{cv::Rect(80, 60, w, h), area.y_min_m, area.y_max_m, area.x_min_m, area.x_max_m};
+  draw_axes(img, a, "east y (m)", "north x (m)");
+  const Window win = mission_window(in);
+  if (in.world != nullptr) {
+    // Where they were when the mission began (moving vessels: their start).
+    const sim::WorldSnapshot snap = in.world->at(std::max(0.0, win.begin - in.log.world_time_offset_s));
+    for (const sim::Prism& p : snap.prisms()) {
+      std::vector<cv::Point> poly;
+      for (const auto& v : p.vertices_m) poly.push_back(a.px(v.y(), v.x()));
+      cv::fillPoly(img, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(190, 190, 190), cv::LINE_AA);
+      cv::polylines(img, poly, true, cv::Scalar(110, 110, 110), 1, cv::LINE_AA);
+    }
+  }
+  for (const MappedPoint& m : in.log.mapped) cv::circle(img, a.px(m.y_m, m.x_m), 1, kRed, cv::FILLED);
+  auto plan_line = [&](const PlanRecord* p, const cv::Scalar& c, int width) {
+    if (p == nullptr) return;
+    std::vector<cv::Point2d> pts;
+    for (const PlanPoint& q : p->points) pts.emplace_back(q.y_m, q.x_m);
+    polyline(img, a, pts, c, width);
+  };
+  const PlanRecord* first_initial = nullptr;
+  const PlanRecord* first_optimised = nullptr;
+  for (const PlanRecord& p : in.log.plans) {
+    if (!p.optimised && first_initial == nullptr) first_initial = &p;
+    if (p.optimised && first_optimised == nullptr) first_optimised = &p;
+  }
+  const auto tracked = tracked_plans(in.log);
+  plan_line(first_initial, kBlue, 2);
+  plan_line(first_optimised, kGreen, 2);
+  if (tracked.size() > 1) plan_line(tracked.back(), kPurple, 1);
+  std::vector<cv::Point2d> uav, sailed;
+  for (const UavSample& u : in.log.uav) {
+    if (u.t_s >= win.begin && u.t_s <= win.end) uav.emplace_back(u.y_m, u.x_m);
+  }
+  for (const VesselSample& v : in.log.vessel) {
+    if (v.t_s >= win.begin && v.t_s <= win.end) sailed.emplace_back(v.y_m, v.x_m);
+  }
+  polyline(img, a, uav, kOrange, 1);
+  polyline(img, a, sailed, kBlack, 2);
+  cv::circle(img, a.px(in.start_m.y(), in.start_m.x()), 7, kBlack, 2, cv::LINE_AA);
+  cv::circle(img, a.px(in.goal_m.y(), in.goal_m.x()), static_cast<int>(in.goal_tolerance_m * scale), kGreen, 2,
+             cv::LINE_AA);
+  // Legend.
+  const struct {
+    const char* text;
+    cv::Scalar colour;
+  } legend[] = {{"true obstacles", cv::Scalar(190, 190, 190)}, {"mapped by the UAV", kRed},
+                {"initial path (first plan)", kBlue},          {"optimised trajectory (first plan)", kGreen},
+                {"last plan", kPurple},                        {"sailed", kBlack},
+                {"UAV", kOrange}};
+  int lx = 80;
+  for (const auto& l : legend) {
+    cv::line(img, cv::Point(lx, h + 120), cv::Point(lx + 24, h + 120), l.colour, 4);
+    cv::putText(img, l.text, cv::Point(lx + 30, h + 125), cv::FONT_HERSHEY_SIMPLEX, 0.45, kBlack, 1, cv::LINE_AA);
+    lx += 40 + 8 * static_cast<int>(std::string(l.text).size());
+  }
+  cv::putText(img, in.title, cv::Point(80, 30), cv::FONT_HERSHEY_SIMPLEX, 0.7, kBlack, 2, cv::LINE_AA);
+  if (!cv::imwrite(png_path, img)) throw std::runtime_error("cannot write " + png_path);
+}
+
+void draw_states(const ReportInputs& in, const std::string& png_path) {
+  const Window win = mission_window(in);
+  struct Series {
+    const char* name;
+    std::vector<cv::Point2d> sailed, ref;
+  };
+  Series s[8] = {{"x (m)", {}, {}},      {"y (m)", {}, {}},       {"psi (rad)", {}, {}},  {"u (m/s)", {}, {}},
+                 {"v (m/s)", {}, {}},    {"r (rad/s)", {}, {}},   {"tau_u (N)", {}, {}}, {"tau_r (N m)", {}, {}}};
+  for (const VesselSample& v : in.log.vessel) {
+    if (v.t_s < win.begin || v.t_s > win.end) continue;
+    const double t = v.t_s - win.begin;
+    const double vals[6] = {v.x_m, v.y_m, v.psi_rad, v.u_mps, v.v_mps, v.r_radps};
+    for (int i = 0; i < 6; ++i) s[i].sailed.emplace_back(t, vals[i]);
+    PlanPoint r;
+    if (tracked_reference_at(in.log, v.t_s, r)) {
+      const double rv[8] = {r.x_m, r.y_m, r.psi_rad, r.u_mps, r.v_mps, r.r_radps, r.tau_u_n, r.tau_r_nm};
+      for (int i = 0; i < 8; ++i) s[i].ref.emplace_back(t, rv[i]);
+    }
+  }
+  for (const CommandSample& c : in.log.commands) {
+    if (c.t_s < win.begin || c.t_s > win.end) continue;
+    s[6].sailed.emplace_back(c.t_s - win.begin, c.tau_u_n);
+    s[7].sailed.emplace_back(c.t_s - win.begin, c.tau_r_nm);
+  }
+  // Headings unwrapped for the plot.
+  for (auto* series : {&s[2].sailed, &s[2].ref}) {
+    for (std::size_t i = 1; i < series->size(); ++i) {
+      (*series)[i].y = (*series)[i - 1].y + std::remainder((*series)[i].y - (*series)[i - 1].y, 2.0 * M_PI);
+    }
+  }
+  const int cw = 760, ch = 260;
+  cv::Mat img(4 * ch + 60, 2 * cw, CV_8UC3, cv::Scalar(255, 255, 255));
+  for (int i = 0; i < 8; ++i) {
+    double y0 = 1e300, y1 = -1e300, t1 = 1.0;
+    for (const auto* v : {&s[i].sailed, &s[i].ref}) {
+      for (const auto& p : *v) {
+        y0 = std::min(y0, p.y);
+        y1 = std::max(y1, p.y);
+        t1 = std::max(t1, p.x);
+      }
+    }
+    if (!(y1 > y0)) {
+      y0 -= 1.0;
+      y1 += 1.0;
+    }
+    const double pad = 0.08 * (y1 - y0);
+    const int col = i % 2, row = i / 2;
+    Axes a{cv::Rect(col * cw + 70, row * ch + 50, cw - 110, ch - 100), 0.0, t1, y0 - pad, y1 + pad};
+    draw_axes(img, a, "t (s)", s[i].name);
+    polyline(img, a, s[i].ref, kGreen, 2);
+    polyline(img, a, s[i].sailed, kBlack, 1);
+  }
+  cv::putText(img, in.title + ": sailed (black) and the tracked reference (green)", cv::Point(70, 4 * ch + 40),
+              cv::FONT_HERSHEY_SIMPLEX, 0.6, kBlack, 1, cv::LINE_AA);
+  if (!cv::imwrite(png_path, img)) throw std::runtime_error("cannot write " + png_path);
+}
+
+}  // namespace tandem::report
