@@ -83,7 +83,7 @@ while true; do
   now=$(date +%s)
   if [ $((now - start)) -ge "$timeout_s" ]; then break; fi
   if [ "$now" != "$last_print" ]; then
-    line=$(grep -h "progress:" "$report/usv_node.log" 2>/dev/null | tail -n 1 | sed 's/.*progress: //')
+    line=$(grep -h "progress:" "$report/usv_node.log" 2>/dev/null | tail -n 1 | sed 's/.*progress: //' || true)
     if [ -t 1 ]; then
       printf '\r  [%3ds] %-110.110s' $((now - start)) "${line:-starting}"
     elif [ $(((now - start) % 5)) = 0 ]; then

@@ -77,8 +77,7 @@ Window mission_window(const ReportInputs& in) {
 // --- drawing ----------------------------------------------------------------------
 
 const cv::Scalar kBlack(20, 20, 20), kGrey(150, 150, 150), kLight(225, 225, 225);
-const cv::Scalar kBlue(200, 90, 30), kGreen(60, 160, 40), kRed(40, 40, 220), kOrange(0, 140, 255),
-    kPurple(160, 60, 150);
+const cv::Scalar kBlue(200, 90, 30), kGreen(60, 160, 40), kRed(40, 40, 220), kOrange(0, 140, 255);
 
 // A rectangle of the canvas with data limits and nice ticks.
 struct Axes {
@@ -105,20 +104,27 @@ std::string label(double v) {
   return b;
 }
 
-void draw_axes(cv::Mat& img, const Axes& a, const std::string& xlabel, const std::string& ylabel) {
-  cv::rectangle(img, a.box, kGrey, 1);
+// Grid lines inside the box (grid), or the box, tick labels and axis labels outside it.
+void draw_axes(cv::Mat& img, const Axes& a, const std::string& xlabel, const std::string& ylabel, bool grid = true,
+               bool labels = true) {
   const double sx = nice_step(a.x1 - a.x0, 8), sy = nice_step(a.y1 - a.y0, 5);
   for (double x = std::ceil(a.x0 / sx) * sx; x <= a.x1 + 1e-9; x += sx) {
     const cv::Point p = a.px(x, a.y0);
-    cv::line(img, cv::Point(p.x, a.box.y), cv::Point(p.x, a.box.y + a.box.height), kLight, 1);
-    cv::putText(img, label(x), cv::Point(p.x - 12, p.y + 18), cv::FONT_HERSHEY_SIMPLEX, 0.45, kBlack, 1, cv::LINE_AA);
+    if (grid) cv::line(img, cv::Point(p.x, a.box.y), cv::Point(p.x, a.box.y + a.box.height), kLight, 1);
+    if (labels) {
+      cv::putText(img, label(x), cv::Point(p.x - 12, p.y + 18), cv::FONT_HERSHEY_SIMPLEX, 0.45, kBlack, 1,
+                  cv::LINE_AA);
+    }
   }
   for (double y = std::ceil(a.y0 / sy) * sy; y <= a.y1 + 1e-9; y += sy) {
     const cv::Point p = a.px(a.x0, y);
-    cv::line(img, cv::Point(a.box.x, p.y), cv::Point(a.box.x + a.box.width, p.y), kLight, 1);
-    cv::putText(img, label(y), cv::Point(a.box.x - 48, p.y + 5), cv::FONT_HERSHEY_SIMPLEX, 0.45, kBlack, 1,
-                cv::LINE_AA);
+    if (grid) cv::line(img, cv::Point(a.box.x, p.y), cv::Point(a.box.x + a.box.width, p.y), kLight, 1);
+    if (labels) {
+      cv::putText(img, label(y), cv::Point(a.box.x - 48, p.y + 5), cv::FONT_HERSHEY_SIMPLEX, 0.45, kBlack, 1,
+                  cv::LINE_AA);
+    }
   }
+  if (!labels) return;
   cv::rectangle(img, a.box, kGrey, 1);
   cv::putText(img, xlabel, cv::Point(a.box.x + a.box.width / 2 - 40, a.box.y + a.box.height + 38),
               cv::FONT_HERSHEY_SIMPLEX, 0.5, kBlack, 1, cv::LINE_AA);
@@ -217,14 +223,33 @@ std::string figures_markdown(const MissionFigures& f) {
 }
 
 void draw_map(const ReportInputs& in, const std::string& png_path) {
-  // North up, east right.
+  // North up, east right; the part of the area the mission used (start, goal,
+  // every trajectory, the track and the UAV's track), 15 m around it.
   const sim::Area area = in.world != nullptr ? in.world->area : sim::Area{};
-  const double scale = 1500.0 / std::max(1.0, area.y_max_m - area.y_min_m);
-  const int w = static_cast<int>((area.y_max_m - area.y_min_m) * scale);
-  const int h = static_cast<int>((area.x_max_m - area.x_min_m) * scale);
-  cv::Mat img(h + 150, w + 120, CV_8UC3, cv::Scalar(255, 255, 255));
-  Axes a{cv::Rect(80, 60, w, h), area.y_min_m, area.y_max_m, area.x_min_m, area.x_max_m};
-  draw_axes(img, a, "east y (m)", "north x (m)");
+  double x0 = std::min(in.start_m.x(), in.goal_m.x()), x1 = std::max(in.start_m.x(), in.goal_m.x());
+  double y0 = std::min(in.start_m.y(), in.goal_m.y()), y1 = std::max(in.start_m.y(), in.goal_m.y());
+  auto grow = [&](double x, double y) {
+    x0 = std::min(x0, x);
+    x1 = std::max(x1, x);
+    y0 = std::min(y0, y);
+    y1 = std::max(y1, y);
+  };
+  for (const PlanRecord& p : in.log.plans) {
+    for (const PlanPoint& q : p.points) grow(q.x_m, q.y_m);
+  }
+  for (const VesselSample& v : in.log.vessel) grow(v.x_m, v.y_m);
+  for (const UavSample& u : in.log.uav) grow(u.x_m, u.y_m);
+  constexpr double kMargin = 15.0;
+  x0 = std::max(area.x_min_m, x0 - kMargin);
+  x1 = std::min(area.x_max_m, x1 + kMargin);
+  y0 = std::max(area.y_min_m, y0 - kMargin);
+  y1 = std::min(area.y_max_m, y1 + kMargin);
+  const double scale = std::min(1400.0 / std::max(1.0, y1 - y0), 1400.0 / std::max(1.0, x1 - x0));
+  const int w = static_cast<int>((y1 - y0) * scale);
+  const int h = static_cast<int>((x1 - x0) * scale);
+  cv::Mat img(h + 150, std::max(w, 1100) + 120, CV_8UC3, cv::Scalar(255, 255, 255));
+  Axes a{cv::Rect(80, 60, w, h), y0, y1, x0, x1};
+  draw_axes(img, a, "east y (m)", "north x (m)", true, false);
   const Window win = mission_window(in);
   if (in.world != nullptr) {
     // Where they were when the mission began (moving vessels: their start).
@@ -243,16 +268,25 @@ void draw_map(const ReportInputs& in, const std::string& png_path) {
     for (const PlanPoint& q : p->points) pts.emplace_back(q.y_m, q.x_m);
     polyline(img, a, pts, c, width);
   };
-  const PlanRecord* first_initial = nullptr;
-  const PlanRecord* first_optimised = nullptr;
-  for (const PlanRecord& p : in.log.plans) {
-    if (!p.optimised && first_initial == nullptr) first_initial = &p;
-    if (p.optimised && first_optimised == nullptr) first_optimised = &p;
-  }
+  // The plan tracked longest, its initial and its optimised trajectory.
   const auto tracked = tracked_plans(in.log);
-  plan_line(first_initial, kBlue, 2);
-  plan_line(first_optimised, kGreen, 2);
-  if (tracked.size() > 1) plan_line(tracked.back(), kPurple, 1);
+  std::uint32_t longest = 0;
+  double longest_s = -1.0;
+  for (std::size_t i = 0; i < tracked.size(); ++i) {
+    const double until = i + 1 < tracked.size() ? tracked[i + 1]->start_s : win.end;
+    if (until - tracked[i]->start_s > longest_s) {
+      longest_s = until - tracked[i]->start_s;
+      longest = tracked[i]->plan_id;
+    }
+  }
+  const PlanRecord* initial = nullptr;
+  const PlanRecord* optimised = nullptr;
+  for (const PlanRecord& p : in.log.plans) {
+    if (p.plan_id != longest) continue;
+    (p.optimised ? optimised : initial) = &p;
+  }
+  plan_line(initial, kBlue, 2);
+  plan_line(optimised, kGreen, 2);
   std::vector<cv::Point2d> uav, sailed;
   for (const UavSample& u : in.log.uav) {
     if (u.t_s >= win.begin && u.t_s <= win.end) uav.emplace_back(u.y_m, u.x_m);
@@ -262,6 +296,14 @@ void draw_map(const ReportInputs& in, const std::string& png_path) {
   }
   polyline(img, a, uav, kOrange, 1);
   polyline(img, a, sailed, kBlack, 2);
+  // Nothing outside the axes (obstacles and points beyond the shown part).
+  cv::Mat keep = img(a.box).clone();
+  img(cv::Rect(0, 0, img.cols, a.box.y)).setTo(cv::Scalar(255, 255, 255));
+  img(cv::Rect(0, 0, a.box.x, img.rows)).setTo(cv::Scalar(255, 255, 255));
+  img(cv::Rect(a.box.x + a.box.width, 0, img.cols - a.box.x - a.box.width, img.rows)).setTo(cv::Scalar(255, 255, 255));
+  img(cv::Rect(0, a.box.y + a.box.height, img.cols, img.rows - a.box.y - a.box.height)).setTo(cv::Scalar(255, 255, 255));
+  keep.copyTo(img(a.box));
+  draw_axes(img, a, "east y (m)", "north x (m)", false, true);
   cv::circle(img, a.px(in.start_m.y(), in.start_m.x()), 7, kBlack, 2, cv::LINE_AA);
   cv::circle(img, a.px(in.goal_m.y(), in.goal_m.x()), static_cast<int>(in.goal_tolerance_m * scale), kGreen, 2,
              cv::LINE_AA);
@@ -270,16 +312,20 @@ void draw_map(const ReportInputs& in, const std::string& png_path) {
     const char* text;
     cv::Scalar colour;
   } legend[] = {{"true obstacles", cv::Scalar(190, 190, 190)}, {"mapped by the UAV", kRed},
-                {"initial path (first plan)", kBlue},          {"optimised trajectory (first plan)", kGreen},
-                {"last plan", kPurple},                        {"sailed", kBlack},
+                {"initial path", kBlue},                       {"optimised trajectory", kGreen},
+                {"sailed", kBlack},
                 {"UAV", kOrange}};
   int lx = 80;
   for (const auto& l : legend) {
     cv::line(img, cv::Point(lx, h + 120), cv::Point(lx + 24, h + 120), l.colour, 4);
     cv::putText(img, l.text, cv::Point(lx + 30, h + 125), cv::FONT_HERSHEY_SIMPLEX, 0.45, kBlack, 1, cv::LINE_AA);
-    lx += 40 + 8 * static_cast<int>(std::string(l.text).size());
+    lx += 50 + 9 * static_cast<int>(std::string(l.text).size());
   }
   cv::putText(img, in.title, cv::Point(80, 30), cv::FONT_HERSHEY_SIMPLEX, 0.7, kBlack, 2, cv::LINE_AA);
+  if (longest != 0) {
+    cv::putText(img, "initial and optimised trajectory of plan " + std::to_string(longest) + " (tracked longest)",
+                cv::Point(80, h + 145), cv::FONT_HERSHEY_SIMPLEX, 0.45, kBlack, 1, cv::LINE_AA);
+  }
   if (!cv::imwrite(png_path, img)) throw std::runtime_error("cannot write " + png_path);
 }
 

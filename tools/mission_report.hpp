@@ -40,8 +40,9 @@ bool tracked_reference_at(const MissionLog& log, double t_s, PlanPoint& out);
 
 MissionFigures compute_figures(const ReportInputs& in);
 std::string figures_markdown(const MissionFigures& f);
-// The map: true obstacles, the UAV's mapped points, the first initial path,
-// the first optimised trajectory, the last plan, the sailed track and the UAV's track.
+// The map: true obstacles, the UAV's mapped points, the initial path and the
+// optimised trajectory of the plan tracked longest, the sailed track and the
+// UAV's track.
 void draw_map(const ReportInputs& in, const std::string& png_path);
 // x, y, psi, u, v, r, tau_u, tau_r against time: sailed and reference.
 void draw_states(const ReportInputs& in, const std::string& png_path);
