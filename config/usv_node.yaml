@@ -14,6 +14,7 @@ control:
   command_valid_for_s: 0.5    # the vessel zeroes thrust when commands stop this long
   state_timeout_s: 1.0
   default_cruise_speed_mps: 1.6
+  replan_lead_s: 1.0          # a replan starts where the tracked reference will be this far ahead
   goal_seeking:               # direct goal seeking, used while no plan exists
     heading_gain_nm_per_rad: 60.0
     yaw_rate_damping_nms: 40.0

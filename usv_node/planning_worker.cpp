@@ -62,6 +62,16 @@ void PlanningWorker::update_vessel(const Pose2& pose, double surge_mps) {
   surge_mps_ = surge_mps;
 }
 
+void PlanningWorker::set_plan_start(const PlanStart& start) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  plan_start_ = start;
+}
+
+void PlanningWorker::clear_plan_start() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  plan_start_.reset();
+}
+
 void PlanningWorker::set_goal(std::uint32_t goal_id, const PlanGoal& goal) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -123,6 +133,7 @@ void PlanningWorker::step() {
   std::deque<ScanInput> scans;
   std::optional<Pose2> vessel;
   double surge = 0.0;
+  std::optional<PlanStart> plan_start;
   std::optional<std::pair<std::uint32_t, PlanGoal>> goal;
   bool goal_changed = false;
   {
@@ -131,6 +142,7 @@ void PlanningWorker::step() {
     scans.swap(scans_);
     vessel = vessel_;
     surge = surge_mps_;
+    plan_start = plan_start_;
     goal = goal_;
     // A new goal is consumed only once there is a vessel state to plan from.
     goal_changed = goal_changed_ && vessel_.has_value();
@@ -161,10 +173,12 @@ void PlanningWorker::step() {
   if (trigger.empty()) return;
 
   PlanRequest request;
-  request.start = *vessel;
-  request.start_speed_mps = std::max(0.0, surge);
+  request.start = plan_start ? plan_start->pose : *vessel;
+  request.start_speed_mps = std::max(0.0, plan_start ? plan_start->surge_mps : surge);
   request.goal = goal->second;
   PlanUpdate update;
+  if (plan_start) update.start_time_s = plan_start->time_s;
+  phase_ = WorkerPhase::kPlanning;
   update.plan_id = next_plan_id_++;
   update.goal_id = goal->first;
   update.trigger = trigger;
@@ -179,11 +193,13 @@ void PlanningWorker::step() {
     const TrajectoryPoint& p = update.result.trajectory.front();
     core::HullState x0;
     x0 << p.x_m, p.y_m, p.psi_rad, p.u_mps, p.v_mps, p.r_radps;
+    phase_ = WorkerPhase::kOptimising;
     TrajectoryOptimiser optimiser(model_, config_.optimiser);
     update.optimised = optimiser.optimise(update.result.trajectory, x0, &map_.distance_field(),
                                           config_.planner.inflation_radius_m());
   }
   current_ = update;
+  phase_ = WorkerPhase::kIdle;
   std::lock_guard<std::mutex> lock(mutex_);
   ++stats_.plans;
   if (last_failed_) ++stats_.failed_plans;

@@ -15,7 +15,9 @@
 // No DDS types: usv_node converts messages into these inputs.
 #pragma once
 
+#include <atomic>
 #include <chrono>
+#include <limits>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -48,8 +50,24 @@ struct PlanningWorkerConfig {
   double path_check_spacing_m = 0.25;   // sampling of the remaining path for the replan check
 };
 
+// Where and when a new plan should begin while one is being tracked: the
+// tracked reference a little ahead (usv_node sets it every control step), so
+// that the new plan takes over from the state the hull will be in, without a
+// jump.
+struct PlanStart {
+  Pose2 pose;
+  double surge_mps = 0.0;
+  double time_s = 0.0;  // the mission time that pose is for
+};
+
+// What the worker is doing (for the node's state).
+enum class WorkerPhase { kIdle, kPlanning, kOptimising };
+
 struct PlanUpdate {
   std::uint32_t plan_id = 0;   // +1 per plan
+  // The mission time the trajectories' t = 0 stands for (from the PlanStart
+  // it was planned from); NaN: from the vessel's pose when asked, at once.
+  double start_time_s = std::numeric_limits<double>::quiet_NaN();
   std::uint32_t goal_id = 0;
   std::string trigger;         // "new goal", "obstacle on path", "map changed"
   PlanResult result;
@@ -86,6 +104,10 @@ class PlanningWorker {
   void add_cloud(CloudInput cloud);
   void add_scan(ScanInput scan);
   void update_vessel(const Pose2& pose, double surge_mps);
+  // Plans made from now on begin at `start` (cleared: from the vessel's pose).
+  void set_plan_start(const PlanStart& start);
+  void clear_plan_start();
+  WorkerPhase phase() const { return phase_.load(); }
   void set_goal(std::uint32_t goal_id, const PlanGoal& goal);
   void cancel_goal();
 
@@ -117,6 +139,8 @@ class PlanningWorker {
   std::deque<CloudInput> clouds_;
   std::deque<ScanInput> scans_;
   std::optional<Pose2> vessel_;
+  std::optional<PlanStart> plan_start_;
+  std::atomic<WorkerPhase> phase_{WorkerPhase::kIdle};
   double surge_mps_ = 0.0;
   std::optional<std::pair<std::uint32_t, PlanGoal>> goal_;
   bool goal_changed_ = false;

@@ -21,6 +21,9 @@ struct UsvNodeConfig {
   double command_valid_for_s = 0.5;    // the vessel side zeroes thrust after this without news
   double state_timeout_s = 1.0;        // no VesselState for this long: stop commanding thrust
   double default_cruise_speed_mps = 1.6;
+  // A replan begins where the tracked reference will be this far ahead (s):
+  // longer than planning and optimising take, so the hull does not jerk.
+  double replan_lead_s = 1.0;
   double progress_log_period_s = 2.0;  // a progress line in the log this often (0: never)
   GoalSeekingConfig goal_seeking;
   PathFollowerConfig path_following;

@@ -97,10 +97,12 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
   std::string last_state;
   msg::ThrusterCommand command;
   msg::Trajectory plan_msg;
-  std::optional<usv::PlanUpdate> plan;
+  std::optional<usv::PlanUpdate> plan;     // the plan being tracked
+  std::optional<usv::PlanUpdate> pending;  // a new plan waiting for its start time
   double distance_to_go = NAN;
   std::uint64_t tracker_calls = 0;
-  double last_tracking_error_m = NAN;  // distance to the tracked reference at the last control step
+  double last_tracking_error_m = NAN;
+  core::HullControl last_tau = core::HullControl::Zero();  // the command in force  // distance to the tracked reference at the last control step
   std::optional<std::uint32_t> awaited_goal_id;  // sim time: the goal whose first plan was waited for
   double tracker_time_s = 0.0;
   while (!core::Shutdown::requested()) {
@@ -108,6 +110,9 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
     const auto taken = sim_time ? vessel.take_next(period)
                                 : vessel.take_newest(std::chrono::duration<double>(config.state_timeout_s));
     const std::optional<core::HullState>& x = taken.value;
+    // The time the state is for (its stamp): the reference is sampled at the
+    // plant's time, not at the moment the state is handled here.
+    const double state_time_s = taken.stamp_ns > 0 ? 1e-9 * static_cast<double>(taken.stamp_ns) : clock.now_s();
     const bool state_fresh = taken.fresh;
     std::optional<msg::MissionGoal> g;
     {
@@ -133,11 +138,17 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
       spdlog::info("plan {} ({}): {} - {}; {:.1f} m, {} samples, {:.1f} ms", update->plan_id,
                    update->trigger, usv::to_string(r.status), r.reason, r.path.length_m(),
                    r.trajectory.size(), 1e3 * r.total_time_s);
-      if (r.ok() || !r.path.empty()) {
-        usv::fill_trajectory(*update, msg::TRAJECTORY_KIND_INITIAL, plan_msg);
+      // The plan's t = 0: the time of the predicted start it was planned
+      // from, or now (from the vessel's pose).
+      const double start_s = std::isfinite(update->start_time_s) ? update->start_time_s : state_time_s;
+      update->start_time_s = start_s;
+      const auto publish = [&](msg::TrajectoryKind kind) {
+        usv::fill_trajectory(*update, kind, plan_msg);
         dds::stamp(plan_msg, clock, "world", vehicle);
+        plan_msg.header().stamp_ns(static_cast<std::uint64_t>(core::seconds_to_ns(start_s)));
         plan_writer.write(plan_msg);
-      }
+      };
+      if (r.ok() || !r.path.empty()) publish(msg::TRAJECTORY_KIND_INITIAL);
       if (update->optimised) {
         const usv::OptimiserResult& o = *update->optimised;
         const auto log = o.ok() ? spdlog::level::info : spdlog::level::warn;
@@ -145,22 +156,24 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
                     update->plan_id, usv::to_string(o.status), o.reason, o.cost_reference, o.cost_optimised,
                     o.feasibility.min_clearance_m, 1e3 * o.solve_time_s,
                     o.ok() ? "" : "; tracking the initial trajectory");
-        if (o.ok()) {
-          usv::fill_trajectory(*update, msg::TRAJECTORY_KIND_OPTIMISED, plan_msg);
-          dds::stamp(plan_msg, clock, "world", vehicle);
-          plan_writer.write(plan_msg);
-        }
+        if (o.ok()) publish(msg::TRAJECTORY_KIND_OPTIMISED);
       }
       if (r.ok()) {
-        follower.set_path(usv::path_points(update->tracked()));
-        nmpc.reset();
-        pid.reset();
-        plan_start_s = clock.now_s();
-        plan = std::move(update);
+        // A replan takes over at its start time (the old plan is tracked until then).
+        pending = std::move(update);
       } else {
         follower.set_path({});
         plan.reset();
+        pending.reset();
       }
+    }
+    if (pending && (!plan || state_time_s >= pending->start_time_s)) {
+      follower.set_path(usv::path_points(pending->tracked()));
+      nmpc.reset();
+      pid.reset();
+      plan_start_s = pending->start_time_s;
+      plan = std::move(pending);
+      pending.reset();
     }
 
     std::string state;
@@ -170,20 +183,43 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
     if (!state_fresh) {
       state = x ? "state_lost" : "waiting_for_state";
     } else if (!g || g->cancel()) {
-      state = "waiting_for_goal";
+      state = "idle";
     } else {
       distance_to_go = std::hypot(g->x_m() - (*x)[0], g->y_m() - (*x)[1]);
       if (distance_to_go < g->position_tolerance_m()) {
         state = "arrived";
       } else if (plan && plan->goal_id == g->goal_id()) {
-        state = "following_plan";
-        const double t_ref = clock.now_s() - plan_start_s;
+        // Tracking; replanning while the worker works on a new plan or one waits for its start.
+        state = pending || planning.phase() != usv::WorkerPhase::kIdle ? "replanning" : "tracking";
+        // On wall time the state is a little old when it is handled (up to a
+        // state period plus the transport): the controller starts from the
+        // state predicted for now with the command in force, so the loop has
+        // no dead time. (On simulated time the state is for exactly now.)
+        core::HullState x_now = *x;
+        double t_now = state_time_s;
+        if (!sim_time) {
+          const double age = clock.now_s() - state_time_s;
+          if (age > 0.0 && age < config.state_timeout_s) {
+            const int steps = static_cast<int>(std::ceil(age / 0.01));
+            for (int i = 0; i < steps; ++i) x_now = model.step(x_now, last_tau, age / steps);
+            t_now = clock.now_s();
+          }
+        }
+        const double t_ref = t_now - plan_start_s;
         const auto& ref = plan->tracked();
+        // The next plan begins where this reference will be replan_lead_s from now.
+        const double t_next = t_ref + config.replan_lead_s;
+        if (t_next < ref.back().t_s) {
+          const usv::TrajectoryPoint p = usv::sample_trajectory(ref, t_next);
+          planning.set_plan_start({{p.x_m, p.y_m, p.psi_rad}, p.u_mps, t_now + config.replan_lead_s});
+        } else {
+          planning.clear_plan_start();
+        }
         const usv::TrajectoryPoint here = usv::sample_trajectory(ref, t_ref);
-        last_tracking_error_m = std::hypot((*x)[0] - here.x_m, (*x)[1] - here.y_m);
+        last_tracking_error_m = std::hypot(x_now[0] - here.x_m, x_now[1] - here.y_m);
         const auto control_start = Steady::now();
         if (config.tracker == "nmpc") {
-          const usv::NmpcOutput out = nmpc.step(*x, t_ref, ref);
+          const usv::NmpcOutput out = nmpc.step(x_now, t_ref, ref);
           tau = out.tau;
           ++tracker_calls;
           tracker_time_s += out.solve_time_s;
@@ -191,19 +227,24 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
             state = "tracking_fallback";
           }
         } else if (config.tracker == "pid") {
-          tau = pid.step(*x, t_ref, ref).tau;
+          tau = pid.step(x_now, t_ref, ref).tau;
         } else {
-          tau = follower.command(*x, cruise, g->position_tolerance_m());
+          tau = follower.command(x_now, cruise, g->position_tolerance_m());
         }
         control_time_s = std::chrono::duration<double>(Steady::now() - control_start).count();
       } else {
+        planning.clear_plan_start();
         const auto stats = planning.stats();
-        state = stats.failed_plans > 0 && !plan ? "no_path" : "planning";
+        if (stats.failed_plans > 0 && !plan && planning.phase() == usv::WorkerPhase::kIdle) {
+          state = "aborted";  // no path now; planning again when the map changes
+        } else {
+          state = planning.phase() == usv::WorkerPhase::kOptimising ? "optimising" : "planning";
+        }
       }
     }
     if (state != last_state) {
       spdlog::info("state: {}", state);
-      const bool degraded = state == "state_lost" || state == "no_path" || state == "tracking_fallback";
+      const bool degraded = state == "state_lost" || state == "aborted" || state == "tracking_fallback";
       heartbeat.set_state(state, degraded ? msg::HEALTH_WARN : msg::HEALTH_OK);
       last_state = state;
     }
@@ -213,6 +254,7 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
       dds::stamp(command, clock, "body", vehicle);
       // On simulated time the command answers exactly the state it was computed from.
       if (sim_time) command.header().stamp_ns(taken.stamp_ns);
+      last_tau = tau;
       command.tau_u_n(tau[0]);
       command.tau_r_nm(tau[1]);
       command.valid_for_s(config.command_valid_for_s);

@@ -87,7 +87,7 @@ TEST(SimNode, LockstepWithTheUsvRunsFasterThanRealTime) {
   std::smatch m;
   ASSERT_TRUE(std::regex_search(out, m, std::regex(R"(received ([0-9]+) ThrusterCommand)"))) << out;
   EXPECT_GE(std::stoi(m[1]), 190) << out;
-  EXPECT_NE(usv.output().find("state: following_plan"), std::string::npos) << usv.output();
+  EXPECT_NE(usv.output().find("state: tracking"), std::string::npos) << usv.output();
 }
 
 }  // namespace
