@@ -231,7 +231,8 @@ def main():
     ap.add_argument("--seed", type=int, default=7)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--export-only", action="store_true",
-                    help="skip training: export DATA/segmenter.pt (the last run's weights) again")
+                    help="skip training: export DATA/segmenter.pt (the last run's weights) again; "
+                         "the model card then reports no training time")
     args = ap.parse_args()
 
     torch.manual_seed(args.seed)

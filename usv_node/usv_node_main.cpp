@@ -17,8 +17,8 @@
 #include "shared/dds/node_runtime.hpp"
 #include "shared/dds/node_status.hpp"
 #include "usv_node/control/nmpc_tracker.hpp"
-#include "usv_node/control/reference_sampler.hpp"
 #include "usv_node/control/pid_los_tracker.hpp"
+#include "usv_node/control/reference_sampler.hpp"
 #include "usv_node/usv_messages.hpp"
 #include "usv_node/usv_node_config.hpp"
 
@@ -101,8 +101,8 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
   std::optional<usv::PlanUpdate> pending;  // a new plan waiting for its start time
   double distance_to_go = NAN;
   std::uint64_t tracker_calls = 0;
-  double last_tracking_error_m = NAN;
-  core::HullControl last_tau = core::HullControl::Zero();  // the command in force  // distance to the tracked reference at the last control step
+  double last_tracking_error_m = NAN;  // distance to the tracked reference at the last control step
+  core::HullControl last_tau = core::HullControl::Zero();  // the command in force
   std::optional<std::uint32_t> awaited_goal_id;  // sim time: the goal whose first plan was waited for
   double tracker_time_s = 0.0;
   while (!core::Shutdown::requested()) {
@@ -188,8 +188,10 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
       distance_to_go = std::hypot(g->x_m() - (*x)[0], g->y_m() - (*x)[1]);
       if (distance_to_go < g->position_tolerance_m()) {
         state = "arrived";
-      } else if (plan && plan->goal_id == g->goal_id()) {
-        // Tracking; replanning while the worker works on a new plan or one waits for its start.
+      } else if (plan && (plan->goal_id == g->goal_id() || pending)) {
+        // Tracking; replanning while the worker works on a new plan or one
+        // waits for its start (also one for a new goal: the old plan is
+        // tracked until the new one takes over).
         state = pending || planning.phase() != usv::WorkerPhase::kIdle ? "replanning" : "tracking";
         // On wall time the state is a little old when it is handled (up to a
         // state period plus the transport): the controller starts from the
