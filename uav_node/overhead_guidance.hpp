@@ -1,9 +1,18 @@
-// Where the UAV should fly: above the USV, a lead distance ahead along its
-// heading, at a fixed altitude, so the downward camera sees the water the
-// vessel is about to sail.
+// Where the UAV should fly so that its downward camera sees the water the
+// vessel is about to sail, at a fixed altitude:
+//  - with the USV's plan (corridor_target): over the plan, lead_distance_m
+//    further along it than the point nearest the vessel (clamped at the
+//    plan's end, the goal), yawed along the plan there, moving with the
+//    vessel's speed along it; so in a turn the camera looks round the bend;
+//  - without one (overhead_target): lead_distance_m ahead along the
+//    vessel's heading.
+// At 30 m the 640 x 480 camera (fx 500 px) covers about 38 m across and
+// 29 m along the flight direction: with the default lead of 10 m, the view
+// reaches about 25 m ahead of the vessel.
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 namespace tandem::uav {
 
@@ -22,5 +31,9 @@ struct UavTarget {
 // position, heading and velocity over ground in the world plane.
 UavTarget overhead_target(const OverheadGuidanceConfig& config, const Eigen::Vector2d& vessel_xy_m,
                           double vessel_psi_rad, const Eigen::Vector2d& vessel_velocity_ne_mps);
+
+// `plan_xy_m`: the plan's positions in order (at least 2).
+UavTarget corridor_target(const OverheadGuidanceConfig& config, const std::vector<Eigen::Vector2d>& plan_xy_m,
+                          const Eigen::Vector2d& vessel_xy_m, const Eigen::Vector2d& vessel_velocity_ne_mps);
 
 }  // namespace tandem::uav

@@ -16,6 +16,7 @@ UavNodeConfig load_uav_node_config(const std::string& path) {
   guidance.read("state_timeout_s", config.state_timeout_s, core::in_range(0.05, 10.0));
   guidance.read("altitude_m", config.guidance.altitude_m, core::in_range(2.0, 120.0));
   guidance.read("lead_distance_m", config.guidance.lead_distance_m, core::in_range(-50.0, 100.0));
+  guidance.read("follow_plan", config.follow_plan);
 
   auto perception = reader.section("perception");
   PerceptionNodeConfig& p = config.perception;

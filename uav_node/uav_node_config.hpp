@@ -24,6 +24,7 @@ struct UavNodeConfig {
   double guidance_period_s = 0.1;     // setpoints at this period
   double state_timeout_s = 1.0;       // no VesselState this long: hold position (no setpoints)
   OverheadGuidanceConfig guidance;
+  bool follow_plan = true;  // fly over the USV's plan ahead of it (else ahead along its heading)
   PerceptionNodeConfig perception;
 };
 

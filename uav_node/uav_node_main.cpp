@@ -12,6 +12,7 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <vector>
 
 #include "shared/core/clock.hpp"
 #include "shared/core/latest_sample.hpp"
@@ -129,10 +130,25 @@ int run(const uav::UavNodeConfig& config, double run_for_s) {
     });
   }
 
+  // The USV's newest plan (its optimised trajectory when there is one): the
+  // corridor the camera should cover.
   std::atomic<std::uint64_t> plans_rx{0};
+  std::mutex plan_mutex;
+  std::vector<Eigen::Vector2d> plan_xy;
+  std::uint32_t plan_id = 0;
+  bool plan_optimised = false;
   dds::Reader<msg::Trajectory> plan_reader(
-      participant, dds::topics::kPlan,
-      [&](const msg::Trajectory&, const eprosima::fastdds::dds::SampleInfo&) { ++plans_rx; });
+      participant, dds::topics::kPlan, [&](const msg::Trajectory& t, const eprosima::fastdds::dds::SampleInfo&) {
+        ++plans_rx;
+        if (t.header().vehicle_id() != config.usv_id || t.points().size() < 2) return;
+        const bool optimised = t.kind() == msg::TRAJECTORY_KIND_OPTIMISED;
+        std::lock_guard<std::mutex> lock(plan_mutex);
+        if (t.plan_id() < plan_id || (t.plan_id() == plan_id && plan_optimised && !optimised)) return;
+        plan_id = t.plan_id();
+        plan_optimised = optimised;
+        plan_xy.clear();
+        for (const auto& p : t.points()) plan_xy.emplace_back(p.x_m(), p.y_m());
+      });
 
   heartbeat.set_state("waiting_for_vessel");
   const auto period = std::chrono::duration_cast<Steady::duration>(
@@ -163,8 +179,15 @@ int run(const uav::UavNodeConfig& config, double run_for_s) {
       const double c = std::cos(s->psi_rad()), sn = std::sin(s->psi_rad());
       const Eigen::Vector2d velocity(s->u_mps() * c - s->v_mps() * sn,
                                      s->u_mps() * sn + s->v_mps() * c);
-      target = uav::overhead_target(config.guidance, Eigen::Vector2d(s->x_m(), s->y_m()),
-                                    s->psi_rad(), velocity);
+      std::vector<Eigen::Vector2d> corridor;
+      if (config.follow_plan) {
+        std::lock_guard<std::mutex> lock(plan_mutex);
+        corridor = plan_xy;
+      }
+      target = corridor.size() >= 2
+                   ? uav::corridor_target(config.guidance, corridor, Eigen::Vector2d(s->x_m(), s->y_m()), velocity)
+                   : uav::overhead_target(config.guidance, Eigen::Vector2d(s->x_m(), s->y_m()), s->psi_rad(),
+                                          velocity);
       dds::stamp(setpoint, clock, "world", vehicle);
       for (int i = 0; i < 3; ++i) {
         setpoint.position_m()[i] = target.position_ned_m[i];
