@@ -15,6 +15,7 @@ control:
   state_timeout_s: 1.0
   default_cruise_speed_mps: 1.6
   replan_lead_s: 1.0          # a replan starts where the tracked reference will be this far ahead
+  replan_tracking_error_m: 1.5  # plan again from the hull's pose when the tracking error passes this
   goal_seeking:               # direct goal seeking, used while no plan exists
     heading_gain_nm_per_rad: 60.0
     yaw_rate_damping_nms: 40.0

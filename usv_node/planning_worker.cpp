@@ -81,6 +81,14 @@ void PlanningWorker::set_goal(std::uint32_t goal_id, const PlanGoal& goal) {
   wake_.notify_all();
 }
 
+void PlanningWorker::request_replan(const std::string& reason) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    replan_reason_ = reason.empty() ? "asked" : reason;
+  }
+  wake_.notify_all();
+}
+
 void PlanningWorker::cancel_goal() {
   std::lock_guard<std::mutex> lock(mutex_);
   goal_.reset();
@@ -136,6 +144,7 @@ void PlanningWorker::step() {
   std::optional<PlanStart> plan_start;
   std::optional<std::pair<std::uint32_t, PlanGoal>> goal;
   bool goal_changed = false;
+  std::string replan_reason;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     clouds.swap(clouds_);
@@ -147,6 +156,7 @@ void PlanningWorker::step() {
     // A new goal is consumed only once there is a vessel state to plan from.
     goal_changed = goal_changed_ && vessel_.has_value();
     if (goal_changed) goal_changed_ = false;
+    if (vessel_.has_value()) replan_reason.swap(replan_reason_);
   }
   for (const auto& c : clouds) map_.add_cloud(c);
   for (const auto& s : scans) map_.add_scan(s);
@@ -169,6 +179,9 @@ void PlanningWorker::step() {
     trigger = "map changed";
   } else if (map_changed && remaining_path_blocked()) {
     trigger = "obstacle on path";
+  } else if (!replan_reason.empty()) {
+    trigger = replan_reason;
+    plan_start.reset();  // from where the hull is
   }
   if (trigger.empty()) return;
 
@@ -220,7 +233,7 @@ void PlanningWorker::loop() {
     {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait_for(lock, kIdleWait, [&] {
-        return stop_ || !clouds_.empty() || !scans_.empty() || goal_changed_;
+        return stop_ || !clouds_.empty() || !scans_.empty() || goal_changed_ || !replan_reason_.empty();
       });
       if (stop_) return;
     }

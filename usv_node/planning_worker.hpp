@@ -7,7 +7,9 @@
 //  - a new goal arrives,
 //  - the map changed and the remaining path now runs closer to an obstacle
 //    than the inflation radius (an obstacle appeared on it), or
-//  - the last attempt failed and the map has changed since.
+//  - the last attempt failed and the map has changed since, or
+//  - the caller asks (request_replan: usv_node does when the tracking error
+//    passes its threshold).
 // After a successful plan it optimises the planner's trajectory against the
 // hull dynamics (the seed's GOP; `optimise`), on the same thread, and the
 // update carries both: the initial trajectory and the optimised one, which
@@ -109,6 +111,9 @@ class PlanningWorker {
   void clear_plan_start();
   WorkerPhase phase() const { return phase_.load(); }
   void set_goal(std::uint32_t goal_id, const PlanGoal& goal);
+  // Plans again for the current goal at the next step, with `reason` as the
+  // trigger, from the vessel's pose (not from a PlanStart).
+  void request_replan(const std::string& reason);
   void cancel_goal();
 
   // The newest plan not yet taken.
@@ -144,6 +149,7 @@ class PlanningWorker {
   double surge_mps_ = 0.0;
   std::optional<std::pair<std::uint32_t, PlanGoal>> goal_;
   bool goal_changed_ = false;
+  std::string replan_reason_;  // non-empty: a replan asked for
   std::optional<PlanUpdate> mailbox_;
   WorkerStats stats_;
   bool stop_ = false;

@@ -22,6 +22,7 @@ UsvNodeConfig load_usv_node_config(const std::string& path) {
   control.read("command_valid_for_s", config.command_valid_for_s, core::in_range(0.01, 10.0));
   control.read("state_timeout_s", config.state_timeout_s, core::in_range(0.05, 10.0));
   control.read("replan_lead_s", config.replan_lead_s, core::in_range(0.0, 10.0));
+  control.read("replan_tracking_error_m", config.replan_tracking_error_m, core::in_range(0.1, 100.0));
   control.read("default_cruise_speed_mps", config.default_cruise_speed_mps,
                core::in_range(0.1, 3.0));
   if (config.command_valid_for_s <= config.control_period_s) {

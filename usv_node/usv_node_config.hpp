@@ -24,6 +24,8 @@ struct UsvNodeConfig {
   // A replan begins where the tracked reference will be this far ahead (s):
   // longer than planning and optimising take, so the hull does not jerk.
   double replan_lead_s = 1.0;
+  // Plan again (from the hull's pose) when the tracking error passes this (m).
+  double replan_tracking_error_m = 1.5;
   double progress_log_period_s = 2.0;  // a progress line in the log this often (0: never)
   GoalSeekingConfig goal_seeking;
   PathFollowerConfig path_following;

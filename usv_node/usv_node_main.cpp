@@ -103,6 +103,7 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
   std::uint64_t tracker_calls = 0;
   double last_tracking_error_m = NAN;  // distance to the tracked reference at the last control step
   core::HullControl last_tau = core::HullControl::Zero();  // the command in force
+  double last_error_replan_s = -1e9;  // when a tracking-error replan was last asked for (at most one per 2 s)
   std::optional<std::uint32_t> awaited_goal_id;  // sim time: the goal whose first plan was waited for
   double tracker_time_s = 0.0;
   while (!core::Shutdown::requested()) {
@@ -219,6 +220,13 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
         }
         const usv::TrajectoryPoint here = usv::sample_trajectory(ref, t_ref);
         last_tracking_error_m = std::hypot(x_now[0] - here.x_m, x_now[1] - here.y_m);
+        // Too far off the reference (a gust, a manoeuvre it could not follow):
+        // plan again from where the hull is.
+        if (last_tracking_error_m > config.replan_tracking_error_m && !pending &&
+            planning.phase() == usv::WorkerPhase::kIdle && t_now - last_error_replan_s > 2.0) {
+          planning.request_replan("tracking error");
+          last_error_replan_s = t_now;
+        }
         const auto control_start = Steady::now();
         if (config.tracker == "nmpc") {
           const usv::NmpcOutput out = nmpc.step(x_now, t_ref, ref);

@@ -217,10 +217,11 @@ TEST(NodeProcesses, UavNodeRefusesMalformedCameraFramesAndGoesOn) {
   EXPECT_EQ(uav.stop(10s), std::optional<int>(0)) << uav.output();
   const std::string out = uav.output();
   EXPECT_NE(out.find("perception (network)"), std::string::npos) << out;
-  // Two of each malformed kind, counted by reason.
-  EXPECT_NE(out.find("2 x image of 100 bytes"), std::string::npos) << out;
-  EXPECT_NE(out.find("2 x unknown encoding 'yuv422'"), std::string::npos) << out;
-  EXPECT_NE(out.find("2 x non-finite camera pose"), std::string::npos) << out;
+  // Each malformed kind counted under its reason (the source keeps the
+  // newest frame, so one of a pair may be overtaken before it is read).
+  for (const char* reason : {"x image of 100 bytes", "x unknown encoding 'yuv422'", "x non-finite camera pose"}) {
+    EXPECT_TRUE(std::regex_search(out, std::regex(std::string("[12] ") + reason))) << reason << "\n" << out;
+  }
   std::smatch m;
   ASSERT_TRUE(std::regex_search(out, m, std::regex(R"(perception \(network\): ([0-9]+) frames, ([0-9]+) ObstacleCloud)")))
       << out;

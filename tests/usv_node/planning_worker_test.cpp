@@ -71,6 +71,43 @@ TEST(PlanningWorker, CloudsBecomeAMapAndAPlanInEveryScenario) {
   }
 }
 
+TEST(PlanningWorker, ReplansWhenAskedFromTheVesselsPoseAndFromAPredictedStart) {
+  const core::OtterModel model;
+  const sim::Scenario s = sim::load_scenario(std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/paper.yaml");
+  auto worker = PlanningWorker::synchronous(config_for(s), model);
+  worker->add_cloud(whole_area_cloud(s, 0.0));
+  worker->update_vessel({s.start.x_m, s.start.y_m, s.start.psi_rad}, 0.0);
+  PlanGoal goal;
+  goal.pose = {s.goal.pose.x_m, s.goal.pose.y_m, s.goal.pose.psi_rad};
+  worker->set_goal(1, goal);
+  worker->step();
+  const auto first = worker->take_plan();
+  ASSERT_TRUE(first && first->result.ok());
+  EXPECT_FALSE(std::isfinite(first->start_time_s)) << "from the vessel's pose: at once";
+  worker->step();
+  EXPECT_FALSE(worker->take_plan().has_value()) << "nothing changed: no plan";
+  // A predicted start is where a replan begins ...
+  const TrajectoryPoint ahead = first->tracked()[40];
+  worker->set_plan_start({{ahead.x_m, ahead.y_m, ahead.psi_rad}, ahead.u_mps, 12.5});
+  worker->set_goal(1, goal);  // the same goal again: a new plan
+  worker->step();
+  const auto second = worker->take_plan();
+  ASSERT_TRUE(second && second->result.ok());
+  EXPECT_DOUBLE_EQ(second->start_time_s, 12.5);
+  EXPECT_NEAR(second->result.trajectory.front().x_m, ahead.x_m, 1e-9);
+  EXPECT_NEAR(second->result.trajectory.front().y_m, ahead.y_m, 1e-9);
+  // ... but a replan asked for starts from where the hull is.
+  worker->update_vessel({s.start.x_m + 1.0, s.start.y_m, s.start.psi_rad}, 0.5);
+  worker->request_replan("tracking error");
+  worker->step();
+  const auto third = worker->take_plan();
+  ASSERT_TRUE(third && third->result.ok());
+  EXPECT_EQ(third->trigger, "tracking error");
+  EXPECT_FALSE(std::isfinite(third->start_time_s));
+  EXPECT_NEAR(third->result.trajectory.front().x_m, s.start.x_m + 1.0, 1e-9);
+  EXPECT_GT(third->plan_id, second->plan_id);
+}
+
 TEST(PlanningWorker, OptimisationCanBeTurnedOff) {
   const core::OtterModel model;
   const sim::Scenario s = sim::load_scenario(std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/paper.yaml");
