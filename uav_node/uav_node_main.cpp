@@ -4,6 +4,7 @@
 // clusters, pixels to world), published as ObstacleCloud.
 #include <spdlog/spdlog.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -97,11 +98,12 @@ int run(const uav::UavNodeConfig& config, double run_for_s) {
   }
   dds::Writer<msg::ObstacleCloud> cloud_writer(participant, dds::topics::kObstacles);
   PerceptionStats pstats;
+  std::atomic<bool> stop_perception{false};  // the main loop ended (a stop request or --run-for)
   std::thread perception_thread;
   if (pipeline) {
     perception_thread = std::thread([&] {
       msg::ObstacleCloud cloud;
-      while (!core::Shutdown::requested()) {
+      while (!core::Shutdown::requested() && !stop_perception) {
         std::optional<uav::Frame> frame = source->next(std::chrono::milliseconds(200));
         if (!frame) {
           if (source->finished()) {
@@ -229,6 +231,7 @@ int run(const uav::UavNodeConfig& config, double run_for_s) {
     }
   }
 
+  stop_perception = true;
   if (perception_thread.joinable()) perception_thread.join();
   std::string seen;
   for (const auto& p : peers.alive_peers()) seen += (seen.empty() ? "" : ", ") + p;

@@ -231,3 +231,20 @@ TEST(NodeProcesses, UavNodeRefusesMalformedCameraFramesAndGoesOn) {
 
 }  // namespace
 }  // namespace tandem::testing
+
+namespace tandem::testing {
+namespace {
+
+// --run-for ends each node on its own (its threads included) with exit code 0.
+TEST(NodeProcesses, RunForStopsEachNodeCleanly) {
+  DomainLease domain;
+  for (const auto& node : kNodes) {
+    ChildProcess p({node_path(node), "--config", config_path(node), "--domain", std::to_string(domain.id()),
+                    "--run-for", "1.5"},
+                   temp_path(node + "_run_for.log"));
+    EXPECT_EQ(p.wait(20s), std::optional<int>(0)) << node << "\n" << p.output();
+  }
+}
+
+}  // namespace
+}  // namespace tandem::testing
