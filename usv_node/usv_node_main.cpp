@@ -149,7 +149,9 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
         plan_msg.header().stamp_ns(static_cast<std::uint64_t>(core::seconds_to_ns(start_s)));
         plan_writer.write(plan_msg);
       };
-      if (r.ok() || !r.path.empty()) publish(msg::TRAJECTORY_KIND_INITIAL);
+      // Only plans that are tracked are published: a late joiner (transient
+      // local, depth 2) gets the plan in force, initial and optimised.
+      if (r.ok()) publish(msg::TRAJECTORY_KIND_INITIAL);
       if (update->optimised) {
         const usv::OptimiserResult& o = *update->optimised;
         const auto log = o.ok() ? spdlog::level::info : spdlog::level::warn;
@@ -157,7 +159,7 @@ int run(const usv::UsvNodeConfig& config, double run_for_s) {
                     update->plan_id, usv::to_string(o.status), o.reason, o.cost_reference, o.cost_optimised,
                     o.feasibility.min_clearance_m, 1e3 * o.solve_time_s,
                     o.ok() ? "" : "; tracking the initial trajectory");
-        if (o.ok()) publish(msg::TRAJECTORY_KIND_OPTIMISED);
+        if (o.ok() && r.ok()) publish(msg::TRAJECTORY_KIND_OPTIMISED);
       }
       if (r.ok()) {
         // A replan takes over at its start time (the old plan is tracked until then).
