@@ -140,8 +140,10 @@ void polyline(cv::Mat& img, const Axes& a, const std::vector<cv::Point2d>& pts, 
 
 }  // namespace
 
-bool tracked_reference_at(const MissionLog& log, double t_s, PlanPoint& out) {
-  const auto plans = tracked_plans(log);
+namespace {
+
+// The reference in force at t among `plans` (tracked_plans' order).
+bool reference_in(const std::vector<const PlanRecord*>& plans, double t_s, PlanPoint& out) {
   const PlanRecord* now = nullptr;
   for (const PlanRecord* p : plans) {
     if (p->start_s <= t_s) now = p;
@@ -149,6 +151,12 @@ bool tracked_reference_at(const MissionLog& log, double t_s, PlanPoint& out) {
   if (now == nullptr) return false;
   out = sample(*now, t_s - now->start_s);
   return true;
+}
+
+}  // namespace
+
+bool tracked_reference_at(const MissionLog& log, double t_s, PlanPoint& out) {
+  return reference_in(tracked_plans(log), t_s, out);
 }
 
 MissionFigures compute_figures(const ReportInputs& in) {
@@ -163,6 +171,7 @@ MissionFigures compute_figures(const ReportInputs& in) {
   for (const auto& [id, opt] : ids) f.optimised_plans += opt ? 1 : 0;
   f.mapped_points = in.log.mapped.size();
 
+  const auto plans = tracked_plans(in.log);
   std::vector<core::RunSample> run;
   std::vector<core::ReferenceSample> ref;
   const VesselSample* prev = nullptr;
@@ -170,7 +179,7 @@ MissionFigures compute_figures(const ReportInputs& in) {
   for (const VesselSample& v : in.log.vessel) {
     if (v.t_s < w.begin || v.t_s > w.end) continue;
     PlanPoint r;
-    if (!tracked_reference_at(in.log, v.t_s, r)) continue;
+    if (!reference_in(plans, v.t_s, r)) continue;
     core::RunSample s;
     s.t_s = v.t_s;
     s.x_m = v.x_m;
@@ -337,13 +346,14 @@ void draw_states(const ReportInputs& in, const std::string& png_path) {
   };
   Series s[8] = {{"x (m)", {}, {}},      {"y (m)", {}, {}},       {"psi (rad)", {}, {}},  {"u (m/s)", {}, {}},
                  {"v (m/s)", {}, {}},    {"r (rad/s)", {}, {}},   {"tau_u (N)", {}, {}}, {"tau_r (N m)", {}, {}}};
+  const auto plans = tracked_plans(in.log);
   for (const VesselSample& v : in.log.vessel) {
     if (v.t_s < win.begin || v.t_s > win.end) continue;
     const double t = v.t_s - win.begin;
     const double vals[6] = {v.x_m, v.y_m, v.psi_rad, v.u_mps, v.v_mps, v.r_radps};
     for (int i = 0; i < 6; ++i) s[i].sailed.emplace_back(t, vals[i]);
     PlanPoint r;
-    if (tracked_reference_at(in.log, v.t_s, r)) {
+    if (reference_in(plans, v.t_s, r)) {
       const double rv[8] = {r.x_m, r.y_m, r.psi_rad, r.u_mps, r.v_mps, r.r_radps, r.tau_u_n, r.tau_r_nm};
       for (int i = 0; i < 8; ++i) s[i].ref.emplace_back(t, rv[i]);
     }

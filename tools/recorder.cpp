@@ -9,7 +9,6 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
-#include <cstdlib>
 #include <map>
 #include <mutex>
 #include <set>
@@ -37,7 +36,8 @@ int record(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   core::Shutdown::install();
   dds::DdsConfig config;
-  config.domain_id = domain >= 0 ? domain : (std::getenv("TANDEM_DOMAIN_ID") ? std::atoi(std::getenv("TANDEM_DOMAIN_ID")) : 0);
+  // The nodes' precedence: --domain, then TANDEM_DOMAIN_ID, then 0.
+  config.domain_id = domain >= 0 ? domain : dds::domain_id_from_environment(0);
   try {
     dds::Participant participant("recorder", config);
     std::mutex mutex;

@@ -32,9 +32,7 @@ using Steady = std::chrono::steady_clock;
 // The perception loop's counters, read by the main loop for NodeStatus.
 struct PerceptionStats {
   std::mutex mutex;
-  std::uint64_t frames = 0;
-  std::uint64_t clouds = 0;
-  std::uint64_t points = 0;
+  std::uint64_t frames = 0;  // processed, one ObstacleCloud each
   double total_ms = 0.0;    // summed over frames
   double segment_ms = 0.0;
   std::map<std::string, std::uint64_t> rejected;  // by reason
@@ -120,8 +118,6 @@ int run(const uav::UavNodeConfig& config, double run_for_s) {
           cloud_writer.write(cloud);
           std::lock_guard<std::mutex> lock(pstats.mutex);
           ++pstats.frames;
-          ++pstats.clouds;
-          pstats.points += r.cloud.points_m.size();
           pstats.total_ms += r.total_ms;
           pstats.segment_ms += r.segment_ms;
         } catch (const std::invalid_argument& e) {
@@ -214,7 +210,7 @@ int run(const uav::UavNodeConfig& config, double run_for_s) {
         }
         heartbeat.set_value("frames_processed", static_cast<double>(pstats.frames));
         heartbeat.set_value("frames_rejected", static_cast<double>(rejected));
-        heartbeat.set_value("clouds_tx", static_cast<double>(pstats.clouds));
+        heartbeat.set_value("clouds_tx", cloud_writer.written());
         if (pstats.frames > 0) {
           heartbeat.set_value("perception_mean_ms", pstats.total_ms / static_cast<double>(pstats.frames));
           heartbeat.set_value("segmentation_mean_ms", pstats.segment_ms / static_cast<double>(pstats.frames));
@@ -245,7 +241,7 @@ int run(const uav::UavNodeConfig& config, double run_for_s) {
     for (const auto& [reason, n] : rejected) reasons += fmt::format("{}{} x {}", reasons.empty() ? "" : "; ", n, reason);
     perception_words = fmt::format(
         "perception ({}): {} frames, {} ObstacleCloud, mean {:.1f} ms per frame; rejected: {}",
-        pipeline->segmenter().name(), pstats.frames, pstats.clouds,
+        pipeline->segmenter().name(), pstats.frames, static_cast<std::uint64_t>(cloud_writer.written()),
         pstats.frames > 0 ? pstats.total_ms / static_cast<double>(pstats.frames) : 0.0,
         reasons.empty() ? "none" : reasons);
   }

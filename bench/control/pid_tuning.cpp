@@ -2,7 +2,7 @@
 // chosen. A grid search in closed loop with the simulator's plant (calm
 // water) over the heading loop's natural frequency (pole placement on the
 // linearised yaw dynamics, zeta = 1: kp = M33 wn^2, kd = 2 wn M33 - d_r), the
-// surge gain, the look-ahead distance, the along-track gain and its clamp.
+// surge gain, the look-ahead distance and the along-track gain.
 // The tracker sees the state with the simulator's navigation noise (RTK-grade
 // GNSS and IMU), as in the nodes. The score is the mean tracking RMSE over a
 // tuning set (the 10 m circle and the figure eight at 1.2 m/s, and the
@@ -84,6 +84,7 @@ int main(int argc, char** argv) {
   shape.duration_s = 60.0;
   refs.push_back(make_circle_reference(model, shape, 10.0));
   refs.push_back(make_figure_eight_reference(model, shape, 10.0, 3.0));
+  Trajectory paper_plan;  // the planner's trajectory of the paper scenario (before optimisation)
   {
     const test::ScenarioMap map("paper");
     const PlannerConfig pc;
@@ -99,6 +100,7 @@ int main(int argc, char** argv) {
     const OptimiserResult opt = optimiser.optimise(plan.trajectory, test::reference_state(plan.trajectory.front()),
                                                    &map.field, pc.inflation_radius_m());
     refs.push_back(opt.ok() ? opt.trajectory : plan.trajectory);
+    paper_plan = plan.trajectory;
   }
 
   const double m33 = model.params().mass_matrix(2, 2);
@@ -108,23 +110,21 @@ int main(int argc, char** argv) {
     for (double surge_kp : {50.0, 100.0, 150.0, 250.0, 400.0}) {
       for (double lookahead : {2.0, 3.0, 5.0, 8.0}) {
         for (double along : {0.2, 0.5, 1.0, 2.0}) {
-          for (double clamp : {0.5}) {
-            PidConfig c;
-            c.heading_kp_nm_per_rad = m33 * wn * wn;
-            c.heading_kd_nms_per_rad = std::max(0.0, 2.0 * wn * m33 - d_r);
-            c.surge_kp_n_per_mps = surge_kp;
-            c.lookahead_m = lookahead;
-            c.along_track_gain_1ps = along;
-            c.max_speed_correction_mps = clamp;
-            Scored s = score(model, refs, c);
-            s.wn = wn;
-            results.push_back(s);
-          }
+          PidConfig c;
+          c.heading_kp_nm_per_rad = m33 * wn * wn;
+          c.heading_kd_nms_per_rad = std::max(0.0, 2.0 * wn * m33 - d_r);
+          c.surge_kp_n_per_mps = surge_kp;
+          c.lookahead_m = lookahead;
+          c.along_track_gain_1ps = along;
+          Scored s = score(model, refs, c);
+          s.wn = wn;
+          results.push_back(s);
         }
       }
     }
   }
-  for (const Trajectory& ref : refs) {
+  // How rough the feed-forward itself is (what the PID applies as it is).
+  auto feed_forward_rate = [&model](const Trajectory& ref) {
     double rate = 0.0;
     core::PropellerThrusts prev{0, 0};
     for (double t = 0.0; t <= ref.back().t_s - 3.0; t += 0.1) {
@@ -133,8 +133,10 @@ int main(int argc, char** argv) {
       if (t > 0) rate += (std::pow(th.port_n - prev.port_n, 2) + std::pow(th.starboard_n - prev.starboard_n, 2)) / 0.1;
       prev = th;
     }
-    std::printf("reference feed-forward thrust rate^2 %.3g\n", rate);
-  }
+    return rate;
+  };
+  std::printf("feed-forward thrust rate^2 of the paper crossing: planner's %.3g, optimised %.3g N^2/s\n",
+              feed_forward_rate(paper_plan), feed_forward_rate(refs.back()));
   const Scored nmpc = score_nmpc(model, refs);
   for (double g : {0.3, 0.1, 0.05, 0.02, 0.0}) {
     NmpcConfig nc;
@@ -149,13 +151,13 @@ int main(int argc, char** argv) {
     if (a_in != b_in) return a_in;
     return a.mean_rmse_m < b.mean_rmse_m;
   });
-  std::printf("| wn rad/s | heading kp | heading kd | surge kp | look-ahead m | along gain 1/s | clamp m/s | mean RMSE m | worst max m | thrust rate^2 N^2/s |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| wn rad/s | heading kp | heading kd | surge kp | look-ahead m | along gain 1/s | mean RMSE m | worst max m | thrust rate^2 N^2/s |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (std::size_t i = 0; i < std::min<std::size_t>(10, results.size()); ++i) {
     const Scored& s = results[i];
-    std::printf("| %.1f | %.1f | %.1f | %.0f | %.1f | %.1f | %.1f | %.4f | %.4f | %.3g |\n", s.wn,
+    std::printf("| %.1f | %.1f | %.1f | %.0f | %.1f | %.1f | %.4f | %.4f | %.3g |\n", s.wn,
                 s.config.heading_kp_nm_per_rad, s.config.heading_kd_nms_per_rad, s.config.surge_kp_n_per_mps,
-                s.config.lookahead_m, s.config.along_track_gain_1ps, s.config.max_speed_correction_mps,
+                s.config.lookahead_m, s.config.along_track_gain_1ps,
                 s.mean_rmse_m, s.worst_max_m, s.thrust_rate_sq_n2ps);
   }
   const Scored d = score(model, refs, PidConfig{});

@@ -17,7 +17,6 @@ namespace tandem::usv {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kPi = 3.14159265358979323846;
 // Uniform-dt check on X_ref's time stamps (s).
 constexpr double kDtTolerance = 1e-6;
 // Allocation round-trip slack of the thrust-bound check (N).
