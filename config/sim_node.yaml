@@ -7,7 +7,7 @@ dds:
   domain_id: 0                # TANDEM_DOMAIN_ID or --domain override this
   profile: loopback           # loopback (default), udp_loopback, or field (real networks)
 scenario: scenarios/paper.yaml   # relative to this file; --scenario overrides
-publish_goal: true            # stand in for the operator: publish the scenario's goal
+publish_goal: true            # stand in for the operator: publish the scenario's goal (and goal changes)
 ground_truth_obstacles:       # the true obstacles in the camera's view, as ObstacleClouds
   enabled: false              # (source GROUND_TRUTH): a perfect perception, for runs without uav_node's
   period_s: 0.5

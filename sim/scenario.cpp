@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <sstream>
 
 #include "shared/core/config_reader.hpp"
 
@@ -41,6 +42,20 @@ void read_pose(ConfigReader& r, Pose2& pose) {
   r.require("x_m", pose.x_m);
   r.require("y_m", pose.y_m);
   r.read("psi_rad", pose.psi_rad);
+}
+
+// The goal's pose and options; what is absent keeps `goal`'s value.
+void read_goal(ConfigReader& r, ScenarioGoal& goal) {
+  read_pose(r, goal.pose);
+  r.read("heading_free", goal.heading_free);
+  r.read("tolerance_m", goal.tolerance_m, core::in_range(0.1, 50.0));
+  r.read("cruise_speed_mps", goal.cruise_speed_mps, core::in_range(0.1, 3.0));
+}
+
+std::string format_s(double t_s) {
+  std::ostringstream o;
+  o << t_s;
+  return o.str();
 }
 
 ObstacleKind parse_kind(ConfigReader& r) {
@@ -83,6 +98,12 @@ Obstacle read_obstacle(ConfigReader& r, std::size_t index) {
     }
     r.read("yaw_rad", yaw);
     o.footprint_m = box_footprint(centre, size[0], size[1], yaw);
+  }
+  // Presence on the simulation clock (absent: from the start, for ever).
+  r.read("appears_at_s", o.appears_at_s, core::non_negative<double>());
+  r.read("disappears_at_s", o.disappears_at_s, core::positive<double>());
+  if (o.disappears_at_s <= o.appears_at_s) {
+    r.fail("disappears_at_s", "a time after appears_at_s (" + format_s(o.appears_at_s) + " s)");
   }
   std::vector<double> colour;
   r.read("colour_rgb", colour);
@@ -133,14 +154,28 @@ Scenario read_scenario(ConfigReader& reader) {
   auto start = reader.section("start");
   read_pose(start, s.start);
   auto goal = reader.section("goal");
-  read_pose(goal, s.goal.pose);
-  goal.read("heading_free", s.goal.heading_free);
-  goal.read("tolerance_m", s.goal.tolerance_m, core::in_range(0.1, 50.0));
-  goal.read("cruise_speed_mps", s.goal.cruise_speed_mps, core::in_range(0.1, 3.0));
+  read_goal(goal, s.goal);
   const Eigen::Vector2d start_xy(s.start.x_m, s.start.y_m);
   const Eigen::Vector2d goal_xy(s.goal.pose.x_m, s.goal.pose.y_m);
   if (!s.world.area.contains(start_xy)) start.fail("x_m", "a start inside the area");
   if (!s.world.area.contains(goal_xy)) goal.fail("x_m", "a goal inside the area");
+
+  // Later goals: each defaults to the scenario's goal, in increasing time.
+  auto changes = reader.list("goal_changes");
+  for (std::size_t i = 0; i < changes.size(); ++i) {
+    ScenarioGoalChange change;
+    change.goal = s.goal;
+    changes[i].require("at_s", change.at_s, core::non_negative<double>());
+    if (i > 0 && change.at_s <= s.goal_changes.back().at_s) {
+      changes[i].fail("at_s", "a time after the previous goal change's (" +
+                                  format_s(s.goal_changes.back().at_s) + " s)");
+    }
+    read_goal(changes[i], change.goal);
+    if (!s.world.area.contains(Eigen::Vector2d(change.goal.pose.x_m, change.goal.pose.y_m))) {
+      changes[i].fail("x_m", "a goal inside the area");
+    }
+    s.goal_changes.push_back(change);
+  }
 
   auto disturbances = reader.section("disturbances");
   read_disturbances(disturbances, s.disturbances);
@@ -167,6 +202,12 @@ Scenario read_scenario(ConfigReader& reader) {
   const WorldSnapshot t0 = s.world.at(0.0);
   if (t0.obstacle_at(start_xy) >= 0) start.fail("x_m", "a start on open water (it is inside an obstacle)");
   if (t0.obstacle_at(goal_xy) >= 0) goal.fail("x_m", "a goal on open water (it is inside an obstacle)");
+  for (std::size_t i = 0; i < s.goal_changes.size(); ++i) {
+    const ScenarioGoalChange& c = s.goal_changes[i];
+    if (s.world.at(c.at_s).obstacle_at(Eigen::Vector2d(c.goal.pose.x_m, c.goal.pose.y_m)) >= 0) {
+      changes[i].fail("x_m", "a goal on open water at its at_s (it is inside an obstacle)");
+    }
+  }
   return s;
 }
 
@@ -175,6 +216,16 @@ Scenario load_scenario(const std::string& path) {
   Scenario s = read_scenario(reader);
   reader.finish();
   return s;
+}
+
+std::optional<GoalChangeSchedule::Due> GoalChangeSchedule::next_due(double t_s) {
+  // The same slack as the simulator's other schedules: a change at 12 s is due
+  // at a step that lands on 12 s within rounding.
+  if (next_ >= changes_.size() || t_s + 1e-9 < changes_[next_].at_s) return std::nullopt;
+  Due due;
+  due.goal_id = static_cast<std::uint32_t>(next_ + 2);
+  due.change = changes_[next_++];
+  return due;
 }
 
 void generate_random_blocks(Scenario& scenario, const RandomBlocks& blocks, std::uint64_t seed) {

@@ -1,9 +1,18 @@
 // A scenario: the area, the obstacles, where the USV starts and where it must
 // go, and the weather. Loaded from YAML under config/scenarios/.
+//
+// Events on the simulation clock (seconds since the scenario started): an
+// obstacle may appear (appears_at_s) or disappear (disappears_at_s), and the
+// goal may change (goal_changes:, each {at_s, x_m, y_m} plus, optionally,
+// psi_rad, heading_free, tolerance_m and cruise_speed_mps, which default to
+// the scenario's goal). at_s >= 0 and increasing; each point inside the area
+// and, at its at_s, on open water.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "sim/disturbances.hpp"
 #include "sim/world.hpp"
@@ -27,6 +36,12 @@ struct ScenarioGoal {
   double cruise_speed_mps = 1.6;
 };
 
+// The goal becomes `goal` at `at_s` (simulation time).
+struct ScenarioGoalChange {
+  double at_s = 0.0;
+  ScenarioGoal goal;
+};
+
 // Blocks scattered at random (seeded), kept clear of start and goal.
 struct RandomBlocks {
   int count = 0;
@@ -45,6 +60,7 @@ struct Scenario {
   World world;
   Pose2 start;
   ScenarioGoal goal;
+  std::vector<ScenarioGoalChange> goal_changes;  // at_s increasing
   DisturbanceConfig disturbances;
   RandomBlocks random_blocks;
 };
@@ -54,6 +70,24 @@ struct Scenario {
 Scenario load_scenario(const std::string& path);
 // Reads a scenario from an open reader (the caller calls finish()).
 Scenario read_scenario(core::ConfigReader& reader);
+
+// Hands out a scenario's goal changes in order as the simulation time passes
+// their at_s. The scenario's own goal is goal 1, the changes goals 2, 3, ...
+class GoalChangeSchedule {
+ public:
+  struct Due {
+    std::uint32_t goal_id = 0;
+    ScenarioGoalChange change;
+  };
+  explicit GoalChangeSchedule(std::vector<ScenarioGoalChange> changes) : changes_(std::move(changes)) {}
+  // The next change with at_s <= t_s not handed out yet; nullopt when none is due.
+  std::optional<Due> next_due(double t_s);
+  std::size_t remaining() const { return changes_.size() - next_; }
+
+ private:
+  std::vector<ScenarioGoalChange> changes_;
+  std::size_t next_ = 0;
+};
 
 // Adds `blocks.count` random blocks to `scenario.world` (deterministic in seed).
 void generate_random_blocks(Scenario& scenario, const RandomBlocks& blocks, std::uint64_t seed);

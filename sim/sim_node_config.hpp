@@ -35,7 +35,7 @@ struct SimNodeConfig {
   double lockstep_timeout_s = 2.0;      // kLockstep: wall time to wait for a command
   double lockstep_wait_for_usv_s = 10.0;  // kLockstep: wall time to wait for the USV at start
   double duration_s = 0.0;              // simulated seconds to run; 0: until stopped
-  bool publish_goal = true;             // stand in for the operator: publish the scenario's goal
+  bool publish_goal = true;             // stand in for the operator: publish the scenario's goal and its goal changes
   // Ground-truth obstacle clouds of what the camera sees (a perfect perception).
   bool ground_truth_obstacles = false;
   double ground_truth_period_s = 0.5;

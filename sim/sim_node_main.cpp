@@ -94,24 +94,36 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
                  emulator->bound_address(), emulator->port());
   }
 
-  const auto& goal_cfg = config.scenario.goal;
-  if (config.publish_goal) {
+  const auto publish_goal = [&](std::uint32_t goal_id, const sim::ScenarioGoal& g) {
     msg::MissionGoal goal;
     dds::stamp(goal, clock, "world", usv);
-    goal.goal_id(1);
-    goal.x_m(goal_cfg.pose.x_m);
-    goal.y_m(goal_cfg.pose.y_m);
-    goal.psi_rad(goal_cfg.pose.psi_rad);
-    goal.heading_free(goal_cfg.heading_free);
-    goal.position_tolerance_m(goal_cfg.tolerance_m);
-    goal.cruise_speed_mps(goal_cfg.cruise_speed_mps);
+    goal.goal_id(goal_id);
+    goal.x_m(g.pose.x_m);
+    goal.y_m(g.pose.y_m);
+    goal.psi_rad(g.pose.psi_rad);
+    goal.heading_free(g.heading_free);
+    goal.position_tolerance_m(g.tolerance_m);
+    goal.cruise_speed_mps(g.cruise_speed_mps);
     goal_writer.write(goal);
-  }
+  };
+  const auto& goal_cfg = config.scenario.goal;
+  if (config.publish_goal) publish_goal(1, goal_cfg);
+  // The scenario's goal changes, published as the simulation time passes them
+  // (only when sim_node stands in for the operator).
+  sim::GoalChangeSchedule goal_changes(config.publish_goal ? config.scenario.goal_changes
+                                                           : std::vector<sim::ScenarioGoalChange>{});
   const bool lockstep = config.mode == sim::SimMode::kLockstep;
-  spdlog::info("scenario '{}' ({} obstacles), goal ({:.1f}, {:.1f}) m; {} on domain {} ({} profile)",
-               config.scenario.name, config.scenario.world.obstacles.size(), goal_cfg.pose.x_m,
-               goal_cfg.pose.y_m, lockstep ? "lockstep" : "real time", participant.domain_id(),
-               config.basics.dds.profile);
+  // The obstacles that come or go, and whether each was there at the last step (for the log).
+  std::vector<std::pair<std::size_t, bool>> timed_obstacles;
+  for (std::size_t i = 0; i < config.scenario.world.obstacles.size(); ++i) {
+    const sim::Obstacle& o = config.scenario.world.obstacles[i];
+    if (!o.always_present()) timed_obstacles.emplace_back(i, o.present_at(0.0));
+  }
+  spdlog::info("scenario '{}' ({} obstacles, {} of them there for a time only), goal ({:.1f}, {:.1f}) m, {} "
+               "goal changes; {} on domain {} ({} profile)",
+               config.scenario.name, config.scenario.world.obstacles.size(), timed_obstacles.size(), goal_cfg.pose.x_m,
+               goal_cfg.pose.y_m, goal_changes.remaining(), lockstep ? "lockstep" : "real time",
+               participant.domain_id(), config.basics.dds.profile);
   heartbeat.set_state("running");
 
   std::optional<sim::CameraWorker> camera;
@@ -153,6 +165,27 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
     const double t = simulation.time_s();
     clock.set_sim_time(t);
     const std::uint64_t stamp = static_cast<std::uint64_t>(clock.now_ns());
+
+    for (auto& [index, present] : timed_obstacles) {
+      const sim::Obstacle& o = config.scenario.world.obstacles[index];
+      if (o.present_at(t) == present) continue;
+      present = !present;
+      spdlog::info("obstacle '{}' {} at {:.2f} s", o.name, present ? "appears" : "disappears", t);
+    }
+    // A goal change whose time has come, before the state of this time.
+    while (const auto due = goal_changes.next_due(t)) {
+      const sim::ScenarioGoal& g = due->change.goal;
+      publish_goal(due->goal_id, g);
+      spdlog::info("goal {} at {:.2f} s (scenario: {:.2f} s): ({:.1f}, {:.1f}) m{}, tolerance {:.1f} m, cruise "
+                   "{:.2f} m/s",
+                   due->goal_id, t, due->change.at_s, g.pose.x_m, g.pose.y_m,
+                   g.heading_free ? "" : fmt::format(", heading {:.2f} rad", g.pose.psi_rad), g.tolerance_m,
+                   g.cruise_speed_mps);
+      // Lockstep: the USV knows the new goal before it answers this state.
+      if (lockstep && thrust_reader.matched() > 0) {
+        goal_writer.native()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(config.lockstep_timeout_s));
+      }
+    }
 
     // Publish what the sensors see now.
     dds::stamp(state_msg, clock, "world", usv);

@@ -192,17 +192,20 @@ WorldSnapshot World::at(double t_s) const {
   prisms.reserve(obstacles.size());
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const Obstacle& o = obstacles[i];
+    if (!o.present_at(t_s)) continue;
     Prism prism;
     prism.height_m = o.height_m;
     prism.obstacle = static_cast<int>(i);
     if (!o.moving()) {
       prism.vertices_m = o.footprint_m;
     } else {
-      // The footprint is given facing along the first path segment at t = 0.
+      // The footprint is given facing along the first path segment at the
+      // start of its motion: t = 0, or when it appears.
+      const double since_s = t_s - (std::isfinite(o.appears_at_s) ? std::max(0.0, o.appears_at_s) : 0.0);
       Eigen::Vector2d p0, p, v0, v;
       double h0 = 0.0, h = 0.0;
       along_path(o, 0.0, p0, h0, v0);
-      along_path(o, o.speed_mps * t_s, p, h, v);
+      along_path(o, o.speed_mps * since_s, p, h, v);
       const Eigen::Rotation2Dd turn(h - h0);
       const Eigen::Vector2d c = centroid(o.footprint_m);
       for (const auto& vertex : o.footprint_m) prism.vertices_m.push_back(p + turn * (vertex - c));

@@ -2,7 +2,9 @@
 //
 // Every obstacle is a vertical prism: a polygon footprint on the water (world
 // x north, y east) extruded up to its height. Blocks, piers, shorelines and
-// boats are all prisms; boats also move, rigidly, along a path. A
+// boats are all prisms; boats also move, rigidly, along a path. Any obstacle
+// may be in the world for a while only (from appears_at_s, until
+// disappears_at_s), for scenarios in which something turns up on the route. A
 // WorldSnapshot freezes the obstacles at one time and answers the geometric
 // questions the camera, the range sensor and the evaluation ask: where does a
 // ray first hit something, is a point inside an obstacle.
@@ -16,6 +18,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,8 +40,25 @@ struct Obstacle {
   std::vector<Eigen::Vector2d> path_m;
   double speed_mps = 0.0;
   bool loop = true;  // after the last waypoint: back to the first (else stop there)
+  // Presence: in the world for appears_at_s <= t < disappears_at_s (times on
+  // the simulation clock, seconds since the scenario started). Default: from
+  // the start, for ever. A moving obstacle that appears later sets off from
+  // path_m[0] when it appears.
+  double appears_at_s = -std::numeric_limits<double>::infinity();
+  double disappears_at_s = std::numeric_limits<double>::infinity();
 
   bool moving() const { return path_m.size() >= 2 && speed_mps > 0.0; }
+  // Times within kTimeSlackS count as equal: the simulation clock adds up
+  // steps, so the step meant to land on 12 s may read 11.99999999999.
+  static constexpr double kTimeSlackS = 1e-9;
+  bool present_at(double t_s) const {
+    return t_s + kTimeSlackS >= appears_at_s && t_s + kTimeSlackS < disappears_at_s;
+  }
+  // Whether it is in the world at every time (neither appears nor disappears).
+  bool always_present() const {
+    return appears_at_s == -std::numeric_limits<double>::infinity() &&
+           disappears_at_s == std::numeric_limits<double>::infinity();
+  }
 };
 
 // Axis-aligned operating area in the world plane.
@@ -56,7 +76,7 @@ struct Area {
 struct Prism {
   std::vector<Eigen::Vector2d> vertices_m;
   double height_m = 0.0;
-  int obstacle = -1;  // index into World::obstacles
+  int obstacle = -1;  // index into World::obstacles (not the prism's place in the snapshot)
   Eigen::AlignedBox2d bounds;
   Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
 };
@@ -99,7 +119,9 @@ struct World {
   Area area;
   std::vector<Obstacle> obstacles;
 
-  // The obstacles where they are at time `t_s` (boats moved along their paths).
+  // The obstacles present at time `t_s`, where they are then (boats moved
+  // along their paths). Obstacles not present are left out; each prism keeps
+  // its obstacle's index into `obstacles`.
   WorldSnapshot at(double t_s) const;
 };
 

@@ -27,8 +27,10 @@ int main(int argc, char** argv) {
     in.log = report::read_mission_log(record);
     in.world = &sc.world;
     in.start_m = {sc.start.x_m, sc.start.y_m};
-    in.goal_m = {sc.goal.pose.x_m, sc.goal.pose.y_m};
-    in.goal_tolerance_m = sc.goal.tolerance_m;
+    // Arrival is at the last goal (the scenario's, or that of its last goal change).
+    const sim::ScenarioGoal& goal = sc.goal_changes.empty() ? sc.goal : sc.goal_changes.back().goal;
+    in.goal_m = {goal.pose.x_m, goal.pose.y_m};
+    in.goal_tolerance_m = goal.tolerance_m;
     in.title = "Tandem mission, scenario '" + sc.name + "'";
     std::filesystem::create_directories(out);
     const report::MissionFigures f = report::compute_figures(in);

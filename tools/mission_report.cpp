@@ -78,6 +78,7 @@ Window mission_window(const ReportInputs& in) {
 
 const cv::Scalar kBlack(20, 20, 20), kGrey(150, 150, 150), kLight(225, 225, 225);
 const cv::Scalar kBlue(200, 90, 30), kGreen(60, 160, 40), kRed(40, 40, 220), kOrange(0, 140, 255);
+const cv::Scalar kLaterFill(150, 200, 230), kLaterEdge(60, 110, 160);  // obstacles that appeared later (BGR)
 
 // A rectangle of the canvas with data limits and nice ticks.
 struct Axes {
@@ -260,14 +261,29 @@ void draw_map(const ReportInputs& in, const std::string& png_path) {
   Axes a{cv::Rect(80, 60, w, h), y0, y1, x0, x1};
   draw_axes(img, a, "east y (m)", "north x (m)", true, false);
   const Window win = mission_window(in);
+  bool appeared_later = false;
   if (in.world != nullptr) {
-    // Where they were when the mission began (moving vessels: their start).
-    const sim::WorldSnapshot snap = in.world->at(std::max(0.0, win.begin - in.log.world_time_offset_s));
-    for (const sim::Prism& p : snap.prisms()) {
+    const auto draw_prism = [&](const sim::Prism& p, const cv::Scalar& fill, const cv::Scalar& edge) {
       std::vector<cv::Point> poly;
       for (const auto& v : p.vertices_m) poly.push_back(a.px(v.y(), v.x()));
-      cv::fillPoly(img, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(190, 190, 190), cv::LINE_AA);
-      cv::polylines(img, poly, true, cv::Scalar(110, 110, 110), 1, cv::LINE_AA);
+      cv::fillPoly(img, std::vector<std::vector<cv::Point>>{poly}, fill, cv::LINE_AA);
+      cv::polylines(img, poly, true, edge, 1, cv::LINE_AA);
+    };
+    // Where they were when the mission began (moving vessels: their start).
+    const double begin_s = std::max(0.0, win.begin - in.log.world_time_offset_s);
+    const double end_s = win.end - in.log.world_time_offset_s;
+    const sim::WorldSnapshot snap = in.world->at(begin_s);
+    for (const sim::Prism& p : snap.prisms()) draw_prism(p, cv::Scalar(190, 190, 190), cv::Scalar(110, 110, 110));
+    // And those that appeared during the mission, where they appeared.
+    for (std::size_t i = 0; i < in.world->obstacles.size(); ++i) {
+      const sim::Obstacle& o = in.world->obstacles[i];
+      if (o.appears_at_s <= begin_s || o.appears_at_s > end_s) continue;  // drawn above, or not in the mission
+      const sim::WorldSnapshot then = in.world->at(o.appears_at_s);
+      for (const sim::Prism& p : then.prisms()) {
+        if (p.obstacle != static_cast<int>(i)) continue;
+        draw_prism(p, kLaterFill, kLaterEdge);
+        appeared_later = true;
+      }
     }
   }
   for (const MappedPoint& m : in.log.mapped) cv::circle(img, a.px(m.y_m, m.x_m), 1, kRed, cv::FILLED);
@@ -317,13 +333,15 @@ void draw_map(const ReportInputs& in, const std::string& png_path) {
   cv::circle(img, a.px(in.goal_m.y(), in.goal_m.x()), static_cast<int>(in.goal_tolerance_m * scale), kGreen, 2,
              cv::LINE_AA);
   // Legend.
-  const struct {
+  struct LegendEntry {
     const char* text;
     cv::Scalar colour;
-  } legend[] = {{"true obstacles", cv::Scalar(190, 190, 190)}, {"mapped by the UAV", kRed},
-                {"initial path", kBlue},                       {"optimised trajectory", kGreen},
-                {"sailed", kBlack},
-                {"UAV", kOrange}};
+  };
+  std::vector<LegendEntry> legend = {{"true obstacles", cv::Scalar(190, 190, 190)}, {"mapped by the UAV", kRed},
+                                     {"initial path", kBlue},                       {"optimised trajectory", kGreen},
+                                     {"sailed", kBlack},
+                                     {"UAV", kOrange}};
+  if (appeared_later) legend.insert(legend.begin() + 1, {"appeared later", kLaterFill});
   int lx = 80;
   for (const auto& l : legend) {
     cv::line(img, cv::Point(lx, h + 120), cv::Point(lx + 24, h + 120), l.colour, 4);

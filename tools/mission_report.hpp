@@ -17,7 +17,7 @@ struct ReportInputs {
   MissionLog log;
   const sim::World* world = nullptr;  // the true obstacles
   Eigen::Vector2d start_m = Eigen::Vector2d::Zero();
-  Eigen::Vector2d goal_m = Eigen::Vector2d::Zero();
+  Eigen::Vector2d goal_m = Eigen::Vector2d::Zero();  // where the mission ends (its last goal)
   double goal_tolerance_m = 2.0;
   std::string title;
 };

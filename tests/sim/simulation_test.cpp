@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+
+#include "sim/obstacle_oracle.hpp"
 
 namespace tandem::sim {
 namespace {
@@ -87,6 +90,60 @@ TEST(Simulation, CollisionIsDetectedAgainstTheTrueObstacles) {
   }
   EXPECT_TRUE(hit);
   EXPECT_NEAR(sim.true_state()(0), s.start.x_m + 8.0 - 1.0 - 1.0, 0.3);  // wall face minus radius
+}
+
+TEST(Simulation, ItsSensorsSeeAnObstacleOnlyOnceItHasAppeared) {
+  const core::OtterModel model;
+  Scenario s = paper();
+  // A wall 6 m ahead of the bow (the start faces north), there from 10 s on.
+  Obstacle wall;
+  wall.footprint_m = box_footprint(Eigen::Vector2d(s.start.x_m + 6.0, s.start.y_m), 2, 4, 0.0);  // x 25..27
+  wall.height_m = 3.0;
+  wall.appears_at_s = 10.0;
+  s.world.obstacles.push_back(wall);
+  const int index = static_cast<int>(s.world.obstacles.size()) - 1;
+  Simulation sim(s, model, small_camera());
+  UavSetpointCommand above;  // the camera above the wall, settled there
+  above.position_ned_m = Eigen::Vector3d(s.start.x_m + 6.0, s.start.y_m, -30.0);
+  sim.command_uav(above);
+  sim.advance(9.9);
+  const double range_ahead_m = 25.0 - sim.scan().origin_x_m;  // from the sensor to the wall's face
+  auto ahead = [&] {
+    const RangeScanData scan = sim.scan();
+    return scan.ranges_m[scan.ranges_m.size() / 2];  // the beam along the bow
+  };
+  auto label_at_wall = [&] {
+    const RenderedFrame frame = sim.render_camera(1);
+    const auto px = project_to_pixel(sim.camera_config().intrinsics, sim.T_world_camera(),
+                                     Eigen::Vector3d(s.start.x_m + 6.0, s.start.y_m, -3.0));
+    const int u = px ? static_cast<int>(std::lround(px->x())) : -1;
+    const int v = px ? static_cast<int>(std::lround(px->y())) : -1;
+    if (u < 0 || v < 0 || u >= frame.label.cols || v >= frame.label.rows) {
+      ADD_FAILURE() << "the wall is not in the camera's view";
+      return std::uint8_t{255};
+    }
+    return frame.label.at<std::uint8_t>(v, u);
+  };
+  auto truth_has_wall = [&] {  // the ground-truth cloud of the camera's view
+    const auto region = camera_footprint(sim.camera_config().intrinsics, sim.T_world_camera(),
+                                         sim.camera_config().max_range_m);
+    const OracleCloud cloud = oracle_cloud(sim.snapshot(), region, 0.25);
+    EXPECT_FALSE(cloud.points_m.empty());  // the paper's blocks nearby
+    return std::count(cloud.cluster_ids.begin(), cloud.cluster_ids.end(), static_cast<std::uint32_t>(index)) > 0;
+  };
+  // Before: the beam reaches past (the paper's first block, 15 m on), the
+  // camera sees water, the clearance is to the other obstacles.
+  EXPECT_GT(ahead(), range_ahead_m + 5.0);
+  EXPECT_EQ(label_at_wall(), kLabelWater);
+  EXPECT_FALSE(truth_has_wall());
+  EXPECT_GT(sim.clearance_m(), 8.0);
+  EXPECT_EQ(sim.snapshot().obstacle_at(Eigen::Vector2d(s.start.x_m + 6.0, s.start.y_m)), -1);
+  sim.advance(0.1);  // t = 10 s (to rounding): it is there
+  EXPECT_NEAR(ahead(), range_ahead_m, 0.1);
+  EXPECT_EQ(label_at_wall(), kLabelObstacle);
+  EXPECT_TRUE(truth_has_wall());
+  EXPECT_NEAR(sim.clearance_m(), 5.0, 0.05);
+  EXPECT_EQ(sim.snapshot().obstacle_at(Eigen::Vector2d(s.start.x_m + 6.0, s.start.y_m)), index);
 }
 
 }  // namespace

@@ -75,5 +75,74 @@ TEST(World, BoatsMoveAlongTheirPathAndTurnWithIt) {
   EXPECT_NEAR(end.prisms()[0].velocity_mps.norm(), 0.0, 1e-12);
 }
 
+TEST(World, AnObstacleIsInTheSnapshotOnlyWhileItIsPresent) {
+  World w = one_block();
+  w.obstacles[0].appears_at_s = 5.0;
+  w.obstacles[0].disappears_at_s = 10.0;
+  const Eigen::Vector3d origin(0, 0, -1), east(1, 0, 0);
+  for (double t : {0.0, 4.99, 10.0 - 1e-12, 10.0, 30.0}) {  // to rounding, 10 s is 10 s
+    SCOPED_TRACE(t);
+    const auto snap = w.at(t);
+    EXPECT_TRUE(snap.prisms().empty());
+    EXPECT_FALSE(snap.raycast_obstacles(origin, east, 50));
+    EXPECT_EQ(snap.obstacle_at(Eigen::Vector2d(10, 0.5)), -1);
+    EXPECT_TRUE(std::isinf(snap.distance_to_obstacles(Eigen::Vector2d(15, 0))));
+    // A downward ray onto the block's top meets the water instead.
+    const auto down = snap.raycast(Eigen::Vector3d(10, 0, -30), Eigen::Vector3d(0, 0, 1), 100);
+    ASSERT_TRUE(down);
+    EXPECT_EQ(down->obstacle, -1);
+    EXPECT_NEAR(down->distance_m, 30.0, 1e-9);
+  }
+  for (double t : {5.0 - 1e-12, 5.0, 7.5, 9.99}) {
+    SCOPED_TRACE(t);
+    const auto snap = w.at(t);
+    const auto hit = snap.raycast_obstacles(origin, east, 50);
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(hit->distance_m, 8.0, 1e-9);
+    EXPECT_EQ(snap.obstacle_at(Eigen::Vector2d(10, 0.5)), 0);
+    EXPECT_NEAR(snap.distance_to_obstacles(Eigen::Vector2d(15, 0)), 3.0, 1e-9);
+  }
+  EXPECT_FALSE(w.obstacles[0].always_present());
+  EXPECT_TRUE(one_block().obstacles[0].always_present());
+  EXPECT_TRUE(one_block().obstacles[0].present_at(-1.0));  // the default: there at every time
+}
+
+TEST(World, ObstaclesKeepTheirIndexWhenAnEarlierOneIsAbsent) {
+  World w = one_block();
+  w.obstacles[0].appears_at_s = 20.0;
+  Obstacle far;
+  far.footprint_m = box_footprint(Eigen::Vector2d(30, 0), 2, 2, 0.0);  // x 29..31
+  w.obstacles.push_back(far);
+  const auto before = w.at(0.0);
+  ASSERT_EQ(before.prisms().size(), 1u);
+  EXPECT_EQ(before.prisms()[0].obstacle, 1);
+  const auto hit = before.raycast_obstacles(Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(1, 0, 0), 50);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->obstacle, 1);  // behind the absent block, and still named by its index
+  EXPECT_NEAR(hit->distance_m, 29.0, 1e-9);
+  EXPECT_EQ(before.obstacle_at(Eigen::Vector2d(30, 0)), 1);
+  const auto after = w.at(20.0);
+  ASSERT_EQ(after.prisms().size(), 2u);
+  EXPECT_EQ(after.obstacle_at(Eigen::Vector2d(10, 0)), 0);
+  EXPECT_EQ(after.raycast_obstacles(Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(1, 0, 0), 50)->obstacle, 0);
+}
+
+TEST(World, ABoatThatAppearsLaterSetsOffWhenItAppears) {
+  World w;
+  Obstacle boat;
+  boat.kind = ObstacleKind::kBoat;
+  boat.path_m = {Eigen::Vector2d(0, 0), Eigen::Vector2d(100, 0)};
+  boat.footprint_m = box_footprint(boat.path_m[0], 4, 2, 0.0);
+  boat.speed_mps = 2.0;
+  boat.loop = false;
+  boat.appears_at_s = 10.0;
+  w.obstacles.push_back(boat);
+  EXPECT_TRUE(w.at(9.0).prisms().empty());
+  EXPECT_EQ(w.at(10.0).obstacle_at(Eigen::Vector2d(0, 0)), 0);  // at path_m[0]
+  const auto later = w.at(13.0);                                 // 6 m along
+  EXPECT_EQ(later.obstacle_at(Eigen::Vector2d(6, 0)), 0);
+  EXPECT_EQ(later.obstacle_at(Eigen::Vector2d(0, 0)), -1);
+}
+
 }  // namespace
 }  // namespace tandem::sim
