@@ -14,8 +14,9 @@ control:
   command_valid_for_s: 0.5    # the vessel zeroes thrust when commands stop this long
   state_timeout_s: 1.0
   default_cruise_speed_mps: 1.6
-  replan_lead_s: 1.0          # a replan starts where the tracked reference will be this far ahead
+  replan_lead_s: 0.05         # a replan starts where the tracked reference will be this far ahead (about a plan's time)
   replan_tracking_error_m: 1.5  # plan again from the hull's pose when the tracking error passes this
+  wait_for_map_s: 5.0         # a new goal waits this long for the UAV's first cloud, then plans on range scans alone
   goal_seeking:               # direct goal seeking, used while no plan exists
     heading_gain_nm_per_rad: 60.0
     yaw_rate_damping_nms: 40.0

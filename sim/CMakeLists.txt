@@ -20,5 +20,9 @@ target_link_libraries(tandem_sim PUBLIC tandem_core opencv_core opencv_imgproc T
 add_library(tandem_sim_dds STATIC sim_messages.cpp)
 target_link_libraries(tandem_sim_dds PUBLIC tandem_sim tandem_dds PRIVATE tandem_warnings)
 
-add_executable(sim_node sim_node_main.cpp sim_node_config.cpp)
-target_link_libraries(sim_node PRIVATE tandem_sim_dds tandem_warnings)
+# The node's configuration (also the in-process runner's).
+add_library(tandem_sim_config STATIC sim_node_config.cpp)
+target_link_libraries(tandem_sim_config PUBLIC tandem_sim_dds PRIVATE tandem_warnings)
+
+add_executable(sim_node sim_node_main.cpp)
+target_link_libraries(sim_node PRIVATE tandem_sim_config tandem_warnings)

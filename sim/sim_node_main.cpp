@@ -158,6 +158,8 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
   const double step_s = lockstep ? config.lockstep_period_s : config.state_period_s;
   const auto wall_step = std::chrono::duration_cast<Steady::duration>(
       std::chrono::duration<double>(step_s / config.real_time_factor));
+  // Simulated time 0 is now (the set-up above took a while).
+  if (!lockstep) clock.set_epoch(wall.now_ns() - core::seconds_to_ns(simulation.time_s()));
   const auto start = Steady::now();
   auto next_tick = start, next_heartbeat = start;
   std::uint64_t last_thrust_stamp = 0;

@@ -19,16 +19,20 @@
 namespace tandem::sim {
 
 // The mission clock: wall time at start plus simulated time, so stamps read
-// like wall time in real time and stay ordered in lockstep.
+// like wall time in real time and stay ordered in lockstep. sim_node sets
+// the epoch again when its loop starts, so that in real time a stamp is the
+// wall time of the moment it stands for (the other nodes compare stamps with
+// their own wall clocks).
 class SimulationClock final : public core::Clock {
  public:
   explicit SimulationClock(std::int64_t epoch_ns) : epoch_ns_(epoch_ns) {}
-  std::int64_t now_ns() const override { return epoch_ns_ + sim_ns_.load(); }
+  std::int64_t now_ns() const override { return epoch_ns_.load() + sim_ns_.load(); }
   void set_sim_time(double t_s) { sim_ns_.store(core::seconds_to_ns(t_s)); }
-  std::int64_t stamp_of(double t_s) const { return epoch_ns_ + core::seconds_to_ns(t_s); }
+  void set_epoch(std::int64_t epoch_ns) { epoch_ns_.store(epoch_ns); }
+  std::int64_t stamp_of(double t_s) const { return epoch_ns_.load() + core::seconds_to_ns(t_s); }
 
  private:
-  std::int64_t epoch_ns_;
+  std::atomic<std::int64_t> epoch_ns_;
   std::atomic<std::int64_t> sim_ns_{0};
 };
 

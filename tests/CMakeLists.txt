@@ -75,3 +75,14 @@ tandem_add_test(perception_test SOURCES uav_node/perception/perception_test.cpp
 
 # A mission's record and report (tools/mission_log, tools/mission_report).
 tandem_add_test(mission_report_test SOURCES tools/mission_report_test.cpp LIBS tandem_report)
+
+# usv_node's mission state machine (usv_node/mission_controller).
+tandem_add_test(mission_controller_test SOURCES usv_node/mission_controller_test.cpp LIBS tandem_usv)
+
+# Whole missions: the three nodes over DDS (slow), compared with the in-process runner.
+add_executable(mission_test nodes/mission_test.cpp)
+target_link_libraries(mission_test PRIVATE tandem_test_support tandem_runner GTest::gtest_main tandem_warnings)
+target_compile_definitions(mission_test PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(mission_test sim_node uav_node usv_node recorder)
+gtest_discover_tests(mission_test DISCOVERY_TIMEOUT 30
+  PROPERTIES LABELS "dds;slow" TIMEOUT 300 FIXTURES_REQUIRED dds_shm)

@@ -19,3 +19,11 @@ add_executable(recorder recorder.cpp)
 target_link_libraries(recorder PRIVATE tandem_report tandem_dds tandem_warnings)
 add_executable(make_report make_report.cpp)
 target_link_libraries(make_report PRIVATE tandem_report CLI11::CLI11 tandem_warnings)
+
+# One mission in one process on simulated time (the nodes' libraries stepped
+# together), and its command-line front end.
+add_library(tandem_runner STATIC mission_runner.cpp)
+target_link_libraries(tandem_runner PUBLIC tandem_report tandem_usv_config tandem_uav_config tandem_sim_config
+                      PRIVATE spdlog::spdlog tandem_warnings)
+add_executable(run_mission run_mission.cpp)
+target_link_libraries(run_mission PRIVATE tandem_runner CLI11::CLI11 tandem_warnings)

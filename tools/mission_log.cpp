@@ -1,5 +1,6 @@
 #include "tools/mission_log.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -49,6 +50,24 @@ double d(const std::string& s) { return std::stod(s); }
 
 }  // namespace
 
+void MissionLogBuilder::mapped(double t_s, double x_m, double y_m) {
+  const std::pair<long, long> cell(std::lround(x_m / kMappedCell_m), std::lround(y_m / kMappedCell_m));
+  if (mapped_cells_.insert(cell).second) log_.mapped.push_back({t_s, x_m, y_m});
+}
+
+void MissionLogBuilder::state(double t_s, const std::string& node, const std::string& state) {
+  auto& last = last_state_[node];
+  if (last == state) return;
+  last = state;
+  log_.states.push_back({t_s, node, state});
+}
+
+void MissionLogBuilder::world_time_offset(double offset_s) {
+  if (have_offset_) return;
+  log_.world_time_offset_s = offset_s;
+  have_offset_ = true;
+}
+
 void write_mission_log(const MissionLog& log, const std::string& dir) {
   std::filesystem::create_directories(dir);
   {
@@ -74,12 +93,17 @@ void write_mission_log(const MissionLog& log, const std::string& dir) {
   }
   {
     auto out = open_out(dir, "plans.csv",
-                        "plan_id,optimised,start_s,t_s,x_m,y_m,psi_rad,u_mps,v_mps,r_radps,tau_u_n,tau_r_nm");
+                        "plan_id,optimised,start_s,t_s,x_m,y_m,psi_rad,u_mps,v_mps,r_radps,tau_u_n,tau_r_nm,"
+                        "trigger,map_stamp_s");
     for (const auto& p : log.plans) {
+      std::string trigger = p.trigger;
+      for (char& ch : trigger) {
+        if (ch == ',' || ch == '\n') ch = ';';
+      }
       for (const auto& q : p.points) {
         out << p.plan_id << ',' << (p.optimised ? 1 : 0) << ',' << p.start_s << ',' << q.t_s << ',' << q.x_m << ','
             << q.y_m << ',' << q.psi_rad << ',' << q.u_mps << ',' << q.v_mps << ',' << q.r_radps << ',' << q.tau_u_n
-            << ',' << q.tau_r_nm << '\n';
+            << ',' << q.tau_r_nm << ',' << trigger << ',' << p.map_stamp_s << '\n';
       }
     }
   }
@@ -103,11 +127,11 @@ MissionLog read_mission_log(const std::string& dir) {
     log.commands.push_back({d(c[0]), d(c[1]), d(c[2]), d(c[3]), static_cast<std::uint32_t>(std::stoul(c[4]))});
   });
   read_csv(dir, "uav.csv", 4, [&](const auto& c) { log.uav.push_back({d(c[0]), d(c[1]), d(c[2]), d(c[3])}); });
-  read_csv(dir, "plans.csv", 12, [&](const auto& c) {
+  read_csv(dir, "plans.csv", 14, [&](const auto& c) {
     const auto id = static_cast<std::uint32_t>(std::stoul(c[0]));
     const bool opt = c[1] == "1";
     if (log.plans.empty() || log.plans.back().plan_id != id || log.plans.back().optimised != opt) {
-      log.plans.push_back({id, opt, d(c[2]), {}});
+      log.plans.push_back({id, opt, d(c[2]), {}, c[12], d(c[13])});
     }
     log.plans.back().points.push_back(
         {d(c[3]), d(c[4]), d(c[5]), d(c[6]), d(c[7]), d(c[8]), d(c[9]), d(c[10]), d(c[11])});

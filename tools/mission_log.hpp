@@ -9,7 +9,10 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tandem::report {
@@ -43,6 +46,8 @@ struct PlanRecord {
   bool optimised = false;  // kind: initial (false) or optimised
   double start_s = 0.0;    // stamp: the mission time of the first point
   std::vector<PlanPoint> points;
+  std::string trigger;     // why it was planned ("new goal", "obstacle on path", ...)
+  double map_stamp_s = 0.0;  // the newest obstacle cloud in its map (a camera frame's stamp; 0: none)
 };
 
 struct MappedPoint {
@@ -66,6 +71,33 @@ struct MissionLog {
   std::vector<PlanRecord> plans;
   std::vector<MappedPoint> mapped;
   std::vector<StateChange> states;
+};
+
+// Builds a record from the mission's data as it comes: the recorder's DDS
+// callbacks and the in-process runner call the same methods, so both
+// records hold the same things. Not thread-safe (the recorder locks).
+class MissionLogBuilder {
+ public:
+  static constexpr double kMappedCell_m = 0.25;  // one mapped point per cell of this size
+
+  void vessel(const VesselSample& s) { log_.vessel.push_back(s); }
+  void command(const CommandSample& c) { log_.commands.push_back(c); }
+  void uav(const UavSample& u) { log_.uav.push_back(u); }
+  void plan(PlanRecord p) { log_.plans.push_back(std::move(p)); }
+  // An obstacle point the UAV's camera mapped at t; a cell already mapped is skipped.
+  void mapped(double t_s, double x_m, double y_m);
+  // A node's state; only changes are recorded.
+  void state(double t_s, const std::string& node, const std::string& state);
+  // The first offset given is kept.
+  void world_time_offset(double offset_s);
+
+  const MissionLog& log() const { return log_; }
+
+ private:
+  MissionLog log_;
+  bool have_offset_ = false;
+  std::set<std::pair<long, long>> mapped_cells_;
+  std::map<std::string, std::string> last_state_;
 };
 
 // CSV files in `dir` (created): meta.csv, vessel.csv, commands.csv, uav.csv,

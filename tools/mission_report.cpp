@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -204,6 +206,53 @@ MissionFigures compute_figures(const ReportInputs& in) {
   }
   if (!run.empty()) f.metrics = core::compute_metrics(run, ref, times);
   f.min_clearance_m = f.metrics.min_clearance_m;
+
+  // Camera frame to thrust, per obstacle-triggered replan.
+  std::vector<double> latencies;
+  std::map<std::uint32_t, double> first_command_s;
+  for (const CommandSample& c : in.log.commands) first_command_s.emplace(c.plan_id, c.t_s);
+  for (const PlanRecord& p : in.log.plans) {
+    if (p.optimised) continue;  // one per plan: its initial trajectory's record
+    if (p.trigger != "obstacle on path" || p.map_stamp_s <= 0.0) continue;
+    const auto c = first_command_s.find(p.plan_id);
+    if (c != first_command_s.end()) latencies.push_back(c->second - p.map_stamp_s);
+  }
+  f.frame_to_command_count = static_cast<int>(latencies.size());
+  if (!latencies.empty()) {
+    f.frame_to_command_median_s = core::percentile(latencies, 50.0);
+    f.frame_to_command_max_s = *std::max_element(latencies.begin(), latencies.end());
+  }
+  return f;
+}
+
+const sim::ScenarioGoal& final_goal(const sim::Scenario& scenario) {
+  return scenario.goal_changes.empty() ? scenario.goal : scenario.goal_changes.back().goal;
+}
+
+ReportInputs report_inputs(const MissionLog& log, const sim::Scenario& scenario) {
+  ReportInputs in;
+  in.log = log;
+  in.world = &scenario.world;
+  in.start_m = {scenario.start.x_m, scenario.start.y_m};
+  const sim::ScenarioGoal& goal = final_goal(scenario);
+  in.goal_m = {goal.pose.x_m, goal.pose.y_m};
+  in.goal_tolerance_m = goal.tolerance_m;
+  in.title = "Tandem mission, scenario '" + scenario.name + "'";
+  return in;
+}
+
+MissionFigures write_report(const ReportInputs& in, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  const MissionFigures f = compute_figures(in);
+  draw_map(in, (std::filesystem::path(dir) / "map.png").string());
+  draw_states(in, (std::filesystem::path(dir) / "states.png").string());
+  std::ofstream(std::filesystem::path(dir) / "metrics.md")
+      << "# " << in.title << "\n\n" << figures_markdown(f)
+      << "\nTracking error: distance to the tracked reference (the optimised trajectory of the plan in force) at "
+      << "the same time; cross-track error: distance to that reference's path. Camera frame to thrust: for each "
+      << "replan made because an obstacle appeared on the path, from the stamp of the newest camera frame in the "
+      << "map it was planned on to the first thruster command of that plan. Times are the mission clock's (wall "
+      << "time in real time; simulated time in lockstep and in-process runs).\n";
   return f;
 }
 
@@ -229,6 +278,11 @@ std::string figures_markdown(const MissionFigures& f) {
   o << "| plans (replans) | " << f.plans << " (" << f.replans << ") |\n";
   o << "| plans tracked on an optimised trajectory | " << f.optimised_plans << " |\n";
   o << "| obstacle points mapped by the UAV | " << f.mapped_points << " |\n";
+  if (f.frame_to_command_count > 0) {
+    o.precision(0);
+    o << "| camera frame to thrust, obstacle replans: median (max), count | " << 1e3 * f.frame_to_command_median_s
+      << " ms (" << 1e3 * f.frame_to_command_max_s << " ms), " << f.frame_to_command_count << " |\n";
+  }
   return o.str();
 }
 

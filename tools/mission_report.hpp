@@ -8,6 +8,7 @@
 #include <string>
 
 #include "shared/core/metrics.hpp"
+#include "sim/scenario.hpp"
 #include "sim/world.hpp"
 #include "tools/mission_log.hpp"
 
@@ -31,7 +32,18 @@ struct MissionFigures {
   int optimised_plans = 0;    // plans tracked on an optimised trajectory
   double min_clearance_m = 0.0;  // hull centre to the nearest true obstacle
   std::size_t mapped_points = 0;
+  // Camera frame to thrust: for each replan made because an obstacle
+  // appeared on the path, from the stamp of the newest camera frame in the
+  // map it was made on to its first thruster command (mission clock).
+  int frame_to_command_count = 0;
+  double frame_to_command_median_s = 0.0;
+  double frame_to_command_max_s = 0.0;
 };
+
+// Where a scenario's mission ends: its last goal change's goal, or its goal.
+const sim::ScenarioGoal& final_goal(const sim::Scenario& scenario);
+// A report's inputs for a record of `scenario` (which must outlive them).
+ReportInputs report_inputs(const MissionLog& log, const sim::Scenario& scenario);
 
 // The reference being tracked at mission time t: the latest plan started at
 // or before t (its optimised trajectory when it has one), sampled at
@@ -46,5 +58,7 @@ std::string figures_markdown(const MissionFigures& f);
 void draw_map(const ReportInputs& in, const std::string& png_path);
 // x, y, psi, u, v, r, tau_u, tau_r against time: sailed and reference.
 void draw_states(const ReportInputs& in, const std::string& png_path);
+// map.png, states.png and metrics.md in `dir` (created); returns the figures.
+MissionFigures write_report(const ReportInputs& in, const std::string& dir);
 
 }  // namespace tandem::report

@@ -9,9 +9,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
-#include <map>
 #include <mutex>
-#include <set>
 
 #include "shared/core/shutdown.hpp"
 #include "shared/dds/participant.hpp"
@@ -41,10 +39,7 @@ int record(int argc, char** argv) {
   try {
     dds::Participant participant("recorder", config);
     std::mutex mutex;
-    report::MissionLog log;
-    bool have_offset = false;
-    std::set<std::pair<long, long>> mapped_cells;
-    std::map<std::string, std::string> last_state;
+    report::MissionLogBuilder log;
     auto seconds = [](std::uint64_t ns) { return static_cast<double>(ns) * 1e-9; };
     using Info = eprosima::fastdds::dds::SampleInfo;
 
@@ -52,23 +47,22 @@ int record(int argc, char** argv) {
                                          [&](const msg::VesselState& s, const Info&) {
                                            if (s.header().vehicle_id() != usv) return;
                                            std::lock_guard<std::mutex> lock(mutex);
-                                           log.vessel.push_back({seconds(s.header().stamp_ns()), s.x_m(), s.y_m(),
-                                                                 s.psi_rad(), s.u_mps(), s.v_mps(), s.r_radps(),
-                                                                 s.energy_j()});
+                                           log.vessel({seconds(s.header().stamp_ns()), s.x_m(), s.y_m(), s.psi_rad(),
+                                                       s.u_mps(), s.v_mps(), s.r_radps(), s.energy_j()});
                                          });
     dds::Reader<msg::ThrusterCommand> thrust(participant, dds::topics::kThrust,
                                              [&](const msg::ThrusterCommand& c, const Info&) {
                                                if (c.header().vehicle_id() != usv) return;
                                                std::lock_guard<std::mutex> lock(mutex);
-                                               log.commands.push_back({seconds(c.header().stamp_ns()), c.tau_u_n(),
-                                                                       c.tau_r_nm(), c.compute_time_s(), c.plan_id()});
+                                               log.command({seconds(c.header().stamp_ns()), c.tau_u_n(), c.tau_r_nm(),
+                                                            c.compute_time_s(), c.plan_id()});
                                              });
     dds::Reader<msg::UavState> uav_state(participant, dds::topics::kUavState,
                                          [&](const msg::UavState& s, const Info&) {
                                            if (s.header().vehicle_id() != uav) return;
                                            std::lock_guard<std::mutex> lock(mutex);
-                                           log.uav.push_back({seconds(s.header().stamp_ns()), s.position_m()[0],
-                                                              s.position_m()[1], s.position_m()[2]});
+                                           log.uav({seconds(s.header().stamp_ns()), s.position_m()[0],
+                                                    s.position_m()[1], s.position_m()[2]});
                                          });
     dds::Reader<msg::Trajectory> plans(participant, dds::topics::kPlan, [&](const msg::Trajectory& t, const Info&) {
       if (t.header().vehicle_id() != usv) return;
@@ -76,12 +70,14 @@ int record(int argc, char** argv) {
       p.plan_id = t.plan_id();
       p.optimised = t.kind() == msg::TRAJECTORY_KIND_OPTIMISED;
       p.start_s = seconds(t.header().stamp_ns());
+      p.trigger = t.trigger();
+      p.map_stamp_s = seconds(t.map_stamp_ns());
       for (const auto& q : t.points()) {
         p.points.push_back({q.t_s(), q.x_m(), q.y_m(), q.psi_rad(), q.u_mps(), q.v_mps(), q.r_radps(), q.tau_u_n(),
                             q.tau_r_nm()});
       }
       std::lock_guard<std::mutex> lock(mutex);
-      log.plans.push_back(std::move(p));
+      log.plan(std::move(p));
     });
     dds::Reader<msg::ObstacleCloud> clouds(participant, dds::topics::kObstacles,
                                            [&](const msg::ObstacleCloud& c, const Info&) {
@@ -89,24 +85,15 @@ int record(int argc, char** argv) {
                                              const double t = seconds(c.header().stamp_ns());
                                              std::lock_guard<std::mutex> lock(mutex);
                                              const auto& p = c.points_xyz_m();
-                                             for (std::size_t i = 0; i + 2 < p.size(); i += 3) {
-                                               const std::pair<long, long> cell(std::lround(p[i] / 0.25),
-                                                                                std::lround(p[i + 1] / 0.25));
-                                               if (mapped_cells.insert(cell).second) log.mapped.push_back({t, p[i], p[i + 1]});
-                                             }
+                                             for (std::size_t i = 0; i + 2 < p.size(); i += 3) log.mapped(t, p[i], p[i + 1]);
                                            });
     dds::Reader<msg::NodeStatus> status(participant, dds::topics::kStatus, [&](const msg::NodeStatus& s, const Info&) {
       std::lock_guard<std::mutex> lock(mutex);
-      auto& last = last_state[s.node_name()];
-      if (last == s.state()) return;
-      last = s.state();
-      log.states.push_back({seconds(s.header().stamp_ns()), s.node_name(), s.state()});
+      log.state(seconds(s.header().stamp_ns()), s.node_name(), s.state());
     });
     dds::Reader<msg::Clock> clock(participant, dds::topics::kClock, [&](const msg::Clock& c, const Info&) {
       std::lock_guard<std::mutex> lock(mutex);
-      if (have_offset) return;
-      log.world_time_offset_s = seconds(c.header().stamp_ns()) - seconds(c.sim_time_ns());
-      have_offset = true;
+      log.world_time_offset(seconds(c.header().stamp_ns()) - seconds(c.sim_time_ns()));
     });
     spdlog::info("recorder: recording domain {} into {}", config.domain_id, out);
     const auto start = std::chrono::steady_clock::now();
@@ -114,9 +101,10 @@ int record(int argc, char** argv) {
       if (run_for_s > 0.0 && std::chrono::steady_clock::now() - start >= std::chrono::duration<double>(run_for_s)) break;
     }
     std::lock_guard<std::mutex> lock(mutex);
-    report::write_mission_log(log, out);
+    report::write_mission_log(log.log(), out);
+    const auto& l = log.log();
     spdlog::info("recorder: wrote {} vessel states, {} commands, {} UAV states, {} trajectories, {} mapped points",
-                 log.vessel.size(), log.commands.size(), log.uav.size(), log.plans.size(), log.mapped.size());
+                 l.vessel.size(), l.commands.size(), l.uav.size(), l.plans.size(), l.mapped.size());
   } catch (const std::exception& e) {
     spdlog::error("recorder: {}", e.what());
     return 1;

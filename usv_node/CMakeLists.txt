@@ -12,8 +12,14 @@ add_library(tandem_usv STATIC
   map_fusion.cpp
   path_follower.cpp
   planning_worker.cpp
+  mission_controller.cpp
 )
-target_link_libraries(tandem_usv PUBLIC tandem_core tandem_planning tandem_optimisation Threads::Threads PRIVATE tandem_warnings)
+target_link_libraries(tandem_usv PUBLIC tandem_core tandem_planning tandem_optimisation tandem_control Threads::Threads
+  PRIVATE spdlog::spdlog tandem_warnings)
 
-add_executable(usv_node usv_node_main.cpp usv_node_config.cpp usv_messages.cpp)
-target_link_libraries(usv_node PRIVATE tandem_usv tandem_control tandem_dds tandem_warnings)
+# The node's configuration and its message conversions (also the in-process runner's).
+add_library(tandem_usv_config STATIC usv_node_config.cpp usv_messages.cpp)
+target_link_libraries(tandem_usv_config PUBLIC tandem_usv tandem_dds PRIVATE tandem_warnings)
+
+add_executable(usv_node usv_node_main.cpp)
+target_link_libraries(usv_node PRIVATE tandem_usv_config tandem_warnings)

@@ -37,6 +37,7 @@ struct MapConfig {
 struct CloudInput {
   std::vector<Eigen::Vector2d> points_m;       // world x, y of obstacle points
   std::vector<Eigen::Vector2d> observed_region_m;  // polygon; empty: unknown (no misses)
+  std::uint64_t stamp_ns = 0;  // when it was observed (the camera frame's stamp)
 };
 
 struct ScanInput {

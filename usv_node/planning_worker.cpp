@@ -15,7 +15,11 @@ PlanningWorker::PlanningWorker(const PlanningWorkerConfig& config, const core::O
       model_(model),
       map_(config.area.x_min_m, config.area.x_max_m, config.area.y_min_m, config.area.y_max_m, config.map),
       planner_(map_.distance_field(), model, config.planner) {
-  if (start_thread) thread_ = std::thread([this] { loop(); });
+  threaded_ = start_thread;
+  if (start_thread) {
+    thread_ = std::thread([this] { loop(); });
+    if (config_.optimise) optimiser_thread_ = std::thread([this] { optimiser_loop(); });
+  }
 }
 
 std::unique_ptr<PlanningWorker> PlanningWorker::synchronous(const PlanningWorkerConfig& config,
@@ -29,7 +33,9 @@ PlanningWorker::~PlanningWorker() {
     stop_ = true;
   }
   wake_.notify_all();
+  job_ready_.notify_all();
   if (thread_.joinable()) thread_.join();
+  if (optimiser_thread_.joinable()) optimiser_thread_.join();
 }
 
 void PlanningWorker::add_cloud(CloudInput cloud) {
@@ -115,21 +121,40 @@ WorkerStats PlanningWorker::stats() const {
   return stats_;
 }
 
+namespace {
+
+// The index of the sample closest to `p` (0 without one).
+std::size_t closest_sample(const std::vector<Pose2>& samples, const std::optional<Pose2>& p) {
+  std::size_t from = 0;
+  if (!p) return from;
+  double best = 1e18;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const double d = std::hypot(samples[i].x_m - p->x_m, samples[i].y_m - p->y_m);
+    if (d < best) {
+      best = d;
+      from = i;
+    }
+  }
+  return from;
+}
+
+}  // namespace
+
+double PlanningWorker::remaining_path_distance_m() const {
+  double closest = std::numeric_limits<double>::infinity();
+  if (!current_ || !current_->result.ok()) return closest;
+  const auto samples = current_->result.path.sample(config_.path_check_spacing_m);
+  for (std::size_t i = closest_sample(samples, vessel_); i < samples.size(); ++i) {
+    closest = std::min(closest, map_.distance_field().distance(samples[i].x_m, samples[i].y_m));
+  }
+  return closest;
+}
+
 bool PlanningWorker::remaining_path_blocked() const {
   if (!current_ || !current_->result.ok()) return false;
   // Only what lies ahead of the vessel matters: from the closest sample on.
   const auto samples = current_->result.path.sample(config_.path_check_spacing_m);
-  std::size_t from = 0;
-  if (vessel_) {
-    double best = 1e18;
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-      const double d = std::hypot(samples[i].x_m - vessel_->x_m, samples[i].y_m - vessel_->y_m);
-      if (d < best) {
-        best = d;
-        from = i;
-      }
-    }
-  }
+  const std::size_t from = closest_sample(samples, vessel_);
   for (std::size_t i = from; i < samples.size(); ++i) {
     if (map_.clearance_m(Eigen::Vector2d(samples[i].x_m, samples[i].y_m)) < 0.0) return true;
   }
@@ -158,7 +183,10 @@ void PlanningWorker::step() {
     if (goal_changed) goal_changed_ = false;
     if (vessel_.has_value()) replan_reason.swap(replan_reason_);
   }
-  for (const auto& c : clouds) map_.add_cloud(c);
+  for (const auto& c : clouds) {
+    map_.add_cloud(c);
+    newest_cloud_ns_ = std::max(newest_cloud_ns_, c.stamp_ns);
+  }
   for (const auto& s : scans) map_.add_scan(s);
   const bool map_changed = map_.update_distance_field();
   if (map_changed) planner_.map_changed();
@@ -191,39 +219,86 @@ void PlanningWorker::step() {
   request.goal = goal->second;
   PlanUpdate update;
   if (plan_start) update.start_time_s = plan_start->time_s;
-  phase_ = WorkerPhase::kPlanning;
+  planning_ = true;
   update.plan_id = next_plan_id_++;
   update.goal_id = goal->first;
   update.trigger = trigger;
   update.result = planner_.plan(request);
   update.map_version = map_.version();
+  update.map_stamp_ns = newest_cloud_ns_;
   update.clearance_min_m = map_.distance_field().max_distance_m();
   for (const auto& p : update.result.path.sample(config_.path_check_spacing_m)) {
     update.clearance_min_m = std::min(update.clearance_min_m, map_.distance_field().distance(p.x_m, p.y_m));
   }
   last_failed_ = !update.result.ok();
-  if (!last_failed_ && config_.optimise && update.result.trajectory.size() >= 2) {
-    const TrajectoryPoint& p = update.result.trajectory.front();
-    core::HullState x0;
-    x0 << p.x_m, p.y_m, p.psi_rad, p.u_mps, p.v_mps, p.r_radps;
-    phase_ = WorkerPhase::kOptimising;
-    TrajectoryOptimiser optimiser(model_, config_.optimiser);
-    update.optimised = optimiser.optimise(update.result.trajectory, x0, &map_.distance_field(),
-                                          config_.planner.inflation_radius_m());
+  const bool to_optimise = !last_failed_ && config_.optimise && update.result.trajectory.size() >= 2;
+  if (to_optimise && !threaded_) {
+    optimise(update, map_.distance_field());
+    count_optimisation(*update.optimised);
   }
-  current_ = update;
-  phase_ = WorkerPhase::kIdle;
+  // A failed replan keeps the plan before it (for the blocked check too)
+  // while that plan's rest still clears the hull.
+  const bool same_goal = current_ && current_->result.ok() && current_->goal_id == update.goal_id;
+  if (last_failed_ && same_goal && remaining_path_distance_m() >= config_.map.hull_half_width_m) {
+    update.previous_still_clear = true;
+  } else {
+    current_ = update;
+  }
   std::lock_guard<std::mutex> lock(mutex_);
   ++stats_.plans;
   if (last_failed_) ++stats_.failed_plans;
   stats_.last_plan_time_s = update.result.total_time_s;
-  if (update.optimised) {
-    ++stats_.optimisations;
-    if (!update.optimised->ok()) ++stats_.failed_optimisations;
-    stats_.last_optimisation_time_s = update.optimised->solve_time_s;
+  latest_plan_id_ = update.plan_id;
+  if (to_optimise && threaded_) {
+    // The initial trajectory goes out at once; the optimiser gets the plan
+    // (replacing one it has not started) with a copy of this map.
+    update.optimisation_pending = true;
+    job_ = OptimiserJob{update, std::make_shared<const core::DistanceField>(map_.distance_field())};
+    optimising_ = true;
+    job_ready_.notify_all();
   }
   mailbox_ = std::move(update);
+  planning_ = false;
   plan_ready_.notify_all();
+}
+
+void PlanningWorker::optimise(PlanUpdate& update, const core::DistanceField& field) const {
+  const TrajectoryPoint& p = update.result.trajectory.front();
+  core::HullState x0;
+  x0 << p.x_m, p.y_m, p.psi_rad, p.u_mps, p.v_mps, p.r_radps;
+  TrajectoryOptimiser optimiser(model_, config_.optimiser);
+  update.optimised = optimiser.optimise(update.result.trajectory, x0, &field, config_.planner.inflation_radius_m());
+  update.optimisation_pending = false;
+}
+
+void PlanningWorker::count_optimisation(const OptimiserResult& result) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++stats_.optimisations;
+  if (!result.ok()) ++stats_.failed_optimisations;
+  stats_.last_optimisation_time_s = result.solve_time_s;
+}
+
+void PlanningWorker::optimiser_loop() {
+  for (;;) {
+    OptimiserJob job;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      job_ready_.wait(lock, [&] { return stop_ || job_.has_value(); });
+      if (stop_) return;
+      job = std::move(*job_);
+      job_.reset();
+    }
+    optimise(job.update, *job.field);
+    count_optimisation(*job.update.optimised);
+    std::lock_guard<std::mutex> lock(mutex_);
+    // A newer plan was handed out meanwhile: this one is not tracked any more.
+    if (job.update.plan_id == latest_plan_id_) {
+      // Its initial update may still be in the mailbox: this one carries both.
+      mailbox_ = std::move(job.update);
+      plan_ready_.notify_all();
+    }
+    if (!job_) optimising_ = false;
+  }
 }
 
 void PlanningWorker::loop() {

@@ -7,13 +7,20 @@
 //  - a new goal arrives,
 //  - the map changed and the remaining path now runs closer to an obstacle
 //    than the inflation radius (an obstacle appeared on it), or
-//  - the last attempt failed and the map has changed since, or
+//  - the last attempt failed and the map has changed since (a failed replan
+//    keeps the plan before it while that still clears the hull), or
 //  - the caller asks (request_replan: usv_node does when the tracking error
 //    passes its threshold).
 // After a successful plan it optimises the planner's trajectory against the
 // hull dynamics (the seed's GOP; `optimise`), on the same thread, and the
 // update carries both: the initial trajectory and the optimised one, which
-// is the one to track when the optimiser found a feasible trajectory.
+// is the one to track when the optimiser found a feasible trajectory. On its
+// own threads the worker hands out the initial trajectory first (an update
+// with optimisation_pending), so a new obstacle is avoided without waiting
+// for the optimiser; the optimiser runs on a second thread, on a copy of the
+// distance field, and the complete update of the same plan follows (unless
+// a newer plan came first: then it is dropped). Mapping and planning never
+// wait for the optimiser.
 // No DDS types: usv_node converts messages into these inputs.
 #pragma once
 
@@ -77,7 +84,19 @@ struct PlanUpdate {
   // the plan failed). Only an ok() result is a trajectory to track.
   std::optional<OptimiserResult> optimised;
   std::uint64_t map_version = 0;
+  // The stamp of the newest obstacle cloud in the map it was planned on (0:
+  // none): a camera frame's stamp, the start of its way to the thrusters.
+  std::uint64_t map_stamp_ns = 0;
   double clearance_min_m = 0.0;  // smallest distance to a mapped obstacle along the path
+  // A failed replan while a plan is in force: true when the rest of that
+  // plan still clears every mapped obstacle by the hull's half-width (it may
+  // cut into the safety margin), so it may be followed on while the worker
+  // plans again at the next map change.
+  bool previous_still_clear = false;
+
+  // The initial trajectory only: the optimiser is still at work on it, and
+  // an update of the same plan_id with its result follows.
+  bool optimisation_pending = false;
 
   bool has_optimised() const { return optimised.has_value() && optimised->ok(); }
   // The trajectory to track: the optimised one when feasible, else the initial one.
@@ -109,7 +128,9 @@ class PlanningWorker {
   // Plans made from now on begin at `start` (cleared: from the vessel's pose).
   void set_plan_start(const PlanStart& start);
   void clear_plan_start();
-  WorkerPhase phase() const { return phase_.load(); }
+  WorkerPhase phase() const {
+    return planning_ ? WorkerPhase::kPlanning : optimising_ ? WorkerPhase::kOptimising : WorkerPhase::kIdle;
+  }
   void set_goal(std::uint32_t goal_id, const PlanGoal& goal);
   // Plans again for the current goal at the next step, with `reason` as the
   // trigger, from the vessel's pose (not from a PlanStart).
@@ -132,7 +153,14 @@ class PlanningWorker {
  private:
   PlanningWorker(const PlanningWorkerConfig& config, const core::OtterModel& model, bool start_thread);
   void loop();
+  void optimiser_loop();
+  // Optimises `update`'s initial trajectory on `field` and fills update.optimised.
+  void optimise(PlanUpdate& update, const core::DistanceField& field) const;
+  void count_optimisation(const OptimiserResult& result);
   bool remaining_path_blocked() const;
+  // Smallest distance from the rest of current_'s path (from the sample
+  // closest to the vessel) to a mapped obstacle.
+  double remaining_path_distance_m() const;
 
   PlanningWorkerConfig config_;
   const core::OtterModel& model_;
@@ -145,7 +173,8 @@ class PlanningWorker {
   std::deque<ScanInput> scans_;
   std::optional<Pose2> vessel_;
   std::optional<PlanStart> plan_start_;
-  std::atomic<WorkerPhase> phase_{WorkerPhase::kIdle};
+  std::atomic<bool> planning_{false};    // the worker thread is planning
+  std::atomic<bool> optimising_{false};  // the optimiser works (or has a plan waiting)
   double surge_mps_ = 0.0;
   std::optional<std::pair<std::uint32_t, PlanGoal>> goal_;
   bool goal_changed_ = false;
@@ -156,8 +185,19 @@ class PlanningWorker {
   // Worker-thread state.
   std::optional<PlanUpdate> current_;
   bool last_failed_ = false;
+  std::uint64_t newest_cloud_ns_ = 0;
   std::uint32_t next_plan_id_ = 1;
+  bool threaded_ = false;
+  // The optimiser's job: the newest plan to optimise, on its map.
+  struct OptimiserJob {
+    PlanUpdate update;
+    std::shared_ptr<const core::DistanceField> field;
+  };
+  std::optional<OptimiserJob> job_;      // guarded by mutex_
+  std::uint32_t latest_plan_id_ = 0;     // guarded by mutex_: the newest plan handed out
+  std::condition_variable job_ready_;
   std::thread thread_;
+  std::thread optimiser_thread_;
 };
 
 }  // namespace tandem::usv

@@ -6,6 +6,7 @@ namespace tandem::usv {
 
 CloudInput cloud_input_of(const msg::ObstacleCloud& cloud, double min_height_m) {
   CloudInput in;
+  in.stamp_ns = cloud.header().stamp_ns();
   const auto& xyz = cloud.points_xyz_m();
   in.points_m.reserve(xyz.size() / 3);
   for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) {
@@ -47,6 +48,8 @@ void fill_trajectory(const PlanUpdate& plan, msg::TrajectoryKind kind, msg::Traj
   out.plan_id(plan.plan_id);
   out.goal_id(plan.goal_id);
   out.kind(kind);
+  out.trigger(plan.trigger);
+  out.map_stamp_ns(plan.map_stamp_ns);
   if (optimised) {
     out.clearance_min_m(plan.optimised->feasibility.min_clearance_m);
     out.solver_status(std::string(to_string(plan.optimised->status)) + ": " + plan.optimised->reason);
@@ -68,13 +71,6 @@ void fill_trajectory(const PlanUpdate& plan, msg::TrajectoryKind kind, msg::Traj
     q.tau_u_n(p.tau_u_n);
     q.tau_r_nm(p.tau_r_nm);
   }
-}
-
-std::vector<Eigen::Vector2d> path_points(const Trajectory& trajectory) {
-  std::vector<Eigen::Vector2d> points;
-  points.reserve(trajectory.size());
-  for (const auto& p : trajectory) points.emplace_back(p.x_m, p.y_m);
-  return points;
 }
 
 }  // namespace tandem::usv

@@ -21,6 +21,5 @@ PlanGoal plan_goal_of(const msg::MissionGoal& goal);
 // planner's trajectory for TRAJECTORY_KIND_INITIAL, the optimiser's for
 // TRAJECTORY_KIND_OPTIMISED (with its status and clearance).
 void fill_trajectory(const PlanUpdate& plan, msg::TrajectoryKind kind, msg::Trajectory& out);
-std::vector<Eigen::Vector2d> path_points(const Trajectory& trajectory);
 
 }  // namespace tandem::usv

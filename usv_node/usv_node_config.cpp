@@ -21,29 +21,32 @@ UsvNodeConfig load_usv_node_config(const std::string& path) {
   control.read("period_s", config.control_period_s, core::in_range(0.01, 1.0));
   control.read("command_valid_for_s", config.command_valid_for_s, core::in_range(0.01, 10.0));
   control.read("state_timeout_s", config.state_timeout_s, core::in_range(0.05, 10.0));
-  control.read("replan_lead_s", config.replan_lead_s, core::in_range(0.0, 10.0));
-  control.read("replan_tracking_error_m", config.replan_tracking_error_m, core::in_range(0.1, 100.0));
-  control.read("default_cruise_speed_mps", config.default_cruise_speed_mps,
+  auto& mission = config.mission;
+  mission.max_prediction_s = config.state_timeout_s;
+  control.read("replan_lead_s", mission.replan_lead_s, core::in_range(0.0, 10.0));
+  control.read("replan_tracking_error_m", mission.replan_tracking_error_m, core::in_range(0.1, 100.0));
+  control.read("wait_for_map_s", mission.wait_for_map_s, core::in_range(0.0, 600.0));
+  control.read("default_cruise_speed_mps", mission.default_cruise_speed_mps,
                core::in_range(0.1, 3.0));
   if (config.command_valid_for_s <= config.control_period_s) {
     control.fail("command_valid_for_s", "a time longer than control.period_s");
   }
   auto seek = control.section("goal_seeking");
-  auto& g = config.goal_seeking;
+  auto& g = mission.goal_seeking;
   seek.read("heading_gain_nm_per_rad", g.heading_gain_nm_per_rad, core::positive<double>());
   seek.read("yaw_rate_damping_nms", g.yaw_rate_damping_nms, core::non_negative<double>());
   seek.read("speed_gain_ns_per_m", g.speed_gain_ns_per_m, core::non_negative<double>());
   seek.read("slowdown_distance_m", g.slowdown_distance_m, core::positive<double>());
   seek.read("max_heading_error_for_speed_rad", g.max_heading_error_for_speed_rad,
             core::in_range(0.1, 3.2));
-  control.read("tracker", config.tracker, core::one_of({"nmpc", "pid", "path_follower"}));
+  control.read("tracker", mission.tracker, core::one_of({"nmpc", "pid", "path_follower"}));
   auto nmpc = control.section("nmpc");
-  read_nmpc_config(nmpc, config.nmpc);
+  read_nmpc_config(nmpc, mission.nmpc);
   auto pid = control.section("pid");
-  read_pid_config(pid, config.pid);
+  read_pid_config(pid, mission.pid);
   auto follow = control.section("path_following");
-  follow.read("lookahead_m", config.path_following.lookahead_m, core::in_range(0.5, 50.0));
-  follow.read("search_window_m", config.path_following.search_window_m, core::in_range(1.0, 200.0));
+  follow.read("lookahead_m", mission.path_following.lookahead_m, core::in_range(0.5, 50.0));
+  follow.read("search_window_m", mission.path_following.search_window_m, core::in_range(1.0, 200.0));
 
   auto map = reader.section("map");
   auto& area = config.planning.area;

@@ -4,11 +4,14 @@
 //   0 success, 1 wrong content, 2 timeout (nothing arrived), 3 DDS error.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <mutex>
 #include <thread>
+#include <vector>
 #include <atomic>
 
 #include "shared/core/clock.hpp"
@@ -40,6 +43,7 @@ struct Options {
   std::string scenario;
   int clouds = 10;
   double within_m = 0.6;
+  double max_state_age_ms = 0.0;  // sim-topics: the median age of a VesselState on arrival must be below (0: no check)
 };
 
 dds::DdsConfig config_of(const Options& o) {
@@ -256,7 +260,17 @@ int sim_topics(const Options& o) {
   std::atomic<int> states{0}, true_states{0}, uav{0}, frames{0}, scans{0}, clocks{0}, goals{0};
   std::atomic<int> bad_frames{0};
   auto count = [](std::atomic<int>& n) { return [&n](const auto&, const auto&) { ++n; }; };
-  dds::Reader<msg::VesselState> r1(participant, dds::topics::kVesselState, count(states));
+  // How old each vessel state is when it arrives: its stamp against this wall clock.
+  const core::SystemClock wall;
+  std::mutex age_mutex;
+  std::vector<double> ages_ms;
+  dds::Reader<msg::VesselState> r1(participant, dds::topics::kVesselState,
+                                   [&](const msg::VesselState& s, const auto&) {
+                                     ++states;
+                                     std::lock_guard<std::mutex> lock(age_mutex);
+                                     ages_ms.push_back(1e-6 * static_cast<double>(wall.now_ns() -
+                                                                                  static_cast<std::int64_t>(s.header().stamp_ns())));
+                                   });
   dds::Reader<msg::VesselState> r2(participant, dds::topics::kVesselStateTrue, count(true_states));
   dds::Reader<msg::UavState> r3(participant, dds::topics::kUavState, count(uav));
   dds::Reader<msg::CameraFrame> r4(
@@ -273,8 +287,8 @@ int sim_topics(const Options& o) {
   dds::Reader<msg::ObstacleCloud> r8(participant, dds::topics::kObstacles, count(clouds));
   const auto until = Steady::now() + secs(o.timeout_s);
   auto all = [&] {
-    return states > 0 && true_states > 0 && uav > 0 && frames > 0 && scans > 0 && clocks > 0 &&
-           goals > 0 && clouds > 0;
+    return states > (o.max_state_age_ms > 0 ? 40 : 0) && true_states > 0 && uav > 0 && frames > 0 && scans > 0 &&
+           clocks > 0 && goals > 0 && clouds > 0;
   };
   while (!all() && Steady::now() < until && !core::Shutdown::requested()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -284,6 +298,14 @@ int sim_topics(const Options& o) {
               states.load(), true_states.load(), uav.load(), frames.load(), bad_frames.load(),
               scans.load(), clocks.load(), goals.load(), clouds.load());
   if (bad_frames > 0) return kWrongContent;
+  if (o.max_state_age_ms > 0) {
+    std::lock_guard<std::mutex> lock(age_mutex);
+    std::vector<double> a = ages_ms;
+    if (a.empty()) return kTimeout;
+    std::nth_element(a.begin(), a.begin() + a.size() / 2, a.end());
+    std::printf("vessel state age on arrival: median %.1f ms over %zu states\n", a[a.size() / 2], a.size());
+    if (a[a.size() / 2] > o.max_state_age_ms) return kWrongContent;
+  }
   return all() ? kOk : kTimeout;
 }
 
@@ -318,6 +340,7 @@ int main(int argc, char** argv) {
   app.add_option("--for-s", o.for_s);
   app.add_option("--timeout-s", o.timeout_s);
   app.add_option("--lease-s", o.lease_s);
+  app.add_option("--max-state-age-ms", o.max_state_age_ms);
   app.add_option("--bad", o.bad);
   app.add_option("--scenario", o.scenario);
   app.add_option("--clouds", o.clouds);

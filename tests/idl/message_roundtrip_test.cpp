@@ -111,7 +111,8 @@ TEST(MessageRoundTrip, Trajectory) {
     p.r_radps(0.02); p.tau_u_n(120); p.tau_r_nm(-5);
     m.points().push_back(p);
   }
-  m.clearance_min_m(2.5); m.solver_status("optimised");
+  m.clearance_min_m(2.5); m.solver_status("optimised"); m.trigger("obstacle on path");
+  m.map_stamp_ns(1700000000123456789ULL);
   EXPECT_EQ(round_trip(m), m);
 }
 

@@ -45,6 +45,26 @@ TEST(SimNode, ServesEveryScenarioOverDds) {
   }
 }
 
+// In real time a stamp is the wall time of the moment it stands for: the
+// nodes compare stamps with their own wall clocks (the USV's prediction of
+// the state to now, the camera-to-thrust latency), so the simulator's
+// set-up time must not show up as a lag.
+TEST(SimNode, RealTimeStampsReadAsTheWallClock) {
+  TempConfigDir config;
+  config.edit("sim_node.yaml", "  enabled: false              # (source GROUND_TRUTH)",
+              "  enabled: true               # (source GROUND_TRUTH)");
+  DomainLease domain;
+  ChildProcess listener({built_executable("tests/dds_probe"), "sim-topics", "--domain", std::to_string(domain.id()),
+                         "--timeout-s", "20", "--max-state-age-ms", "50"},
+                        temp_path("sim_stamp_listener.log"));
+  ChildProcess sim({sim_node(), "--config", config.path("sim_node.yaml"), "--domain", std::to_string(domain.id())},
+                   temp_path("sim_stamps.log"));
+  const auto rc = listener.wait(30s);
+  EXPECT_EQ(rc, std::optional<int>(0)) << listener.output() << sim.output();
+  EXPECT_NE(listener.output().find("median"), std::string::npos) << listener.output();
+  EXPECT_EQ(sim.stop(5s), std::optional<int>(0)) << sim.output();
+}
+
 double speedup_of(const std::string& summary) {
   std::smatch m;
   if (std::regex_search(summary, m, std::regex(R"(s wall \(([0-9.]+)x\))"))) return std::stod(m[1]);

@@ -164,3 +164,35 @@ TEST(PlanningWorker, ReplansWhenAnObstacleAppearsOnThePath) {
 
 }  // namespace
 }  // namespace tandem::usv
+
+namespace tandem::usv {
+namespace {
+
+// On its own thread the worker hands out a plan's initial trajectory before
+// optimising it, then the same plan with the optimised trajectory.
+TEST(PlanningWorker, OnItsThreadTheInitialTrajectoryComesBeforeTheOptimisedOne) {
+  const core::OtterModel model;
+  const sim::Scenario s = sim::load_scenario(std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/paper.yaml");
+  PlanningWorker worker(config_for(s), model);
+  worker.add_cloud(whole_area_cloud(s, 0.0));
+  worker.update_vessel({s.start.x_m, s.start.y_m, s.start.psi_rad}, 0.0);
+  PlanGoal goal;
+  goal.pose = {s.goal.pose.x_m, s.goal.pose.y_m, s.goal.pose.psi_rad};
+  goal.tolerance_m = s.goal.tolerance_m;
+  worker.set_goal(1, goal);
+  const auto first = worker.wait_for_plan(std::chrono::milliseconds(5000));
+  ASSERT_TRUE(first.has_value());
+  ASSERT_TRUE(first->result.ok()) << first->result.reason;
+  EXPECT_TRUE(first->optimisation_pending);
+  EXPECT_FALSE(first->optimised.has_value());
+  EXPECT_EQ(&first->tracked(), &first->result.trajectory) << "the initial trajectory, to track at once";
+  const auto second = worker.wait_for_plan(std::chrono::milliseconds(5000));
+  ASSERT_TRUE(second.has_value());
+  EXPECT_EQ(second->plan_id, first->plan_id);
+  EXPECT_FALSE(second->optimisation_pending);
+  EXPECT_TRUE(second->has_optimised());
+  EXPECT_EQ(second->result.trajectory.size(), first->result.trajectory.size());
+}
+
+}  // namespace
+}  // namespace tandem::usv

@@ -1,0 +1,155 @@
+// Whole missions over DDS: sim_node, uav_node and usv_node as three
+// processes on loopback (lockstep, so a loaded machine only makes them
+// slower, not different), with the recorder writing the record the report
+// is computed from. The default scenario and one with crossing vessels are
+// sailed to the goal without collision, an obstacle that appears on the path
+// mid-mission makes the USV replan around it, a goal changed mid-mission is
+// reached, and the default mission's figures match the in-process runner's.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <thread>
+
+#include "sim/scenario.hpp"
+#include "tests/support/child_process.hpp"
+#include "tests/support/dds_test_env.hpp"
+#include "tests/support/temp_config.hpp"
+#include "tools/mission_report.hpp"
+#include "tools/mission_runner.hpp"
+
+namespace tandem::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+constexpr double kHullHalfWidth_m = 0.54;  // the Otter's beam / 2: less clearance than this is a collision
+
+struct Mission {
+  sim::Scenario scenario;
+  report::MissionLog log;
+  report::MissionFigures figures;
+  std::string usv_log;
+  bool arrived = false;
+  double final_distance_m = 1e9;  // from the last goal
+};
+
+// Sails `scenario` with the three nodes in lockstep until usv_node reports
+// arrival (or `timeout`), then stops everything and reads the record.
+Mission sail(const std::string& scenario, std::chrono::seconds timeout) {
+  DomainLease domain;
+  TempConfigDir config;
+  config.edit("sim_node.yaml", "  mode: realtime", "  mode: lockstep");
+  config.edit("usv_node.yaml", "time_source: wall", "time_source: sim");
+  config.edit("uav_node.yaml", "time_source: wall", "time_source: sim");
+  const std::string d = std::to_string(domain.id());
+  const std::string record_dir = temp_path("record_" + scenario);
+  Mission m;
+  {
+    ChildProcess recorder({built_executable("tools/recorder"), "--out", record_dir, "--domain", d},
+                          temp_path("recorder_" + scenario + ".log"));
+    ChildProcess usv({built_executable("usv_node/usv_node"), "--config", config.path("usv_node.yaml"), "--domain", d},
+                     temp_path("usv_" + scenario + ".log"));
+    ChildProcess uav({built_executable("uav_node/uav_node"), "--config", config.path("uav_node.yaml"), "--domain", d},
+                     temp_path("uav_" + scenario + ".log"));
+    std::this_thread::sleep_for(1s);  // lockstep starts once the USV's reader is there
+    ChildProcess sim({built_executable("sim/sim_node"), "--config", config.path("sim_node.yaml"), "--domain", d,
+                      "--scenario", config.path("scenarios/" + scenario + ".yaml")},
+                     temp_path("sim_" + scenario + ".log"));
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < until && usv.output().find("state: arrived") == std::string::npos &&
+           sim.running() && usv.running()) {
+      std::this_thread::sleep_for(200ms);
+    }
+    m.arrived = usv.output().find("state: arrived") != std::string::npos;
+    EXPECT_EQ(sim.stop(10s), std::optional<int>(0)) << sim.output();
+    EXPECT_EQ(uav.stop(10s), std::optional<int>(0)) << uav.output();
+    EXPECT_EQ(usv.stop(10s), std::optional<int>(0)) << usv.output();
+    EXPECT_EQ(recorder.stop(10s), std::optional<int>(0)) << recorder.output();
+    m.usv_log = usv.output();
+  }
+  EXPECT_TRUE(shm_port_files(domain.id()).empty());
+  m.scenario = sim::load_scenario(config.path("scenarios/" + scenario + ".yaml"));
+  m.log = report::read_mission_log(record_dir);
+  std::filesystem::remove_all(record_dir);
+  m.figures = report::compute_figures(report::report_inputs(m.log, m.scenario));
+  const sim::ScenarioGoal& goal = report::final_goal(m.scenario);
+  if (!m.log.vessel.empty()) {
+    const auto& last = m.log.vessel.back();
+    m.final_distance_m = std::hypot(last.x_m - goal.pose.x_m, last.y_m - goal.pose.y_m);
+  }
+  return m;
+}
+
+void expect_safe_arrival(const Mission& m) {
+  EXPECT_TRUE(m.arrived) << m.usv_log;
+  EXPECT_TRUE(m.figures.arrived);
+  EXPECT_LT(m.final_distance_m, report::final_goal(m.scenario).tolerance_m + 0.5);
+  EXPECT_GT(m.figures.min_clearance_m, kHullHalfWidth_m) << "the hull touched an obstacle";
+  EXPECT_GE(m.figures.plans, 1);
+  EXPECT_GT(m.figures.mapped_points, 0u) << "the UAV mapped nothing";
+}
+
+TEST(Mission, DefaultScenarioOverDdsReachesTheGoalAndMatchesTheInProcessRunner) {
+  const Mission m = sail("paper", 150s);
+  expect_safe_arrival(m);
+  EXPECT_LT(m.figures.metrics.tracking_rmse_m, 0.15);
+  EXPECT_GT(m.figures.optimised_plans, 0);
+  EXPECT_NE(m.usv_log.find("state: waiting_for_map"), std::string::npos) << "the goal waited for the UAV's map";
+
+  // The same mission in one process, measured by the same code.
+  runner::RunnerConfig config =
+      runner::load_runner_config(std::string(TANDEM_SOURCE_DIR) + "/config",
+                                 std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/paper.yaml");
+  config.timeout_s = 120.0;
+  const runner::RunResult r = runner::run_mission(config);
+  ASSERT_TRUE(r.arrived);
+  EXPECT_FALSE(r.collided);
+  const report::MissionFigures f = report::compute_figures(report::report_inputs(r.log, config.sim.scenario));
+  // Within noise: over DDS the map arrives asynchronously (perception and
+  // planning run beside the lockstep), so a replan can come a step earlier
+  // or later and, now and then, take the other way round a block.
+  EXPECT_NEAR(m.figures.metrics.length_m, f.metrics.length_m, 0.2 * f.metrics.length_m);
+  EXPECT_NEAR(m.figures.mission_time_s, f.mission_time_s, 0.25 * f.mission_time_s);
+  EXPECT_NEAR(m.figures.metrics.mean_speed_mps, f.metrics.mean_speed_mps, 0.15);
+  EXPECT_LT(f.metrics.tracking_rmse_m, 0.15);
+}
+
+TEST(Mission, CrossingVesselsOverDdsAreAvoided) {
+  const Mission m = sail("crossing_vessels", 200s);
+  expect_safe_arrival(m);
+}
+
+TEST(Mission, AnObstacleAppearingOnThePathMakesTheUsvReplanAroundIt) {
+  const Mission m = sail("paper_popup", 150s);
+  expect_safe_arrival(m);
+  // The block that appears mid-mission.
+  const auto& obstacles = m.scenario.world.obstacles;
+  double appears_s = -1.0;
+  for (const auto& o : obstacles) appears_s = std::max(appears_s, o.appears_at_s);
+  ASSERT_GT(appears_s, 0.0);
+  // A replan for an obstacle on the path, made after it appeared (record
+  // times are the mission clock's: simulated time plus the offset).
+  bool replanned = false;
+  for (const auto& p : m.log.plans) {
+    if (p.trigger == "obstacle on path" && p.start_s - m.log.world_time_offset_s > appears_s) replanned = true;
+  }
+  EXPECT_TRUE(replanned) << m.usv_log;
+}
+
+TEST(Mission, AGoalChangedMidMissionIsReached) {
+  const Mission m = sail("paper_goal_change", 150s);
+  ASSERT_FALSE(m.scenario.goal_changes.empty());
+  expect_safe_arrival(m);
+  EXPECT_NE(m.usv_log.find("goal 2:"), std::string::npos) << m.usv_log;
+  // The last plans serve the new goal: the final trajectory ends at it.
+  ASSERT_FALSE(m.log.plans.empty());
+  const auto& end = m.log.plans.back().points.back();
+  const auto& goal = m.scenario.goal_changes.back().goal;
+  EXPECT_LT(std::hypot(end.x_m - goal.pose.x_m, end.y_m - goal.pose.y_m), goal.tolerance_m);
+}
+
+}  // namespace
+}  // namespace tandem::testing

@@ -1,0 +1,211 @@
+#include "usv_node/mission_controller.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+
+#include "usv_node/control/reference_sampler.hpp"
+
+namespace tandem::usv {
+
+namespace {
+
+using Steady = std::chrono::steady_clock;
+
+std::vector<Eigen::Vector2d> path_points(const Trajectory& trajectory) {
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(trajectory.size());
+  for (const auto& p : trajectory) points.emplace_back(p.x_m, p.y_m);
+  return points;
+}
+
+}  // namespace
+
+MissionController::MissionController(const MissionConfig& config, const core::OtterModel& model,
+                                     PlanningWorker& planning)
+    : config_(config),
+      model_(model),
+      planning_(planning),
+      goal_seeking_(model, config.goal_seeking),
+      follower_(goal_seeking_, config.path_following),
+      nmpc_(model, config.nmpc),
+      pid_(model, config.pid) {}
+
+void MissionController::set_goal(const GoalRequest& goal) {
+  std::lock_guard<std::mutex> lock(goal_mutex_);
+  goal_ = goal;
+}
+
+void MissionController::take_plans(bool wait_for_first, double state_time_s) {
+  std::optional<PlanUpdate> update =
+      wait_for_first ? planning_.wait_for_plan(*first_plan_wait_) : planning_.take_plan();
+  // The first plan of a goal is waited for with its optimised trajectory.
+  if (wait_for_first && update && update->optimisation_pending) {
+    if (auto complete = planning_.wait_for_plan(*first_plan_wait_)) update = std::move(complete);
+  }
+  if (!update) return;
+  // The optimised trajectory of a plan handed out before (in force, or
+  // waiting to take over) replaces its initial one, from the same start.
+  const auto same_plan = [&](const std::optional<PlanUpdate>& p) { return p && p->plan_id == update->plan_id; };
+  if (same_plan(plan_) || same_plan(pending_)) {
+    std::optional<PlanUpdate>& target = same_plan(plan_) ? plan_ : pending_;
+    update->start_time_s = target->start_time_s;
+    if (on_new_plan_) on_new_plan_(*update);
+    const bool in_force = same_plan(plan_);
+    target = std::move(update);
+    if (in_force) follower_.set_path(path_points(plan_->tracked()));
+    return;
+  }
+  // The plan's t = 0: the time of the predicted start it was planned from,
+  // or now (planned from the vessel's pose).
+  if (!std::isfinite(update->start_time_s)) update->start_time_s = state_time_s;
+  if (on_new_plan_) on_new_plan_(*update);
+  if (update->result.ok()) {
+    // A replan takes over at its start time (the old plan is tracked until then).
+    pending_ = std::move(update);
+  } else if (plan_ && update->previous_still_clear) {
+    // The map grew around the hull (its start inside the safety margin of a
+    // newly mapped obstacle, say), but the plan in force still clears the
+    // hull: it is followed on, and the worker plans again at the next map
+    // change, from a little further along it.
+  } else {
+    follower_.set_path({});
+    plan_.reset();
+    pending_.reset();
+  }
+}
+
+ControlStep MissionController::step(const core::HullState& x, double state_time_s, double now_s) {
+  ControlStep out;
+  std::optional<GoalRequest> g;
+  {
+    std::lock_guard<std::mutex> lock(goal_mutex_);
+    g = goal_;
+  }
+
+  // Hand a new goal (or a cancel) to the worker; a goal waits for the UAV's
+  // first map unless one is there already or the wait is over.
+  bool forwarded_now = false;
+  const bool goal_is_new =
+      g && (!forwarded_ || forwarded_->goal_id != g->goal_id || forwarded_->cancel != g->cancel);
+  if (goal_is_new) {
+    if (g->cancel) {
+      planning_.cancel_goal();
+      forwarded_ = g;
+    } else {
+      if (!std::isfinite(goal_seen_s_)) goal_seen_s_ = now_s;
+      const bool have_map = planning_.stats().clouds > 0;
+      const bool waited_out = now_s - goal_seen_s_ >= config_.wait_for_map_s;
+      if (have_map || waited_out) {
+        if (!have_map) {
+          spdlog::warn("goal {}: no obstacle cloud from the UAV after {:.1f} s; planning on the range scans alone",
+                       g->goal_id, config_.wait_for_map_s);
+        }
+        planning_.set_goal(g->goal_id, g->goal);
+        forwarded_ = g;
+        forwarded_now = true;
+        goal_seen_s_ = std::numeric_limits<double>::quiet_NaN();
+      }
+    }
+  }
+  const bool waiting_for_map = goal_is_new && !forwarded_now && !g->cancel;
+
+  // The time this step acts for: now, when the state is recent enough to be
+  // predicted forward to now (below), else the state's own time.
+  const double age = now_s - state_time_s;
+  const bool predict = age > 0.0 && age < config_.max_prediction_s;
+  const double t_now = predict ? now_s : state_time_s;
+
+  // New plans from the worker: on simulated time the first one of a goal is waited for.
+  take_plans(forwarded_now && first_plan_wait_.has_value(), t_now);
+  // (A microsecond early counts: simulated time is a sum of steps.)
+  if (pending_ && (!plan_ || t_now >= pending_->start_time_s - 1e-6)) {
+    follower_.set_path(path_points(pending_->tracked()));
+    nmpc_.reset();
+    pid_.reset();
+    plan_ = std::move(pending_);
+    pending_.reset();
+    out.plan_took_over = true;
+  }
+  out.plan_id = plan_ ? plan_->plan_id : 0;
+
+  if (!g || g->cancel) {
+    out.state = "idle";
+    planning_.clear_plan_start();
+  } else if (waiting_for_map) {
+    out.state = "waiting_for_map";
+    out.distance_to_go_m = std::hypot(g->goal.pose.x_m - x[0], g->goal.pose.y_m - x[1]);
+  } else {
+    out.distance_to_go_m = std::hypot(g->goal.pose.x_m - x[0], g->goal.pose.y_m - x[1]);
+    if (out.distance_to_go_m < g->goal.tolerance_m) {
+      out.state = "arrived";
+      planning_.clear_plan_start();
+    } else if (plan_) {
+      // Tracking; replanning while the worker works on a new plan or one
+      // waits for its start (also one for a new goal: the old plan is
+      // tracked until the new one takes over).
+      const bool replanning = pending_ || plan_->goal_id != g->goal_id || planning_.phase() != WorkerPhase::kIdle;
+      out.state = replanning ? "replanning" : "tracking";
+      // A state a little old (a state period plus the transport) is predicted
+      // forward to now with the command in force, so the loop has no dead time.
+      core::HullState x_now = x;
+      if (predict) {
+        const int steps = static_cast<int>(std::ceil(age / 0.01));
+        for (int i = 0; i < steps; ++i) x_now = model_.step(x_now, last_tau_, age / steps);
+      }
+      const double cruise = g->cruise_speed_mps > 0 ? g->cruise_speed_mps : config_.default_cruise_speed_mps;
+      out.tau = track(x_now, t_now, cruise, g->goal.tolerance_m, out);
+    } else {
+      planning_.clear_plan_start();
+      const auto stats = planning_.stats();
+      if (stats.failed_plans > 0 && !plan_ && planning_.phase() == WorkerPhase::kIdle) {
+        out.state = "aborted";  // no path now; planning again when the map changes
+      } else {
+        out.state = planning_.phase() == WorkerPhase::kOptimising ? "optimising" : "planning";
+      }
+    }
+  }
+  last_tau_ = out.tau;
+  return out;
+}
+
+core::HullControl MissionController::track(const core::HullState& x_now, double t_now, double cruise_mps,
+                                           double tolerance_m, ControlStep& out) {
+  const double t_ref = t_now - plan_->start_time_s;
+  const auto& ref = plan_->tracked();
+  // The next plan begins where this reference will be replan_lead_s from now.
+  const double t_next = t_ref + config_.replan_lead_s;
+  if (t_next < ref.back().t_s) {
+    const TrajectoryPoint p = sample_trajectory(ref, t_next);
+    planning_.set_plan_start({{p.x_m, p.y_m, p.psi_rad}, p.u_mps, t_now + config_.replan_lead_s});
+  } else {
+    planning_.clear_plan_start();
+  }
+  const TrajectoryPoint here = sample_trajectory(ref, t_ref);
+  out.tracking_error_m = std::hypot(x_now[0] - here.x_m, x_now[1] - here.y_m);
+  // Too far off the reference (a gust, a manoeuvre it could not follow):
+  // plan again from where the hull is.
+  if (out.tracking_error_m > config_.replan_tracking_error_m && !pending_ &&
+      planning_.phase() == WorkerPhase::kIdle &&
+      t_now - last_error_replan_s_ > config_.tracking_error_replan_interval_s) {
+    planning_.request_replan("tracking error");
+    last_error_replan_s_ = t_now;
+  }
+  core::HullControl tau = core::HullControl::Zero();
+  const auto start = Steady::now();
+  if (config_.tracker == "nmpc") {
+    const NmpcOutput o = nmpc_.step(x_now, t_ref, ref);
+    tau = o.tau;
+    ++tracker_calls_;
+    tracker_time_s_ += o.solve_time_s;
+    if (o.status == NmpcStatus::kFallback || o.status == NmpcStatus::kStopped) out.state = "tracking_fallback";
+  } else if (config_.tracker == "pid") {
+    tau = pid_.step(x_now, t_ref, ref).tau;
+  } else {
+    tau = follower_.command(x_now, cruise_mps, tolerance_m);
+  }
+  out.control_time_s = std::chrono::duration<double>(Steady::now() - start).count();
+  return tau;
+}
+
+}  // namespace tandem::usv
