@@ -64,6 +64,9 @@ Mission sail(const std::string& scenario, std::chrono::seconds timeout) {
       std::this_thread::sleep_for(200ms);
     }
     m.arrived = usv.output().find("state: arrived") != std::string::npos;
+    // The USV decides on its estimated state; the report on the true one,
+    // a little behind: let the hull coast on into the goal's circle.
+    if (m.arrived) std::this_thread::sleep_for(1500ms);
     EXPECT_EQ(sim.stop(10s), std::optional<int>(0)) << sim.output();
     EXPECT_EQ(uav.stop(10s), std::optional<int>(0)) << uav.output();
     EXPECT_EQ(usv.stop(10s), std::optional<int>(0)) << usv.output();
