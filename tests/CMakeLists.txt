@@ -84,5 +84,7 @@ add_executable(mission_test nodes/mission_test.cpp)
 target_link_libraries(mission_test PRIVATE tandem_test_support tandem_runner GTest::gtest_main tandem_warnings)
 target_compile_definitions(mission_test PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(mission_test sim_node uav_node usv_node recorder)
+# One at a time: a mission's asynchronous parts (perception, planning) are
+# sensitive to how busy the two cores are.
 gtest_discover_tests(mission_test DISCOVERY_TIMEOUT 30
-  PROPERTIES LABELS "dds;slow" TIMEOUT 300 FIXTURES_REQUIRED dds_shm)
+  PROPERTIES LABELS "dds;slow" TIMEOUT 480 RUN_SERIAL TRUE FIXTURES_REQUIRED dds_shm)

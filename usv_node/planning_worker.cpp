@@ -15,11 +15,9 @@ PlanningWorker::PlanningWorker(const PlanningWorkerConfig& config, const core::O
       model_(model),
       map_(config.area.x_min_m, config.area.x_max_m, config.area.y_min_m, config.area.y_max_m, config.map),
       planner_(map_.distance_field(), model, config.planner) {
-  threaded_ = start_thread;
-  if (start_thread) {
-    thread_ = std::thread([this] { loop(); });
-    if (config_.optimise) optimiser_thread_ = std::thread([this] { optimiser_loop(); });
-  }
+  async_optimiser_ = start_thread && config.optimise && config.initial_first;
+  if (start_thread) thread_ = std::thread([this] { loop(); });
+  if (async_optimiser_) optimiser_thread_ = std::thread([this] { optimiser_loop(); });
 }
 
 std::unique_ptr<PlanningWorker> PlanningWorker::synchronous(const PlanningWorkerConfig& config,
@@ -232,7 +230,7 @@ void PlanningWorker::step() {
   }
   last_failed_ = !update.result.ok();
   const bool to_optimise = !last_failed_ && config_.optimise && update.result.trajectory.size() >= 2;
-  if (to_optimise && !threaded_) {
+  if (to_optimise && !async_optimiser_) {
     optimise(update, map_.distance_field());
     count_optimisation(*update.optimised);
   }
@@ -244,16 +242,18 @@ void PlanningWorker::step() {
   } else {
     current_ = update;
   }
+  // The initial trajectory goes out at once; the optimiser gets the plan
+  // (replacing one it has not started) with a copy of this map.
+  std::shared_ptr<const core::DistanceField> field_copy;
+  if (to_optimise && async_optimiser_) field_copy = std::make_shared<const core::DistanceField>(map_.distance_field());
   std::lock_guard<std::mutex> lock(mutex_);
   ++stats_.plans;
   if (last_failed_) ++stats_.failed_plans;
   stats_.last_plan_time_s = update.result.total_time_s;
   latest_plan_id_ = update.plan_id;
-  if (to_optimise && threaded_) {
-    // The initial trajectory goes out at once; the optimiser gets the plan
-    // (replacing one it has not started) with a copy of this map.
+  if (field_copy) {
     update.optimisation_pending = true;
-    job_ = OptimiserJob{update, std::make_shared<const core::DistanceField>(map_.distance_field())};
+    job_ = OptimiserJob{update, std::move(field_copy)};
     optimising_ = true;
     job_ready_.notify_all();
   }

@@ -15,7 +15,7 @@
 // hull dynamics (the seed's GOP; `optimise`), on the same thread, and the
 // update carries both: the initial trajectory and the optimised one, which
 // is the one to track when the optimiser found a feasible trajectory. On its
-// own threads the worker hands out the initial trajectory first (an update
+// own threads (and with initial_first) the worker hands out the initial trajectory first (an update
 // with optimisation_pending), so a new obstacle is avoided without waiting
 // for the optimiser; the optimiser runs on a second thread, on a copy of the
 // distance field, and the complete update of the same plan follows (unless
@@ -54,7 +54,12 @@ struct PlanningWorkerConfig {
   MapConfig map;
   PlannerConfig planner;
   bool optimise = true;                 // run the trajectory optimiser after each plan
+  // On the worker's own threads: hand out the initial trajectory at once and
+  // optimise on a second thread (else each plan goes out optimised). Off on
+  // simulated time, where the optimiser's wall time would let the
+  // simulation run past most results.
   OptimiserConfig optimiser;
+  bool initial_first = true;
   std::size_t max_queued_inputs = 16;   // older clouds / scans are dropped beyond this
   double path_check_spacing_m = 0.25;   // sampling of the remaining path for the replan check
 };
@@ -187,7 +192,7 @@ class PlanningWorker {
   bool last_failed_ = false;
   std::uint64_t newest_cloud_ns_ = 0;
   std::uint32_t next_plan_id_ = 1;
-  bool threaded_ = false;
+  bool async_optimiser_ = false;  // its own thread, initial trajectories first
   // The optimiser's job: the newest plan to optimise, on its map.
   struct OptimiserJob {
     PlanUpdate update;

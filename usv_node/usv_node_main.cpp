@@ -25,8 +25,11 @@ namespace {
 using Steady = std::chrono::steady_clock;
 
 
-int run(const usv::UsvNodeConfig& config, double run_for_s) {
-  const bool sim_time = config.basics.time_source == "sim";
+int run(const usv::UsvNodeConfig& node_config, double run_for_s) {
+  const bool sim_time = node_config.basics.time_source == "sim";
+  usv::UsvNodeConfig config = node_config;
+  // On simulated time each plan goes out optimised (see PlanningWorkerConfig::initial_first).
+  if (sim_time) config.planning.initial_first = false;
   const core::OtterModel model(config.vessel);
   usv::PlanningWorker planning(config.planning, model);
   usv::MissionController mission(config.mission, model, planning);

@@ -196,3 +196,28 @@ TEST(PlanningWorker, OnItsThreadTheInitialTrajectoryComesBeforeTheOptimisedOne) 
 
 }  // namespace
 }  // namespace tandem::usv
+
+namespace tandem::usv {
+namespace {
+
+// Without initial_first (simulated time) each plan comes out optimised.
+TEST(PlanningWorker, WithoutInitialFirstEachPlanComesOptimised) {
+  const core::OtterModel model;
+  const sim::Scenario s = sim::load_scenario(std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/paper.yaml");
+  PlanningWorkerConfig config = config_for(s);
+  config.initial_first = false;
+  PlanningWorker worker(config, model);
+  worker.add_cloud(whole_area_cloud(s, 0.0));
+  worker.update_vessel({s.start.x_m, s.start.y_m, s.start.psi_rad}, 0.0);
+  PlanGoal goal;
+  goal.pose = {s.goal.pose.x_m, s.goal.pose.y_m, s.goal.pose.psi_rad};
+  goal.tolerance_m = s.goal.tolerance_m;
+  worker.set_goal(1, goal);
+  const auto plan = worker.wait_for_plan(std::chrono::milliseconds(5000));
+  ASSERT_TRUE(plan.has_value());
+  EXPECT_FALSE(plan->optimisation_pending);
+  EXPECT_TRUE(plan->has_optimised());
+}
+
+}  // namespace
+}  // namespace tandem::usv
