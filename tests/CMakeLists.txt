@@ -87,4 +87,7 @@ add_dependencies(mission_test sim_node uav_node usv_node recorder)
 # One at a time: a mission's asynchronous parts (perception, planning) are
 # sensitive to how busy the two cores are.
 gtest_discover_tests(mission_test DISCOVERY_TIMEOUT 30
-  PROPERTIES LABELS "dds;slow" TIMEOUT 480 RUN_SERIAL TRUE FIXTURES_REQUIRED dds_shm)
+  PROPERTIES LABELS slow TIMEOUT 480 RUN_SERIAL TRUE FIXTURES_REQUIRED dds_shm)
+
+# The experiment runner (tools/experiments): determinism and the seed's ordering.
+tandem_add_test(experiments_test SOURCES tools/experiments_test.cpp LIBS tandem_experiments)
