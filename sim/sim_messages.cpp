@@ -29,6 +29,16 @@ void fill_uav_state(const UavPlant& uav, msg::UavState& out) {
   out.airborne(true);
 }
 
+void fill_mission_goal(const ScenarioGoal& goal, std::uint32_t goal_id, msg::MissionGoal& out) {
+  out.goal_id(goal_id);
+  out.x_m(goal.pose.x_m);
+  out.y_m(goal.pose.y_m);
+  out.psi_rad(goal.pose.psi_rad);
+  out.heading_free(goal.heading_free);
+  out.position_tolerance_m(goal.tolerance_m);
+  out.cruise_speed_mps(goal.cruise_speed_mps);
+}
+
 void fill_range_scan(const RangeScanData& scan, msg::RangeScan& out) {
   out.origin_x_m(scan.origin_x_m);
   out.origin_y_m(scan.origin_y_m);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "CameraFrame.h"
+#include "MissionGoal.h"
 #include "ObstacleCloud.h"
 #include "RangeScan.h"
 #include "UavState.h"
@@ -13,6 +14,7 @@
 #include "sim/hull_plant.hpp"
 #include "sim/obstacle_oracle.hpp"
 #include "sim/range_sensor.hpp"
+#include "sim/scenario.hpp"
 #include "sim/uav_plant.hpp"
 
 namespace tandem::sim {
@@ -20,6 +22,8 @@ namespace tandem::sim {
 void fill_vessel_state(const core::HullState& x, const HullPlant& plant, msg::VesselState& out);
 void fill_uav_state(const UavPlant& uav, msg::UavState& out);
 void fill_range_scan(const RangeScanData& scan, msg::RangeScan& out);
+// A scenario's goal as the operator's MissionGoal (header left to the caller).
+void fill_mission_goal(const ScenarioGoal& goal, std::uint32_t goal_id, msg::MissionGoal& out);
 // The true obstacles in view, as a ground-truth ObstacleCloud seen from `sensor_ned_m`.
 void fill_oracle_cloud(const OracleCloud& cloud, const Eigen::Vector3d& sensor_ned_m,
                        double spacing_m, msg::ObstacleCloud& out);

@@ -97,13 +97,7 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
   const auto publish_goal = [&](std::uint32_t goal_id, const sim::ScenarioGoal& g) {
     msg::MissionGoal goal;
     dds::stamp(goal, clock, "world", usv);
-    goal.goal_id(goal_id);
-    goal.x_m(g.pose.x_m);
-    goal.y_m(g.pose.y_m);
-    goal.psi_rad(g.pose.psi_rad);
-    goal.heading_free(g.heading_free);
-    goal.position_tolerance_m(g.tolerance_m);
-    goal.cruise_speed_mps(g.cruise_speed_mps);
+    sim::fill_mission_goal(g, goal_id, goal);
     goal_writer.write(goal);
   };
   const auto& goal_cfg = config.scenario.goal;

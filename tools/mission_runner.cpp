@@ -41,19 +41,6 @@ namespace {
 
 using Steady = std::chrono::steady_clock;
 
-// The scenario's goal as the operator's MissionGoal (what sim_node publishes).
-msg::MissionGoal goal_message(const sim::ScenarioGoal& g, std::uint32_t goal_id) {
-  msg::MissionGoal m;
-  m.goal_id(goal_id);
-  m.x_m(g.pose.x_m);
-  m.y_m(g.pose.y_m);
-  m.psi_rad(g.pose.psi_rad);
-  m.heading_free(g.heading_free);
-  m.position_tolerance_m(g.tolerance_m);
-  m.cruise_speed_mps(g.cruise_speed_mps);
-  return m;
-}
-
 std::uint64_t stamp_ns(double t_s) { return static_cast<std::uint64_t>(core::seconds_to_ns(t_s)); }
 
 }  // namespace
@@ -107,7 +94,8 @@ RunResult run_mission(const RunnerConfig& config,
 
   // The goals: the scenario's at the start (goal 1), then its goal changes.
   const auto give_goal = [&](const sim::ScenarioGoal& goal, std::uint32_t goal_id) {
-    const msg::MissionGoal g = goal_message(goal, goal_id);
+    msg::MissionGoal g;  // what sim_node publishes for the operator
+    sim::fill_mission_goal(goal, goal_id, g);
     mission.set_goal({goal_id, usv::plan_goal_of(g), g.cruise_speed_mps(), false});
   };
   give_goal(scenario.goal, 1);

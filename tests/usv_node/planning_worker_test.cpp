@@ -31,6 +31,16 @@ CloudInput whole_area_cloud(const sim::Scenario& s, double t_s) {
   return c;
 }
 
+// The whole area's obstacles, the vessel at the start and the scenario's goal.
+void give_whole_map_and_goal(PlanningWorker& worker, const sim::Scenario& s) {
+  worker.add_cloud(whole_area_cloud(s, 0.0));
+  worker.update_vessel({s.start.x_m, s.start.y_m, s.start.psi_rad}, 0.0);
+  PlanGoal goal;
+  goal.pose = {s.goal.pose.x_m, s.goal.pose.y_m, s.goal.pose.psi_rad};
+  goal.tolerance_m = s.goal.tolerance_m;
+  worker.set_goal(1, goal);
+}
+
 TEST(PlanningWorker, CloudsBecomeAMapAndAPlanInEveryScenario) {
   const core::OtterModel model;
   for (const char* name : kScenarios) {
@@ -174,12 +184,7 @@ TEST(PlanningWorker, OnItsThreadTheInitialTrajectoryComesBeforeTheOptimisedOne) 
   const core::OtterModel model;
   const sim::Scenario s = sim::load_scenario(std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/paper.yaml");
   PlanningWorker worker(config_for(s), model);
-  worker.add_cloud(whole_area_cloud(s, 0.0));
-  worker.update_vessel({s.start.x_m, s.start.y_m, s.start.psi_rad}, 0.0);
-  PlanGoal goal;
-  goal.pose = {s.goal.pose.x_m, s.goal.pose.y_m, s.goal.pose.psi_rad};
-  goal.tolerance_m = s.goal.tolerance_m;
-  worker.set_goal(1, goal);
+  give_whole_map_and_goal(worker, s);
   const auto first = worker.wait_for_plan(std::chrono::milliseconds(5000));
   ASSERT_TRUE(first.has_value());
   ASSERT_TRUE(first->result.ok()) << first->result.reason;
@@ -207,12 +212,7 @@ TEST(PlanningWorker, WithoutInitialFirstEachPlanComesOptimised) {
   PlanningWorkerConfig config = config_for(s);
   config.initial_first = false;
   PlanningWorker worker(config, model);
-  worker.add_cloud(whole_area_cloud(s, 0.0));
-  worker.update_vessel({s.start.x_m, s.start.y_m, s.start.psi_rad}, 0.0);
-  PlanGoal goal;
-  goal.pose = {s.goal.pose.x_m, s.goal.pose.y_m, s.goal.pose.psi_rad};
-  goal.tolerance_m = s.goal.tolerance_m;
-  worker.set_goal(1, goal);
+  give_whole_map_and_goal(worker, s);
   const auto plan = worker.wait_for_plan(std::chrono::milliseconds(5000));
   ASSERT_TRUE(plan.has_value());
   EXPECT_FALSE(plan->optimisation_pending);
