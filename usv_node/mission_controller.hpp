@@ -109,12 +109,10 @@ class MissionController {
   // predicted forward to now with the command in force).
   ControlStep step(const core::HullState& x, double state_time_s, double now_s);
 
+  // The plan in force (its start_time_s is the mission time of its t = 0).
   const std::optional<PlanUpdate>& plan() const { return plan_; }
-  // The mission time the plan in force starts at.
-  double plan_start_s() const { return plan_ ? plan_->start_time_s : 0.0; }
   std::uint64_t tracker_calls() const { return tracker_calls_; }
   double tracker_time_s() const { return tracker_time_s_; }
-  const MissionConfig& config() const { return config_; }
 
  private:
   void take_plans(bool wait_for_first, double state_time_s);

@@ -26,6 +26,8 @@ TEST(Experiments, TheSameRunTwiceGivesTheSameNumbers) {
   EXPECT_EQ(fa.metrics.length_m, fb.metrics.length_m);
   EXPECT_EQ(fa.metrics.tracking_rmse_m, fb.metrics.tracking_rmse_m);
   EXPECT_EQ(fa.metrics.tracking_max_m, fb.metrics.tracking_max_m);
+  EXPECT_EQ(fa.metrics.cross_track_rmse_m, fb.metrics.cross_track_rmse_m);
+  EXPECT_EQ(fa.metrics.mean_speed_mps, fb.metrics.mean_speed_mps);
   EXPECT_EQ(fa.metrics.energy_j, fb.metrics.energy_j);
   EXPECT_EQ(fa.min_clearance_m, fb.min_clearance_m);
   EXPECT_EQ(fa.mission_time_s, fb.mission_time_s);

@@ -153,7 +153,7 @@ TEST(MissionController, AReplanStartsFromTheReferenceALeadAhead) {
   }
   block.observed_region_m = {{0, 0}, {120, 0}, {120, 60}, {0, 60}};
   const Trajectory old_ref = h.mission->plan()->tracked();
-  const double old_start = h.mission->plan_start_s();
+  const double old_start = h.mission->plan()->start_time_s;
   // A few clouds make the cells occupied (log-odds).
   double t_request = 0.0;
   ControlStep out;

@@ -172,11 +172,6 @@ TEST(PlanningWorker, ReplansWhenAnObstacleAppearsOnThePath) {
   EXPECT_FALSE(worker->take_plan().has_value());
 }
 
-}  // namespace
-}  // namespace tandem::usv
-
-namespace tandem::usv {
-namespace {
 
 // On its own thread the worker hands out a plan's initial trajectory before
 // optimising it, then the same plan with the optimised trajectory.
@@ -199,11 +194,6 @@ TEST(PlanningWorker, OnItsThreadTheInitialTrajectoryComesBeforeTheOptimisedOne) 
   EXPECT_EQ(second->result.trajectory.size(), first->result.trajectory.size());
 }
 
-}  // namespace
-}  // namespace tandem::usv
-
-namespace tandem::usv {
-namespace {
 
 // Without initial_first (simulated time) each plan comes out optimised.
 TEST(PlanningWorker, WithoutInitialFirstEachPlanComesOptimised) {
