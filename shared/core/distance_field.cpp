@@ -9,14 +9,21 @@ namespace tandem::core {
 namespace {
 constexpr float kInfinity = 1e20f;
 
-// 1-D squared distance transform of f (Felzenszwalb & Huttenlocher 2012):
-// d[q] = min_p ((q - p)^2 + f[p]).
+// 1-D squared distance transform (Felzenszwalb & Huttenlocher 2012) over the
+// finite entries of f only: d[q] = min over p with f[p] < kInfinity of
+// (q - p)^2 + f[p], kInfinity where f has no finite entry. Skipping the
+// entries the cap made infinite leaves fewer parabolas in the envelope.
 void transform_1d(const float* f, int n, float* d, int* v, float* z) {
-  int k = 0;
-  v[0] = 0;
-  z[0] = -kInfinity;
-  z[1] = kInfinity;
-  for (int q = 1; q < n; ++q) {
+  int k = -1;
+  for (int q = 0; q < n; ++q) {
+    if (f[q] >= kInfinity) continue;
+    if (k < 0) {
+      k = 0;
+      v[0] = q;
+      z[0] = -kInfinity;
+      z[1] = kInfinity;
+      continue;
+    }
     float s;
     for (;;) {
       const int p = v[k];
@@ -36,6 +43,10 @@ void transform_1d(const float* f, int n, float* d, int* v, float* z) {
     z[k] = s;
     z[k + 1] = kInfinity;
   }
+  if (k < 0) {
+    std::fill(d, d + n, kInfinity);
+    return;
+  }
   k = 0;
   for (int q = 0; q < n; ++q) {
     while (z[k + 1] < q) ++k;
@@ -54,7 +65,6 @@ DistanceField::DistanceField(const GridGeometry& geometry, double max_distance_m
   // With the outside occupied, the transform runs on a grid padded by one
   // ring of occupied cells.
   const int n = std::max(geometry.size_x, geometry.size_y) + 2;
-  f_.resize(static_cast<std::size_t>(n));
   d_.resize(static_cast<std::size_t>(n));
   z_.resize(static_cast<std::size_t>(n) + 1);
   v_.resize(static_cast<std::size_t>(n));
@@ -66,33 +76,45 @@ void DistanceField::compute(const std::vector<std::uint8_t>& mask) {
   const int pad = outside_is_occupied_ ? 1 : 0;
   const int nx = geometry_.size_x + 2 * pad;
   const int ny = geometry_.size_y + 2 * pad;
-  std::vector<float>& g = padded_;
-  g.assign(static_cast<std::size_t>(nx) * ny, kInfinity);
-  auto at = [&](int x, int y) -> float& { return g[static_cast<std::size_t>(y) * nx + x]; };
-  for (int y = 0; y < ny; ++y) {
-    for (int x = 0; x < nx; ++x) {
-      const int ix = x - pad, iy = y - pad;
-      const bool inside = geometry_.contains(ix, iy);
-      if (!inside || mask[geometry_.index(ix, iy)]) at(x, y) = 0.0f;
-    }
-  }
-  // Columns (along x for fixed y), then rows.
-  for (int y = 0; y < ny; ++y) {
-    for (int x = 0; x < nx; ++x) f_[x] = at(x, y);
-    transform_1d(f_.data(), nx, d_.data(), v_.data(), z_.data());
-    for (int x = 0; x < nx; ++x) at(x, y) = d_[x];
-  }
-  for (int x = 0; x < nx; ++x) {
-    for (int y = 0; y < ny; ++y) f_[y] = at(x, y);
-    transform_1d(f_.data(), ny, d_.data(), v_.data(), z_.data());
-    for (int y = 0; y < ny; ++y) at(x, y) = d_[y];
-  }
   const float res = static_cast<float>(geometry_.resolution_m);
   const float cap = static_cast<float>(max_distance_m_);
+  // A cell farther than the cap (in cells) from the nearest occupied cell of
+  // its column cannot bring any distance under the cap: it stays infinite.
+  const int cap_cells = static_cast<int>(std::ceil(cap / res)) + 1;
+  // Pass 1, along each column: the distance (in cells) to the nearest
+  // occupied cell of the column, all columns at once row by row (a sweep
+  // down, then one up), so that memory is read and written in order.
+  std::vector<float>& g = padded_;
+  g.resize(static_cast<std::size_t>(nx) * ny);
+  std::vector<int>& nearest = v_;  // per column: the row of the last occupied cell swept
+  std::fill(nearest.begin(), nearest.begin() + nx, -cap_cells - 1);
+  for (int y = 0; y < ny; ++y) {
+    const int iy = y - pad;
+    const bool row_inside = iy >= 0 && iy < geometry_.size_y;
+    const std::uint8_t* m = row_inside ? &mask[geometry_.index(0, iy)] : nullptr;
+    float* row = &g[static_cast<std::size_t>(y) * nx];
+    for (int x = 0; x < nx; ++x) {
+      const int ix = x - pad;
+      if (!row_inside || ix < 0 || ix >= geometry_.size_x || m[ix] != 0) nearest[x] = y;
+      row[x] = float(y - nearest[x]);
+    }
+  }
+  std::fill(nearest.begin(), nearest.begin() + nx, ny + cap_cells + 1);
+  for (int y = ny - 1; y >= 0; --y) {
+    float* row = &g[static_cast<std::size_t>(y) * nx];
+    for (int x = 0; x < nx; ++x) {
+      if (row[x] == 0.0f) nearest[x] = y;
+      const float cells = std::min(row[x], float(nearest[x] - y));
+      row[x] = cells > float(cap_cells) ? kInfinity : cells * cells;
+    }
+  }
+  // Pass 2, along each row: the lower envelope of the columns' parabolas.
   for (int iy = 0; iy < geometry_.size_y; ++iy) {
+    transform_1d(&g[static_cast<std::size_t>(iy + pad) * nx], nx, d_.data(), v_.data(), z_.data());
+    float* out = &distance_m_[geometry_.index(0, iy)];
     for (int ix = 0; ix < geometry_.size_x; ++ix) {
-      const float sq = at(ix + pad, iy + pad);
-      distance_m_[geometry_.index(ix, iy)] = sq >= kInfinity * 0.5f ? cap : std::min(cap, std::sqrt(sq) * res);
+      const float sq = d_[ix + pad];
+      out[ix] = sq >= kInfinity * 0.5f ? cap : std::min(cap, std::sqrt(sq) * res);
     }
   }
 }

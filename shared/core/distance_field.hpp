@@ -41,8 +41,9 @@ class DistanceField {
   double max_distance_m_;
   bool outside_is_occupied_;
   std::vector<float> distance_m_;
-  // Work buffers of the transform, sized once.
-  std::vector<float> padded_, f_, d_, z_;
+  // Work buffers of the transform: the first pass's squared distances
+  // (column by column, over the padded grid) and one column's envelope.
+  std::vector<float> padded_, d_, z_;
   std::vector<int> v_;
 };
 

@@ -52,6 +52,36 @@ TEST(DistanceField, IsTheExactEuclideanDistanceBetweenCellCentres) {
   }
 }
 
+// The cap is exact: below it every distance is the brute-force one, above it
+// the cap, with the area's edge a wall (the planner's setting).
+TEST(DistanceField, BelowTheCapExactAboveItTheCap) {
+  const GridGeometry g = GridGeometry::covering(0, 30, 0, 12, 0.25);
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> px(0, g.size_x - 1), py(0, g.size_y - 1);
+  std::vector<std::uint8_t> mask(g.cells(), 0);
+  std::vector<std::pair<int, int>> occupied;
+  for (int i = 0; i < 6; ++i) {
+    const int x = px(rng), y = py(rng);
+    mask[g.index(x, y)] = 1;
+    occupied.push_back({x, y});
+  }
+  for (int x = -1; x <= g.size_x; ++x) occupied.push_back({x, -1}), occupied.push_back({x, g.size_y});
+  for (int y = -1; y <= g.size_y; ++y) occupied.push_back({-1, y}), occupied.push_back({g.size_x, y});
+  const double cap = 2.3;
+  DistanceField field(g, cap, true);
+  field.compute(mask);
+  int capped = 0;
+  for (int iy = 0; iy < g.size_y; ++iy) {
+    for (int ix = 0; ix < g.size_x; ++ix) {
+      double best = 1e9;
+      for (auto [x, y] : occupied) best = std::min(best, std::hypot(ix - x, iy - y) * 0.25);
+      capped += best > cap ? 1 : 0;
+      ASSERT_NEAR(field.cell_distance(ix, iy), std::min(best, cap), 1e-4) << ix << "," << iy;
+    }
+  }
+  EXPECT_GT(capped, 100);  // the cap mattered
+}
+
 TEST(DistanceField, TheAreaEdgeIsAWallAndInterpolationHasAGradient) {
   const GridGeometry g = small();
   DistanceField field(g, 50.0, true);
