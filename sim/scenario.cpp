@@ -117,6 +117,8 @@ Obstacle read_obstacle(ConfigReader& r, std::size_t index) {
   return o;
 }
 
+}  // namespace
+
 void read_disturbances(ConfigReader& r, DisturbanceConfig& d) {
   auto current = r.section("current");
   Eigen::Vector2d mean = read_point(current, "mean_world_mps", false);
@@ -134,8 +136,6 @@ void read_disturbances(ConfigReader& r, DisturbanceConfig& d) {
   waves.read("towards_rad", d.waves.towards_rad);
   waves.read("components", d.waves.components, core::in_range(1, 200));
 }
-
-}  // namespace
 
 Scenario read_scenario(ConfigReader& reader) {
   Scenario s;

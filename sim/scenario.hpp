@@ -70,6 +70,9 @@ struct Scenario {
 Scenario load_scenario(const std::string& path);
 // Reads a scenario from an open reader (the caller calls finish()).
 Scenario read_scenario(core::ConfigReader& reader);
+// Reads a scenario file's `disturbances` section (current, wind, waves) into
+// `d`; absent keys keep their value.
+void read_disturbances(core::ConfigReader& section, DisturbanceConfig& d);
 
 // Hands out a scenario's goal changes in order as the simulation time passes
 // their at_s. The scenario's own goal is goal 1, the changes goals 2, 3, ...

@@ -1,12 +1,19 @@
 #include "tools/experiments.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "shared/core/config_reader.hpp"
+#include "sim/scenario.hpp"
+#include "tools/mission_runner.hpp"
 
 namespace tandem::experiments {
 
@@ -18,16 +25,15 @@ Method method_from_name(const std::string& name) {
   throw std::invalid_argument("method '" + name + "': expected LOP, GP+LOP, GOP+LOP or GOP+LP");
 }
 
-ExperimentConfig load_experiment_config(const std::string& path) {
-  ExperimentConfig c;
-  auto reader = core::ConfigReader::from_file(path);
-  reader.require("name", c.name, core::not_empty());
-  reader.read("description", c.description);
-  reader.require("scenarios", c.scenarios);
-  if (c.scenarios.empty()) reader.fail("scenarios", "at least one scenario name");
-  reader.require("methods", c.methods);
-  if (c.methods.empty()) reader.fail("methods", "at least one method");
-  for (const auto& m : c.methods) {
+namespace {
+
+// The keys of a block of runs (the file's top level, or one variant).
+void read_group(core::ConfigReader& reader, RunGroup& g) {
+  reader.require("scenarios", g.scenarios);
+  if (g.scenarios.empty()) reader.fail("scenarios", "at least one scenario name");
+  reader.require("methods", g.methods);
+  if (g.methods.empty()) reader.fail("methods", "at least one method");
+  for (const auto& m : g.methods) {
     try {
       method_from_name(m);
     } catch (const std::invalid_argument&) {
@@ -39,71 +45,169 @@ ExperimentConfig load_experiment_config(const std::string& path) {
   if (seeds.empty()) reader.fail("seeds", "at least one seed");
   for (double s : seeds) {
     if (!(s >= 0.0) || s != std::floor(s)) reader.fail("seeds", "whole numbers >= 0");
-    c.seeds.push_back(static_cast<std::uint64_t>(s));
+    g.seeds.push_back(static_cast<std::uint64_t>(s));
   }
-  reader.read("uav_map", c.uav_map, core::one_of({"truth", "camera"}));
+  reader.read("uav_map", g.uav_map, core::one_of({"truth", "camera"}));
+  if (reader.has("disturbances")) {
+    auto section = reader.section("disturbances");
+    sim::DisturbanceConfig d;
+    sim::read_disturbances(section, d);
+    g.disturbances = d;
+  }
+}
+
+}  // namespace
+
+ExperimentConfig load_experiment_config(const std::string& path) {
+  ExperimentConfig c;
+  auto reader = core::ConfigReader::from_file(path);
+  reader.require("name", c.name, core::not_empty());
+  reader.read("description", c.description);
+  read_group(reader, c.comparison);
+  c.comparison.description = c.description;
+  for (auto& item : reader.list("variants")) {
+    RunGroup v;
+    item.require("name", v.name, core::not_empty());
+    if (v.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos ||
+        v.name == "comparison") {
+      item.fail("name", "lower-case letters, digits and _ (it names a folder and a CSV field), not 'comparison'");
+    }
+    item.read("description", v.description);
+    read_group(item, v);
+    for (const auto& other : c.variants) {
+      if (other.name == v.name) item.fail("name", "a name no other variant has");
+    }
+    c.variants.push_back(std::move(v));
+  }
   reader.read("timeout_s", c.timeout_s, core::in_range(1.0, 3600.0));
+  if (reader.has("figures")) {
+    auto figures = reader.section("figures");
+    figures.require("scenario", c.figure_scenario, core::not_empty());
+    double seed = 1.0;
+    figures.read("seed", seed, core::in_range(0.0, 1e12));
+    c.figure_seed = static_cast<std::uint64_t>(seed);
+    const auto& s = c.comparison.scenarios;
+    if (std::find(s.begin(), s.end(), c.figure_scenario) == s.end()) {
+      figures.fail("scenario", "one of the comparison's scenarios");
+    }
+  }
   reader.finish();
   return c;
 }
 
-RunRow run_one(const std::string& config_dir, const std::string& scenario, const Method& method,
-               std::uint64_t seed, const std::string& uav_map, double timeout_s) {
-  const std::string file = (std::filesystem::path(config_dir) / "scenarios" / (scenario + ".yaml")).string();
+std::vector<RunSpec> plan_runs(const ExperimentConfig& experiment) {
+  std::vector<RunSpec> runs;
+  const auto add_group = [&](const RunGroup& g, bool figures) {
+    for (const auto& scenario : g.scenarios) {
+      for (const auto& name : g.methods) {
+        for (const std::uint64_t seed : g.seeds) {
+          RunSpec r;
+          r.group = g.name;
+          r.scenario = scenario;
+          r.method = method_from_name(name);
+          r.seed = seed;
+          r.uav_map = g.uav_map;
+          r.disturbances = g.disturbances;
+          r.timeout_s = experiment.timeout_s;
+          r.keep_log = figures && scenario == experiment.figure_scenario && seed == experiment.figure_seed;
+          runs.push_back(std::move(r));
+        }
+      }
+    }
+  };
+  add_group(experiment.comparison, true);
+  for (const auto& v : experiment.variants) add_group(v, false);
+  return runs;
+}
+
+RunRow run_one(const std::string& config_dir, const RunSpec& spec) {
+  const std::string file =
+      (std::filesystem::path(config_dir) / "scenarios" / (spec.scenario + ".yaml")).string();
   runner::RunnerConfig config = runner::load_runner_config(config_dir, std::filesystem::absolute(file).string());
-  config.sim.scenario.seed = seed;
-  config.obstacles = !method.uav_map       ? runner::ObstacleSource::kNone
-                     : uav_map == "camera" ? runner::ObstacleSource::kCamera
-                                           : runner::ObstacleSource::kTruth;
-  config.usv.planning.optimise = method.optimise;
-  config.usv.mission.tracker = method.tracker;
-  config.timeout_s = timeout_s;
+  config.sim.scenario.seed = spec.seed;
+  if (spec.disturbances) config.sim.scenario.disturbances = *spec.disturbances;
+  config.obstacles = !spec.method.uav_map       ? runner::ObstacleSource::kNone
+                     : spec.uav_map == "camera" ? runner::ObstacleSource::kCamera
+                                                : runner::ObstacleSource::kTruth;
+  config.usv.planning.optimise = spec.method.optimise;
+  config.usv.mission.tracker = spec.method.tracker;
+  config.timeout_s = spec.timeout_s;
   // Deterministic: expansion and evaluation limits instead of wall-time budgets.
   constexpr double kNoWallLimit_s = 3600.0;
   config.usv.planning.planner.time_budget_s = kNoWallLimit_s;
   config.usv.planning.optimiser.max_time_s = kNoWallLimit_s;
   config.usv.mission.nmpc.max_solve_time_s = kNoWallLimit_s;
 
-  const runner::RunResult r = runner::run_mission(config);
+  runner::RunResult r = runner::run_mission(config);
   RunRow row;
-  row.scenario = scenario;
-  row.method = method.name;
-  row.seed = seed;
+  row.group = spec.group;
+  row.scenario = spec.scenario;
+  row.method = spec.method.name;
+  row.seed = spec.seed;
   row.arrived = r.arrived;
   row.collided = r.collided;
   row.figures = report::compute_figures(report::report_inputs(r.log, config.sim.scenario));
   row.wall_time_s = r.wall_time_s;
+  if (spec.keep_log) row.log = std::move(r.log);
   return row;
 }
 
 std::vector<RunRow> run_experiment(const ExperimentConfig& experiment, const std::string& config_dir,
-                                   const std::function<void(std::size_t, std::size_t, const RunRow&)>& progress) {
-  std::vector<RunRow> rows;
-  const std::size_t total = experiment.scenarios.size() * experiment.methods.size() * experiment.seeds.size();
-  for (const auto& scenario : experiment.scenarios) {
-    for (const auto& name : experiment.methods) {
-      const Method method = method_from_name(name);
-      for (const std::uint64_t seed : experiment.seeds) {
-        rows.push_back(run_one(config_dir, scenario, method, seed, experiment.uav_map, experiment.timeout_s));
-        if (progress) progress(rows.size(), total, rows.back());
+                                   const std::function<void(std::size_t, std::size_t, const RunRow&)>& progress,
+                                   const BatchOptions& options) {
+  const std::vector<RunSpec> runs = plan_runs(experiment);
+  std::vector<RunRow> rows(runs.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex done_mutex;
+  std::size_t done = 0;
+  std::exception_ptr failure;
+  const auto work = [&]() {
+    for (std::size_t i = next++; i < runs.size(); i = next++) {
+      try {
+        const RunSpec& spec = runs[i];
+        const bool write_record = !options.records_dir.empty();
+        RunSpec with_log = spec;
+        with_log.keep_log = spec.keep_log || write_record;
+        RunRow row = run_one(config_dir, with_log);
+        if (write_record) {
+          const auto dir = std::filesystem::path(options.records_dir) /
+                           (spec.group.empty() ? "comparison" : spec.group) /
+                           (spec.scenario + "_" + spec.method.name + "_seed" + std::to_string(spec.seed));
+          report::write_mission_log(*row.log, dir.string());
+          if (!spec.keep_log) row.log.reset();
+        }
+        const std::lock_guard<std::mutex> lock(done_mutex);
+        rows[i] = std::move(row);
+        ++done;
+        if (progress) progress(done, runs.size(), rows[i]);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(done_mutex);
+        if (!failure) failure = std::current_exception();
+        next = runs.size();  // the others stop after their run
       }
     }
-  }
+  };
+  const unsigned jobs = std::max(1u, std::min<unsigned>(options.jobs, static_cast<unsigned>(runs.size())));
+  std::vector<std::thread> threads;
+  for (unsigned j = 1; j < jobs; ++j) threads.emplace_back(work);
+  work();
+  for (auto& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
   return rows;
 }
 
 std::string runs_csv(const std::vector<RunRow>& rows) {
   std::ostringstream o;
   o.precision(10);
-  o << "scenario,method,seed,arrived,collided,length_m,tracking_rmse_m,tracking_max_m,cross_track_rmse_m,"
+  o << "group,scenario,method,seed,arrived,collided,length_m,tracking_rmse_m,tracking_max_m,cross_track_rmse_m,"
        "mean_speed_mps,control_time_mean_s,energy_j,min_clearance_m,mission_time_s,plans,wall_time_s\n";
   for (const RunRow& r : rows) {
     const auto& f = r.figures;
-    o << r.scenario << ',' << r.method << ',' << r.seed << ',' << (r.arrived ? 1 : 0) << ',' << (r.collided ? 1 : 0)
-      << ',' << f.metrics.length_m << ',' << f.metrics.tracking_rmse_m << ',' << f.metrics.tracking_max_m << ','
-      << f.metrics.cross_track_rmse_m << ',' << f.metrics.mean_speed_mps << ',' << f.metrics.control_time_mean_s
-      << ',' << f.metrics.energy_j << ',' << f.min_clearance_m << ',' << f.mission_time_s << ',' << f.plans << ','
-      << r.wall_time_s << '\n';
+    o << (r.group.empty() ? "comparison" : r.group) << ',' << r.scenario << ',' << r.method << ',' << r.seed << ','
+      << (r.arrived ? 1 : 0) << ',' << (r.collided ? 1 : 0) << ',' << f.metrics.length_m << ','
+      << f.metrics.tracking_rmse_m << ',' << f.metrics.tracking_max_m << ',' << f.metrics.cross_track_rmse_m << ','
+      << f.metrics.mean_speed_mps << ',' << f.metrics.control_time_mean_s << ',' << f.metrics.energy_j << ','
+      << f.min_clearance_m << ',' << f.mission_time_s << ',' << f.plans << ',' << r.wall_time_s << '\n';
   }
   return o.str();
 }
@@ -126,45 +230,123 @@ struct Stat {
   }
 };
 
-std::string cell(const Stat& s, int digits) {
+std::string fixed(double x, int digits) {
   std::ostringstream o;
   o.setf(std::ios::fixed);
   o.precision(digits);
-  o << s.mean();
-  if (s.v.size() > 1) o << " ± " << s.stddev();
+  o << x;
+  return o.str();
+}
+
+std::string cell(const Stat& s, int digits) {
+  std::string c = fixed(s.mean(), digits);
+  if (s.v.size() > 1) c += " ± " + fixed(s.stddev(), digits);
+  return c;
+}
+
+// One method's figures over a set of runs.
+struct MethodStats {
+  int runs = 0, arrived = 0, collided = 0;
+  Stat length, rmse, max, speed, control_ms, energy_kj, clearance, time;
+};
+
+MethodStats stats_of(const std::vector<const RunRow*>& rows, const std::string& method) {
+  MethodStats m;
+  for (const RunRow* r : rows) {
+    if (r->method != method) continue;
+    ++m.runs;
+    m.arrived += r->arrived && !r->collided ? 1 : 0;
+    m.collided += r->collided ? 1 : 0;
+    const auto& f = r->figures;
+    m.length.v.push_back(f.metrics.length_m);
+    m.rmse.v.push_back(f.metrics.tracking_rmse_m);
+    m.max.v.push_back(f.metrics.tracking_max_m);
+    m.speed.v.push_back(f.metrics.mean_speed_mps);
+    m.control_ms.v.push_back(1e3 * f.metrics.control_time_mean_s);
+    m.energy_kj.v.push_back(1e-3 * f.metrics.energy_j);
+    m.clearance.v.push_back(f.min_clearance_m);
+    m.time.v.push_back(f.mission_time_s);
+  }
+  return m;
+}
+
+std::vector<const RunRow*> select(const std::vector<RunRow>& rows, const std::string& group,
+                                  const std::string& scenario = "") {
+  std::vector<const RunRow*> out;
+  for (const RunRow& r : rows) {
+    if (r.group == group && (scenario.empty() || r.scenario == scenario)) out.push_back(&r);
+  }
+  return out;
+}
+
+const char* kTableHead =
+    "| method | runs | success | collisions | length (m) | tracking RMSE (m) | max error (m) | mean speed (m/s) "
+    "| control time (ms) | energy (kJ) | min clearance (m) | mission time (s) |\n"
+    "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+
+std::string table_line(const std::string& label, const MethodStats& m) {
+  std::ostringstream o;
+  o << "| " << label << " | " << m.runs << " | " << m.arrived << "/" << m.runs << " | " << m.collided << " | "
+    << cell(m.length, 2) << " | " << cell(m.rmse, 3) << " | " << cell(m.max, 3) << " | " << cell(m.speed, 3)
+    << " | " << cell(m.control_ms, 3) << " | " << cell(m.energy_kj, 1) << " | " << cell(m.clearance, 2) << " | "
+    << cell(m.time, 1) << " |\n";
   return o.str();
 }
 
 // One table over `rows` (already filtered), one line per method in the given order.
 void table(std::ostringstream& o, const std::vector<std::string>& methods, const std::vector<const RunRow*>& rows) {
-  o << "| method | runs | success | collisions | length (m) | tracking RMSE (m) | max error (m) | mean speed (m/s) "
-       "| control time (ms) | energy (kJ) | min clearance (m) | mission time (s) |\n"
-       "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  o << kTableHead;
   for (const auto& m : methods) {
-    Stat length, rmse, max, speed, control, energy, clearance, time;
-    int runs = 0, arrived = 0, collided = 0;
-    for (const RunRow* r : rows) {
-      if (r->method != m) continue;
-      ++runs;
-      arrived += r->arrived && !r->collided ? 1 : 0;
-      collided += r->collided ? 1 : 0;
-      const auto& f = r->figures;
-      length.v.push_back(f.metrics.length_m);
-      rmse.v.push_back(f.metrics.tracking_rmse_m);
-      max.v.push_back(f.metrics.tracking_max_m);
-      speed.v.push_back(f.metrics.mean_speed_mps);
-      control.v.push_back(1e3 * f.metrics.control_time_mean_s);
-      energy.v.push_back(1e-3 * f.metrics.energy_j);
-      clearance.v.push_back(f.min_clearance_m);
-      time.v.push_back(f.mission_time_s);
-    }
-    if (runs == 0) continue;
-    o << "| " << m << " | " << runs << " | " << arrived << "/" << runs << " | " << collided << " | "
-      << cell(length, 2) << " | " << cell(rmse, 3) << " | " << cell(max, 3) << " | " << cell(speed, 3) << " | "
-      << cell(control, 3) << " | " << cell(energy, 1) << " | " << cell(clearance, 2) << " | " << cell(time, 1)
-      << " |\n";
+    const MethodStats st = stats_of(rows, m);
+    if (st.runs > 0) o << table_line(m, st);
   }
 }
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
+  return s;
+}
+
+std::string group_setting(const RunGroup& g) {
+  std::vector<std::string> seeds;
+  for (auto s : g.seeds) seeds.push_back(std::to_string(s));
+  std::string text = "Scenarios: " + joined(g.scenarios) + "; seeds: " + joined(seeds) +
+                     "; the UAV's map: " + (g.uav_map == "camera" ? "its network's perception" : "ground truth");
+  if (g.disturbances) {
+    const auto& d = *g.disturbances;
+    text += "; current (north, east) " + fixed(d.current.mean_world_mps.x(), 2) + ", " +
+            fixed(d.current.mean_world_mps.y(), 2) + " m/s";
+    if (d.waves.significant_height_m > 0.0) {
+      text += ", waves Hs " + fixed(d.waves.significant_height_m, 2) + " m, Tp " + fixed(d.waves.peak_period_s, 1) +
+              " s";
+    }
+    if (d.wind.mean_speed_mps > 0.0) text += ", wind " + fixed(d.wind.mean_speed_mps, 1) + " m/s";
+  }
+  return text + ".";
+}
+
+void group_tables(std::ostringstream& o, const RunGroup& g, const std::vector<RunRow>& rows,
+                  const std::string& heading) {
+  o << group_setting(g) << " Cells: mean ± standard deviation over the seeds.\n\n";
+  if (g.scenarios.size() > 1) {
+    o << heading << " All scenarios\n\n";
+    table(o, g.methods, select(rows, g.name));
+  }
+  for (const auto& s : g.scenarios) {
+    o << "\n" << heading << " " << s << "\n\n";
+    table(o, g.methods, select(rows, g.name, s));
+  }
+}
+
+const char* kDefinitions =
+    "Definitions (the report's, tools/mission_report.hpp): length is the path sailed from the first plan to "
+    "arrival; tracking error is the distance to the tracked reference (the timed trajectory of the plan in "
+    "force) at the same time, its RMSE and maximum; mean speed is length / mission time; control time is the "
+    "tracker's wall time per 0.1 s call (the only figure that differs between two runs of the same batch); "
+    "energy is the propulsion's electrical energy; minimum clearance is from the hull's centre to the nearest "
+    "true obstacle; success is arrival within the goal's tolerance without a collision (the hull closer than its "
+    "half-beam to an obstacle).\n";
 
 }  // namespace
 
@@ -172,32 +354,120 @@ std::string summary_markdown(const ExperimentConfig& experiment, const std::vect
   std::ostringstream o;
   o << "# Experiment '" << experiment.name << "'\n\n";
   if (!experiment.description.empty()) o << experiment.description << "\n\n";
-  o << "Scenarios: ";
-  for (std::size_t i = 0; i < experiment.scenarios.size(); ++i) o << (i ? ", " : "") << experiment.scenarios[i];
-  o << "; seeds: ";
-  for (std::size_t i = 0; i < experiment.seeds.size(); ++i) o << (i ? ", " : "") << experiment.seeds[i];
-  o << "; the UAV's map: " << (experiment.uav_map == "camera" ? "its network's perception" : "ground truth")
-    << ". Cells: mean ± standard deviation over the seeds.\n\n";
-  std::vector<const RunRow*> all;
-  for (const RunRow& r : rows) all.push_back(&r);
-  o << "## All scenarios\n\n";
-  table(o, experiment.methods, all);
-  for (const auto& s : experiment.scenarios) {
-    std::vector<const RunRow*> these;
-    for (const RunRow& r : rows) {
-      if (r.scenario == s) these.push_back(&r);
-    }
-    o << "\n## " << s << "\n\n";
-    table(o, experiment.methods, these);
+  o << "## The seed's comparison\n\n";
+  group_tables(o, experiment.comparison, rows, "###");
+  o << "\n" << ordering_markdown(experiment, rows);
+  for (const auto& v : experiment.variants) {
+    o << "\n## Variant '" << v.name << "'" << (v.description.empty() ? "" : ": " + v.description) << "\n\n";
+    group_tables(o, v, rows, "###");
   }
-  o << "\nDefinitions (the report's, tools/mission_report.hpp): length is the path sailed from the first plan to "
-       "arrival; tracking error is the distance to the tracked reference (the timed trajectory of the plan in "
-       "force) at the same time, its RMSE and maximum; mean speed is length / mission time; control time is the "
-       "tracker's wall time per 0.1 s call (the only figure that differs between two runs of the same batch); "
-       "energy is the propulsion's electrical energy; minimum clearance is from the hull's centre to the "
-       "nearest true obstacle; success is arrival within the goal's tolerance without a collision (the hull "
-       "closer than its half-beam to an obstacle).\n";
+  o << "\n" << kDefinitions;
   return o.str();
+}
+
+const std::vector<SeedRow>& seed_rows() {
+  static const std::vector<SeedRow> rows = {
+      {"LOP", 56.34, 0.120, 0.3045, 1.513, 0.0667},
+      {"GP+LOP", 55.32, 0.118, 0.3047, 1.608, 0.0697},
+      {"GOP+LOP", 52.85, 0.113, 0.2312, 1.675, 0.0506},
+      {"GOP+LP", std::nan(""), 0.135, 0.3829, 1.327, std::nan("")},
+  };
+  return rows;
+}
+
+std::string readme_tables(const ExperimentConfig& experiment, const std::vector<RunRow>& rows,
+                          const std::string& scenario) {
+  std::ostringstream o;
+  const RunGroup& c = experiment.comparison;
+  const auto opt = [](double x, int digits) { return std::isnan(x) ? std::string() : fixed(x, digits); };
+  o << "| " << scenario
+    << " scenario | length (m) | tracking RMSE (m) | max error (m) | mean speed (m/s) | control time (ms) | "
+       "success |\n|---|---|---|---|---|---|---|\n";
+  const auto these = select(rows, c.name, scenario);
+  for (const auto& m : c.methods) {
+    const MethodStats st = stats_of(these, m);
+    if (st.runs == 0) continue;
+    o << "| " << m << " | " << cell(st.length, 2) << " | " << cell(st.rmse, 3) << " | " << cell(st.max, 3) << " | "
+      << cell(st.speed, 3) << " | " << cell(st.control_ms, 3) << " | " << st.arrived << "/" << st.runs << " |\n";
+  }
+  for (const SeedRow& s : seed_rows()) {
+    o << "| seed, " << s.method << " | " << opt(s.length_m, 2) << " | " << opt(s.tracking_rmse_m, 3) << " | "
+      << opt(s.tracking_max_m, 4) << " | " << opt(s.mean_speed_mps, 3) << " | "
+      << opt(1e3 * s.control_time_s, 1) << " | |\n";
+  }
+  o << "\nOver all " << select(rows, c.name).size() << " runs of the comparison (" << joined(c.scenarios)
+    << "):\n\n";
+  table(o, c.methods, select(rows, c.name));
+  if (!experiment.variants.empty()) {
+    o << "\nBeyond the seed (each variant over its scenarios and seeds):\n\n"
+         "| variant | method | runs | success | collisions | length (m) | tracking RMSE (m) | max error (m) | "
+         "mean speed (m/s) | energy (kJ) | min clearance (m) | mission time (s) |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& v : experiment.variants) {
+      for (const auto& m : v.methods) {
+        const MethodStats st = stats_of(select(rows, v.name), m);
+        if (st.runs == 0) continue;
+        o << "| " << v.name << " | " << m << " | " << st.runs << " | " << st.arrived << "/" << st.runs << " | "
+          << st.collided << " | " << cell(st.length, 2) << " | " << cell(st.rmse, 3) << " | " << cell(st.max, 3)
+          << " | " << cell(st.speed, 3) << " | " << cell(st.energy_kj, 1) << " | " << cell(st.clearance, 2)
+          << " | " << cell(st.time, 1) << " |\n";
+      }
+    }
+    o << "\n";
+    for (const auto& v : experiment.variants) o << "- `" << v.name << "`: " << group_setting(v) << "\n";
+  }
+  return o.str();
+}
+
+namespace {
+
+// The seed's ordering on one set of runs, as one line.
+std::string ordering_line(const std::string& label, const std::vector<std::string>& methods,
+                          const std::vector<const RunRow*>& rows) {
+  std::map<std::string, MethodStats> st;
+  for (const auto& m : methods) st[m] = stats_of(rows, m);
+  const auto has = [&](const std::string& m) { return st.count(m) && st[m].runs > 0; };
+  if (!has("GOP+LOP")) return "";
+  const auto best_by = [&](auto value) {
+    bool best = true;
+    for (const auto& m : methods) {
+      if (m != "GOP+LOP" && has(m) && value(st[m]) < value(st["GOP+LOP"])) best = false;
+    }
+    return best;
+  };
+  std::ostringstream o;
+  o << "- " << label << ": GOP+LOP ";
+  o << (best_by([](const MethodStats& m) { return m.length.mean(); }) ? "is" : "is **not**") << " the shortest ("
+    << fixed(st["GOP+LOP"].length.mean(), 2) << " m";
+  for (const auto& m : methods) {
+    if (m != "GOP+LOP" && has(m)) o << ", " << m << " " << fixed(st[m].length.mean(), 2);
+  }
+  o << "), ";
+  o << (best_by([](const MethodStats& m) { return m.rmse.mean(); }) ? "is" : "is **not**")
+    << " the most accurate (RMSE " << fixed(st["GOP+LOP"].rmse.mean(), 3) << " m";
+  for (const auto& m : methods) {
+    if (m != "GOP+LOP" && has(m)) o << ", " << m << " " << fixed(st[m].rmse.mean(), 3);
+  }
+  o << ")";
+  if (has("GOP+LP")) {
+    const bool rmse = st["GOP+LOP"].rmse.mean() <= st["GOP+LP"].rmse.mean();
+    const bool max = st["GOP+LOP"].max.mean() <= st["GOP+LP"].max.mean();
+    o << "; NMPC against PID: " << (rmse ? "better" : "**worse**") << " RMSE, " << (max ? "better" : "**worse**")
+      << " maximum (" << fixed(st["GOP+LOP"].max.mean(), 3) << " against " << fixed(st["GOP+LP"].max.mean(), 3)
+      << " m)";
+  }
+  o << ".\n";
+  return o.str();
+}
+
+}  // namespace
+
+std::string ordering_markdown(const ExperimentConfig& experiment, const std::vector<RunRow>& rows) {
+  const RunGroup& c = experiment.comparison;
+  std::string out = "The seed's ordering (means over the seeds):\n\n";
+  out += ordering_line("all scenarios", c.methods, select(rows, c.name));
+  for (const auto& s : c.scenarios) out += ordering_line(s, c.methods, select(rows, c.name, s));
+  return out;
 }
 
 }  // namespace tandem::experiments

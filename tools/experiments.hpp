@@ -8,18 +8,25 @@
 //   GOP+LOP  the UAV's map; the optimised trajectory, NMPC (the seed's method)
 //   GOP+LP   the UAV's map; the optimised trajectory, the PID + line-of-sight tracker
 //
+// and variants beyond the seed (the UAV's map from its trained network,
+// current and waves, moving vessels), each a block of runs of its own.
+//
 // Runs are deterministic: the wall-time budgets of the planner, the
 // optimiser and the NMPC are replaced by their expansion and evaluation
-// limits, the planning worker runs on the runner's thread, and the noise is
-// seeded; only the measured control time differs between two runs.
+// limits, the planning worker runs on the run's own thread, and the noise is
+// seeded; only the measured control time differs between two runs. Runs are
+// independent, so a batch runs them on several threads and still gives the
+// same numbers.
 #pragma once
 
+#include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "sim/disturbances.hpp"
 #include "tools/mission_report.hpp"
-#include "tools/mission_runner.hpp"
 
 namespace tandem::experiments {
 
@@ -32,19 +39,44 @@ struct Method {
 // Throws std::invalid_argument for an unknown name.
 Method method_from_name(const std::string& name);
 
-struct ExperimentConfig {
-  std::string name;
+// A block of runs: every scenario x method x seed.
+struct RunGroup {
+  std::string name;  // empty for the seed's comparison; a variant's name otherwise
   std::string description;
   std::vector<std::string> scenarios;  // names of config/scenarios/
   std::vector<std::string> methods;    // see Method
   std::vector<std::uint64_t> seeds;    // each replaces the scenario's seed (noise, disturbances)
   std::string uav_map = "truth";       // how the UAV maps: truth (ground-truth clouds) or camera (the network)
-  double timeout_s = 200.0;            // simulated, per run
+  std::optional<sim::DisturbanceConfig> disturbances;  // replaces the scenarios' own
+};
+
+struct ExperimentConfig {
+  std::string name;
+  std::string description;
+  RunGroup comparison;             // the seed's comparison (the file's top level)
+  std::vector<RunGroup> variants;  // beyond the seed
+  double timeout_s = 200.0;        // simulated, per run
+  // The figures: the comparison's runs of this scenario and seed (empty: none).
+  std::string figure_scenario;
+  std::uint64_t figure_seed = 1;
 };
 // config/experiments/*.yaml; throws core::ConfigError naming file and key.
 ExperimentConfig load_experiment_config(const std::string& path);
 
+// One run.
+struct RunSpec {
+  std::string group;  // RunGroup::name
+  std::string scenario;
+  Method method;
+  std::uint64_t seed = 0;
+  std::string uav_map = "truth";
+  std::optional<sim::DisturbanceConfig> disturbances;
+  double timeout_s = 200.0;
+  bool keep_log = false;  // keep the run's record in RunRow::log
+};
+
 struct RunRow {
+  std::string group;
   std::string scenario;
   std::string method;
   std::uint64_t seed = 0;
@@ -52,22 +84,57 @@ struct RunRow {
   bool collided = false;
   report::MissionFigures figures;
   double wall_time_s = 0.0;
+  std::optional<report::MissionLog> log;  // with RunSpec::keep_log
 };
 
-// Runs every scenario x method x seed with the nodes' configuration in
-// `config_dir`; `progress` (optional) is called after each run with its
-// index (from 1), the total and the row.
-std::vector<RunRow> run_experiment(const ExperimentConfig& experiment, const std::string& config_dir,
-                                   const std::function<void(std::size_t, std::size_t, const RunRow&)>& progress = {});
+// Every run of an experiment, in order: the comparison's, then each
+// variant's; the comparison's runs of the figure scenario and seed keep
+// their record.
+std::vector<RunSpec> plan_runs(const ExperimentConfig& experiment);
 
-// One run (the building block of run_experiment).
-RunRow run_one(const std::string& config_dir, const std::string& scenario, const Method& method,
-               std::uint64_t seed, const std::string& uav_map, double timeout_s);
+// One run with the nodes' configuration in `config_dir`.
+RunRow run_one(const std::string& config_dir, const RunSpec& spec);
+
+struct BatchOptions {
+  unsigned jobs = 1;        // runs at the same time, each on a thread of its own
+  std::string records_dir;  // non-empty: every run's record goes to <dir>/<group>/<scenario>_<method>_seed<k>/
+};
+
+// Runs every run of plan_runs; the rows come back in plan order whatever
+// the number of jobs. `progress` (optional) is called after each run (from
+// one thread at a time) with the number done, the total and the row.
+std::vector<RunRow> run_experiment(const ExperimentConfig& experiment, const std::string& config_dir,
+                                   const std::function<void(std::size_t, std::size_t, const RunRow&)>& progress = {},
+                                   const BatchOptions& options = {});
 
 // runs.csv: one row per run, every figure.
 std::string runs_csv(const std::vector<RunRow>& rows);
-// The tables: per scenario and over all scenarios, per method, mean and
-// standard deviation over the seeds, with units and definitions.
+// The tables: for the comparison and each variant, over all its scenarios
+// and per scenario, one line per method, mean and standard deviation over
+// the seeds, with units and definitions.
 std::string summary_markdown(const ExperimentConfig& experiment, const std::vector<RunRow>& rows);
+
+// The seed's published figures (its tables 1 and 2, the paper-like scenario).
+struct SeedRow {
+  const char* method;
+  double length_m;  // NaN: not given
+  double tracking_rmse_m;
+  double tracking_max_m;
+  double mean_speed_mps;
+  double control_time_s;  // the seed's "time" column
+};
+const std::vector<SeedRow>& seed_rows();
+
+// The tables the README shows: the comparison on `scenario` next to the
+// seed's rows, the comparison over all its scenarios, and one line per
+// variant and method.
+std::string readme_tables(const ExperimentConfig& experiment, const std::vector<RunRow>& rows,
+                          const std::string& scenario);
+
+// The seed's ordering on the comparison's rows, as sentences that say
+// whether it holds over all scenarios and per scenario: GOP+LOP the
+// shortest and the most accurate; NMPC (GOP+LOP) more accurate than PID
+// (GOP+LP).
+std::string ordering_markdown(const ExperimentConfig& experiment, const std::vector<RunRow>& rows);
 
 }  // namespace tandem::experiments

@@ -1,7 +1,10 @@
 // run_experiments: the seed's comparisons as a batch of in-process missions
 // (tools/experiments.hpp), deterministic, with a progress line per run.
-//   run_experiments [--experiment FILE] [--config DIR] [--out DIR]
-// Writes DIR/runs.csv (every run, every figure) and DIR/summary.md (the tables).
+//   run_experiments [--experiment FILE] [--config DIR] [--out DIR] [--jobs N] [--records]
+// Writes to DIR: runs.csv (every run, every figure), summary.md (every
+// table), readme.md (the README's tables and the seed's ordering) and, when
+// the experiment names a figure scenario, trajectories.png (the methods'
+// tracks on its map) and trackers.png (NMPC against PID: states and controls).
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -9,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "tools/experiments.hpp"
 
@@ -18,30 +22,47 @@ int main(int argc, char** argv) {
   std::string experiment_file = "config/experiments/paper_table.yaml";
   std::string config_dir = "config";
   std::string out_dir;
+  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+  bool records = false;
   CLI::App app{"run_experiments: the seed's method comparison over scenarios and seeds, in one process"};
   app.add_option("--experiment", experiment_file, "the experiment file")->check(CLI::ExistingFile);
   app.add_option("--config", config_dir, "the nodes' configuration folder")->check(CLI::ExistingDirectory);
-  app.add_option("--out", out_dir, "where runs.csv and summary.md go (default: report/experiments/<name>)");
+  app.add_option("--out", out_dir, "where the results go (default: report/experiments/<name>)");
+  app.add_option("--jobs", jobs, "runs at the same time (default: the number of cores)")
+      ->check(CLI::Range(1u, 64u));
+  app.add_flag("--records", records, "also write every run's record to <out>/records/");
   CLI11_PARSE(app, argc, argv);
   try {
     const experiments::ExperimentConfig experiment = experiments::load_experiment_config(experiment_file);
     if (out_dir.empty()) out_dir = "report/experiments/" + experiment.name;
+    const std::filesystem::path out(out_dir);
+    std::filesystem::create_directories(out);
     spdlog::set_level(spdlog::level::err);  // the runs' own warnings would drown the progress
+    experiments::BatchOptions options;
+    options.jobs = jobs;
+    if (records) options.records_dir = (out / "records").string();
     const auto start = std::chrono::steady_clock::now();
     const auto rows = experiments::run_experiment(
-        experiment, config_dir, [&](std::size_t i, std::size_t n, const experiments::RunRow& r) {
-          std::printf("[%3zu/%zu] %-16s %-8s seed %-3llu %s  %6.2f m  RMSE %.3f m  %.1f s in %.1f s\n", i, n,
-                      r.scenario.c_str(), r.method.c_str(), static_cast<unsigned long long>(r.seed),
+        experiment, config_dir,
+        [&](std::size_t i, std::size_t n, const experiments::RunRow& r) {
+          std::printf("[%3zu/%zu] %-18s %-16s %-8s seed %-3llu %s  %6.2f m  RMSE %.3f m  %.1f s in %.1f s\n", i, n,
+                      r.group.empty() ? "comparison" : r.group.c_str(), r.scenario.c_str(), r.method.c_str(),
+                      static_cast<unsigned long long>(r.seed),
                       r.collided ? "COLLIDED" : r.arrived ? "arrived " : "stopped ", r.figures.metrics.length_m,
                       r.figures.metrics.tracking_rmse_m, r.figures.mission_time_s, r.wall_time_s);
           std::fflush(stdout);
-        });
+        },
+        options);
     const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::filesystem::create_directories(out_dir);
-    std::ofstream(std::filesystem::path(out_dir) / "runs.csv") << experiments::runs_csv(rows);
+    std::ofstream(out / "runs.csv") << experiments::runs_csv(rows);
     const std::string summary = experiments::summary_markdown(experiment, rows);
-    std::ofstream(std::filesystem::path(out_dir) / "summary.md") << summary;
-    std::printf("\n%s\n%zu runs in %.1f s; written to %s/\n", summary.c_str(), rows.size(), total_s, out_dir.c_str());
+    std::ofstream(out / "summary.md") << summary;
+    const std::string figure_scenario =
+        experiment.figure_scenario.empty() ? experiment.comparison.scenarios.front() : experiment.figure_scenario;
+    std::ofstream(out / "readme.md") << experiments::readme_tables(experiment, rows, figure_scenario) << "\n"
+                                     << experiments::ordering_markdown(experiment, rows);
+    std::printf("\n%s\n%zu runs in %.1f s with %u jobs; written to %s/\n", summary.c_str(), rows.size(), total_s,
+                jobs, out_dir.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "run_experiments: %s\n", e.what());
     return 1;

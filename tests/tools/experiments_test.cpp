@@ -8,17 +8,30 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
+
+#include "shared/core/config_reader.hpp"
 
 namespace tandem::experiments {
 namespace {
 
 const std::string kConfig = std::string(TANDEM_SOURCE_DIR) + "/config";
 
+RunSpec paper_run(std::uint64_t seed) {
+  RunSpec r;
+  r.scenario = "paper";
+  r.method = method_from_name("GOP+LOP");
+  r.seed = seed;
+  r.timeout_s = 60.0;
+  return r;
+}
+
 TEST(Experiments, TheSameRunTwiceGivesTheSameNumbers) {
-  const Method method = method_from_name("GOP+LOP");
-  const RunRow a = run_one(kConfig, "paper", method, 7, "truth", 60.0);
-  const RunRow b = run_one(kConfig, "paper", method, 7, "truth", 60.0);
+  const RunRow a = run_one(kConfig, paper_run(7));
+  const RunRow b = run_one(kConfig, paper_run(7));
   ASSERT_TRUE(a.arrived);
   EXPECT_EQ(a.arrived, b.arrived);
   const auto& fa = a.figures;
@@ -33,18 +46,21 @@ TEST(Experiments, TheSameRunTwiceGivesTheSameNumbers) {
   EXPECT_EQ(fa.mission_time_s, fb.mission_time_s);
   EXPECT_EQ(fa.plans, fb.plans);
   // Another seed is another run (the sensors' noise).
-  const RunRow c = run_one(kConfig, "paper", method, 8, "truth", 60.0);
+  const RunRow c = run_one(kConfig, paper_run(8));
   EXPECT_NE(fa.metrics.tracking_rmse_m, c.figures.metrics.tracking_rmse_m);
 }
 
 TEST(Experiments, TheSeedsOrderingHoldsOnASmallBatch) {
   ExperimentConfig e;
   e.name = "ordering";
-  e.scenarios = {"paper"};
-  e.methods = {"LOP", "GP+LOP", "GOP+LOP"};
-  e.seeds = {1};
+  e.comparison.scenarios = {"paper"};
+  e.comparison.methods = {"LOP", "GP+LOP", "GOP+LOP"};
+  e.comparison.seeds = {1};
   e.timeout_s = 120.0;
-  const auto rows = run_experiment(e, kConfig);
+  // Two jobs: the rows come back in order, with the numbers of one job.
+  BatchOptions two;
+  two.jobs = 2;
+  const auto rows = run_experiment(e, kConfig, {}, two);
   ASSERT_EQ(rows.size(), 3u);
   for (const auto& r : rows) {
     EXPECT_TRUE(r.arrived) << r.method;
@@ -60,13 +76,66 @@ TEST(Experiments, TheSeedsOrderingHoldsOnASmallBatch) {
   // The tables name every method.
   const std::string md = summary_markdown(e, rows);
   for (const char* m : {"| LOP |", "| GP+LOP |", "| GOP+LOP |"}) EXPECT_NE(md.find(m), std::string::npos) << m;
-  EXPECT_NE(runs_csv(rows).find("paper,GOP+LOP,1,1,0,"), std::string::npos) << runs_csv(rows);
+  EXPECT_NE(runs_csv(rows).find("comparison,paper,GOP+LOP,1,1,0,"), std::string::npos) << runs_csv(rows);
+  EXPECT_NE(ordering_markdown(e, rows).find("- paper: GOP+LOP is the shortest"), std::string::npos)
+      << ordering_markdown(e, rows);
+  // A run on its own gives the numbers it gave in the batch of two jobs.
+  RunSpec alone;
+  alone.scenario = "paper";
+  alone.method = method_from_name("GP+LOP");
+  alone.seed = 1;
+  alone.timeout_s = 120.0;
+  const RunRow single = run_one(kConfig, alone);
+  EXPECT_EQ(single.figures.metrics.tracking_rmse_m, rows[1].figures.metrics.tracking_rmse_m);
+  EXPECT_EQ(single.figures.metrics.length_m, rows[1].figures.metrics.length_m);
 }
 
 TEST(Experiments, TheExperimentFileIsValidated) {
   const auto c = load_experiment_config(kConfig + "/experiments/paper_table.yaml");
-  EXPECT_EQ(c.methods.size(), 4u);
+  EXPECT_EQ(c.comparison.methods.size(), 4u);
+  EXPECT_FALSE(c.variants.empty());
+  EXPECT_EQ(c.figure_scenario, "paper");
   EXPECT_THROW(method_from_name("RRT"), std::invalid_argument);
+  // The runs: the comparison's first, the figure runs keep their record.
+  const auto runs = plan_runs(c);
+  std::size_t comparison = 0, kept = 0;
+  for (const auto& r : runs) {
+    comparison += r.group.empty() ? 1 : 0;
+    kept += r.keep_log ? 1 : 0;
+    if (r.keep_log) {
+      EXPECT_EQ(r.scenario, "paper");
+    }
+  }
+  EXPECT_EQ(comparison, c.comparison.scenarios.size() * c.comparison.methods.size() * c.comparison.seeds.size());
+  EXPECT_EQ(kept, c.comparison.methods.size());
+  EXPECT_TRUE(runs.front().group.empty());
+  EXPECT_FALSE(runs.back().group.empty());
+}
+
+TEST(Experiments, ABadExperimentFileIsRefusedNamingTheKey) {
+  const auto dir = std::filesystem::temp_directory_path() / ("tandem_experiments_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto refused = [&](const std::string& text, const std::string& key) {
+    const std::string file = (dir / "bad.yaml").string();
+    std::ofstream(file) << text;
+    try {
+      load_experiment_config(file);
+    } catch (const core::ConfigError& e) {
+      return std::string(e.what()).find(key) != std::string::npos;
+    }
+    return false;
+  };
+  const std::string head = "name: bad\nscenarios: [paper]\nmethods: [GOP+LOP]\nseeds: [1]\n";
+  EXPECT_TRUE(refused(head + "variants:\n  - {name: Has Space, scenarios: [paper], methods: [LOP], seeds: [1]}\n",
+                      "variants[0].name"));
+  EXPECT_TRUE(refused(head + "variants:\n  - {name: a, scenarios: [paper], methods: [PID], seeds: [1]}\n",
+                      "variants[0].methods"));
+  EXPECT_TRUE(refused(head + "variants:\n  - {name: a, scenarios: [paper], methods: [LOP], seeds: [1], "
+                             "disturbances: {current: {speed: 1}}}\n",
+                      "speed"));
+  EXPECT_TRUE(refused(head + "figures: {scenario: narrow_channel}\n", "figures.scenario"));
+  EXPECT_TRUE(refused(head + "seeds_typo: [1]\n", "seeds_typo"));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
