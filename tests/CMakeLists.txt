@@ -75,6 +75,8 @@ tandem_add_test(perception_test SOURCES uav_node/perception/perception_test.cpp
 
 # A mission's record and report (tools/mission_log, tools/mission_report).
 tandem_add_test(mission_report_test SOURCES tools/mission_report_test.cpp LIBS tandem_report)
+# The experiments' comparison figures (tools/experiment_figures).
+tandem_add_test(experiment_figures_test SOURCES tools/experiment_figures_test.cpp LIBS tandem_report)
 
 # usv_node's mission state machine (usv_node/mission_controller).
 tandem_add_test(mission_controller_test SOURCES usv_node/mission_controller_test.cpp LIBS tandem_usv)

@@ -12,8 +12,8 @@ add_executable(fit_classical_segmenter fit_classical_segmenter.cpp)
 target_link_libraries(fit_classical_segmenter PRIVATE tandem_perception CLI11::CLI11 tandem_warnings)
 
 # A mission's record and its report (plots, figures), the same for a run over
-# DDS (recorder) and an in-process one.
-add_library(tandem_report STATIC mission_log.cpp mission_report.cpp)
+# DDS (recorder) and an in-process one; the experiments' comparison figures.
+add_library(tandem_report STATIC mission_log.cpp mission_report.cpp plot.cpp experiment_figures.cpp)
 target_link_libraries(tandem_report PUBLIC tandem_sim ${OpenCV_LIBS} PRIVATE tandem_warnings)
 add_executable(recorder recorder.cpp)
 target_link_libraries(recorder PRIVATE tandem_report tandem_dds tandem_warnings)

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -10,6 +9,8 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <stdexcept>
+
+#include "tools/plot.hpp"
 
 namespace tandem::report {
 
@@ -76,70 +77,18 @@ Window mission_window(const ReportInputs& in) {
   return w;
 }
 
-// --- drawing ----------------------------------------------------------------------
+// --- drawing (tools/plot.hpp) --------------------------------------------------------
 
-const cv::Scalar kBlack(20, 20, 20), kGrey(150, 150, 150), kLight(225, 225, 225);
-const cv::Scalar kBlue(200, 90, 30), kGreen(60, 160, 40), kRed(40, 40, 220), kOrange(0, 140, 255);
-const cv::Scalar kLaterFill(150, 200, 230), kLaterEdge(60, 110, 160);  // obstacles that appeared later (BGR)
-
-// A rectangle of the canvas with data limits and nice ticks.
-struct Axes {
-  cv::Rect box;
-  double x0, x1, y0, y1;
-  cv::Point px(double x, double y) const {
-    return cv::Point(box.x + static_cast<int>(std::lround((x - x0) / (x1 - x0) * box.width)),
-                     box.y + box.height - static_cast<int>(std::lround((y - y0) / (y1 - y0) * box.height)));
-  }
-};
-
-double nice_step(double span, int target) {
-  const double raw = span / std::max(1, target);
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    if (m * mag >= raw) return m * mag;
-  }
-  return 10.0 * mag;
-}
-
-std::string label(double v) {
-  char b[32];
-  std::snprintf(b, sizeof(b), std::abs(v) >= 100 || v == std::round(v) ? "%.0f" : "%.1f", v);
-  return b;
-}
-
-// Grid lines inside the box (grid), or the box, tick labels and axis labels outside it.
-void draw_axes(cv::Mat& img, const Axes& a, const std::string& xlabel, const std::string& ylabel, bool grid = true,
-               bool labels = true) {
-  const double sx = nice_step(a.x1 - a.x0, 8), sy = nice_step(a.y1 - a.y0, 5);
-  for (double x = std::ceil(a.x0 / sx) * sx; x <= a.x1 + 1e-9; x += sx) {
-    const cv::Point p = a.px(x, a.y0);
-    if (grid) cv::line(img, cv::Point(p.x, a.box.y), cv::Point(p.x, a.box.y + a.box.height), kLight, 1);
-    if (labels) {
-      cv::putText(img, label(x), cv::Point(p.x - 12, p.y + 18), cv::FONT_HERSHEY_SIMPLEX, 0.45, kBlack, 1,
-                  cv::LINE_AA);
-    }
-  }
-  for (double y = std::ceil(a.y0 / sy) * sy; y <= a.y1 + 1e-9; y += sy) {
-    const cv::Point p = a.px(a.x0, y);
-    if (grid) cv::line(img, cv::Point(a.box.x, p.y), cv::Point(a.box.x + a.box.width, p.y), kLight, 1);
-    if (labels) {
-      cv::putText(img, label(y), cv::Point(a.box.x - 48, p.y + 5), cv::FONT_HERSHEY_SIMPLEX, 0.45, kBlack, 1,
-                  cv::LINE_AA);
-    }
-  }
-  if (!labels) return;
-  cv::rectangle(img, a.box, kGrey, 1);
-  cv::putText(img, xlabel, cv::Point(a.box.x + a.box.width / 2 - 40, a.box.y + a.box.height + 38),
-              cv::FONT_HERSHEY_SIMPLEX, 0.5, kBlack, 1, cv::LINE_AA);
-  cv::putText(img, ylabel, cv::Point(a.box.x, a.box.y - 8), cv::FONT_HERSHEY_SIMPLEX, 0.5, kBlack, 1, cv::LINE_AA);
-}
-
-void polyline(cv::Mat& img, const Axes& a, const std::vector<cv::Point2d>& pts, const cv::Scalar& c, int w) {
-  std::vector<cv::Point> p;
-  p.reserve(pts.size());
-  for (const auto& q : pts) p.push_back(a.px(q.x, q.y));
-  if (p.size() >= 2) cv::polylines(img, p, false, c, w, cv::LINE_AA);
-}
+using plot::Axes;
+using plot::draw_axes;
+using plot::kBlack;
+using plot::kBlue;
+using plot::kGreen;
+using plot::kLaterEdge;
+using plot::kLaterFill;
+using plot::kOrange;
+using plot::kRed;
+using plot::polyline;
 
 }  // namespace
 
@@ -317,17 +266,11 @@ void draw_map(const ReportInputs& in, const std::string& png_path) {
   const Window win = mission_window(in);
   bool appeared_later = false;
   if (in.world != nullptr) {
-    const auto draw_prism = [&](const sim::Prism& p, const cv::Scalar& fill, const cv::Scalar& edge) {
-      std::vector<cv::Point> poly;
-      for (const auto& v : p.vertices_m) poly.push_back(a.px(v.y(), v.x()));
-      cv::fillPoly(img, std::vector<std::vector<cv::Point>>{poly}, fill, cv::LINE_AA);
-      cv::polylines(img, poly, true, edge, 1, cv::LINE_AA);
-    };
     // Where they were when the mission began (moving vessels: their start).
     const double begin_s = std::max(0.0, win.begin - in.log.world_time_offset_s);
     const double end_s = win.end - in.log.world_time_offset_s;
     const sim::WorldSnapshot snap = in.world->at(begin_s);
-    for (const sim::Prism& p : snap.prisms()) draw_prism(p, cv::Scalar(190, 190, 190), cv::Scalar(110, 110, 110));
+    for (const sim::Prism& p : snap.prisms()) plot::draw_prism(img, a, p, plot::kObstacleFill, plot::kObstacleEdge);
     // And those that appeared during the mission, where they appeared.
     for (std::size_t i = 0; i < in.world->obstacles.size(); ++i) {
       const sim::Obstacle& o = in.world->obstacles[i];
@@ -335,7 +278,7 @@ void draw_map(const ReportInputs& in, const std::string& png_path) {
       const sim::WorldSnapshot then = in.world->at(o.appears_at_s);
       for (const sim::Prism& p : then.prisms()) {
         if (p.obstacle != static_cast<int>(i)) continue;
-        draw_prism(p, kLaterFill, kLaterEdge);
+        plot::draw_prism(img, a, p, kLaterFill, kLaterEdge);
         appeared_later = true;
       }
     }
@@ -376,12 +319,7 @@ void draw_map(const ReportInputs& in, const std::string& png_path) {
   polyline(img, a, uav, kOrange, 1);
   polyline(img, a, sailed, kBlack, 2);
   // Nothing outside the axes (obstacles and points beyond the shown part).
-  cv::Mat keep = img(a.box).clone();
-  img(cv::Rect(0, 0, img.cols, a.box.y)).setTo(cv::Scalar(255, 255, 255));
-  img(cv::Rect(0, 0, a.box.x, img.rows)).setTo(cv::Scalar(255, 255, 255));
-  img(cv::Rect(a.box.x + a.box.width, 0, img.cols - a.box.x - a.box.width, img.rows)).setTo(cv::Scalar(255, 255, 255));
-  img(cv::Rect(0, a.box.y + a.box.height, img.cols, img.rows - a.box.y - a.box.height)).setTo(cv::Scalar(255, 255, 255));
-  keep.copyTo(img(a.box));
+  plot::clear_outside(img, a);
   draw_axes(img, a, "east y (m)", "north x (m)", false, true);
   cv::circle(img, a.px(in.start_m.y(), in.start_m.x()), 7, kBlack, 2, cv::LINE_AA);
   cv::circle(img, a.px(in.goal_m.y(), in.goal_m.x()), static_cast<int>(in.goal_tolerance_m * scale), kGreen, 2,
@@ -391,8 +329,8 @@ void draw_map(const ReportInputs& in, const std::string& png_path) {
     const char* text;
     cv::Scalar colour;
   };
-  std::vector<LegendEntry> legend = {{"true obstacles", cv::Scalar(190, 190, 190)}, {"mapped by the UAV", kRed},
-                                     {"initial path", kBlue},                       {"optimised trajectory", kGreen},
+  std::vector<LegendEntry> legend = {{"true obstacles", plot::kObstacleFill}, {"mapped by the UAV", kRed},
+                                     {"initial path", kBlue},                   {"optimised trajectory", kGreen},
                                      {"sailed", kBlack},
                                      {"UAV", kOrange}};
   if (appeared_later) legend.insert(legend.begin() + 1, {"appeared later", kLaterFill});
