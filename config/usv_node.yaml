@@ -23,6 +23,9 @@ control:
     speed_gain_ns_per_m: 80.0
     slowdown_distance_m: 10.0
     max_heading_error_for_speed_rad: 1.2
+  current_estimator:          # the current the NMPC predicts with and adapts its reference to (usv_node/control/current_estimator.hpp)
+    window_s: 2.0             # the model's prediction over this window against the measured track
+    gain: 0.05                # share of the window's correction per 0.1 s (more reacts faster, and to noise)
   tracker: nmpc               # nmpc (the seed's tracker), pid (its PID + LOS baseline), path_follower
   path_following:             # look-ahead on the path (tracker: path_follower)
     lookahead_m: 6.0

@@ -29,6 +29,7 @@ MissionController::MissionController(const MissionConfig& config, const core::Ot
       goal_seeking_(model, config.goal_seeking),
       follower_(goal_seeking_, config.path_following),
       nmpc_(model, config.nmpc),
+      current_(model, config.current_estimator),
       pid_(model, config.pid) {}
 
 void MissionController::set_goal(const GoalRequest& goal) {
@@ -194,7 +195,11 @@ core::HullControl MissionController::track(const core::HullState& x_now, double 
   core::HullControl tau = core::HullControl::Zero();
   const auto start = Steady::now();
   if (config_.tracker == "nmpc") {
+    // The current on the mission clock: it outlives plans (the NMPC is reset on each).
+    current_.observe(x_now, t_now);
+    nmpc_.set_current_estimate(current_.estimate());
     const NmpcOutput o = nmpc_.step(x_now, t_ref, ref);
+    current_.apply(o.tau);
     tau = o.tau;
     ++tracker_calls_;
     tracker_time_s_ += o.solve_time_s;

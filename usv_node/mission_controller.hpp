@@ -39,6 +39,7 @@
 #include <string>
 
 #include "shared/core/otter_model.hpp"
+#include "usv_node/control/current_estimator.hpp"
 #include "usv_node/control/nmpc_tracker.hpp"
 #include "usv_node/control/pid_los_tracker.hpp"
 #include "usv_node/goal_seeking_controller.hpp"
@@ -65,6 +66,7 @@ struct MissionConfig {
   // line-of-sight baseline) or "path_follower" (look-ahead on the path only).
   std::string tracker = "nmpc";
   NmpcConfig nmpc;
+  CurrentEstimatorConfig current_estimator;  // the current the NMPC predicts with
   PidConfig pid;
   GoalSeekingConfig goal_seeking;
   PathFollowerConfig path_following;
@@ -125,6 +127,7 @@ class MissionController {
   GoalSeekingController goal_seeking_;
   PathFollower follower_;
   NmpcTracker nmpc_;
+  CurrentEstimator current_;
   PidLosTracker pid_;
   std::function<void(const PlanUpdate&)> on_new_plan_;
   std::optional<std::chrono::milliseconds> first_plan_wait_;

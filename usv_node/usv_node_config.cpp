@@ -42,6 +42,8 @@ UsvNodeConfig load_usv_node_config(const std::string& path) {
   control.read("tracker", mission.tracker, core::one_of({"nmpc", "pid", "path_follower"}));
   auto nmpc = control.section("nmpc");
   read_nmpc_config(nmpc, mission.nmpc);
+  auto current = control.section("current_estimator");
+  read_current_estimator_config(current, mission.current_estimator);
   auto pid = control.section("pid");
   read_pid_config(pid, mission.pid);
   auto follow = control.section("path_following");

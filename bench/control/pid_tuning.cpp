@@ -21,6 +21,7 @@
 
 #include "tests/usv_node/control/closed_loop.hpp"
 #include "tests/usv_node/planning/planning_test_support.hpp"
+#include "usv_node/control/current_estimator.hpp"
 #include "usv_node/control/nmpc_tracker.hpp"
 #include "usv_node/control/pid_los_tracker.hpp"
 #include "usv_node/control/reference_generators.hpp"
@@ -61,13 +62,22 @@ Scored score(const core::OtterModel& model, const std::vector<Trajectory>& refs,
   return s;
 }
 
-Scored score_nmpc(const core::OtterModel& model, const std::vector<Trajectory>& refs, const NmpcConfig& config = {}) {
+Scored score_nmpc(const core::OtterModel& model, const std::vector<Trajectory>& refs,
+                  const CurrentEstimatorConfig& estimator = {}, const sim::DisturbanceConfig& disturbances = {}) {
   Scored s;
   for (const Trajectory& ref : refs) {
-    NmpcTracker nmpc(model, config);
+    NmpcTracker nmpc(model, NmpcConfig{});
+    CurrentEstimator current(model, estimator);
     add(s, test::run_closed_loop(
-               model, ref, [&](const core::HullState& x, double t) { return nmpc.step(x, t, ref).tau; }, {}, 0.1,
-               3.0, noise),
+               model, ref,
+               [&](const core::HullState& x, double t) {
+                 current.observe(x, t);
+                 nmpc.set_current_estimate(current.estimate());
+                 const core::HullControl tau = nmpc.step(x, t, ref).tau;
+                 current.apply(tau);
+                 return tau;
+               },
+               disturbances, 0.1, 3.0, noise),
         refs.size());
   }
   return s;
@@ -138,11 +148,15 @@ int main(int argc, char** argv) {
   std::printf("feed-forward thrust rate^2 of the paper crossing: planner's %.3g, optimised %.3g N^2/s\n",
               feed_forward_rate(paper_plan), feed_forward_rate(refs.back()));
   const Scored nmpc = score_nmpc(model, refs);
-  for (double g : {0.3, 0.1, 0.05, 0.02, 0.0}) {
-    NmpcConfig nc;
-    nc.current_estimator_gain = g;
-    const Scored x = score_nmpc(model, refs, nc);
-    std::printf("NMPC gain %.2f: mean RMSE %.4f m, worst max %.4f m, thrust rate^2 %.3g\n", g, x.mean_rmse_m, x.worst_max_m, x.thrust_rate_sq_n2ps);
+  sim::DisturbanceConfig current;
+  current.current.mean_world_mps = Eigen::Vector2d(0.3 * std::cos(0.7), 0.3 * std::sin(0.7));
+  for (double g : {0.3, 0.1, 0.05, 0.0}) {
+    CurrentEstimatorConfig ec;
+    ec.gain = g;
+    const Scored calm = score_nmpc(model, refs, ec);
+    const Scored drift = score_nmpc(model, refs, ec, current);
+    std::printf("NMPC, current estimator gain %.2f: calm mean RMSE %.4f m (worst max %.4f m); 0.3 m/s current %.4f m (%.4f m)\n",
+                g, calm.mean_rmse_m, calm.worst_max_m, drift.mean_rmse_m, drift.worst_max_m);
   }
   const double budget = nmpc.thrust_rate_sq_n2ps;
   std::sort(results.begin(), results.end(), [budget](const Scored& a, const Scored& b) {

@@ -4,6 +4,7 @@
 add_library(tandem_control STATIC
   reference_sampler.cpp
   reference_generators.cpp
+  current_estimator.cpp
   nmpc_tracker.cpp
   pid_los_tracker.cpp
 )

@@ -51,9 +51,7 @@ void NmpcConfig::validate() const {
     fail("control_rate_weights", "2 numbers >= 0");
   algorithm_of(algorithm);
   if (max_evaluations < 1) fail("max_evaluations", "an integer >= 1");
-  if (!(current_estimator_gain >= 0.0 && current_estimator_gain <= 1.0))
-    fail("current_estimator_gain", "a number in [0, 1]");
-  if (!(max_current_estimate_mps >= 0.0)) fail("max_current_estimate_mps", "a number >= 0");
+  if (!(current_adaptation_min_speed_mps >= 0.0)) fail("current_adaptation_min_speed_mps", "a number >= 0");
   if (!(max_solve_time_s > 0.0)) fail("max_solve_time_s", "a positive number");
   if (!(relative_tolerance >= 0.0)) fail("relative_tolerance", "a number >= 0");
   if (max_consecutive_failures < 1) fail("max_consecutive_failures", "an integer >= 1");
@@ -81,8 +79,8 @@ void read_nmpc_config(core::ConfigReader& r, NmpcConfig& c) {
   r.read("max_evaluations", c.max_evaluations, core::in_range(1, 100000));
   r.read("max_solve_time_s", c.max_solve_time_s, core::positive<double>());
   r.read("relative_tolerance", c.relative_tolerance, core::non_negative<double>());
-  r.read("current_estimator_gain", c.current_estimator_gain, core::in_range(0.0, 1.0));
-  r.read("max_current_estimate_mps", c.max_current_estimate_mps, core::non_negative<double>());
+  r.read("adapt_reference_to_current", c.adapt_reference_to_current);
+  r.read("current_adaptation_min_speed_mps", c.current_adaptation_min_speed_mps, core::non_negative<double>());
   r.read("max_consecutive_failures", c.max_consecutive_failures, core::in_range(1, 1000));
   r.read("fallback_heading_kp_nm_per_rad", c.fallback_heading_kp_nm_per_rad, core::non_negative<double>());
   r.read("fallback_heading_kd_nms_per_rad", c.fallback_heading_kd_nms_per_rad, core::non_negative<double>());
@@ -164,22 +162,21 @@ void NmpcTracker::reset() {
   in_fallback_ = false;
   prev_tau_.setZero();
   ref_hint_ = 0;
-  est_valid_ = false;
 }
 
-void NmpcTracker::update_current_estimate(const core::HullState& x, double t_s) {
-  const double elapsed = t_s - est_t_s_;
-  if (est_valid_ && config_.current_estimator_gain > 0.0 && elapsed > 0.0 &&
-      elapsed < 2.0 * config_.control_period_s) {
-    const int steps = std::max(1, static_cast<int>(std::lround(elapsed / config_.step_s)));
-    const double h = elapsed / steps;
-    core::HullState p = est_x_;
-    for (int i = 0; i < steps; ++i) p = model_.step(p, est_tau_, h, current_);
-    const Eigen::Vector2d innovation(x(0) - p(0), x(1) - p(1));
-    current_ += config_.current_estimator_gain * innovation / elapsed;
-    const double norm = current_.norm();
-    if (norm > config_.max_current_estimate_mps) current_ *= config_.max_current_estimate_mps / norm;
-  }
+void NmpcTracker::adapt_to_current(core::HullState& xref) const {
+  const double psi = xref(2), u = xref(3), v = xref(4);
+  const double c = std::cos(psi), s = std::sin(psi);
+  const Eigen::Vector2d ground(u * c - v * s, u * s + v * c);
+  const Eigen::Vector2d water = ground - current_;
+  const double water_speed = water.norm();
+  if (water_speed < config_.current_adaptation_min_speed_mps || std::hypot(u, v) < 1e-6) return;
+  const double sideslip = std::atan2(v, u);
+  const double heading = psi + wrap_angle(std::atan2(water.y(), water.x()) - sideslip - psi);
+  const double ch = std::cos(heading), sh = std::sin(heading);
+  xref(2) = heading;
+  xref(3) = water_speed * std::cos(sideslip) + current_.x() * ch + current_.y() * sh;
+  xref(4) = water_speed * std::sin(sideslip) - current_.x() * sh + current_.y() * ch;
 }
 
 int NmpcTracker::block_of_step(int i) const { return std::max(0, i - hold_ + 1); }
@@ -197,6 +194,7 @@ void NmpcTracker::prepare(const core::HullState& x, double t_s, const Trajectory
     if (i == 0) ref_hint_ = hint;
     const auto k = static_cast<std::size_t>(i);
     xref_[k] << p.x_m, p.y_m, p.psi_rad, p.u_mps, p.v_mps, p.r_radps;
+    if (config_.adapt_reference_to_current && current_.squaredNorm() > 0.0) adapt_to_current(xref_[k]);
     if (i < n_) tauref_[k] = core::HullControl(p.tau_u_n, p.tau_r_nm);
   }
 }
@@ -308,7 +306,6 @@ NmpcOutput NmpcTracker::step(const core::HullState& x, double t_s, const Traject
     bool failed = !x.allFinite() || !std::isfinite(t_s);
     nlopt_result res = NLOPT_SUCCESS;
     if (!failed) {
-      update_current_estimate(x, t_s);
       prepare(x, t_s, ref, prev_tau_);
       // No command yet: the reference's feed-forward is the previous one.
       if (!have_prev_) prev_tau_ = tauref_[0];
@@ -337,15 +334,10 @@ NmpcOutput NmpcTracker::step(const core::HullState& x, double t_s, const Traject
       out.predicted_cost = best_cost_;
       out.tau = model_.tau_from_thrusts({best_vars_[0], best_vars_[1]});
       prev_tau_ = out.tau;
-      est_x_ = x;
-      est_tau_ = out.tau;
-      est_t_s_ = t_s;
-      est_valid_ = true;
       out.solve_time_s = now_s() - start;
       return out;
     }
-    est_valid_ = false;
-    if (++failures_ < config_.max_consecutive_failures) {
+      if (++failures_ < config_.max_consecutive_failures) {
       out.status = NmpcStatus::kSolverFailure;
       out.predicted_cost = std::numeric_limits<double>::quiet_NaN();
       if (have_prev_ && std::isfinite(t_s)) {

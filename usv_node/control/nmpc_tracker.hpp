@@ -76,13 +76,18 @@ struct NmpcConfig {
   int max_evaluations = 60;         // cost+gradient evaluations per call
   double max_solve_time_s = 0.004;  // time guard per call (4 % of the period)
   double relative_tolerance = 1e-4; // ftol_rel
-  // Current estimator (offset-free tracking): after each call the position
-  // the model predicted for now (from the previous state and command, with
-  // the current estimate) is compared with the measured one, and the
-  // estimate moves by gain * (measured - predicted) / control period, its
-  // magnitude capped. 0 turns it off (the estimate stays as set).
-  double current_estimator_gain = 0.05;
-  double max_current_estimate_mps = 1.0;
+  // The reference adapted to the estimated current: the trajectory was made
+  // for calm water, and in a current the hull must crab to sail the same
+  // ground track. Each reference point keeps its position, yaw rate and
+  // sideslip through the water, and gets the heading and body velocities
+  // whose velocity through the water plus the current is the reference's
+  // ground velocity. Without it the cost's heading and sway terms hold the
+  // hull off its crab angle and it sails beside the track (0.29 against
+  // 0.05 m RMSE on the paper crossing in a 0.3 m/s cross current). Points
+  // slower than current_adaptation_min_speed_mps (through the water) keep
+  // their heading.
+  bool adapt_reference_to_current = true;
+  double current_adaptation_min_speed_mps = 0.3;
   // Fallback.
   int max_consecutive_failures = 3;
   double fallback_heading_kp_nm_per_rad = 60.0;
@@ -133,7 +138,8 @@ class NmpcTracker {
   // Forgets the warm start and leaves the fallback.
   void reset();
 
-  // The ocean current assumed by the prediction (world frame); default zero.
+  // The ocean current assumed by the prediction and the reference's
+  // adaptation (world frame; CurrentEstimator's); default zero.
   void set_current_estimate(const Eigen::Vector2d& current_world_mps) { current_ = current_world_mps; }
   const Eigen::Vector2d& current_estimate() const { return current_; }
 
@@ -193,12 +199,7 @@ class NmpcTracker {
   bool guard_tripped_ = false;
   int evaluations_ = 0;
   std::size_t ref_hint_ = 0;
-  // Estimator memory: the state and command of the previous call.
-  core::HullState est_x_ = core::HullState::Zero();
-  core::HullControl est_tau_ = core::HullControl::Zero();
-  double est_t_s_ = 0.0;
-  bool est_valid_ = false;
-  void update_current_estimate(const core::HullState& x, double t_s);
+  void adapt_to_current(core::HullState& xref) const;
 };
 
 }  // namespace tandem::usv

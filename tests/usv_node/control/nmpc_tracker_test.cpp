@@ -10,6 +10,7 @@
 
 #include "shared/core/config_reader.hpp"
 #include "tests/usv_node/control/closed_loop.hpp"
+#include "usv_node/control/current_estimator.hpp"
 #include "usv_node/control/pid_los_tracker.hpp"
 #include "usv_node/control/reference_generators.hpp"
 
@@ -27,10 +28,20 @@ struct Fixture : ::testing::Test {
     s.duration_s = 60.0;
     return s;
   }
+  // The NMPC as usv_node runs it: with the current estimator.
   ClosedLoopResult run_nmpc(const Trajectory& ref, const sim::DisturbanceConfig& d = {},
-                            NmpcConfig cfg = NmpcConfig{}) {
+                            NmpcConfig cfg = NmpcConfig{}, CurrentEstimatorConfig ec = CurrentEstimatorConfig{}) {
     NmpcTracker nmpc(model, cfg);
-    return run_closed_loop(model, ref, [&](const core::HullState& x, double t) { return nmpc.step(x, t, ref).tau; }, d);
+    CurrentEstimator current(model, ec);
+    return run_closed_loop(model, ref,
+                           [&](const core::HullState& x, double t) {
+                             current.observe(x, t);
+                             nmpc.set_current_estimate(current.estimate());
+                             const core::HullControl tau = nmpc.step(x, t, ref).tau;
+                             current.apply(tau);
+                             return tau;
+                           },
+                           d);
   }
   ClosedLoopResult run_pid(const Trajectory& ref, const sim::DisturbanceConfig& d = {}) {
     PidLosTracker pid(model, PidConfig{});
@@ -114,20 +125,92 @@ TEST_F(Fixture, TracksStraightCircleAndFigureEightInCalmWater) {
   }
 }
 
-TEST_F(Fixture, StaysBoundedInACurrent) {
+TEST_F(Fixture, TracksInACurrentWithItsEstimate) {
   sim::DisturbanceConfig d;
   d.current.mean_world_mps = Eigen::Vector2d(0.3 * std::cos(0.7), 0.3 * std::sin(0.7));
   const Trajectory circle = make_circle_reference(model, shape(), 10.0);
   const Trajectory eight = make_figure_eight_reference(model, shape(), 10.0, 3.0);
+  NmpcConfig unadapted;
+  unadapted.adapt_reference_to_current = false;
+  CurrentEstimatorConfig off;
+  off.enabled = false;
   for (const Trajectory* ref : {&circle, &eight}) {
     const ClosedLoopResult n = run_nmpc(*ref, d);
     const ClosedLoopResult p = run_pid(*ref, d);
     print("current0.3", n, p);
     EXPECT_TRUE(n.finite);
-    EXPECT_LE(n.max_error_m, 1.0);
-    EXPECT_LE(n.rmse_m, 0.5);
-    EXPECT_LE(n.final_error_m, 0.5) << "the current estimate removes most of the offset";
+    EXPECT_LE(n.rmse_m, 0.15);
+    EXPECT_LE(n.final_error_m, 0.2) << "the current estimate removes most of the offset";
+    // Without the reference adapted to the current (the hull holds the
+    // calm-water heading and sails beside the track), and without the estimate.
+    const ClosedLoopResult beside = run_nmpc(*ref, d, unadapted);
+    const ClosedLoopResult blind = run_nmpc(*ref, d, NmpcConfig{}, off);
+    std::printf("  not adapted: rmse %.4f m; no estimate: rmse %.4f m\n", beside.rmse_m, blind.rmse_m);
+    EXPECT_GT(beside.rmse_m, 1.5 * n.rmse_m);
+    EXPECT_GT(blind.rmse_m, 2.0 * n.rmse_m);
   }
+}
+
+TEST_F(Fixture, CurrentEstimatorFindsTheCurrentAndStaysNearZeroInCalmWater) {
+  const Trajectory eight = make_figure_eight_reference(model, shape(), 10.0, 3.0);
+  const auto final_estimate = [&](const sim::DisturbanceConfig& d) {
+    NmpcTracker nmpc(model, NmpcConfig{});
+    CurrentEstimator current(model, CurrentEstimatorConfig{});
+    sim::NavigationNoise noise;  // the simulator's navigation noise
+    double worst = 0.0;
+    run_closed_loop(
+        model, eight,
+        [&](const core::HullState& x, double t) {
+          current.observe(x, t);
+          if (t > 10.0) worst = std::max(worst, (current.estimate() - d.current.mean_world_mps).norm());
+          nmpc.set_current_estimate(current.estimate());
+          const core::HullControl tau = nmpc.step(x, t, eight).tau;
+          current.apply(tau);
+          return tau;
+        },
+        d, 0.1, 3.0, &noise);
+    return worst;
+  };
+  sim::DisturbanceConfig drift;
+  drift.current.mean_world_mps = Eigen::Vector2d(-0.2, 0.25);
+  const double in_current = final_estimate(drift);
+  const double in_calm = final_estimate({});
+  std::printf("worst estimate error after 10 s: 0.32 m/s current %.3f m/s, calm water %.3f m/s\n", in_current,
+              in_calm);
+  EXPECT_LT(in_current, 0.08);
+  EXPECT_LT(in_calm, 0.08);
+}
+
+TEST(CurrentEstimator, ReadsItsConfigAndForgetsHistoryOverAGap) {
+  auto reader = core::ConfigReader::from_string("current_estimator:\n  window_s: 1.5\n  gain: 0.2\n", "t.yaml");
+  auto section = reader.section("current_estimator");
+  CurrentEstimatorConfig c;
+  read_current_estimator_config(section, c);
+  reader.finish();
+  EXPECT_DOUBLE_EQ(c.window_s, 1.5);
+  EXPECT_DOUBLE_EQ(c.gain, 0.2);
+  auto bad = core::ConfigReader::from_string("current_estimator:\n  step_s: 5\n", "bad.yaml");
+  auto bad_section = bad.section("current_estimator");
+  EXPECT_THROW(read_current_estimator_config(bad_section, c), core::ConfigError);
+  // A hull drifting at 0.3 m/s east with zero thrust: the estimate follows;
+  // a gap restarts the window but keeps the estimate.
+  core::OtterModel model;
+  CurrentEstimator est(model, CurrentEstimatorConfig{});
+  core::HullState x = core::HullState::Zero();
+  x(4) = 0.3;  // heading north, drifting sideways with the water
+  for (int i = 0; i <= 60; ++i) {
+    core::HullState xi = x;
+    xi(1) = 0.3 * 0.1 * i;
+    est.observe(xi, 0.1 * i);
+    est.apply(core::HullControl::Zero());
+  }
+  EXPECT_NEAR(est.estimate().x(), 0.0, 0.02);
+  EXPECT_NEAR(est.estimate().y(), 0.3, 0.02);
+  const Eigen::Vector2d kept = est.estimate();
+  est.observe(x, 100.0);  // after a gap: no update, history restarted
+  EXPECT_EQ(est.estimate(), kept);
+  est.reset();
+  EXPECT_EQ(est.estimate(), Eigen::Vector2d::Zero());
 }
 
 TEST_F(Fixture, SharpCornerDegradesGracefully) {
