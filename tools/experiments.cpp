@@ -13,6 +13,7 @@
 
 #include "shared/core/config_reader.hpp"
 #include "sim/scenario.hpp"
+#include "tools/experiment_figures.hpp"
 #include "tools/mission_runner.hpp"
 
 namespace tandem::experiments {
@@ -468,6 +469,71 @@ std::string ordering_markdown(const ExperimentConfig& experiment, const std::vec
   out += ordering_line("all scenarios", c.methods, select(rows, c.name));
   for (const auto& s : c.scenarios) out += ordering_line(s, c.methods, select(rows, c.name, s));
   return out;
+}
+
+std::string goals_markdown(const ExperimentConfig& experiment, const std::vector<RunRow>& rows,
+                           const std::string& scenario, double batch_s) {
+  std::ostringstream o;
+  o << "| goal (Tandem's method, GOP+LOP) | measured | met |\n|---|---|---|\n";
+  const auto line = [&](const std::string& goal, const std::string& value, bool met) {
+    o << "| " << goal << " | " << value << " | " << (met ? "yes" : "**no**") << " |\n";
+  };
+  const MethodStats calm = stats_of(select(rows, experiment.comparison.name, scenario), "GOP+LOP");
+  if (calm.runs > 0) {
+    line(scenario + ", calm water: tracking RMSE <= 0.05 m", fixed(calm.rmse.mean(), 3) + " m",
+         calm.rmse.mean() <= 0.05);
+    line(scenario + ", calm water: maximum error <= 0.12 m", fixed(calm.max.mean(), 3) + " m",
+         calm.max.mean() <= 0.12);
+    line(scenario + ", calm water: mean speed >= 1.675 m/s", fixed(calm.speed.mean(), 3) + " m/s",
+         calm.speed.mean() >= 1.675);
+  }
+  int runs = 0, collided = 0;
+  for (const RunRow& r : rows) {
+    if (r.method != "GOP+LOP") continue;
+    ++runs;
+    collided += r.collided ? 1 : 0;
+  }
+  line("no collision in any scenario or seed", std::to_string(collided) + " of " + std::to_string(runs) + " runs",
+       collided == 0);
+  for (const auto& v : experiment.variants) {
+    if (v.name != "current") continue;
+    const MethodStats c = stats_of(select(rows, v.name), "GOP+LOP");
+    if (c.runs > 0) line("0.3 m/s current: tracking RMSE <= 0.15 m", fixed(c.rmse.mean(), 3) + " m", c.rmse.mean() <= 0.15);
+  }
+  line("the whole batch within 120 s", fixed(batch_s, 0) + " s for " + std::to_string(rows.size()) + " runs",
+       batch_s <= 120.0);
+  return o.str();
+}
+
+std::vector<std::string> write_figures(const ExperimentConfig& experiment, const std::vector<RunRow>& rows,
+                                       const std::string& config_dir, const std::string& out_dir) {
+  std::vector<std::string> written;
+  if (experiment.figure_scenario.empty()) return written;
+  const std::string file =
+      (std::filesystem::path(config_dir) / "scenarios" / (experiment.figure_scenario + ".yaml")).string();
+  const sim::Scenario scenario = sim::load_scenario(file);
+  std::vector<report::MethodRun> methods, trackers;
+  for (const auto& m : experiment.comparison.methods) {
+    for (const RunRow& r : rows) {
+      if (!r.group.empty() || r.method != m || !r.log) continue;
+      if (r.scenario != experiment.figure_scenario || r.seed != experiment.figure_seed) continue;
+      methods.push_back({m, *r.log});
+      if (m == "GOP+LOP" || m == "GOP+LP") trackers.push_back({m == "GOP+LOP" ? "NMPC (GOP+LOP)" : "PID (GOP+LP)", *r.log});
+    }
+  }
+  const std::string where = " on " + experiment.figure_scenario + ", seed " + std::to_string(experiment.figure_seed);
+  std::filesystem::create_directories(out_dir);
+  if (!methods.empty()) {
+    const std::string png = (std::filesystem::path(out_dir) / "trajectories.png").string();
+    report::draw_method_comparison(scenario, methods, "The methods' tracks" + where, png);
+    written.push_back(png);
+  }
+  if (trackers.size() == 2) {
+    const std::string png = (std::filesystem::path(out_dir) / "trackers.png").string();
+    report::draw_tracker_comparison(trackers, "NMPC against PID, each tracking its own optimised plans" + where, png);
+    written.push_back(png);
+  }
+  return written;
 }
 
 }  // namespace tandem::experiments

@@ -137,4 +137,20 @@ std::string readme_tables(const ExperimentConfig& experiment, const std::vector<
 // (GOP+LP).
 std::string ordering_markdown(const ExperimentConfig& experiment, const std::vector<RunRow>& rows);
 
+// Tandem's own goals for its method (GOP+LOP), each with the measured value
+// and whether it is met: on `scenario` in calm water tracking RMSE at most
+// 0.05 m, maximum at most 0.12 m, mean speed at least the seed's 1.675
+// m/s; no collision in any run of GOP+LOP; in the variant named `current`
+// (if any) RMSE at most 0.15 m; the whole batch within 120 s (`batch_s`).
+std::string goals_markdown(const ExperimentConfig& experiment, const std::vector<RunRow>& rows,
+                           const std::string& scenario, double batch_s);
+
+// The figures of the figure scenario and seed (ExperimentConfig), from the
+// comparison's runs that kept their record: `trajectories.png`, the
+// methods' tracks on the scenario's map, and `trackers.png`, the states
+// and controls of NMPC (GOP+LOP) against PID (GOP+LP). Returns the files
+// written (none when the experiment names no figure scenario).
+std::vector<std::string> write_figures(const ExperimentConfig& experiment, const std::vector<RunRow>& rows,
+                                       const std::string& config_dir, const std::string& out_dir);
+
 }  // namespace tandem::experiments

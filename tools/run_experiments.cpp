@@ -60,7 +60,13 @@ int main(int argc, char** argv) {
     const std::string figure_scenario =
         experiment.figure_scenario.empty() ? experiment.comparison.scenarios.front() : experiment.figure_scenario;
     std::ofstream(out / "readme.md") << experiments::readme_tables(experiment, rows, figure_scenario) << "\n"
-                                     << experiments::ordering_markdown(experiment, rows);
+                                     << experiments::ordering_markdown(experiment, rows) << "\n"
+                                     << experiments::goals_markdown(experiment, rows, figure_scenario, total_s)
+                                     << "\n(" << rows.size() << " runs in " << static_cast<int>(total_s + 0.5)
+                                     << " s with " << jobs << " jobs.)\n";
+    for (const auto& png : experiments::write_figures(experiment, rows, config_dir, out_dir)) {
+      std::printf("figure: %s\n", png.c_str());
+    }
     std::printf("\n%s\n%zu runs in %.1f s with %u jobs; written to %s/\n", summary.c_str(), rows.size(), total_s,
                 jobs, out_dir.c_str());
   } catch (const std::exception& e) {

@@ -112,6 +112,48 @@ TEST(Experiments, TheExperimentFileIsValidated) {
   EXPECT_FALSE(runs.back().group.empty());
 }
 
+// The goals and the ordering are stated from the rows, met or not.
+TEST(Experiments, GoalsAndOrderingSayWhatHolds) {
+  ExperimentConfig e;
+  e.comparison.scenarios = {"paper"};
+  e.comparison.methods = {"GOP+LOP", "GOP+LP"};
+  e.comparison.seeds = {1};
+  RunGroup current;
+  current.name = "current";
+  current.scenarios = {"paper"};
+  current.methods = {"GOP+LOP"};
+  current.seeds = {1};
+  e.variants = {current};
+  const auto row = [](const std::string& group, const std::string& method, double rmse, double max, double speed,
+                      double length) {
+    RunRow r;
+    r.group = group;
+    r.scenario = "paper";
+    r.method = method;
+    r.seed = 1;
+    r.arrived = true;
+    r.figures.metrics.tracking_rmse_m = rmse;
+    r.figures.metrics.tracking_max_m = max;
+    r.figures.metrics.mean_speed_mps = speed;
+    r.figures.metrics.length_m = length;
+    return r;
+  };
+  const std::vector<RunRow> rows = {row("", "GOP+LOP", 0.04, 0.20, 1.7, 58.0), row("", "GOP+LP", 0.03, 0.10, 1.7, 57.0),
+                                    row("current", "GOP+LOP", 0.30, 0.5, 1.6, 58.0)};
+  const std::string goals = goals_markdown(e, rows, "paper", 100.0);
+  EXPECT_NE(goals.find("RMSE <= 0.05 m | 0.040 m | yes"), std::string::npos) << goals;
+  EXPECT_NE(goals.find("maximum error <= 0.12 m | 0.200 m | **no**"), std::string::npos) << goals;
+  EXPECT_NE(goals.find("mean speed >= 1.675 m/s | 1.700 m/s | yes"), std::string::npos) << goals;
+  EXPECT_NE(goals.find("current: tracking RMSE <= 0.15 m | 0.300 m | **no**"), std::string::npos) << goals;
+  EXPECT_NE(goals.find("within 120 s | 100 s for 3 runs | yes"), std::string::npos) << goals;
+  const std::string order = ordering_markdown(e, rows);
+  EXPECT_NE(order.find("GOP+LOP is **not** the shortest"), std::string::npos) << order;
+  EXPECT_NE(order.find("NMPC against PID: **worse** RMSE, **worse** maximum"), std::string::npos) << order;
+  const std::string tables = readme_tables(e, rows, "paper");
+  EXPECT_NE(tables.find("| seed, GOP+LOP | 52.85 | 0.113 | 0.2312 | 1.675 |"), std::string::npos) << tables;
+  EXPECT_NE(tables.find("| current | GOP+LOP | 1 |"), std::string::npos) << tables;
+}
+
 TEST(Experiments, ABadExperimentFileIsRefusedNamingTheKey) {
   const auto dir = std::filesystem::temp_directory_path() / ("tandem_experiments_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
