@@ -44,6 +44,7 @@ planning:                     # the lattice / Hybrid A* planner (usv_node/planni
   motion_model: dubins        # dubins (ahead only) or reeds_shepp
   hull_half_width_m: 0.54
   safety_margin_m: 1.0        # inflation = half-width + margin, for map and planner
+  escape_min_clearance_m: 0.1 # a start inside the margin (an obstacle came closer) plans with the clearance it has, down to half-width + this
   time_budget_s: 0.5
 optimisation:                 # the seed's GOP against the hull dynamics (usv_node/optimisation/trajectory_optimiser.hpp)
   enabled: true               # false: track the planner's trajectory as it is

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -145,7 +146,7 @@ bool LatticePlanner::read_goal(PlanGoal& goal) {
   return false;
 }
 
-bool LatticePlanner::check_request(const Pose2& start, const PlanGoal& goal) {
+bool LatticePlanner::check_request(const Pose2& start, const PlanGoal& goal, const GridCollisionChecker& checker) {
   auto fail = [&](PlanStatus status, const std::string& reason) {
     report_.status = status;
     report_.reason = reason;
@@ -154,21 +155,21 @@ bool LatticePlanner::check_request(const Pose2& start, const PlanGoal& goal) {
   if (!finite(start) || !finite(goal.pose) || !std::isfinite(goal.tolerance_m) || goal.tolerance_m < 0.0) {
     return fail(PlanStatus::kInvalidRequest, "start or goal is not a finite pose with a tolerance >= 0");
   }
-  const double radius = checker_.inflation_radius_m();
-  if (!checker_.inside(start.x_m, start.y_m)) {
+  const double radius = checker.inflation_radius_m();
+  if (!checker.inside(start.x_m, start.y_m)) {
     return fail(PlanStatus::kStartOutsideMap, "the start " + where(start) + " lies outside the map");
   }
-  if (!checker_.inside(goal.pose.x_m, goal.pose.y_m)) {
+  if (!checker.inside(goal.pose.x_m, goal.pose.y_m)) {
     return fail(PlanStatus::kGoalOutsideMap, "the goal " + where(goal.pose) + " lies outside the map");
   }
-  const double start_clearance = checker_.clearance(start.x_m, start.y_m);
+  const double start_clearance = checker.clearance(start.x_m, start.y_m);
   if (start_clearance < 0.0) {
     return fail(PlanStatus::kStartInCollision, "the start " + where(start) + " is " +
                                                    format_m(start_clearance + radius) +
                                                    " from an obstacle, closer than the hull radius " +
                                                    format_m(radius));
   }
-  const double goal_clearance = checker_.clearance(goal.pose.x_m, goal.pose.y_m);
+  const double goal_clearance = checker.clearance(goal.pose.x_m, goal.pose.y_m);
   if (goal_clearance < 0.0) {
     return fail(PlanStatus::kGoalInCollision, "the goal " + where(goal.pose) + " is " +
                                                   format_m(goal_clearance + radius) +
@@ -227,7 +228,23 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   }
   report_.goal = goal;
   const Pose2 start = to_pose(pdef_->getStartState(0));
-  if (!check_request(start, goal)) return finish(false);
+  // Escape: from a start inside the safety margin the plan keeps the
+  // clearance the start has (less a little), so that it can leave the
+  // margin; never less than the half-width plus escape_min_clearance_m.
+  // The next plan, from outside the margin, has the whole margin again.
+  std::optional<GridCollisionChecker> relaxed;
+  if (config_.escape_min_clearance_m >= 0.0 && checker_.inside(start.x_m, start.y_m)) {
+    // The checker walks a motion in steps that need this much clearance.
+    const double kSlack_m = std::sqrt(2.0) * config_.collision_min_step_m / 2.0 + 0.01;
+    const double distance = checker_.clearance(start.x_m, start.y_m) + checker_.inflation_radius_m();
+    const double floor = config_.hull_half_width_m + config_.escape_min_clearance_m;
+    if (distance < checker_.inflation_radius_m() && distance - kSlack_m >= floor) {
+      relaxed.emplace(checker_.field(), distance - kSlack_m, config_.collision_min_step_m);
+      report_.escape_radius_m = distance - kSlack_m;
+    }
+  }
+  const GridCollisionChecker& checker = relaxed ? *relaxed : checker_;
+  if (!check_request(start, goal, checker)) return finish(false);
 
   if (distance_m(start, goal.pose) <= goal.tolerance_m &&
       (goal.heading_free || std::abs(wrap_angle(start.psi_rad - goal.pose.psi_rad)) <= goal.heading_tolerance_rad)) {
@@ -243,7 +260,7 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
     const auto t = std::chrono::steady_clock::now();
     Path curve;
     double cost = 0.0;
-    if (analytic_.connect(start, MotionHistory{}, goal, checker_, SearchCost(config_.penalties), curve, cost)) {
+    if (analytic_.connect(start, MotionHistory{}, goal, checker, SearchCost(config_.penalties), curve, cost)) {
       report_.search = SearchResult{};
       report_.search.outcome = SearchOutcome::kReachedGoal;
       report_.search.path = curve;
@@ -260,16 +277,16 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   }
 
   const auto t0 = std::chrono::steady_clock::now();
-  report_.heuristic_recomputed = obstacle_heuristic_.prepare(checker_, goal);
+  report_.heuristic_recomputed = obstacle_heuristic_.prepare(checker, goal);
   nonholonomic_heuristic_.set_goal(goal);
   report_.heuristic_time_s = seconds_since(t0);
 
   const auto t1 = std::chrono::steady_clock::now();
   SearchHeuristic heuristic(nonholonomic_heuristic_, obstacle_heuristic_);
   const bool reachable = std::isfinite(obstacle_heuristic_.cost_to_go(start.x_m, start.y_m));
-  report_.search = search_.search(start, goal, checker_, heuristic, analytic_, [&ptc] { return ptc.eval(); });
+  report_.search = search_.search(start, goal, checker, heuristic, analytic_, [&ptc] { return ptc.eval(); });
   report_.raw_length_m = report_.search.path.length_m();
-  report_.path = config_.search.shortcut_path ? shortcutter_.shortcut(report_.search.path, checker_)
+  report_.path = config_.search.shortcut_path ? shortcutter_.shortcut(report_.search.path, checker)
                                                : report_.search.path;
   report_.search_time_s = seconds_since(t1);
 

@@ -62,6 +62,10 @@ struct LatticeSolveReport {
   double heuristic_time_s = 0.0;
   double search_time_s = 0.0;     // search (with the lazy Dijkstra) and shortcutting
   double raw_length_m = 0.0;      // of the path as the search found it, before shortcutting
+  // The start lay inside the safety margin and the plan keeps this radius
+  // instead of the inflation radius (PlannerConfig::escape_min_clearance_m);
+  // 0 for a normal plan.
+  double escape_radius_m = 0.0;
 };
 
 class LatticePlanner : public ompl::base::Planner {
@@ -89,7 +93,7 @@ class LatticePlanner : public ompl::base::Planner {
 
  private:
   // Fills report_ and returns false when the request cannot be planned.
-  bool check_request(const Pose2& start, const PlanGoal& goal);
+  bool check_request(const Pose2& start, const PlanGoal& goal, const GridCollisionChecker& checker);
   bool read_goal(PlanGoal& goal);
   ompl::base::PlannerStatus finish(bool add_path);
   void free_data_states() const;

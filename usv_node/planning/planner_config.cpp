@@ -86,6 +86,7 @@ void read_planner_config(core::ConfigReader& reader, PlannerConfig& config) {
   c.motion_model = model == "dubins" ? MotionModelKind::kDubins : MotionModelKind::kReedsShepp;
   reader.read("hull_half_width_m", c.hull_half_width_m, core::in_range(0.01, kMaxDistanceM));
   reader.read("safety_margin_m", c.safety_margin_m, core::in_range(0.0, kMaxDistanceM));
+  reader.read("escape_min_clearance_m", c.escape_min_clearance_m, core::in_range(-1.0, kMaxDistanceM));
   reader.read("time_budget_s", c.time_budget_s, core::in_range(1e-4, kMaxTimeS));
   reader.read("collision_min_step_m", c.collision_min_step_m, core::in_range(1e-3, 1.0));
   reader.read("ompl_check_resolution_m", c.ompl_check_resolution_m, core::in_range(1e-3, 1.0));

@@ -117,6 +117,12 @@ struct PlannerConfig {
   MotionModelKind motion_model = MotionModelKind::kDubins;
   double hull_half_width_m = 0.54;  // Otter beam 1.08 m / 2 (otter_model.md)
   double safety_margin_m = 1.0;     // clearance kept beyond the half-width
+  // Escape: a start inside the safety margin (an obstacle came closer, a
+  // vessel crossed, the map grew) is planned from with the clearance it has:
+  // the search keeps at least the start's distance to the obstacles, never
+  // less than the half-width plus this. Negative: no escape (such a start
+  // fails as "start in collision").
+  double escape_min_clearance_m = 0.1;
   double time_budget_s = 0.5;       // of the search in one plan() call (then: the best partial path)
   // Motions are checked at points no further apart than their clearance
   // allows, and never closer than this; the check is exact up to a

@@ -123,6 +123,36 @@ TEST_F(PathPlannerTest, ReplansWhenAnObstacleAppearsOnThePath) {
   EXPECT_GT(closest, 3.0 + planner.config().inflation_radius_m() - 0.5);
 }
 
+// A start inside the safety margin (an obstacle came closer) plans out of
+// it with the clearance it has, never closer to the obstacle than that;
+// without the escape it fails, and a start touching the hull fails anyway.
+TEST_F(PathPlannerTest, AStartInsideTheMarginEscapesWithTheClearanceItHas) {
+  test::ScenarioMap map("paper");
+  PlanRequest r = map.request();
+  // East of the first block (centre (38, 50)), 1.0 m from it, heading east.
+  double y = 50.0;
+  while (map.field.distance(38.0, y) < 1.0) y += 0.01;
+  r.start = {38.0, y, 1.5707963};
+  const PlannerConfig config;
+  ASSERT_LT(map.field.distance(38.0, y), config.inflation_radius_m());
+  PathPlanner planner(map.field, core::OtterModel(), config);
+  const PlanResult escaped = planner.plan(r);
+  ASSERT_TRUE(escaped.ok()) << escaped.reason;
+  double closest = std::numeric_limits<double>::infinity();
+  for (const Pose2& p : escaped.path.sample(kDenseStepM)) {
+    closest = std::min(closest, map.field.distance(p.x_m, p.y_m));
+  }
+  EXPECT_GT(closest, 1.0 - 0.1) << "hardly closer than the start was";
+  EXPECT_GT(closest, config.hull_half_width_m + config.escape_min_clearance_m);
+  PlannerConfig strict;
+  strict.escape_min_clearance_m = -1.0;  // no escape
+  PathPlanner no_escape(map.field, core::OtterModel(), strict);
+  EXPECT_EQ(no_escape.plan(r).status, PlanStatus::kStartInCollision);
+  while (map.field.distance(38.0, y) > 0.6) y -= 0.01;  // within half-width + 0.1 of the block
+  r.start = {38.0, y, 1.5707963};
+  EXPECT_EQ(planner.plan(r).status, PlanStatus::kStartInCollision);
+}
+
 TEST_F(PathPlannerTest, ReportsEveryFailureWithAReason) {
   test::ScenarioMap map("paper");
   PathPlanner planner(map.field, core::OtterModel(), PlannerConfig{});
