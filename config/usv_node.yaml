@@ -13,7 +13,7 @@ control:
   period_s: 0.1               # thruster commands at 10 Hz
   command_valid_for_s: 0.5    # the vessel zeroes thrust when commands stop this long
   state_timeout_s: 1.0
-  default_cruise_speed_mps: 1.6
+  default_cruise_speed_mps: 1.9
   replan_lead_s: 0.05         # a replan starts where the tracked reference will be this far ahead (about a plan's time)
   replan_tracking_error_m: 1.5  # plan again from the hull's pose when the tracking error passes this
   wait_for_map_s: 5.0         # a new goal waits this long for the UAV's first cloud, then plans on range scans alone
@@ -26,6 +26,8 @@ control:
   current_estimator:          # the current the NMPC predicts with and adapts its reference to (usv_node/control/current_estimator.hpp)
     window_s: 2.0             # the model's prediction over this window against the measured track
     gain: 0.05                # share of the window's correction per 0.1 s (more reacts faster, and to noise)
+  nmpc:
+    horizon_steps: 50         # 2.5 s at 0.05 s (the seed's 30 are 1.5 s: at 1.9 m/s the hull then sees a turn too late)
   tracker: nmpc               # nmpc (the seed's tracker), pid (its PID + LOS baseline), path_follower
   path_following:             # look-ahead on the path (tracker: path_follower)
     lookahead_m: 6.0
@@ -40,7 +42,7 @@ map:                          # the operating area and the occupancy grid over i
   max_distance_m: 30.0        # distance field cap
   min_point_height_m: 0.0     # cloud points lower than this above the water are ignored
 planning:                     # the lattice / Hybrid A* planner (usv_node/planning/README.md)
-  planning_speed_mps: 1.6
+  planning_speed_mps: 1.9     # cruise speed of the trajectories (the seed's mean speed is 1.675 m/s)
   motion_model: dubins        # dubins (ahead only) or reeds_shepp
   hull_half_width_m: 0.54
   safety_margin_m: 1.0        # inflation = half-width + margin, for map and planner
@@ -52,4 +54,5 @@ optimisation:                 # the seed's GOP against the hull dynamics (usv_no
   w_tau: [5, 5]               # W_tau over tau_u, tau_r
   w_tau_rate: [3, 3]          # W_u over the control's change per step
   control_block_steps: 4      # thrust corrections held over 4 x 0.05 s
+  thrust_reserve_n: 30        # per propeller, kept back from its limits for the tracker's corrections
   max_time_s: 0.2             # a time-out returns the best feasible trajectory found

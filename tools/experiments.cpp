@@ -158,12 +158,19 @@ std::vector<RunRow> run_experiment(const ExperimentConfig& experiment, const std
                                    const BatchOptions& options) {
   const std::vector<RunSpec> runs = plan_runs(experiment);
   std::vector<RunRow> rows(runs.size());
+  // The runs with the network's perception render and segment every camera
+  // frame and take many times longer than the others: they start first, so
+  // that no job is left with one of them at the end of the batch.
+  std::vector<std::size_t> order(runs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_partition(order.begin(), order.end(), [&](std::size_t i) { return runs[i].uav_map == "camera"; });
   std::atomic<std::size_t> next{0};
   std::mutex done_mutex;
   std::size_t done = 0;
   std::exception_ptr failure;
   const auto work = [&]() {
-    for (std::size_t i = next++; i < runs.size(); i = next++) {
+    for (std::size_t k = next++; k < runs.size(); k = next++) {
+      const std::size_t i = order[k];
       try {
         const RunSpec& spec = runs[i];
         const bool write_record = !options.records_dir.empty();

@@ -34,6 +34,6 @@ variants:
   - name: moving_vessels
     description: "three vessels crossing a 160 m route"
     scenarios: [crossing_vessels]
-    methods: [GOP+LOP, GOP+LP]
+    methods: [GOP+LOP]            # long missions with many replans: the seed's method only
     seeds: [1, 2, 3]
 figures: {scenario: paper, seed: 1}   # trajectories.png and trackers.png from these runs

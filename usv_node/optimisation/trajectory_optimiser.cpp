@@ -78,6 +78,7 @@ void validate(const OptimiserConfig& c) {
            c.feedback_heading_gain_1ps2 >= 0.0 && c.feedback_yaw_rate_gain_1ps >= 0.0,
        "feedback gains must be >= 0");
   need(c.thrust_softening_n > 0.0, "thrust_softening_n must be > 0");
+  need(c.thrust_reserve_n >= 0.0, "thrust_reserve_n must be >= 0");
   need(c.max_surge_speed_mps > c.min_surge_speed_mps, "max_surge_speed_mps must exceed min_surge_speed_mps");
   need(c.max_yaw_rate_radps > 0.0, "max_yaw_rate_radps must be > 0");
   need(c.terminal_position_tolerance_m > 0.0, "terminal_position_tolerance_m must be > 0");
@@ -116,6 +117,7 @@ void read_optimiser_config(core::ConfigReader& reader, OptimiserConfig& c) {
   reader.read("feedback_heading_gain_1ps2", c.feedback_heading_gain_1ps2, core::non_negative<double>());
   reader.read("feedback_yaw_rate_gain_1ps", c.feedback_yaw_rate_gain_1ps, core::non_negative<double>());
   reader.read("thrust_softening_n", c.thrust_softening_n, core::positive<double>());
+  reader.read("thrust_reserve_n", c.thrust_reserve_n, core::non_negative<double>());
   reader.read("max_surge_speed_mps", c.max_surge_speed_mps);
   reader.read("min_surge_speed_mps", c.min_surge_speed_mps);
   reader.read("max_yaw_rate_radps", c.max_yaw_rate_radps, core::positive<double>());
@@ -164,8 +166,9 @@ struct TrajectoryOptimiser::Evaluation {
 TrajectoryOptimiser::TrajectoryOptimiser(const core::OtterModel& model, const OptimiserConfig& config)
     : model_(model), config_(config) {
   validate(config_);
-  if (model_.max_thrust_n() - model_.min_thrust_n() <= 4.0 * config_.thrust_softening_n) {
-    throw std::invalid_argument("OptimiserConfig: thrust_softening_n too large for the propellers' range");
+  if (thrust_hi() - thrust_lo() <= 4.0 * config_.thrust_softening_n) {
+    throw std::invalid_argument(
+        "OptimiserConfig: thrust_softening_n or thrust_reserve_n too large for the propellers' range");
   }
 }
 
@@ -180,8 +183,8 @@ double TrajectoryOptimiser::soft_clip(double t, double& slope) const {
   // Identity inside [lo + w, hi - w], constant outside [lo - w, hi + w],
   // quadratic blends between: C1, never outside [lo, hi].
   const double w = config_.thrust_softening_n;
-  const double hi = model_.max_thrust_n();
-  const double lo = model_.min_thrust_n();
+  const double hi = thrust_hi();
+  const double lo = thrust_lo();
   if (t >= hi + w) {
     slope = 0.0;
     return hi;
@@ -468,7 +471,7 @@ FeasibilityReport TrajectoryOptimiser::check(const Trajectory& t, const Trajecto
     const core::PropellerThrusts th = model_.thrusts_from_tau(tau);
     for (double v : {th.port_n, th.starboard_n}) {
       r.max_thrust_violation_n =
-          std::max({r.max_thrust_violation_n, v - model_.max_thrust_n(), model_.min_thrust_n() - v});
+          std::max({r.max_thrust_violation_n, v - thrust_hi(), thrust_lo() - v});
     }
     if (i > 0) {
       r.max_speed_violation = std::max({r.max_speed_violation, q.u_mps - c.max_surge_speed_mps,

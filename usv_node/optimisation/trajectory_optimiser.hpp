@@ -83,6 +83,10 @@ struct OptimiserConfig {
   double feedback_yaw_rate_gain_1ps = 4.0;
   // Half width of the soft clip's rounded corner at each thrust bound (N).
   double thrust_softening_n = 2.0;
+  // Thrust kept back from each propeller's limits (N): the trajectory uses
+  // [min_thrust_n + reserve, max_thrust_n - reserve], so that the tracker
+  // has thrust left to correct with when the hull is off the reference.
+  double thrust_reserve_n = 0.0;
 
   // Bounds on the states (the thrust bounds are the model's).
   double max_surge_speed_mps = 2.5;
@@ -135,7 +139,7 @@ const char* to_string(OptimiserStatus status);
 struct FeasibilityReport {
   double max_resimulation_error_m = 0.0;  // over all samples
   double min_clearance_m = 0.0;           // distance field at the samples (inf without a field)
-  double max_thrust_violation_n = 0.0;    // beyond [min_thrust_n, max_thrust_n]
+  double max_thrust_violation_n = 0.0;    // beyond [min_thrust_n, max_thrust_n] less the reserve
   double max_speed_violation = 0.0;       // m/s or rad/s beyond the speed bounds
   double terminal_position_error_m = 0.0;
   double terminal_speed_error_mps = 0.0;
@@ -208,6 +212,8 @@ class TrajectoryOptimiser {
   Trajectory trajectory_of_rollout(const Trajectory& x_ref) const;
   TermWeights penalty_weights(double penalty_scale) const;
   double soft_clip(double thrust, double& slope) const;
+  double thrust_hi() const { return model_.max_thrust_n() - config_.thrust_reserve_n; }
+  double thrust_lo() const { return model_.min_thrust_n() + config_.thrust_reserve_n; }
 
   const core::OtterModel& model_;
   OptimiserConfig config_;
