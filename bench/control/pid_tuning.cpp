@@ -68,16 +68,9 @@ Scored score_nmpc(const core::OtterModel& model, const std::vector<Trajectory>& 
   for (const Trajectory& ref : refs) {
     NmpcTracker nmpc(model, NmpcConfig{});
     CurrentEstimator current(model, estimator);
-    add(s, test::run_closed_loop(
-               model, ref,
-               [&](const core::HullState& x, double t) {
-                 current.observe(x, t);
-                 nmpc.set_current_estimate(current.estimate());
-                 const core::HullControl tau = nmpc.step(x, t, ref).tau;
-                 current.apply(tau);
-                 return tau;
-               },
-               disturbances, 0.1, 3.0, noise),
+    add(s,
+        test::run_closed_loop(model, ref, test::nmpc_with_current_estimate(nmpc, current, ref), disturbances, 0.1,
+                              3.0, noise),
         refs.size());
   }
   return s;

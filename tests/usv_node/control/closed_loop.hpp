@@ -11,6 +11,8 @@
 
 #include "sim/hull_plant.hpp"
 #include "sim/simulation.hpp"
+#include "usv_node/control/current_estimator.hpp"
+#include "usv_node/control/nmpc_tracker.hpp"
 #include "usv_node/control/reference_sampler.hpp"
 #include "usv_node/planning/trajectory_builder.hpp"
 
@@ -96,6 +98,19 @@ ClosedLoopResult run_closed_loop(const core::OtterModel& model, const Trajectory
   }
   res.rmse_m = counted > 0 ? std::sqrt(sum_sq / counted) : 0.0;
   return res;
+}
+
+// The NMPC as usv_node's mission controller runs it, as a control for
+// run_closed_loop: the current estimator sees each state and the command
+// chosen for it, the NMPC predicts with its estimate.
+inline auto nmpc_with_current_estimate(NmpcTracker& nmpc, CurrentEstimator& current, const Trajectory& ref) {
+  return [&nmpc, &current, &ref](const core::HullState& x, double t) {
+    current.observe(x, t);
+    nmpc.set_current_estimate(current.estimate());
+    const core::HullControl tau = nmpc.step(x, t, ref).tau;
+    current.apply(tau);
+    return tau;
+  };
 }
 
 }  // namespace tandem::usv::test

@@ -33,15 +33,7 @@ struct Fixture : ::testing::Test {
                             NmpcConfig cfg = NmpcConfig{}, CurrentEstimatorConfig ec = CurrentEstimatorConfig{}) {
     NmpcTracker nmpc(model, cfg);
     CurrentEstimator current(model, ec);
-    return run_closed_loop(model, ref,
-                           [&](const core::HullState& x, double t) {
-                             current.observe(x, t);
-                             nmpc.set_current_estimate(current.estimate());
-                             const core::HullControl tau = nmpc.step(x, t, ref).tau;
-                             current.apply(tau);
-                             return tau;
-                           },
-                           d);
+    return run_closed_loop(model, ref, test::nmpc_with_current_estimate(nmpc, current, ref), d);
   }
   ClosedLoopResult run_pid(const Trajectory& ref, const sim::DisturbanceConfig& d = {}) {
     PidLosTracker pid(model, PidConfig{});
