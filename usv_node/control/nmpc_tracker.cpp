@@ -337,7 +337,7 @@ NmpcOutput NmpcTracker::step(const core::HullState& x, double t_s, const Traject
       out.solve_time_s = now_s() - start;
       return out;
     }
-      if (++failures_ < config_.max_consecutive_failures) {
+    if (++failures_ < config_.max_consecutive_failures) {
       out.status = NmpcStatus::kSolverFailure;
       out.predicted_cost = std::numeric_limits<double>::quiet_NaN();
       if (have_prev_ && std::isfinite(t_s)) {

@@ -146,7 +146,8 @@ bool LatticePlanner::read_goal(PlanGoal& goal) {
   return false;
 }
 
-bool LatticePlanner::check_request(const Pose2& start, const PlanGoal& goal, const GridCollisionChecker& checker) {
+bool LatticePlanner::check_request(const Pose2& start, const PlanGoal& goal,
+                                   const GridCollisionChecker& start_checker) {
   auto fail = [&](PlanStatus status, const std::string& reason) {
     report_.status = status;
     report_.reason = reason;
@@ -155,26 +156,27 @@ bool LatticePlanner::check_request(const Pose2& start, const PlanGoal& goal, con
   if (!finite(start) || !finite(goal.pose) || !std::isfinite(goal.tolerance_m) || goal.tolerance_m < 0.0) {
     return fail(PlanStatus::kInvalidRequest, "start or goal is not a finite pose with a tolerance >= 0");
   }
-  const double radius = checker.inflation_radius_m();
-  if (!checker.inside(start.x_m, start.y_m)) {
+  const double radius = start_checker.inflation_radius_m();
+  if (!start_checker.inside(start.x_m, start.y_m)) {
     return fail(PlanStatus::kStartOutsideMap, "the start " + where(start) + " lies outside the map");
   }
-  if (!checker.inside(goal.pose.x_m, goal.pose.y_m)) {
+  if (!checker_.inside(goal.pose.x_m, goal.pose.y_m)) {
     return fail(PlanStatus::kGoalOutsideMap, "the goal " + where(goal.pose) + " lies outside the map");
   }
-  const double start_clearance = checker.clearance(start.x_m, start.y_m);
+  const double start_clearance = start_checker.clearance(start.x_m, start.y_m);
   if (start_clearance < 0.0) {
     return fail(PlanStatus::kStartInCollision, "the start " + where(start) + " is " +
                                                    format_m(start_clearance + radius) +
                                                    " from an obstacle, closer than the hull radius " +
                                                    format_m(radius));
   }
-  const double goal_clearance = checker.clearance(goal.pose.x_m, goal.pose.y_m);
+  // The goal keeps the whole margin, also when the start escapes.
+  const double goal_clearance = checker_.clearance(goal.pose.x_m, goal.pose.y_m);
   if (goal_clearance < 0.0) {
     return fail(PlanStatus::kGoalInCollision, "the goal " + where(goal.pose) + " is " +
-                                                  format_m(goal_clearance + radius) +
+                                                  format_m(goal_clearance + checker_.inflation_radius_m()) +
                                                   " from an obstacle, closer than the hull radius " +
-                                                  format_m(radius));
+                                                  format_m(checker_.inflation_radius_m()));
   }
   return true;
 }
@@ -235,12 +237,12 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   std::optional<GridCollisionChecker> relaxed;
   if (config_.escape_min_clearance_m >= 0.0 && checker_.inside(start.x_m, start.y_m)) {
     // The checker walks a motion in steps that need this much clearance.
-    const double kSlack_m = std::sqrt(2.0) * config_.collision_min_step_m / 2.0 + 0.01;
+    const double slack_m = std::sqrt(2.0) * config_.collision_min_step_m / 2.0 + 0.01;
     const double distance = checker_.clearance(start.x_m, start.y_m) + checker_.inflation_radius_m();
     const double floor = config_.hull_half_width_m + config_.escape_min_clearance_m;
-    if (distance < checker_.inflation_radius_m() && distance - kSlack_m >= floor) {
-      relaxed.emplace(checker_.field(), distance - kSlack_m, config_.collision_min_step_m);
-      report_.escape_radius_m = distance - kSlack_m;
+    if (distance < checker_.inflation_radius_m() && distance - slack_m >= floor) {
+      relaxed.emplace(checker_.field(), distance - slack_m, config_.collision_min_step_m);
+      report_.escape_radius_m = distance - slack_m;
     }
   }
   const GridCollisionChecker& checker = relaxed ? *relaxed : checker_;

@@ -93,7 +93,9 @@ class LatticePlanner : public ompl::base::Planner {
 
  private:
   // Fills report_ and returns false when the request cannot be planned.
-  bool check_request(const Pose2& start, const PlanGoal& goal, const GridCollisionChecker& checker);
+  // The start against `start_checker` (the escape's, or the planner's own),
+  // the goal against the planner's own.
+  bool check_request(const Pose2& start, const PlanGoal& goal, const GridCollisionChecker& start_checker);
   bool read_goal(PlanGoal& goal);
   ompl::base::PlannerStatus finish(bool add_path);
   void free_data_states() const;
