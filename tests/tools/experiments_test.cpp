@@ -3,7 +3,8 @@
 // batch the ordering of the seed's table 1 holds: with the UAV's map and the
 // optimised trajectory (GOP+LOP) the way is the shortest and the tracking
 // the most accurate, against the range scans alone (LOP) and the planner's
-// trajectory as it is (GP+LOP).
+// trajectory as it is (GP+LOP), and that of its table 2: the NMPC tracks
+// better than the PID (GOP+LP).
 #include "tools/experiments.hpp"
 
 #include <gtest/gtest.h>
@@ -54,14 +55,14 @@ TEST(Experiments, TheSeedsOrderingHoldsOnASmallBatch) {
   ExperimentConfig e;
   e.name = "ordering";
   e.comparison.scenarios = {"paper"};
-  e.comparison.methods = {"LOP", "GP+LOP", "GOP+LOP"};
+  e.comparison.methods = {"LOP", "GP+LOP", "GOP+LOP", "GOP+LP"};
   e.comparison.seeds = {1};
   e.timeout_s = 120.0;
   // Two jobs: the rows come back in order, with the numbers of one job.
   BatchOptions two;
   two.jobs = 2;
   const auto rows = run_experiment(e, kConfig, {}, two);
-  ASSERT_EQ(rows.size(), 3u);
+  ASSERT_EQ(rows.size(), 4u);
   for (const auto& r : rows) {
     EXPECT_TRUE(r.arrived) << r.method;
     EXPECT_FALSE(r.collided) << r.method;
@@ -73,11 +74,19 @@ TEST(Experiments, TheSeedsOrderingHoldsOnASmallBatch) {
   EXPECT_LE(gop.length_m, gp.length_m + 0.5) << "optimised against the planner's trajectory";
   EXPECT_LT(gop.tracking_rmse_m, gp.tracking_rmse_m);
   EXPECT_LT(gop.tracking_rmse_m, lop.tracking_rmse_m);
+  // Table 2: the NMPC tracks the optimised trajectories better than the PID.
+  const auto& pid = rows[3].figures.metrics;
+  EXPECT_LT(gop.tracking_rmse_m, pid.tracking_rmse_m) << "NMPC against PID";
+  EXPECT_LT(gop.tracking_max_m, pid.tracking_max_m) << "NMPC against PID";
   // The tables name every method.
   const std::string md = summary_markdown(e, rows);
-  for (const char* m : {"| LOP |", "| GP+LOP |", "| GOP+LOP |"}) EXPECT_NE(md.find(m), std::string::npos) << m;
+  for (const char* m : {"| LOP |", "| GP+LOP |", "| GOP+LOP |", "| GOP+LP |"}) {
+    EXPECT_NE(md.find(m), std::string::npos) << m;
+  }
   EXPECT_NE(runs_csv(rows).find("comparison,paper,GOP+LOP,1,1,0,"), std::string::npos) << runs_csv(rows);
   EXPECT_NE(ordering_markdown(e, rows).find("- paper: GOP+LOP is the shortest"), std::string::npos)
+      << ordering_markdown(e, rows);
+  EXPECT_NE(ordering_markdown(e, rows).find("NMPC against PID: better RMSE, better maximum"), std::string::npos)
       << ordering_markdown(e, rows);
   // A run on its own gives the numbers it gave in the batch of two jobs.
   RunSpec alone;
