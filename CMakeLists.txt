@@ -6,6 +6,7 @@ project(tandem VERSION 0.1.0 LANGUAGES CXX)
 #   tandem_msgs (idl/) <- tandem_core (shared/core) <- tandem_dds (shared/dds)
 #   tandem_core <- tandem_sim (sim/)    tandem_core <- tandem_usv (usv_node/)
 #   tandem_core <- tandem_uav (uav_node/)
+#   tandem_core <- tandem_otter_bridge (bridges/otter/)
 #   executables (sim_node, uav_node, usv_node) link a library plus tandem_dds.
 
 set(CMAKE_CXX_STANDARD 17)
@@ -45,6 +46,7 @@ target_compile_options(tandem_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
 add_subdirectory(idl)
 add_subdirectory(shared)
 add_subdirectory(sim)
+add_subdirectory(bridges/otter)
 add_subdirectory(uav_node)
 add_subdirectory(usv_node)
 add_subdirectory(tools)
