@@ -344,6 +344,22 @@ TEST(OtterLink, GarbageIsCountedByReasonAndGoodSentencesStillCount) {
   EXPECT_EQ(s.drops, 0u);
 }
 
+TEST(OtterLink, ASilentPeerIsDropped) {
+  RawPeer peer;  // accepts, never sends
+  OtterLinkConfig config = link_config(peer.port());
+  config.telemetry_timeout_s = 0.2;
+  OtterLink link(config);
+  ASSERT_TRUE(pump_until(link, [&] { return peer.accept_client() && link.connected(); }));
+  const double connected_s = now_s();
+  ASSERT_TRUE(pump_until(link, [&] { return link.stats().drops == 1; }));
+  EXPECT_GE(now_s() - connected_s, config.telemetry_timeout_s);
+  EXPECT_EQ(link.stats().telemetry_timeouts, 1u);
+  EXPECT_FALSE(link.vessel_state(now_s()).valid);
+  // No telemetry ever came: the back-off grows.
+  EXPECT_GT(link.reconnect_delay_s(), config.reconnect_initial_s);
+  EXPECT_NE(link.status(now_s()).find("no valid sentence"), std::string::npos);
+}
+
 std::size_t open_fds() {
   std::size_t n = 0;
   for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator("/proc/self/fd")) ++n;
