@@ -16,8 +16,8 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   # configuration, command line, logging, json
   libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
-  # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev
+  # tests and benchmarks; clang for the libFuzzer targets
+  libgtest-dev libgmock-dev libbenchmark-dev clang
   # tools the tests use: ss (socket check), unshare (network namespaces)
   iproute2 util-linux procps
 )

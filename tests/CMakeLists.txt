@@ -53,6 +53,8 @@ tandem_add_test(overhead_guidance_test SOURCES uav_node/overhead_guidance_test.c
 add_subdirectory(usv_node/planning)
 add_subdirectory(usv_node/optimisation)
 add_subdirectory(usv_node/control)
+# libFuzzer targets (clang), run briefly.
+add_subdirectory(fuzz)
 
 # Multi-process DDS tests: dds_probe is the far end of each.
 add_executable(dds_probe dds/dds_probe.cpp dds/probe_messages.cpp)
