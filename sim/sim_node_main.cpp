@@ -184,9 +184,13 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
     }
 
     // Publish what the sensors see now.
-    dds::stamp(state_msg, clock, "world", usv);
-    sim::fill_vessel_state(simulation.estimated_state(), simulation.hull(), state_msg);
-    state_writer.write(state_msg);
+    // With the Otter's interface emulated the vessel's navigation state goes
+    // out over it (otter_bridge publishes it), as on the real vessel.
+    if (!emulator) {
+      dds::stamp(state_msg, clock, "world", usv);
+      sim::fill_vessel_state(simulation.estimated_state(), simulation.hull(), state_msg);
+      state_writer.write(state_msg);
+    }
     dds::stamp(true_msg, clock, "world", usv);
     sim::fill_vessel_state(simulation.true_state(), simulation.hull(), true_msg);
     true_state_writer.write(true_msg);

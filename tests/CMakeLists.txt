@@ -41,6 +41,9 @@ tandem_add_test(range_sensor_test SOURCES sim/range_sensor_test.cpp LIBS tandem_
 tandem_add_test(uav_plant_test SOURCES sim/uav_plant_test.cpp LIBS tandem_sim)
 tandem_add_test(otter_emulator_test SOURCES sim/otter_emulator_test.cpp LIBS tandem_sim)
 tandem_add_test(otter_link_test SOURCES bridges/otter_link_test.cpp LIBS tandem_otter_bridge tandem_sim)
+# otter_bridge between DDS and sim_node's emulation of the Otter's interface.
+tandem_add_test(otter_bridge_test DDS SOURCES nodes/otter_bridge_test.cpp LIBS tandem_test_support)
+add_dependencies(otter_bridge_test sim_node otter_bridge dds_probe)
 tandem_add_test(camera_renderer_test SOURCES sim/camera_renderer_test.cpp LIBS tandem_sim)
 tandem_add_test(simulation_test SOURCES sim/simulation_test.cpp LIBS tandem_sim)
 tandem_add_test(obstacle_oracle_test SOURCES sim/obstacle_oracle_test.cpp LIBS tandem_sim)

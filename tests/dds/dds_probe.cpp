@@ -309,6 +309,38 @@ int sim_topics(const Options& o) {
   return all() ? kOk : kTimeout;
 }
 
+// Drives the vessel ahead: a ThrusterCommand of 150 N surge every period for
+// for_s seconds, while counting the VesselStates that come back and their
+// fastest surge speed. Success: at least 10 states, faster than 0.8 m/s.
+int drive_vessel(const Options& o) {
+  const core::SystemClock clock;
+  dds::Participant participant("probe_driver", config_of(o));
+  std::atomic<int> states{0};
+  std::mutex mutex;
+  double fastest = 0.0;
+  dds::Reader<msg::VesselState> reader(participant, dds::topics::kVesselState,
+                                       [&](const msg::VesselState& s, const auto&) {
+                                         ++states;
+                                         std::lock_guard<std::mutex> lock(mutex);
+                                         fastest = std::max(fastest, s.u_mps());
+                                       });
+  dds::Writer<msg::ThrusterCommand> writer(participant, dds::topics::kThrust);
+  const auto until = Steady::now() + secs(o.for_s);
+  msg::ThrusterCommand c;
+  while (Steady::now() < until && !core::Shutdown::requested()) {
+    dds::stamp(c, clock, "body", "usv1");
+    c.tau_u_n(150.0);
+    c.tau_r_nm(0.0);
+    c.valid_for_s(0.5);
+    writer.write(c);
+    std::this_thread::sleep_for(secs(o.period_s));
+  }
+  std::lock_guard<std::mutex> lock(mutex);
+  std::printf("vessel states %d, fastest surge %.2f m/s\n", states.load(), fastest);
+  if (states == 0) return kTimeout;
+  return states >= 10 && fastest > 0.8 ? kOk : kWrongContent;
+}
+
 int heartbeat(const Options& o) {
   const core::SystemClock clock;
   dds::Participant participant("probe_heartbeat", config_of(o));
@@ -329,7 +361,7 @@ int main(int argc, char** argv) {
   using namespace tandem::testing;
   Options o;
   CLI::App app{"dds_probe: one end of a multi-process DDS test"};
-  app.add_option("mode", o.mode, "publish-cloud, receive-cloud, publish-plan, receive-plan, receive-plan-pair, publish-camera, check-camera-clouds, heartbeat, sim-topics")
+  app.add_option("mode", o.mode, "publish-cloud, receive-cloud, publish-plan, receive-plan, receive-plan-pair, publish-camera, check-camera-clouds, heartbeat, sim-topics, drive-vessel")
       ->required();
   app.add_option("--domain", o.domain)->required();
   app.add_option("--profile", o.profile);
@@ -357,6 +389,7 @@ int main(int argc, char** argv) {
     if (o.mode == "check-camera-clouds") return check_camera_clouds(o);
     if (o.mode == "heartbeat") return heartbeat(o);
     if (o.mode == "sim-topics") return sim_topics(o);
+    if (o.mode == "drive-vessel") return drive_vessel(o);
   } catch (const std::exception& e) {
     std::printf("error: %s\n", e.what());
     return kDdsError;

@@ -1,0 +1,66 @@
+// otter_bridge between DDS and the Otter's on-board system, here sim_node's
+// emulation of it on 127.0.0.1: the vessel's state reaches DDS only through
+// the bridge (sim_node publishes none while it emulates the OBS), and
+// ThrusterCommands sent over DDS drive the simulated hull; when they stop,
+// the bridge sends the OBS the abort (drift) command.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <regex>
+#include <thread>
+
+#include "tests/support/child_process.hpp"
+#include "tests/support/dds_test_env.hpp"
+#include "tests/support/temp_config.hpp"
+
+namespace tandem::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+TEST(OtterBridge, CarriesTheVesselsStateAndCommandsBetweenDdsAndTheObs) {
+  DomainLease domain;
+  const std::string d = std::to_string(domain.id());
+  TempConfigDir config;
+  config.edit("sim_node.yaml", "otter_emulator:               # the Otter's own TCP interface, for the hardware bridge\n  enabled: false",
+              "otter_emulator:\n  enabled: true");
+  config.edit("sim_node.yaml", "port: 2009", "port: 0");
+  config.edit("sim_node.yaml", "camera_period_s: 0.1", "camera_period_s: 0");
+  ChildProcess sim({built_executable("sim/sim_node"), "--config", config.path("sim_node.yaml"), "--domain", d},
+                   temp_path("bridge_sim.log"));
+  std::smatch m;
+  const std::regex bound(R"(emulated on 127\.0\.0\.1:([0-9]+))");
+  const auto until = std::chrono::steady_clock::now() + 15s;
+  std::string out;
+  while (!std::regex_search(out = sim.output(), m, bound) && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(20ms);
+  }
+  ASSERT_TRUE(std::regex_search(out, m, bound)) << out;
+  const std::string port = m[1];
+
+  ChildProcess bridge({built_executable("bridges/otter/otter_bridge"), "--config",
+                       config.path("otter_bridge.yaml"), "--domain", d, "--port", port},
+                      temp_path("bridge_bridge.log"));
+  ChildProcess driver({built_executable("tests/dds_probe"), "drive-vessel", "--domain", d, "--for-s", "6"},
+                      temp_path("bridge_driver.log"));
+  EXPECT_EQ(driver.wait(30s), std::optional<int>(0)) << driver.output() << bridge.output();
+  // No more commands: after command_timeout_s the bridge sends aborts.
+  std::this_thread::sleep_for(1500ms);
+  EXPECT_EQ(bridge.stop(5s), std::optional<int>(0)) << bridge.output();
+  EXPECT_EQ(sim.stop(5s), std::optional<int>(0)) << sim.output();
+  const std::regex summary(R"(summary: ([0-9]+) connects, ([0-9]+) drops, ([0-9]+) sentences accepted, ([0-9]+) rejected; received ([0-9]+) ThrusterCommand, sent ([0-9]+) manual and ([0-9]+) abort commands; published ([0-9]+) VesselState)");
+  const std::string bridge_log = bridge.output();
+  ASSERT_TRUE(std::regex_search(bridge_log, m, summary)) << bridge_log;
+  EXPECT_EQ(m[1], "1");                     // one connection
+  EXPECT_EQ(m[2], "0");                     // never dropped
+  EXPECT_EQ(m[4], "0");                     // nothing rejected
+  EXPECT_GE(std::stoi(m[5]), 40);           // the driver's commands arrived
+  EXPECT_GE(std::stoi(m[6]), 40);           // and went out as PMARMAN
+  EXPECT_GE(std::stoi(m[7]), 5);            // aborts: before the first command and after the last
+  EXPECT_GE(std::stoi(m[8]), 50);           // the OBS's telemetry as VesselState (10 Hz)
+  // sim_node published no VesselState of its own.
+  EXPECT_NE(sim.output().find("published 0 VesselState"), std::string::npos) << sim.output();
+}
+
+}  // namespace
+}  // namespace tandem::testing
