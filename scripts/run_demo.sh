@@ -6,9 +6,11 @@
 # or on timeout, and writes a report: map.png, states.png, metrics.md, the
 # record (CSV) and each node's log.
 # Usage (as root on Debian 12):
-#   bash scripts/run_demo.sh [--scenario NAME] [--fast] [--report DIR] [--timeout S]
+#   bash scripts/run_demo.sh [--scenario NAME] [--fast] [--otter-bridge] [--report DIR] [--timeout S]
 #     --scenario NAME  a file of config/scenarios/ (default: paper)
 #     --fast           lockstep: the nodes run on the simulator's clock, as fast as they can
+#     --otter-bridge   the vessel through otter_bridge and sim_node's emulation of the Otter's
+#                      own TCP interface, as on the real vessel (real time only)
 #     --report DIR     where the report goes (default: report/demo)
 #     --timeout S      give up after S seconds of wall time (default: 120)
 # Environment: TANDEM_DOMAIN_ID (default 0).
@@ -17,12 +19,14 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 root=$(pwd)
 scenario=paper
 fast=0
+otter=0
 report=$root/report/demo
 timeout_s=120
 while [ $# -gt 0 ]; do
   case "$1" in
     --scenario) scenario=$2; shift 2 ;;
     --fast) fast=1; shift ;;
+    --otter-bridge) otter=1; shift ;;
     --report) report=$(realpath -m "$2"); shift 2 ;;
     --timeout) timeout_s=$2; shift 2 ;;
     [0-9]*) timeout_s=$1; shift ;;
@@ -31,10 +35,11 @@ while [ $# -gt 0 ]; do
 done
 scenario_file=$root/config/scenarios/$scenario.yaml
 [ -f "$scenario_file" ] || { echo "no scenario $scenario_file" >&2; exit 2; }
+[ "$fast" = 1 ] && [ "$otter" = 1 ] && { echo "--otter-bridge runs in real time only (the Otter's interface has no lockstep)" >&2; exit 2; }
 
 bash scripts/install_deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build -j2 --target sim_node uav_node usv_node recorder make_report
+cmake --build build -j2 --target sim_node uav_node usv_node recorder make_report otter_bridge
 
 domain=${TANDEM_DOMAIN_ID:-0}
 mkdir -p "$report"
@@ -42,6 +47,11 @@ rm -rf "$report"/*.log "$report/record" "$report/config" "$report/models"
 # The nodes' configuration, adjusted for this run, beside the report.
 cp -r config "$report/config"
 ln -s "$root/models" "$report/models"
+if [ "$otter" = 1 ]; then
+  # sim_node serves the Otter's interface on an ephemeral port on 127.0.0.1 and
+  # publishes no vessel state of its own: otter_bridge does, from the telemetry.
+  sed -i -z 's/otter_emulator:[^\n]*\n  enabled: false/otter_emulator:\n  enabled: true/; s/\n  port: 2009 /\n  port: 0 /' "$report/config/sim_node.yaml"
+fi
 if [ "$fast" = 1 ]; then
   sed -i 's/^  mode: realtime/  mode: lockstep/' "$report/config/sim_node.yaml"
   sed -i 's/^time_source: wall/time_source: sim/' "$report/config/usv_node.yaml" "$report/config/uav_node.yaml"
@@ -70,6 +80,16 @@ start_node usv_node build/usv_node/usv_node
 start_node uav_node build/uav_node/uav_node
 sleep 1  # in lockstep the simulator waits for the USV's reader: let it exist first
 start_node sim_node build/sim/sim_node --scenario "$scenario_file"
+if [ "$otter" = 1 ]; then
+  port=
+  for _ in $(seq 100); do
+    port=$(sed -n 's/.*emulated on 127\.0\.0\.1:\([0-9]*\).*/\1/p' "$report/sim_node.log" | head -1)
+    [ -n "$port" ] && break
+    sleep 0.1
+  done
+  [ -n "$port" ] || { echo "sim_node did not open the Otter's interface" >&2; exit 1; }
+  start_node otter_bridge build/bridges/otter/otter_bridge --port "$port"
+fi
 
 # A live line from usv_node's progress: state, distance to go, speed, tracking error.
 outcome="timeout after ${timeout_s} s"
@@ -113,7 +133,7 @@ build/tools/make_report --record "$report/record" --scenario "$scenario_file" --
 {
   echo "== What happened"
   echo "outcome: $outcome"
-  for n in sim_node uav_node usv_node; do
+  for n in sim_node uav_node usv_node $([ "$otter" = 1 ] && echo otter_bridge); do
     echo "$n: exit code ${codes[$n]}; $(grep -h "peer .* up" "$report/$n.log" | sed 's/.*peer \(.*\) up/\1/' | sort -u | tr '\n' ' ' | sed 's/ $//;s/ /, /g;s/^/discovered /')"
     grep -h "summary:" "$report/$n.log" | sed "s/.*summary: /  /"
   done
@@ -128,4 +148,4 @@ build/tools/make_report --record "$report/record" --scenario "$scenario_file" --
 } | tee "$report/summary.txt"
 
 [ "$outcome" = "arrived" ] && [ "${codes[sim_node]}" = 0 ] && [ "${codes[uav_node]}" = 0 ] &&
-  [ "${codes[usv_node]}" = 0 ] && [ "$report_ok" = 1 ]
+  [ "${codes[usv_node]}" = 0 ] && { [ "$otter" = 0 ] || [ "${codes[otter_bridge]}" = 0 ]; } && [ "$report_ok" = 1 ]

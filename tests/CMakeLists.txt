@@ -91,7 +91,7 @@ tandem_add_test(mission_controller_test SOURCES usv_node/mission_controller_test
 add_executable(mission_test nodes/mission_test.cpp)
 target_link_libraries(mission_test PRIVATE tandem_test_support tandem_runner GTest::gtest_main tandem_warnings)
 target_compile_definitions(mission_test PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(mission_test sim_node uav_node usv_node recorder)
+add_dependencies(mission_test sim_node uav_node usv_node recorder otter_bridge)
 # One at a time: a mission's asynchronous parts (perception, planning) are
 # sensitive to how busy the two cores are.
 gtest_discover_tests(mission_test DISCOVERY_TIMEOUT 30

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <regex>
 #include <thread>
 
 #include "sim/scenario.hpp"
@@ -35,18 +36,33 @@ struct Mission {
   report::MissionLog log;
   report::MissionFigures figures;
   std::string usv_log;
+  std::string bridge_log;  // otter_bridge's, when it sailed through it
   bool arrived = false;
   double final_distance_m = 1e9;  // from the last goal
 };
 
-// Sails `scenario` with the three nodes in lockstep until usv_node reports
-// arrival (or `timeout`), then stops everything and reads the record.
-Mission sail(const std::string& scenario, std::chrono::seconds timeout) {
+enum class Vessel {
+  kDds,          // sim_node's vessel topics, in lockstep
+  kOtterBridge,  // otter_bridge and sim_node's emulation of the Otter's own interface, in real time
+};
+
+// Sails `scenario` with the three nodes (in lockstep; in real time through
+// otter_bridge) until usv_node reports arrival (or `timeout`), then stops
+// everything and reads the record.
+Mission sail(const std::string& scenario, std::chrono::seconds timeout, Vessel vessel = Vessel::kDds) {
   DomainLease domain;
   TempConfigDir config;
-  config.edit("sim_node.yaml", "  mode: realtime", "  mode: lockstep");
-  config.edit("usv_node.yaml", "time_source: wall", "time_source: sim");
-  config.edit("uav_node.yaml", "time_source: wall", "time_source: sim");
+  const bool bridge = vessel == Vessel::kOtterBridge;
+  if (bridge) {
+    config.edit("sim_node.yaml",
+                "otter_emulator:               # the Otter's own TCP interface, for the hardware bridge\n  enabled: false",
+                "otter_emulator:\n  enabled: true");
+    config.edit("sim_node.yaml", "port: 2009", "port: 0");
+  } else {
+    config.edit("sim_node.yaml", "  mode: realtime", "  mode: lockstep");
+    config.edit("usv_node.yaml", "time_source: wall", "time_source: sim");
+    config.edit("uav_node.yaml", "time_source: wall", "time_source: sim");
+  }
   const std::string d = std::to_string(domain.id());
   const std::string record_dir = temp_path("record_" + scenario);
   Mission m;
@@ -61,9 +77,24 @@ Mission sail(const std::string& scenario, std::chrono::seconds timeout) {
     ChildProcess sim({built_executable("sim/sim_node"), "--config", config.path("sim_node.yaml"), "--domain", d,
                       "--scenario", config.path("scenarios/" + scenario + ".yaml")},
                      temp_path("sim_" + scenario + ".log"));
+    std::unique_ptr<ChildProcess> otter;
+    if (bridge) {
+      std::smatch port;
+      const std::regex bound(R"(emulated on 127\.0\.0\.1:([0-9]+))");
+      const auto give_up = std::chrono::steady_clock::now() + 15s;
+      std::string out;
+      while (!std::regex_search(out = sim.output(), port, bound) && std::chrono::steady_clock::now() < give_up) {
+        std::this_thread::sleep_for(20ms);
+      }
+      EXPECT_TRUE(std::regex_search(out, port, bound)) << out;
+      otter = std::make_unique<ChildProcess>(
+          std::vector<std::string>{built_executable("bridges/otter/otter_bridge"), "--config",
+                                   config.path("otter_bridge.yaml"), "--domain", d, "--port", port[1].str()},
+          temp_path("otter_bridge_" + scenario + ".log"));
+    }
     const auto until = std::chrono::steady_clock::now() + timeout;
     while (std::chrono::steady_clock::now() < until && usv.output().find("state: arrived") == std::string::npos &&
-           sim.running() && usv.running()) {
+           sim.running() && usv.running() && (!otter || otter->running())) {
       std::this_thread::sleep_for(200ms);
     }
     m.arrived = usv.output().find("state: arrived") != std::string::npos;
@@ -72,7 +103,12 @@ Mission sail(const std::string& scenario, std::chrono::seconds timeout) {
     if (m.arrived) std::this_thread::sleep_for(1500ms);
     // All at once, as the demo stops them (the recorder writes on its stop).
     for (ChildProcess* p : {&sim, &uav, &usv, &recorder}) p->signal(SIGTERM);
+    if (otter) otter->signal(SIGTERM);
     EXPECT_EQ(sim.wait(10s), std::optional<int>(0)) << sim.output();
+    if (otter) {
+      EXPECT_EQ(otter->wait(10s), std::optional<int>(0)) << otter->output();
+      m.bridge_log = otter->output();
+    }
     EXPECT_EQ(uav.wait(10s), std::optional<int>(0)) << uav.output();
     EXPECT_EQ(usv.wait(10s), std::optional<int>(0)) << usv.output();
     EXPECT_EQ(recorder.wait(10s), std::optional<int>(0)) << recorder.output();
@@ -134,6 +170,28 @@ TEST(Mission, DefaultScenarioOverDdsReachesTheGoalAndMatchesTheInProcessRunner) 
   EXPECT_NEAR(m.figures.mission_time_s, f.mission_time_s, 0.25 * f.mission_time_s);
   EXPECT_NEAR(m.figures.metrics.mean_speed_mps, f.metrics.mean_speed_mps, 0.15);
   EXPECT_LT(f.metrics.tracking_rmse_m, 0.15);
+}
+
+// The swap the hardware needs: the same mission with the vessel behind
+// otter_bridge and the Otter's own interface (emulated by sim_node) instead
+// of sim_node's vessel topics; usv_node and uav_node are unchanged. Its
+// figures match the in-process runner's as the lockstep mission's do.
+TEST(Mission, ThroughOtterBridgeAndTheOttersOwnInterfaceMatchesTheDirectRun) {
+  const Mission m = sail("paper", 150s, Vessel::kOtterBridge);
+  expect_safe_arrival(m);
+  EXPECT_LT(m.figures.metrics.tracking_rmse_m, 0.15);
+  EXPECT_NE(m.bridge_log.find("1 connects, 0 drops"), std::string::npos) << m.bridge_log;
+  EXPECT_NE(m.bridge_log.find(", 0 rejected"), std::string::npos) << m.bridge_log;
+  runner::RunnerConfig config =
+      runner::load_runner_config(std::string(TANDEM_SOURCE_DIR) + "/config",
+                                 std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/paper.yaml");
+  config.timeout_s = 120.0;
+  const runner::RunResult r = runner::run_mission(config);
+  ASSERT_TRUE(r.arrived);
+  const report::MissionFigures f = report::compute_figures(report::report_inputs(r.log, config.sim.scenario));
+  EXPECT_NEAR(m.figures.metrics.length_m, f.metrics.length_m, 0.2 * f.metrics.length_m);
+  EXPECT_NEAR(m.figures.mission_time_s, f.mission_time_s, 0.25 * f.mission_time_s);
+  EXPECT_NEAR(m.figures.metrics.mean_speed_mps, f.metrics.mean_speed_mps, 0.15);
 }
 
 TEST(Mission, CrossingVesselsOverDdsAreAvoided) {
