@@ -14,7 +14,6 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
-#include <regex>
 #include <thread>
 
 #include "sim/scenario.hpp"
@@ -79,17 +78,11 @@ Mission sail(const std::string& scenario, std::chrono::seconds timeout, Vessel v
                      temp_path("sim_" + scenario + ".log"));
     std::unique_ptr<ChildProcess> otter;
     if (bridge) {
-      std::smatch port;
-      const std::regex bound(R"(emulated on 127\.0\.0\.1:([0-9]+))");
-      const auto give_up = std::chrono::steady_clock::now() + 15s;
-      std::string out;
-      while (!std::regex_search(out = sim.output(), port, bound) && std::chrono::steady_clock::now() < give_up) {
-        std::this_thread::sleep_for(20ms);
-      }
-      EXPECT_TRUE(std::regex_search(out, port, bound)) << out;
+      const auto port = emulated_otter_port(sim, 15s);
+      EXPECT_TRUE(port) << sim.output();
       otter = std::make_unique<ChildProcess>(
           std::vector<std::string>{built_executable("bridges/otter/otter_bridge"), "--config",
-                                   config.path("otter_bridge.yaml"), "--domain", d, "--port", port[1].str()},
+                                   config.path("otter_bridge.yaml"), "--domain", d, "--port", port.value_or("1")},
           temp_path("otter_bridge_" + scenario + ".log"));
     }
     const auto until = std::chrono::steady_clock::now() + timeout;
@@ -147,14 +140,11 @@ void expect_safe_arrival(const Mission& m) {
   EXPECT_GT(m.figures.mapped_points, 0u) << "the UAV mapped nothing";
 }
 
-TEST(Mission, DefaultScenarioOverDdsReachesTheGoalAndMatchesTheInProcessRunner) {
-  const Mission m = sail("paper", 240s);
-  expect_safe_arrival(m);
-  EXPECT_LT(m.figures.metrics.tracking_rmse_m, 0.15);
-  EXPECT_GT(m.figures.optimised_plans, 0);
-  EXPECT_NE(m.usv_log.find("state: waiting_for_map"), std::string::npos) << "the goal waited for the UAV's map";
-
-  // The same mission in one process, measured by the same code.
+// The same paper mission in one process, measured by the same code: within
+// noise, since over DDS the map arrives asynchronously (perception and
+// planning run beside the vessel), so a replan can come a step earlier or
+// later and, now and then, take the other way round a block.
+void expect_the_in_process_runners_figures(const Mission& m) {
   runner::RunnerConfig config =
       runner::load_runner_config(std::string(TANDEM_SOURCE_DIR) + "/config",
                                  std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/paper.yaml");
@@ -163,13 +153,20 @@ TEST(Mission, DefaultScenarioOverDdsReachesTheGoalAndMatchesTheInProcessRunner) 
   ASSERT_TRUE(r.arrived);
   EXPECT_FALSE(r.collided);
   const report::MissionFigures f = report::compute_figures(report::report_inputs(r.log, config.sim.scenario));
-  // Within noise: over DDS the map arrives asynchronously (perception and
-  // planning run beside the lockstep), so a replan can come a step earlier
-  // or later and, now and then, take the other way round a block.
   EXPECT_NEAR(m.figures.metrics.length_m, f.metrics.length_m, 0.2 * f.metrics.length_m);
   EXPECT_NEAR(m.figures.mission_time_s, f.mission_time_s, 0.25 * f.mission_time_s);
   EXPECT_NEAR(m.figures.metrics.mean_speed_mps, f.metrics.mean_speed_mps, 0.15);
   EXPECT_LT(f.metrics.tracking_rmse_m, 0.15);
+}
+
+TEST(Mission, DefaultScenarioOverDdsReachesTheGoalAndMatchesTheInProcessRunner) {
+  const Mission m = sail("paper", 240s);
+  expect_safe_arrival(m);
+  EXPECT_LT(m.figures.metrics.tracking_rmse_m, 0.15);
+  EXPECT_GT(m.figures.optimised_plans, 0);
+  EXPECT_NE(m.usv_log.find("state: waiting_for_map"), std::string::npos) << "the goal waited for the UAV's map";
+
+  expect_the_in_process_runners_figures(m);
 }
 
 // The swap the hardware needs: the same mission with the vessel behind
@@ -182,16 +179,7 @@ TEST(Mission, ThroughOtterBridgeAndTheOttersOwnInterfaceMatchesTheDirectRun) {
   EXPECT_LT(m.figures.metrics.tracking_rmse_m, 0.15);
   EXPECT_NE(m.bridge_log.find("1 connects, 0 drops"), std::string::npos) << m.bridge_log;
   EXPECT_NE(m.bridge_log.find(", 0 rejected"), std::string::npos) << m.bridge_log;
-  runner::RunnerConfig config =
-      runner::load_runner_config(std::string(TANDEM_SOURCE_DIR) + "/config",
-                                 std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/paper.yaml");
-  config.timeout_s = 120.0;
-  const runner::RunResult r = runner::run_mission(config);
-  ASSERT_TRUE(r.arrived);
-  const report::MissionFigures f = report::compute_figures(report::report_inputs(r.log, config.sim.scenario));
-  EXPECT_NEAR(m.figures.metrics.length_m, f.metrics.length_m, 0.2 * f.metrics.length_m);
-  EXPECT_NEAR(m.figures.mission_time_s, f.mission_time_s, 0.25 * f.mission_time_s);
-  EXPECT_NEAR(m.figures.metrics.mean_speed_mps, f.metrics.mean_speed_mps, 0.15);
+  expect_the_in_process_runners_figures(m);
 }
 
 TEST(Mission, CrossingVesselsOverDdsAreAvoided) {

@@ -28,18 +28,11 @@ TEST(OtterBridge, CarriesTheVesselsStateAndCommandsBetweenDdsAndTheObs) {
   config.edit("sim_node.yaml", "camera_period_s: 0.1", "camera_period_s: 0");
   ChildProcess sim({built_executable("sim/sim_node"), "--config", config.path("sim_node.yaml"), "--domain", d},
                    temp_path("bridge_sim.log"));
-  std::smatch m;
-  const std::regex bound(R"(emulated on 127\.0\.0\.1:([0-9]+))");
-  const auto until = std::chrono::steady_clock::now() + 15s;
-  std::string out;
-  while (!std::regex_search(out = sim.output(), m, bound) && std::chrono::steady_clock::now() < until) {
-    std::this_thread::sleep_for(20ms);
-  }
-  ASSERT_TRUE(std::regex_search(out, m, bound)) << out;
-  const std::string port = m[1];
+  const auto port = emulated_otter_port(sim, 15s);
+  ASSERT_TRUE(port) << sim.output();
 
   ChildProcess bridge({built_executable("bridges/otter/otter_bridge"), "--config",
-                       config.path("otter_bridge.yaml"), "--domain", d, "--port", port},
+                       config.path("otter_bridge.yaml"), "--domain", d, "--port", *port},
                       temp_path("bridge_bridge.log"));
   ChildProcess driver({built_executable("tests/dds_probe"), "drive-vessel", "--domain", d, "--for-s", "6"},
                       temp_path("bridge_driver.log"));
@@ -50,6 +43,7 @@ TEST(OtterBridge, CarriesTheVesselsStateAndCommandsBetweenDdsAndTheObs) {
   EXPECT_EQ(sim.stop(5s), std::optional<int>(0)) << sim.output();
   const std::regex summary(R"(summary: ([0-9]+) connects, ([0-9]+) drops, ([0-9]+) sentences accepted, ([0-9]+) rejected; received ([0-9]+) ThrusterCommand, sent ([0-9]+) manual and ([0-9]+) abort commands; published ([0-9]+) VesselState)");
   const std::string bridge_log = bridge.output();
+  std::smatch m;
   ASSERT_TRUE(std::regex_search(bridge_log, m, summary)) << bridge_log;
   EXPECT_EQ(m[1], "1");                     // one connection
   EXPECT_EQ(m[2], "0");                     // never dropped

@@ -182,15 +182,9 @@ TEST(SimNode, ServesTheOttersOwnInterfaceOnLoopback) {
   ChildProcess sim({built_executable("sim/sim_node"), "--config", config.path("sim_node.yaml"),
                     "--domain", std::to_string(domain.id())},
                    temp_path("sim_otter.log"));
-  std::smatch m;
-  const std::regex bound(R"(emulated on 127\.0\.0\.1:([0-9]+))");
-  const auto until = std::chrono::steady_clock::now() + 15s;
-  std::string out;
-  while (!std::regex_search(out = sim.output(), m, bound) && std::chrono::steady_clock::now() < until) {
-    std::this_thread::sleep_for(20ms);
-  }
-  ASSERT_TRUE(std::regex_search(out, m, bound)) << out;
-  TcpClient client(std::stoi(m[1]));
+  const auto port = emulated_otter_port(sim, 15s);
+  ASSERT_TRUE(port) << sim.output();
+  TcpClient client(std::stoi(*port));
   ASSERT_TRUE(client.connected());
 
   const auto at_rest = last_gps(client.read_for(1s));

@@ -8,6 +8,8 @@
 
 #include <cstring>
 #include <fstream>
+#include <regex>
+#include <thread>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -90,6 +92,23 @@ std::string ChildProcess::output() const {
 
 std::string built_executable(const std::string& relative_path) {
   return std::string(TANDEM_BINARY_DIR) + "/" + relative_path;
+}
+
+std::optional<std::string> wait_for_output(const ChildProcess& child, const std::string& pattern,
+                                           std::chrono::milliseconds timeout) {
+  const std::regex re(pattern);
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    std::smatch m;
+    const std::string out = child.output();
+    if (std::regex_search(out, m, re)) return m.size() > 1 ? m[1].str() : m[0].str();
+    if (std::chrono::steady_clock::now() >= until) return std::nullopt;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+std::optional<std::string> emulated_otter_port(const ChildProcess& sim, std::chrono::milliseconds timeout) {
+  return wait_for_output(sim, R"(emulated on 127\.0\.0\.1:([0-9]+))", timeout);
 }
 
 }  // namespace tandem::testing

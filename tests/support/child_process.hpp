@@ -43,4 +43,13 @@ class ChildProcess {
 // Path of an executable built next to the tests (CMake passes the directory).
 std::string built_executable(const std::string& relative_path);
 
+// Waits until the child's output matches `pattern` (polling it) and returns
+// the pattern's first group; nullopt after `timeout`.
+std::optional<std::string> wait_for_output(const ChildProcess& child, const std::string& pattern,
+                                           std::chrono::milliseconds timeout);
+
+// The port sim_node serves the Otter's interface on ("emulated on
+// 127.0.0.1:<port>" in its log), once it does; nullopt after `timeout`.
+std::optional<std::string> emulated_otter_port(const ChildProcess& sim, std::chrono::milliseconds timeout);
+
 }  // namespace tandem::testing
