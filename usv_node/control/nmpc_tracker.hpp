@@ -82,8 +82,8 @@ struct NmpcConfig {
   // sideslip through the water, and gets the heading and body velocities
   // whose velocity through the water plus the current is the reference's
   // ground velocity. Without it the cost's heading and sway terms hold the
-  // hull off its crab angle and it sails beside the track (0.29 against
-  // 0.05 m RMSE on the paper crossing in a 0.3 m/s cross current). Points
+  // hull off its crab angle and it sails beside the track (on a circle in
+  // a 0.3 m/s current, nmpc_tracker_test: about twice the RMSE). Points
   // slower than current_adaptation_min_speed_mps (through the water) keep
   // their heading.
   bool adapt_reference_to_current = true;
