@@ -16,6 +16,7 @@
 #include <cmath>
 #include <mutex>
 #include <optional>
+#include <string>
 
 #include "bridges/otter/otter_bridge_config.hpp"
 #include "bridges/otter/otter_link.hpp"
@@ -104,7 +105,9 @@ int run(const bridge::OtterBridgeConfig& config, double run_for_s) {
     if (now >= next_heartbeat_s) {
       const auto& st = link.stats();
       const bool aborting = link.aborting(now);
-      heartbeat.set_state(!link.connected() ? "disconnected" : aborting ? "aborting" : "connected",
+      const std::string node_state = !link.connected() ? "disconnected" : aborting ? "aborting" : "connected";
+      if (node_state != heartbeat.state()) spdlog::info("status: {} ({})", node_state, link.status(now));
+      heartbeat.set_state(node_state,
                           !link.connected() ? msg::HEALTH_ERROR : aborting ? msg::HEALTH_WARN : msg::HEALTH_OK,
                           link.status(now));
       heartbeat.set_value("obs_connects", static_cast<double>(st.connects));

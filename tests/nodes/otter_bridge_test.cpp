@@ -52,6 +52,11 @@ TEST(OtterBridge, CarriesTheVesselsStateAndCommandsBetweenDdsAndTheObs) {
   EXPECT_GE(std::stoi(m[6]), 40);           // and went out as PMARMAN
   EXPECT_GE(std::stoi(m[7]), 5);            // aborts: before the first command and after the last
   EXPECT_GE(std::stoi(m[8]), 50);           // the OBS's telemetry as VesselState (10 Hz)
+  // Its NodeStatus went from aborting (no command yet) to connected while
+  // the driver commanded, and back to aborting after it stopped.
+  const auto connected_at = bridge_log.find("status: connected");
+  ASSERT_NE(connected_at, std::string::npos) << bridge_log;
+  EXPECT_NE(bridge_log.find("status: aborting", connected_at), std::string::npos) << bridge_log;
   // sim_node published no VesselState of its own.
   EXPECT_NE(sim.output().find("published 0 VesselState"), std::string::npos) << sim.output();
 }

@@ -18,7 +18,6 @@ void CurrentEstimatorConfig::validate() const {
   if (!(max_current_mps >= 0.0)) fail("max_current_mps", "a number >= 0");
   if (!(step_s > 0.0 && step_s <= window_s)) fail("step_s", "a positive number no larger than window_s");
   if (!(max_gap_s > 0.0)) fail("max_gap_s", "a positive number");
-  if (!(min_speed_mps >= 0.0)) fail("min_speed_mps", "a number >= 0");
 }
 
 void read_current_estimator_config(core::ConfigReader& r, CurrentEstimatorConfig& c) {
@@ -28,7 +27,6 @@ void read_current_estimator_config(core::ConfigReader& r, CurrentEstimatorConfig
   r.read("max_current_mps", c.max_current_mps, core::non_negative<double>());
   r.read("step_s", c.step_s, core::positive<double>());
   r.read("max_gap_s", c.max_gap_s, core::positive<double>());
-  r.read("min_speed_mps", c.min_speed_mps, core::non_negative<double>());
   try {
     c.validate();
   } catch (const std::invalid_argument& e) {
@@ -47,11 +45,11 @@ void CurrentEstimator::reset() {
   updates_ = 0;
 }
 
-Eigen::Vector2d CurrentEstimator::predict(std::size_t from, double t_s, const Eigen::Vector2d& current) const {
-  core::HullState x = history_[from].x;
-  core::HullControl thrust = history_[from].tau_before;  // what the propellers give, behind their lag
+Eigen::Vector2d CurrentEstimator::predict(double t_s, const Eigen::Vector2d& current) const {
+  core::HullState x = history_.front().x;
+  core::HullControl thrust = history_.front().tau_before;  // what the propellers give, behind their lag
   const double lag_s = model_.params().propeller_time_constant_s;
-  for (std::size_t i = from; i < history_.size(); ++i) {
+  for (std::size_t i = 0; i < history_.size(); ++i) {
     const double until = i + 1 < history_.size() ? history_[i + 1].t_s : t_s;
     const double span = until - history_[i].t_s;
     const int steps = std::max(1, static_cast<int>(std::ceil(span / config_.step_s - 1e-9)));
@@ -75,22 +73,17 @@ void CurrentEstimator::observe(const core::HullState& x, double t_s) {
   while (history_.size() > 1 && t_s - history_[1].t_s >= config_.window_s - 1e-9) history_.pop_front();
   const bool full = !history_.empty() && t_s - history_.front().t_s >= config_.window_s - 1e-9;
   if (config_.enabled && full && config_.gain > 0.0) {
-    const core::HullState& x0 = history_.front().x;
-    const double c = std::cos(x0(2)), s = std::sin(x0(2));
-    const Eigen::Vector2d water(x0(3) * c - x0(4) * s - current_.x(), x0(3) * s + x0(4) * c - current_.y());
-    if (water.norm() >= config_.min_speed_mps) {
-      constexpr double kDelta = 0.05;  // m/s, the sensitivity's finite difference
-      const Eigen::Vector2d p = predict(0, t_s, current_);
-      Eigen::Matrix2d j;
-      j.col(0) = (predict(0, t_s, current_ + Eigen::Vector2d(kDelta, 0.0)) - p) / kDelta;
-      j.col(1) = (predict(0, t_s, current_ + Eigen::Vector2d(0.0, kDelta)) - p) / kDelta;
-      // Near zero the current is not observable over the window.
-      if (std::abs(j.determinant()) > 1e-4) {
-        const double share = std::max(config_.gain, 1.0 / (++updates_ + 1.0));
-        current_ += share * j.inverse() * (Eigen::Vector2d(x(0), x(1)) - p);
-        const double norm = current_.norm();
-        if (norm > config_.max_current_mps) current_ *= config_.max_current_mps / norm;
-      }
+    constexpr double kDelta = 0.05;  // m/s, the sensitivity's finite difference
+    const Eigen::Vector2d p = predict(t_s, current_);
+    Eigen::Matrix2d j;
+    j.col(0) = (predict(t_s, current_ + Eigen::Vector2d(kDelta, 0.0)) - p) / kDelta;
+    j.col(1) = (predict(t_s, current_ + Eigen::Vector2d(0.0, kDelta)) - p) / kDelta;
+    // Near zero the current is not observable over the window.
+    if (std::abs(j.determinant()) > 1e-4) {
+      const double share = std::max(config_.gain, 1.0 / (++updates_ + 1.0));
+      current_ += share * j.inverse() * (Eigen::Vector2d(x(0), x(1)) - p);
+      const double norm = current_.norm();
+      if (norm > config_.max_current_mps) current_ *= config_.max_current_mps / norm;
     }
   }
   const core::HullControl before = history_.empty() ? core::HullControl::Zero() : history_.back().tau;

@@ -38,7 +38,6 @@ struct CurrentEstimatorConfig {
   double max_current_mps = 1.0; // cap on the estimate's magnitude
   double step_s = 0.05;         // integration step of the rollouts
   double max_gap_s = 0.5;       // longer without an update: the history is dropped
-  double min_speed_mps = 0.0;   // slower through the water than this: no update
   void validate() const;        // throws std::invalid_argument naming the field
 };
 // Reads the keys above from a section; absent keys keep their value.
@@ -67,7 +66,8 @@ class CurrentEstimator {
     core::HullControl tau_before = core::HullControl::Zero();  // applied before t_s
     double t_s = 0.0;
   };
-  Eigen::Vector2d predict(std::size_t from, double t_s, const Eigen::Vector2d& current) const;
+  // The position at t_s rolled out from the window's oldest state.
+  Eigen::Vector2d predict(double t_s, const Eigen::Vector2d& current) const;
 
   const core::OtterModel& model_;
   CurrentEstimatorConfig config_;

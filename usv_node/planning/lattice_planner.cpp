@@ -242,7 +242,6 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
     const double floor = config_.hull_half_width_m + config_.escape_min_clearance_m;
     if (distance < checker_.inflation_radius_m() && distance - slack_m >= floor) {
       relaxed.emplace(checker_.field(), distance - slack_m, config_.collision_min_step_m);
-      report_.escape_radius_m = distance - slack_m;
     }
   }
   const GridCollisionChecker& checker = relaxed ? *relaxed : checker_;

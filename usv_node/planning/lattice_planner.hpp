@@ -62,10 +62,6 @@ struct LatticeSolveReport {
   double heuristic_time_s = 0.0;
   double search_time_s = 0.0;     // search (with the lazy Dijkstra) and shortcutting
   double raw_length_m = 0.0;      // of the path as the search found it, before shortcutting
-  // The start lay inside the safety margin and the plan keeps this radius
-  // instead of the inflation radius (PlannerConfig::escape_min_clearance_m);
-  // 0 for a normal plan.
-  double escape_radius_m = 0.0;
 };
 
 class LatticePlanner : public ompl::base::Planner {
