@@ -7,7 +7,8 @@ project(tandem VERSION 0.1.0 LANGUAGES CXX)
 #   tandem_core <- tandem_sim (sim/)    tandem_core <- tandem_usv (usv_node/)
 #   tandem_core <- tandem_uav (uav_node/)
 #   tandem_core <- tandem_otter_bridge (bridges/otter/)
-#   executables (sim_node, uav_node, usv_node) link a library plus tandem_dds.
+#   tandem_dds <- tandem_px4_bridge (bridges/px4/)
+#   executables (sim_node, uav_node, usv_node, the bridges) link a library plus tandem_dds.
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -47,6 +48,7 @@ add_subdirectory(idl)
 add_subdirectory(shared)
 add_subdirectory(sim)
 add_subdirectory(bridges/otter)
+add_subdirectory(bridges/px4)
 add_subdirectory(uav_node)
 add_subdirectory(usv_node)
 add_subdirectory(tools)

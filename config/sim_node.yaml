@@ -58,3 +58,10 @@ otter_emulator:               # the Otter's own TCP interface, for the hardware 
   enabled: false
   port: 2009                  # on 127.0.0.1 only
   telemetry_rate_hz: 10.0
+px4_emulator:                 # the UAV behind PX4's own DDS topics, for px4_bridge
+  enabled: false              # true: no tandem/uav/state or setpoint here; px4_bridge carries them
+  px4_namespace: ""           # PX4's uXRCE-DDS namespace (topics rt/<namespace>/fmu/...)
+  local_origin_in_world_m: [0.0, 0.0, 0.0]  # PX4's EKF origin in the world NED (px4_bridge must agree)
+  boot_time_s: 37.0           # PX4's clock (microseconds since its boot) at the simulation's start
+  offboard_loss_timeout_s: 1.0  # PX4's COM_OF_LOSS_T: no offboard heartbeat this long -> hold
+  status_period_s: 0.2

@@ -15,6 +15,15 @@ set(TANDEM_IDL_FILES
   NodeStatus
   Clock
 )
+# PX4's own messages, as its uXRCE-DDS bridge puts them on DDS (px4_bridge and
+# sim_node's PX4 emulation speak them).
+set(TANDEM_PX4_IDL_FILES
+  VehicleOdometry
+  VehicleStatus
+  TrajectorySetpoint
+  OffboardControlMode
+  VehicleCommand
+)
 
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/tandem_msgs)
 file(MAKE_DIRECTORY ${gen_dir})
@@ -30,6 +39,18 @@ foreach(name IN LISTS TANDEM_IDL_FILES)
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl ${CMAKE_CURRENT_SOURCE_DIR}/Header.idl
     WORKING_DIRECTORY ${gen_dir}
     COMMENT "fastddsgen ${name}.idl"
+    VERBATIM)
+  list(APPEND gen_sources ${gen_dir}/${name}.cxx ${gen_dir}/${name}PubSubTypes.cxx)
+endforeach()
+foreach(name IN LISTS TANDEM_PX4_IDL_FILES)
+  set(outputs ${gen_dir}/${name}.h ${gen_dir}/${name}.cxx
+              ${gen_dir}/${name}PubSubTypes.h ${gen_dir}/${name}PubSubTypes.cxx)
+  add_custom_command(
+    OUTPUT ${outputs}
+    COMMAND ${FASTDDSGEN} -cs -replace -d ${gen_dir} ${CMAKE_CURRENT_SOURCE_DIR}/px4/${name}.idl
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/px4/${name}.idl
+    WORKING_DIRECTORY ${gen_dir}
+    COMMENT "fastddsgen px4/${name}.idl"
     VERBATIM)
   list(APPEND gen_sources ${gen_dir}/${name}.cxx ${gen_dir}/${name}PubSubTypes.cxx)
 endforeach()

@@ -16,8 +16,9 @@ add_library(tandem_sim STATIC
 target_link_libraries(tandem_sim PUBLIC tandem_core opencv_core opencv_imgproc Threads::Threads
                       PRIVATE tandem_warnings)
 
-# The simulation's messages (what sim_node publishes), also used by benchmarks.
-add_library(tandem_sim_dds STATIC sim_messages.cpp)
+# The simulation's messages (what sim_node publishes), also used by benchmarks,
+# and the emulation of PX4's DDS topics.
+add_library(tandem_sim_dds STATIC sim_messages.cpp px4_emulator.cpp)
 target_link_libraries(tandem_sim_dds PUBLIC tandem_sim tandem_dds PRIVATE tandem_warnings)
 
 # The node's configuration (also the in-process runner's).

@@ -62,6 +62,21 @@ void read_emulator(core::ConfigReader& r, SimNodeConfig& c) {
   r.read("command_timeout_s", c.otter_emulator.command_timeout_s, core::in_range(0.05, 60.0));
 }
 
+void read_px4_emulator(core::ConfigReader& r, SimNodeConfig& c) {
+  r.read("enabled", c.px4_emulator_enabled);
+  Px4EmulatorConfig& p = c.px4_emulator;
+  r.read("px4_namespace", p.px4_namespace);
+  std::vector<double> origin{p.local_origin_in_world_m(0), p.local_origin_in_world_m(1),
+                             p.local_origin_in_world_m(2)};
+  r.read("local_origin_in_world_m", origin,
+         core::Check<std::vector<double>>{[](const std::vector<double>& v) { return v.size() == 3; },
+                                          "three numbers: north, east, down"});
+  p.local_origin_in_world_m = Eigen::Vector3d(origin[0], origin[1], origin[2]);
+  r.read("boot_time_s", p.boot_time_s, core::in_range(0.0, 1e6));
+  r.read("offboard_loss_timeout_s", p.offboard_loss_timeout_s, core::in_range(0.1, 60.0));
+  r.read("status_period_s", p.status_period_s, core::in_range(0.01, 10.0));
+}
+
 }  // namespace
 
 SimNodeConfig load_sim_node_config(const std::string& path, const std::string& scenario_override) {
@@ -113,6 +128,11 @@ SimNodeConfig load_sim_node_config(const std::string& path, const std::string& s
   auto& p = config.simulation.hull.propulsion;
   propulsion.read("propeller_diameter_m", p.propeller_diameter_m, core::in_range(0.01, 2.0));
   propulsion.read("drive_efficiency", p.drive_efficiency, core::in_range(0.01, 1.0));
+  auto px4 = reader.section("px4_emulator");
+  read_px4_emulator(px4, config);
+  if (config.px4_emulator_enabled && config.mode == SimMode::kLockstep) {
+    px4.fail("enabled", "false in lockstep mode (PX4's clock, like the real one, runs in real time)");
+  }
   auto emulator = reader.section("otter_emulator");
   read_emulator(emulator, config);
 

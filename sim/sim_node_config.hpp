@@ -6,6 +6,7 @@
 #include "shared/core/otter_model.hpp"
 #include "shared/dds/node_runtime.hpp"
 #include "sim/otter_emulator.hpp"
+#include "sim/px4_emulator.hpp"
 #include "sim/scenario.hpp"
 #include "sim/simulation.hpp"
 
@@ -42,6 +43,8 @@ struct SimNodeConfig {
   double ground_truth_spacing_m = 0.25;
   bool otter_emulator_enabled = false;  // serve the Otter's own TCP interface on 127.0.0.1
   OtterEmulatorConfig otter_emulator;
+  bool px4_emulator_enabled = false;    // the UAV behind PX4's DDS topics (px4_bridge), not Tandem's
+  Px4EmulatorConfig px4_emulator;
 };
 
 // Loads and validates; `scenario_override` (when not empty) replaces the

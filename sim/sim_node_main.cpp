@@ -87,6 +87,14 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
         ++in.setpoint_rx;
       });
 
+  // With PX4's topics emulated the UAV's state and setpoints go through them
+  // (px4_bridge carries them to and from Tandem's), as on the real drone.
+  std::unique_ptr<sim::Px4Emulator> px4;
+  if (config.px4_emulator_enabled) {
+    px4 = std::make_unique<sim::Px4Emulator>(participant, config.px4_emulator);
+    spdlog::info("PX4's DDS topics emulated (the UAV's setpoints come from them, not from tandem/uav/setpoint)");
+  }
+
   std::unique_ptr<sim::OtterEmulator> emulator;
   if (config.otter_emulator_enabled) {
     emulator = std::make_unique<sim::OtterEmulator>(config.otter_emulator, clock);
@@ -194,9 +202,13 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
     dds::stamp(true_msg, clock, "world", usv);
     sim::fill_vessel_state(simulation.true_state(), simulation.hull(), true_msg);
     true_state_writer.write(true_msg);
-    dds::stamp(uav_msg, clock, "world", uav);
-    sim::fill_uav_state(simulation.uav(), uav_msg);
-    uav_writer.write(uav_msg);
+    if (px4) {
+      simulation.command_uav(px4->step(t, simulation.uav()));
+    } else {
+      dds::stamp(uav_msg, clock, "world", uav);
+      sim::fill_uav_state(simulation.uav(), uav_msg);
+      uav_writer.write(uav_msg);
+    }
     dds::stamp(clock_msg, clock, "", usv);
     clock_msg.sim_time_ns(static_cast<std::uint64_t>(core::seconds_to_ns(t)));
     clock_msg.real_time_factor(lockstep ? 0.0 : config.real_time_factor);
@@ -257,7 +269,7 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
         simulation.command_thrust(core::HullControl(in.thrust->tau_u_n(), in.thrust->tau_r_nm()),
                                   std::min(in.thrust->valid_for_s(), config.command_watchdog_s));
       }
-      if (in.setpoint) {
+      if (in.setpoint && !px4) {
         simulation.command_uav(*in.setpoint);
         in.setpoint.reset();
       }
@@ -285,6 +297,12 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
         heartbeat.set_value("otter_commands_accepted", static_cast<double>(stats.commands_accepted));
         heartbeat.set_value("otter_sentences_rejected", static_cast<double>(stats.rejected_total()));
       }
+      if (px4) {
+        const auto stats = px4->stats();
+        heartbeat.set_value("px4_nav_state", stats.nav_state);
+        heartbeat.set_value("px4_offboard_losses", static_cast<double>(stats.offboard_losses));
+        heartbeat.set_value("px4_commands_accepted", static_cast<double>(stats.commands_accepted));
+      }
       heartbeat.publish();
       next_heartbeat = now + std::chrono::duration_cast<Steady::duration>(
                                  std::chrono::duration<double>(config.basics.heartbeat_period_s));
@@ -303,6 +321,13 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
                  "telemetry sets sent",
                  stats.clients_accepted, stats.commands_accepted, stats.rejected_total(),
                  stats.telemetry_sets_sent);
+  }
+  if (px4) {
+    const auto s = px4->stats();
+    spdlog::info("PX4 topics: sent {} VehicleOdometry; received {} offboard heartbeats, {} TrajectorySetpoint, {} "
+                 "VehicleCommand ({} accepted); {} offboard losses; mode at the end {} ({})",
+                 s.odometry_tx, s.heartbeats_rx, s.setpoints_rx, s.commands_rx, s.commands_accepted,
+                 s.offboard_losses, s.nav_state, s.nav_state == 14 ? "offboard" : s.nav_state == 4 ? "hold" : "other");
   }
   const core::HullState& x = simulation.true_state();
   const double wall_s = std::chrono::duration<double>(Steady::now() - start).count();

@@ -44,6 +44,11 @@ tandem_add_test(otter_link_test SOURCES bridges/otter_link_test.cpp LIBS tandem_
 # otter_bridge between DDS and sim_node's emulation of the Otter's interface.
 tandem_add_test(otter_bridge_test DDS SOURCES nodes/otter_bridge_test.cpp LIBS tandem_test_support)
 add_dependencies(otter_bridge_test sim_node otter_bridge dds_probe)
+tandem_add_test(px4_offboard_test SOURCES bridges/px4_offboard_test.cpp LIBS tandem_px4_bridge)
+tandem_add_test(px4_emulator_test SOURCES sim/px4_emulator_test.cpp LIBS tandem_sim_dds)
+# px4_bridge between Tandem's UAV topics and sim_node's emulation of PX4's.
+tandem_add_test(px4_bridge_test DDS SOURCES nodes/px4_bridge_test.cpp LIBS tandem_test_support)
+add_dependencies(px4_bridge_test sim_node px4_bridge dds_probe)
 tandem_add_test(camera_renderer_test SOURCES sim/camera_renderer_test.cpp LIBS tandem_sim)
 tandem_add_test(simulation_test SOURCES sim/simulation_test.cpp LIBS tandem_sim)
 tandem_add_test(obstacle_oracle_test SOURCES sim/obstacle_oracle_test.cpp LIBS tandem_sim)
@@ -91,7 +96,7 @@ tandem_add_test(mission_controller_test SOURCES usv_node/mission_controller_test
 add_executable(mission_test nodes/mission_test.cpp)
 target_link_libraries(mission_test PRIVATE tandem_test_support tandem_runner GTest::gtest_main tandem_warnings)
 target_compile_definitions(mission_test PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(mission_test sim_node uav_node usv_node recorder otter_bridge)
+add_dependencies(mission_test sim_node uav_node usv_node recorder otter_bridge px4_bridge)
 # One at a time: a mission's asynchronous parts (perception, planning) are
 # sensitive to how busy the two cores are.
 gtest_discover_tests(mission_test DISCOVERY_TIMEOUT 30

@@ -15,6 +15,8 @@ const char* to_string(QosClass qos_class) {
     case QosClass::kCommand: return "command";
     case QosClass::kSetpoint: return "setpoint";
     case QosClass::kStatus: return "status";
+    case QosClass::kPx4Out: return "px4_out";
+    case QosClass::kPx4In: return "px4_in";
   }
   return "unknown";
 }
@@ -65,6 +67,14 @@ void apply_common(QosClass qos_class, const QosSettings& s, EntityQos& qos) {
       // Assert several times per lease so one lost announcement is not a loss.
       qos.liveliness().announcement_period = duration(s.liveliness_lease_s / 4.0);
       break;
+    case QosClass::kPx4Out:
+      // A best-effort reader matches PX4's writers whatever their durability.
+      reliability = fdds::BEST_EFFORT_RELIABILITY_QOS;
+      break;
+    case QosClass::kPx4In:
+      reliability = fdds::RELIABLE_RELIABILITY_QOS;
+      history.depth = 10;
+      break;
   }
   // Data sharing needs bounded types; the mission's types are not. Keep the
   // choice explicit rather than automatic.
@@ -76,6 +86,8 @@ void apply_common(QosClass qos_class, const QosSettings& s, EntityQos& qos) {
 fdds::DataWriterQos writer_qos(QosClass qos_class, const QosSettings& settings) {
   fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
   apply_common(qos_class, settings, qos);
+  // PX4 writes what it publishes transient-local (the emulation does the same).
+  if (qos_class == QosClass::kPx4Out) qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
   // Samples of a few MiB (camera frames, large point sets) are written from
   // the caller's thread; the memory policy grows the pools when needed.
   qos.endpoint().history_memory_policy =

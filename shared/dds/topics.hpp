@@ -26,6 +26,9 @@ enum class QosClass {
   kCommand,     // reliable, volatile, keep-last 1, with a deadline the vessel side watches
   kSetpoint,    // reliable, volatile, keep-last 1
   kStatus,      // reliable, transient-local, keep-last 1 per node, liveliness lease
+  // PX4's own topics (px4_topics.hpp), with the QoS of its uXRCE-DDS bridge:
+  kPx4Out,      // fmu/out: best-effort; PX4 writes transient-local keep-last 1, Tandem reads volatile
+  kPx4In,       // fmu/in: reliable, volatile, keep-last 10 (PX4's readers are best-effort)
 };
 
 const char* to_string(QosClass qos_class);

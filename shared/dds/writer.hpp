@@ -6,10 +6,18 @@
 #include <chrono>
 #include <cstdint>
 #include <thread>
+#include <type_traits>
+#include <utility>
 
 #include "shared/dds/participant.hpp"
 
 namespace tandem::dds {
+
+// Tandem's messages carry a Header; PX4's (px4_topics.hpp) do not.
+template <class Msg, class = void>
+struct HasHeader : std::false_type {};
+template <class Msg>
+struct HasHeader<Msg, std::void_t<decltype(std::declval<Msg&>().header())>> : std::true_type {};
 
 template <class Msg>
 class Writer {
@@ -27,10 +35,11 @@ class Writer {
   Writer& operator=(const Writer&) = delete;
 
   // Publishes `sample`, numbering it: header().sequence_number() is set here
-  // and counts the samples actually accepted (no gaps from refused ones).
-  // Returns false when the middleware refused the sample.
+  // and counts the samples actually accepted (no gaps from refused ones); a
+  // message without a Header goes out as it is. Returns false when the
+  // middleware refused the sample.
   bool write(Msg& sample) {
-    sample.header().sequence_number(sequence_);
+    if constexpr (HasHeader<Msg>::value) sample.header().sequence_number(sequence_);
     const bool accepted = writer_->write(&sample);
     if (accepted) ++sequence_;
     return accepted;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -341,6 +342,62 @@ int drive_vessel(const Options& o) {
   return states >= 10 && fastest > 0.8 ? kOk : kWrongContent;
 }
 
+// Flies the UAV through tandem/uav/setpoint to 8 m north, 4 m east and 5 m
+// below where its first UavState puts it, for --for-s, as uav_node would.
+// Success: the UavStates bring it within --within-m of the target, and their
+// stamps are on this machine's clock (fresh on arrival: PX4's clock mapped).
+int fly_uav(const Options& o) {
+  const core::SystemClock clock;
+  dds::Participant participant("probe_pilot", config_of(o));
+  std::mutex mutex;
+  std::optional<Eigen::Vector3d> first, last;
+  std::vector<double> ages_ms;
+  dds::Reader<msg::UavState> reader(participant, dds::topics::kUavState, [&](const msg::UavState& s, const auto&) {
+    const double age_ms = static_cast<double>(clock.now_ns() - static_cast<std::int64_t>(s.header().stamp_ns())) * 1e-6;
+    std::lock_guard<std::mutex> lock(mutex);
+    last = Eigen::Vector3d(s.position_m()[0], s.position_m()[1], s.position_m()[2]);
+    if (!first) first = last;
+    ages_ms.push_back(age_ms);
+  });
+  dds::Writer<msg::UavSetpoint> writer(participant, dds::topics::kUavSetpoint);
+  const auto give_up = Steady::now() + secs(o.timeout_s);
+  while (Steady::now() < give_up && !core::Shutdown::requested()) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (first) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  Eigen::Vector3d target;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!first) {
+      std::printf("no UavState\n");
+      return kTimeout;
+    }
+    target = *first + Eigen::Vector3d(8.0, 4.0, 5.0);
+  }
+  const auto until = Steady::now() + secs(o.for_s);
+  msg::UavSetpoint sp;
+  while (Steady::now() < until && !core::Shutdown::requested()) {
+    dds::stamp(sp, clock, "world", "uav1");
+    sp.position_m() = {target(0), target(1), target(2)};
+    sp.velocity_ff_mps() = {0.0, 0.0, 0.0};
+    sp.yaw_rad(0.5);
+    writer.write(sp);
+    std::this_thread::sleep_for(secs(o.period_s));
+  }
+  std::lock_guard<std::mutex> lock(mutex);
+  std::sort(ages_ms.begin(), ages_ms.end());
+  const double median_age_ms = ages_ms[ages_ms.size() / 2];
+  const double miss_m = (*last - target).norm();
+  std::printf("uav states %zu, from (%.2f, %.2f, %.2f) to (%.2f, %.2f, %.2f) m, %.2f m from the target; "
+              "median age on arrival %.1f ms\n",
+              ages_ms.size(), (*first)(0), (*first)(1), (*first)(2), (*last)(0), (*last)(1), (*last)(2), miss_m,
+              median_age_ms);
+  return miss_m <= o.within_m && std::abs(median_age_ms) < 100.0 ? kOk : kWrongContent;
+}
+
 int heartbeat(const Options& o) {
   const core::SystemClock clock;
   dds::Participant participant("probe_heartbeat", config_of(o));
@@ -361,7 +418,7 @@ int main(int argc, char** argv) {
   using namespace tandem::testing;
   Options o;
   CLI::App app{"dds_probe: one end of a multi-process DDS test"};
-  app.add_option("mode", o.mode, "publish-cloud, receive-cloud, publish-plan, receive-plan, receive-plan-pair, publish-camera, check-camera-clouds, heartbeat, sim-topics, drive-vessel")
+  app.add_option("mode", o.mode, "publish-cloud, receive-cloud, publish-plan, receive-plan, receive-plan-pair, publish-camera, check-camera-clouds, heartbeat, sim-topics, drive-vessel, fly-uav")
       ->required();
   app.add_option("--domain", o.domain)->required();
   app.add_option("--profile", o.profile);
@@ -390,6 +447,7 @@ int main(int argc, char** argv) {
     if (o.mode == "heartbeat") return heartbeat(o);
     if (o.mode == "sim-topics") return sim_topics(o);
     if (o.mode == "drive-vessel") return drive_vessel(o);
+    if (o.mode == "fly-uav") return fly_uav(o);
   } catch (const std::exception& e) {
     std::printf("error: %s\n", e.what());
     return kDdsError;
