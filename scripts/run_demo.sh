@@ -6,11 +6,14 @@
 # or on timeout, and writes a report: map.png, states.png, metrics.md, the
 # record (CSV) and each node's log.
 # Usage (as root on Debian 12):
-#   bash scripts/run_demo.sh [--scenario NAME] [--fast] [--otter-bridge] [--report DIR] [--timeout S]
+#   bash scripts/run_demo.sh [--scenario NAME] [--fast] [--otter-bridge] [--px4-bridge] [--report DIR] [--timeout S]
 #     --scenario NAME  a file of config/scenarios/ (default: paper)
 #     --fast           lockstep: the nodes run on the simulator's clock, as fast as they can
 #     --otter-bridge   the vessel through otter_bridge and sim_node's emulation of the Otter's
 #                      own TCP interface, as on the real vessel (real time only)
+#     --px4-bridge     the UAV through px4_bridge and sim_node's emulation of PX4's own DDS
+#                      topics, as on the real drone (real time only); with --otter-bridge
+#                      both vehicles speak their own interfaces
 #     --report DIR     where the report goes (default: report/demo)
 #     --timeout S      give up after S seconds of wall time (default: 120)
 # Environment: TANDEM_DOMAIN_ID (default 0).
@@ -20,6 +23,7 @@ root=$(pwd)
 scenario=paper
 fast=0
 otter=0
+px4=0
 report=$root/report/demo
 timeout_s=120
 while [ $# -gt 0 ]; do
@@ -27,6 +31,7 @@ while [ $# -gt 0 ]; do
     --scenario) scenario=$2; shift 2 ;;
     --fast) fast=1; shift ;;
     --otter-bridge) otter=1; shift ;;
+    --px4-bridge) px4=1; shift ;;
     --report) report=$(realpath -m "$2"); shift 2 ;;
     --timeout) timeout_s=$2; shift 2 ;;
     [0-9]*) timeout_s=$1; shift ;;
@@ -36,10 +41,11 @@ done
 scenario_file=$root/config/scenarios/$scenario.yaml
 [ -f "$scenario_file" ] || { echo "no scenario $scenario_file" >&2; exit 2; }
 [ "$fast" = 1 ] && [ "$otter" = 1 ] && { echo "--otter-bridge runs in real time only (the Otter's interface has no lockstep)" >&2; exit 2; }
+[ "$fast" = 1 ] && [ "$px4" = 1 ] && { echo "--px4-bridge runs in real time only (PX4's clock has no lockstep)" >&2; exit 2; }
 
 bash scripts/install_deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build -j2 --target sim_node uav_node usv_node recorder make_report otter_bridge
+cmake --build build -j2 --target sim_node uav_node usv_node recorder make_report otter_bridge px4_bridge
 
 domain=${TANDEM_DOMAIN_ID:-0}
 mkdir -p "$report"
@@ -51,6 +57,11 @@ if [ "$otter" = 1 ]; then
   # sim_node serves the Otter's interface on an ephemeral port on 127.0.0.1 and
   # publishes no vessel state of its own: otter_bridge does, from the telemetry.
   sed -i -z 's/otter_emulator:[^\n]*\n  enabled: false/otter_emulator:\n  enabled: true/; s/\n  port: 2009 /\n  port: 0 /' "$report/config/sim_node.yaml"
+fi
+if [ "$px4" = 1 ]; then
+  # sim_node serves PX4's DDS topics and publishes no UAV state of its own:
+  # px4_bridge does, from PX4's odometry.
+  sed -i -z 's/px4_emulator:\([^\n]*\)\n  enabled: false/px4_emulator:\1\n  enabled: true/' "$report/config/sim_node.yaml"
 fi
 if [ "$fast" = 1 ]; then
   sed -i 's/^  mode: realtime/  mode: lockstep/' "$report/config/sim_node.yaml"
@@ -89,6 +100,9 @@ if [ "$otter" = 1 ]; then
   done
   [ -n "$port" ] || { echo "sim_node did not open the Otter's interface" >&2; exit 1; }
   start_node otter_bridge build/bridges/otter/otter_bridge --port "$port"
+fi
+if [ "$px4" = 1 ]; then
+  start_node px4_bridge build/bridges/px4/px4_bridge
 fi
 
 # A live line from usv_node's progress: state, distance to go, speed, tracking error.
@@ -133,7 +147,7 @@ build/tools/make_report --record "$report/record" --scenario "$scenario_file" --
 {
   echo "== What happened"
   echo "outcome: $outcome"
-  for n in sim_node uav_node usv_node $([ "$otter" = 1 ] && echo otter_bridge); do
+  for n in sim_node uav_node usv_node $([ "$otter" = 1 ] && echo otter_bridge) $([ "$px4" = 1 ] && echo px4_bridge); do
     echo "$n: exit code ${codes[$n]}; $(grep -h "peer .* up" "$report/$n.log" | sed 's/.*peer \(.*\) up/\1/' | sort -u | tr '\n' ' ' | sed 's/ $//;s/ /, /g;s/^/discovered /')"
     grep -h "summary:" "$report/$n.log" | sed "s/.*summary: /  /"
   done
@@ -147,5 +161,6 @@ build/tools/make_report --record "$report/record" --scenario "$scenario_file" --
   fi
 } | tee "$report/summary.txt"
 
-[ "$outcome" = "arrived" ] && [ "${codes[sim_node]}" = 0 ] && [ "${codes[uav_node]}" = 0 ] &&
-  [ "${codes[usv_node]}" = 0 ] && { [ "$otter" = 0 ] || [ "${codes[otter_bridge]}" = 0 ]; } && [ "$report_ok" = 1 ]
+all_ok=1
+for n in "${!codes[@]}"; do [ "${codes[$n]}" = 0 ] || all_ok=0; done
+[ "$outcome" = "arrived" ] && [ "$all_ok" = 1 ] && [ "$report_ok" = 1 ]

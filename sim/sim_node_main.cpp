@@ -75,7 +75,8 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
   dds::Reader<msg::UavSetpoint> setpoint_reader(
       participant, dds::topics::kUavSetpoint,
       [&](const msg::UavSetpoint& s, const eprosima::fastdds::dds::SampleInfo&) {
-        if (s.header().vehicle_id() != uav) return;
+        // With PX4 emulated the UAV's setpoints come over PX4's topics only.
+        if (s.header().vehicle_id() != uav || config.px4_emulator_enabled) return;
         sim::UavSetpointCommand sp;
         for (int i = 0; i < 3; ++i) {
           sp.position_ned_m(i) = s.position_m()[i];

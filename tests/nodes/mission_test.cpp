@@ -36,27 +36,36 @@ struct Mission {
   report::MissionFigures figures;
   std::string usv_log;
   std::string bridge_log;  // otter_bridge's, when it sailed through it
+  std::string px4_log;     // px4_bridge's, when the UAV flew through it
   bool arrived = false;
   double final_distance_m = 1e9;  // from the last goal
 };
 
 enum class Vessel {
   kDds,          // sim_node's vessel topics, in lockstep
-  kOtterBridge,  // otter_bridge and sim_node's emulation of the Otter's own interface, in real time
+  // The hardware's route, in real time: otter_bridge and sim_node's emulation
+  // of the Otter's own interface, px4_bridge and its emulation of PX4's topics.
+  kHardwareBridges,
 };
 
 // Sails `scenario` with the three nodes (in lockstep; in real time through
-// otter_bridge) until usv_node reports arrival (or `timeout`), then stops
+// the hardware bridges) until usv_node reports arrival (or `timeout`), then stops
 // everything and reads the record.
 Mission sail(const std::string& scenario, std::chrono::seconds timeout, Vessel vessel = Vessel::kDds) {
   DomainLease domain;
   TempConfigDir config;
-  const bool bridge = vessel == Vessel::kOtterBridge;
+  const bool bridge = vessel == Vessel::kHardwareBridges;
   if (bridge) {
     config.edit("sim_node.yaml",
                 "otter_emulator:               # the Otter's own TCP interface, for the hardware bridge\n  enabled: false",
                 "otter_emulator:\n  enabled: true");
     config.edit("sim_node.yaml", "port: 2009", "port: 0");
+    config.edit("sim_node.yaml",
+                "px4_emulator:                 # the UAV behind PX4's own DDS topics, for px4_bridge\n  enabled: false",
+                "px4_emulator:\n  enabled: true");
+    // PX4's origin where a drone's EKF would put it: not at the world's.
+    config.edit("sim_node.yaml", "local_origin_in_world_m: [0.0, 0.0, 0.0]", "local_origin_in_world_m: [20.0, 45.0, 0.3]");
+    config.edit("px4_bridge.yaml", "px4_origin_in_world_m: [0.0, 0.0, 0.0]", "px4_origin_in_world_m: [20.0, 45.0, 0.3]");
   } else {
     config.edit("sim_node.yaml", "  mode: realtime", "  mode: lockstep");
     config.edit("usv_node.yaml", "time_source: wall", "time_source: sim");
@@ -76,8 +85,12 @@ Mission sail(const std::string& scenario, std::chrono::seconds timeout, Vessel v
     ChildProcess sim({built_executable("sim/sim_node"), "--config", config.path("sim_node.yaml"), "--domain", d,
                       "--scenario", config.path("scenarios/" + scenario + ".yaml")},
                      temp_path("sim_" + scenario + ".log"));
-    std::unique_ptr<ChildProcess> otter;
+    std::unique_ptr<ChildProcess> otter, px4;
     if (bridge) {
+      px4 = std::make_unique<ChildProcess>(
+          std::vector<std::string>{built_executable("bridges/px4/px4_bridge"), "--config",
+                                   config.path("px4_bridge.yaml"), "--domain", d},
+          temp_path("px4_bridge_" + scenario + ".log"));
       const auto port = emulated_otter_port(sim, 15s);
       EXPECT_TRUE(port) << sim.output();
       otter = std::make_unique<ChildProcess>(
@@ -87,7 +100,7 @@ Mission sail(const std::string& scenario, std::chrono::seconds timeout, Vessel v
     }
     const auto until = std::chrono::steady_clock::now() + timeout;
     while (std::chrono::steady_clock::now() < until && usv.output().find("state: arrived") == std::string::npos &&
-           sim.running() && usv.running() && (!otter || otter->running())) {
+           sim.running() && usv.running() && (!otter || otter->running()) && (!px4 || px4->running())) {
       std::this_thread::sleep_for(200ms);
     }
     m.arrived = usv.output().find("state: arrived") != std::string::npos;
@@ -97,10 +110,15 @@ Mission sail(const std::string& scenario, std::chrono::seconds timeout, Vessel v
     // All at once, as the demo stops them (the recorder writes on its stop).
     for (ChildProcess* p : {&sim, &uav, &usv, &recorder}) p->signal(SIGTERM);
     if (otter) otter->signal(SIGTERM);
+    if (px4) px4->signal(SIGTERM);
     EXPECT_EQ(sim.wait(10s), std::optional<int>(0)) << sim.output();
     if (otter) {
       EXPECT_EQ(otter->wait(10s), std::optional<int>(0)) << otter->output();
       m.bridge_log = otter->output();
+    }
+    if (px4) {
+      EXPECT_EQ(px4->wait(10s), std::optional<int>(0)) << px4->output();
+      m.px4_log = px4->output();
     }
     EXPECT_EQ(uav.wait(10s), std::optional<int>(0)) << uav.output();
     EXPECT_EQ(usv.wait(10s), std::optional<int>(0)) << usv.output();
@@ -170,15 +188,20 @@ TEST(Mission, DefaultScenarioOverDdsReachesTheGoalAndMatchesTheInProcessRunner) 
 }
 
 // The swap the hardware needs: the same mission with the vessel behind
-// otter_bridge and the Otter's own interface (emulated by sim_node) instead
-// of sim_node's vessel topics; usv_node and uav_node are unchanged. Its
-// figures match the in-process runner's as the lockstep mission's do.
-TEST(Mission, ThroughOtterBridgeAndTheOttersOwnInterfaceMatchesTheDirectRun) {
-  const Mission m = sail("paper", 150s, Vessel::kOtterBridge);
+// otter_bridge and the Otter's own interface, and the UAV behind px4_bridge
+// and PX4's own DDS topics (both emulated by sim_node), instead of sim_node's
+// vehicle topics; usv_node and uav_node are unchanged. Its figures match the
+// in-process runner's as the lockstep mission's do.
+TEST(Mission, ThroughTheOtterAndPx4BridgesMatchesTheDirectRun) {
+  const Mission m = sail("paper", 150s, Vessel::kHardwareBridges);
   expect_safe_arrival(m);
   EXPECT_LT(m.figures.metrics.tracking_rmse_m, 0.15);
   EXPECT_NE(m.bridge_log.find("1 connects, 0 drops"), std::string::npos) << m.bridge_log;
   EXPECT_NE(m.bridge_log.find(", 0 rejected"), std::string::npos) << m.bridge_log;
+  // The UAV flew in offboard from start to end, on odometry all accepted.
+  EXPECT_NE(m.px4_log.find("(0 rejected)"), std::string::npos) << m.px4_log;
+  EXPECT_NE(m.px4_log.find("entered offboard 1 times"), std::string::npos) << m.px4_log;
+  EXPECT_EQ(m.px4_log.find("status: setpoints_stale"), std::string::npos) << m.px4_log;
   expect_the_in_process_runners_figures(m);
 }
 
