@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
 #include <regex>
 #include <thread>
 
@@ -59,6 +62,58 @@ TEST(OtterBridge, CarriesTheVesselsStateAndCommandsBetweenDdsAndTheObs) {
   EXPECT_NE(bridge_log.find("status: aborting", connected_at), std::string::npos) << bridge_log;
   // sim_node published no VesselState of its own.
   EXPECT_NE(sim.output().find("published 0 VesselState"), std::string::npos) << sim.output();
+}
+
+// Waits until `text` appears in the child's output after position `from`;
+// returns where, or npos on timeout.
+std::size_t wait_for_text(const ChildProcess& child, const std::string& text, std::size_t from,
+                          std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    const auto at = child.output().find(text, from);
+    if (at != std::string::npos || std::chrono::steady_clock::now() >= until) return at;
+    std::this_thread::sleep_for(20ms);
+  }
+}
+
+// The OBS goes away (sim_node stops) and comes back on the same port: the
+// bridge reports "disconnected", reconnects by itself with back-off, and
+// the vessel is commanded through it again.
+TEST(OtterBridge, ReportsTheLostObsAndReconnectsWhenItIsBack) {
+  DomainLease domain;
+  const std::string d = std::to_string(domain.id());
+  TempConfigDir config;
+  config.edit("sim_node.yaml", "otter_emulator:               # the Otter's own TCP interface, for the hardware bridge\n  enabled: false",
+              "otter_emulator:\n  enabled: true");
+  config.edit("sim_node.yaml", "port: 2009", "port: 0");
+  config.edit("sim_node.yaml", "camera_period_s: 0.1", "camera_period_s: 0");
+  const std::vector<std::string> sim_command{built_executable("sim/sim_node"), "--config",
+                                             config.path("sim_node.yaml"), "--domain", d};
+  auto sim = std::make_unique<ChildProcess>(sim_command, temp_path("reconnect_sim1.log"));
+  const auto port = emulated_otter_port(*sim, 15s);
+  ASSERT_TRUE(port) << sim->output();
+  ChildProcess bridge({built_executable("bridges/otter/otter_bridge"), "--config",
+                       config.path("otter_bridge.yaml"), "--domain", d, "--port", *port},
+                      temp_path("reconnect_bridge.log"));
+  // Connected (and aborting: no commands yet).
+  const auto first = wait_for_text(bridge, "status: aborting", 0, 15s);
+  ASSERT_NE(first, std::string::npos) << bridge.output();
+  // The OBS goes away.
+  EXPECT_EQ(sim->stop(5s), std::optional<int>(0)) << sim->output();
+  const auto lost = wait_for_text(bridge, "status: disconnected", first, 10s);
+  ASSERT_NE(lost, std::string::npos) << bridge.output();
+  // It comes back on the same port; a driver commands the vessel through it.
+  config.edit("sim_node.yaml", "port: 0", "port: " + *port);
+  sim = std::make_unique<ChildProcess>(sim_command, temp_path("reconnect_sim2.log"));
+  EXPECT_NE(wait_for_text(bridge, "status: aborting", lost, 20s), std::string::npos) << bridge.output();
+  ChildProcess driver({built_executable("tests/dds_probe"), "drive-vessel", "--domain", d, "--for-s", "5"},
+                      temp_path("reconnect_driver.log"));
+  EXPECT_EQ(driver.wait(30s), std::optional<int>(0)) << driver.output() << bridge.output();
+  EXPECT_EQ(bridge.stop(5s), std::optional<int>(0)) << bridge.output();
+  EXPECT_EQ(sim->stop(5s), std::optional<int>(0)) << sim->output();
+  const std::string bridge_log = bridge.output();
+  EXPECT_NE(bridge_log.find("status: connected", lost), std::string::npos) << bridge_log;
+  EXPECT_NE(bridge_log.find("summary: 2 connects, 1 drops"), std::string::npos) << bridge_log;
 }
 
 }  // namespace
