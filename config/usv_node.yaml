@@ -41,6 +41,11 @@ map:                          # the operating area and the occupancy grid over i
   margin_m: 5.0               # the grid extends beyond the area (its edge is a wall)
   max_distance_m: 30.0        # distance field cap
   min_point_height_m: 0.0     # cloud points lower than this above the water are ignored
+inputs:                       # what an ObstacleCloud or MissionGoal must satisfy, else it is refused (counted, logged)
+  max_cloud_points: 200000    # more in one cloud: refused
+  max_cloud_age_s: 5.0        # its camera frame older than this: stale
+  max_future_s: 0.5           # stamped further ahead than this: future (clocks apart, or forged)
+  area_margin_m: 100.0        # a point further outside the map area: refused (goals must be inside the area)
 planning:                     # the lattice / Hybrid A* planner (usv_node/planning/README.md)
   planning_speed_mps: 1.9     # cruise speed of the trajectories (the seed's mean speed is 1.675 m/s)
   motion_model: dubins        # dubins (ahead only) or reeds_shepp

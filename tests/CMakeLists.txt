@@ -50,12 +50,16 @@ tandem_add_test(px4_emulator_test SOURCES sim/px4_emulator_test.cpp LIBS tandem_
 # px4_bridge between Tandem's UAV topics and sim_node's emulation of PX4's.
 tandem_add_test(px4_bridge_test DDS SOURCES nodes/px4_bridge_test.cpp LIBS tandem_test_support)
 add_dependencies(px4_bridge_test sim_node px4_bridge dds_probe)
+# usv_node against bad clouds and goals.
+tandem_add_test(bad_input_test DDS SOURCES nodes/bad_input_test.cpp LIBS tandem_test_support)
+add_dependencies(bad_input_test usv_node dds_probe)
 tandem_add_test(camera_renderer_test SOURCES sim/camera_renderer_test.cpp LIBS tandem_sim)
 tandem_add_test(simulation_test SOURCES sim/simulation_test.cpp LIBS tandem_sim)
 tandem_add_test(obstacle_oracle_test SOURCES sim/obstacle_oracle_test.cpp LIBS tandem_sim)
 tandem_add_test(goal_seeking_controller_test SOURCES usv_node/goal_seeking_controller_test.cpp LIBS tandem_usv)
 tandem_add_test(map_fusion_test SOURCES usv_node/map_fusion_test.cpp LIBS tandem_usv)
 tandem_add_test(path_follower_test SOURCES usv_node/path_follower_test.cpp LIBS tandem_usv)
+tandem_add_test(input_validation_test SOURCES usv_node/input_validation_test.cpp LIBS tandem_usv)
 tandem_add_test(planning_worker_test SOURCES usv_node/planning_worker_test.cpp LIBS tandem_usv tandem_sim)
 tandem_add_test(overhead_guidance_test SOURCES uav_node/overhead_guidance_test.cpp LIBS tandem_uav)
 

@@ -13,6 +13,7 @@ add_library(tandem_usv STATIC
   path_follower.cpp
   planning_worker.cpp
   mission_controller.cpp
+  input_validation.cpp
 )
 target_link_libraries(tandem_usv PUBLIC tandem_core tandem_planning tandem_optimisation tandem_control Threads::Threads
   PRIVATE spdlog::spdlog tandem_warnings)

@@ -64,6 +64,15 @@ UsvNodeConfig load_usv_node_config(const std::string& path) {
   map.read("max_distance_m", m.max_distance_m, core::in_range(1.0, 500.0));
   map.read("min_point_height_m", m.min_point_height_m, core::in_range(0.0, 10.0));
 
+  auto inputs = reader.section("inputs");
+  InputLimits& in = config.inputs;
+  int max_points = static_cast<int>(in.max_cloud_points);
+  inputs.read("max_cloud_points", max_points, core::in_range(1, 100'000'000));
+  in.max_cloud_points = static_cast<std::size_t>(max_points);
+  inputs.read("max_cloud_age_s", in.max_cloud_age_s, core::in_range(0.01, 3600.0));
+  inputs.read("max_future_s", in.max_future_s, core::in_range(0.0, 60.0));
+  inputs.read("area_margin_m", in.area_margin_m, core::in_range(0.0, 10000.0));
+
   auto planning = reader.section("planning");
   read_planner_config(planning, config.planning.planner);
   auto optimisation = reader.section("optimisation");

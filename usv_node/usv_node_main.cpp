@@ -60,10 +60,23 @@ int run(const usv::UsvNodeConfig& node_config, double run_for_s) {
         planning.update_vessel({x(0), x(1), x(2)}, x(3));
         vessel.put(x, s.header().stamp_ns());
       });
+  // Input from the network is checked whole before it is used (input_validation.hpp).
+  usv::RejectionCounter clouds_refused, goals_refused;
+  const auto refuse = [](usv::RejectionCounter& counter, const char* what, const char* reason) {
+    if (counter.count(reason)) {
+      spdlog::warn("refused {}: {} ({} refused so far: {})", what, reason, what, counter.summary());
+    }
+  };
   dds::Reader<msg::MissionGoal> goal_reader(
       participant, dds::topics::kGoal,
       [&](const msg::MissionGoal& g, const eprosima::fastdds::dds::SampleInfo&) {
         if (g.header().vehicle_id() != vehicle) return;
+        if (const char* why = usv::check_goal(g.header().frame_id(), g.x_m(), g.y_m(), g.psi_rad(),
+                                              g.position_tolerance_m(), g.cruise_speed_mps(), config.inputs,
+                                              config.planning.area)) {
+          refuse(goals_refused, "goal", why);
+          return;
+        }
         spdlog::info("goal {}: ({:.1f}, {:.1f}) m{}", g.goal_id(), g.x_m(), g.y_m(),
                      g.cancel() ? " cancelled" : "");
         mission.set_goal({g.goal_id(), usv::plan_goal_of(g), g.cruise_speed_mps(), g.cancel()});
@@ -76,6 +89,12 @@ int run(const usv::UsvNodeConfig& node_config, double run_for_s) {
   dds::Reader<msg::ObstacleCloud> cloud_reader(
       participant, dds::topics::kObstacles,
       [&](const msg::ObstacleCloud& c, const eprosima::fastdds::dds::SampleInfo&) {
+        const usv::CloudView view{c.header().frame_id(), c.header().stamp_ns(), c.points_xyz_m().data(),
+                                  c.points_xyz_m().size()};
+        if (const char* why = usv::check_cloud(view, config.inputs, config.planning.area, clock.now_ns())) {
+          refuse(clouds_refused, "ObstacleCloud", why);
+          return;
+        }
         const double age_s = clock.now_s() - 1e-9 * static_cast<double>(c.header().stamp_ns());
         planning.add_cloud(usv::cloud_input_of(c, config.planning.map.min_point_height_m));
         std::lock_guard<std::mutex> lock(cloud_age_mutex);
@@ -214,6 +233,10 @@ int run(const usv::UsvNodeConfig& node_config, double run_for_s) {
       if (std::isfinite(distance_to_go)) heartbeat.set_value("distance_to_go_m", distance_to_go);
       if (std::isfinite(tracking_error)) heartbeat.set_value("tracking_error_m", tracking_error);
       if (std::isfinite(frame_to_command_s)) heartbeat.set_value("frame_to_command_s", frame_to_command_s);
+      heartbeat.set_value("clouds_refused", static_cast<double>(clouds_refused.total()));
+      heartbeat.set_value("goals_refused", static_cast<double>(goals_refused.total()));
+      for (const auto& [why, n] : clouds_refused.counts()) heartbeat.set_value("clouds_refused_" + why, static_cast<double>(n));
+      for (const auto& [why, n] : goals_refused.counts()) heartbeat.set_value("goals_refused_" + why, static_cast<double>(n));
       heartbeat.publish();
       next_heartbeat = now + std::chrono::duration_cast<Steady::duration>(
                                  std::chrono::duration<double>(config.basics.heartbeat_period_s));
@@ -237,13 +260,14 @@ int run(const usv::UsvNodeConfig& node_config, double run_for_s) {
   spdlog::info("summary: final state {}; received {} VesselState, fused {} ObstacleCloud and {} "
                "RangeScan, made {} plans ({} failed), {} optimisations ({} infeasible), tracked with {}{}, sent {} "
                "ThrusterCommand; "
-               "distance to go {:.1f} m; peers: {}",
+               "distance to go {:.1f} m; refused ObstacleCloud: {}; refused MissionGoal: {}; peers: {}",
                last_state, vessel.count(), stats.clouds, stats.scans, stats.plans, stats.failed_plans,
                stats.optimisations, stats.failed_optimisations, config.mission.tracker,
                mission.tracker_calls() > 0
                    ? fmt::format(" (mean solve {:.2f} ms)", 1e3 * mission.tracker_time_s() / mission.tracker_calls())
                    : "",
-               thrust_writer.written(), distance_to_go, seen.empty() ? "none" : seen);
+               thrust_writer.written(), distance_to_go, clouds_refused.summary(), goals_refused.summary(),
+               seen.empty() ? "none" : seen);
   return dds::kExitOk;
 }
 

@@ -398,6 +398,76 @@ int fly_uav(const Options& o) {
   return miss_m <= o.within_m && std::abs(median_age_ms) < 100.0 ? kOk : kWrongContent;
 }
 
+// Plays a hostile or broken network around usv_node: the vessel's state at
+// (20, 50) m, then one ObstacleCloud of each bad kind, one good cloud (a 4 x
+// 4 m block at (60, 50) m), two bad goals and a goal inside the block, each
+// a moment apart. usv_node must refuse the bad ones and keep going.
+int send_bad_input(const Options& o) {
+  const core::SystemClock clock;
+  dds::Participant participant("probe_hostile", config_of(o));
+  dds::Writer<msg::VesselState> state_writer(participant, dds::topics::kVesselState);
+  dds::Writer<msg::ObstacleCloud> cloud_writer(participant, dds::topics::kObstacles);
+  dds::Writer<msg::MissionGoal> goal_writer(participant, dds::topics::kGoal);
+  if (!cloud_writer.wait_for_readers(1, std::chrono::milliseconds(int(o.wait_reader_s * 1000))) ||
+      !goal_writer.wait_for_readers(1, std::chrono::milliseconds(int(o.wait_reader_s * 1000)))) {
+    std::printf("usv_node's readers did not match\n");
+    return kTimeout;
+  }
+  std::atomic<bool> stop{false};
+  std::thread state_thread([&] {
+    msg::VesselState s;
+    while (!stop) {
+      dds::stamp(s, clock, "world", "usv1");
+      s.x_m(20.0);
+      s.y_m(50.0);
+      state_writer.write(s);
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  });
+  const auto pause = [] { std::this_thread::sleep_for(std::chrono::milliseconds(300)); };
+  const auto send_cloud = [&](const std::string& frame, std::int64_t stamp_ns, std::vector<float> xyz) {
+    msg::ObstacleCloud c;
+    dds::stamp(c, clock, frame, "uav1");
+    c.header().stamp_ns(static_cast<std::uint64_t>(stamp_ns));
+    c.cluster_ids().assign(xyz.size() / 3, 0);
+    c.points_xyz_m() = std::move(xyz);
+    cloud_writer.write(c);
+    pause();
+  };
+  const std::int64_t now = clock.now_ns();
+  const std::vector<float> point{30.0f, 50.0f, -1.0f};
+  send_cloud("world", now, {30.0f, 50.0f, std::nanf("")});                       // non_finite
+  send_cloud("world", now, {30.0f, 50.0f, -1.0f, 9000.0f, 50.0f, -1.0f});      // outside_area
+  send_cloud("world", now, std::vector<float>(3 * 1'000'000, 1.0f));           // too_many_points
+  send_cloud("world", now - 60'000'000'000, point);                             // stale
+  send_cloud("world", now + 60'000'000'000, point);                             // future
+  send_cloud("camera", now, point);                                             // wrong_frame
+  std::vector<float> block;
+  for (float dx = -2.0f; dx <= 2.0f; dx += 0.25f) {
+    for (float dy = -2.0f; dy <= 2.0f; dy += 0.25f) block.insert(block.end(), {60.0f + dx, 50.0f + dy, -1.0f});
+  }
+  send_cloud("world", clock.now_ns(), block);                                   // good
+  const auto send_goal = [&](std::uint32_t id, double x, double y) {
+    msg::MissionGoal g;
+    dds::stamp(g, clock, "world", "usv1");
+    g.goal_id(id);
+    g.x_m(x);
+    g.y_m(y);
+    g.heading_free(true);
+    g.position_tolerance_m(2.0);
+    goal_writer.write(g);
+    pause();
+  };
+  send_goal(1, 500.0, 50.0);         // outside_area
+  send_goal(2, std::nan(""), 50.0);  // non_finite
+  send_goal(3, 60.0, 50.0);          // inside the block: the planner's to refuse
+  std::this_thread::sleep_for(secs(o.for_s));
+  stop = true;
+  state_thread.join();
+  std::printf("sent 7 clouds and 3 goals\n");
+  return kOk;
+}
+
 int heartbeat(const Options& o) {
   const core::SystemClock clock;
   dds::Participant participant("probe_heartbeat", config_of(o));
@@ -418,7 +488,7 @@ int main(int argc, char** argv) {
   using namespace tandem::testing;
   Options o;
   CLI::App app{"dds_probe: one end of a multi-process DDS test"};
-  app.add_option("mode", o.mode, "publish-cloud, receive-cloud, publish-plan, receive-plan, receive-plan-pair, publish-camera, check-camera-clouds, heartbeat, sim-topics, drive-vessel, fly-uav")
+  app.add_option("mode", o.mode, "publish-cloud, receive-cloud, publish-plan, receive-plan, receive-plan-pair, publish-camera, check-camera-clouds, heartbeat, sim-topics, drive-vessel, fly-uav, send-bad-input")
       ->required();
   app.add_option("--domain", o.domain)->required();
   app.add_option("--profile", o.profile);
@@ -448,6 +518,7 @@ int main(int argc, char** argv) {
     if (o.mode == "sim-topics") return sim_topics(o);
     if (o.mode == "drive-vessel") return drive_vessel(o);
     if (o.mode == "fly-uav") return fly_uav(o);
+    if (o.mode == "send-bad-input") return send_bad_input(o);
   } catch (const std::exception& e) {
     std::printf("error: %s\n", e.what());
     return kDdsError;

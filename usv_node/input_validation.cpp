@@ -1,0 +1,68 @@
+#include "usv_node/input_validation.hpp"
+
+#include <cmath>
+
+namespace tandem::usv {
+
+namespace {
+
+bool inside(const OperatingArea& a, double x, double y, double margin) {
+  return x >= a.x_min_m - margin && x <= a.x_max_m + margin && y >= a.y_min_m - margin && y <= a.y_max_m + margin;
+}
+
+}  // namespace
+
+const char* check_cloud(const CloudView& cloud, const InputLimits& limits, const OperatingArea& area,
+                        std::int64_t now_ns) {
+  if (cloud.frame_id != limits.frame_id) return "wrong_frame";
+  if (cloud.xyz_count % 3 != 0) return "malformed";
+  if (cloud.xyz_count / 3 > limits.max_cloud_points) return "too_many_points";
+  for (std::size_t i = 0; i < cloud.xyz_count; i += 3) {
+    const float x = cloud.xyz[i], y = cloud.xyz[i + 1], z = cloud.xyz[i + 2];
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) return "non_finite";
+    if (!inside(area, x, y, limits.area_margin_m)) return "outside_area";
+  }
+  // Compared as doubles: a stamp from a hostile peer may be any 64-bit value.
+  const double age_s = (static_cast<double>(now_ns) - static_cast<double>(cloud.stamp_ns)) * 1e-9;
+  if (age_s > limits.max_cloud_age_s) return "stale";
+  if (age_s < -limits.max_future_s) return "future";
+  return nullptr;
+}
+
+const char* check_goal(const std::string& frame_id, double x_m, double y_m, double psi_rad, double tolerance_m,
+                       double cruise_speed_mps, const InputLimits& limits, const OperatingArea& area) {
+  if (frame_id != limits.frame_id) return "wrong_frame";
+  if (!std::isfinite(x_m) || !std::isfinite(y_m) || !std::isfinite(psi_rad) || !std::isfinite(tolerance_m) ||
+      !std::isfinite(cruise_speed_mps)) {
+    return "non_finite";
+  }
+  if (!inside(area, x_m, y_m, 0.0)) return "outside_area";
+  return nullptr;
+}
+
+bool RejectionCounter::count(const std::string& reason) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::uint64_t n = ++counts_[reason];
+  return n == 1 || n % 100 == 0;
+}
+
+std::map<std::string, std::uint64_t> RejectionCounter::counts() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return counts_;
+}
+
+std::uint64_t RejectionCounter::total() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::uint64_t n = 0;
+  for (const auto& [reason, c] : counts_) n += c;
+  return n;
+}
+
+std::string RejectionCounter::summary() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::string out;
+  for (const auto& [reason, c] : counts_) out += (out.empty() ? "" : ", ") + std::to_string(c) + " " + reason;
+  return out.empty() ? "none" : out;
+}
+
+}  // namespace tandem::usv
