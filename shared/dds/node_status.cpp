@@ -8,16 +8,32 @@ namespace fdds = eprosima::fastdds::dds;
 
 Heartbeat::Heartbeat(Participant& participant, const std::string& node_name,
                      const std::string& vehicle_id, const core::Clock& clock)
-    : clock_(clock), writer_(participant, topics::kStatus), start_ns_(clock.now_ns()) {
+    : clock_(clock), writer_(participant, topics::kStatus), start_ns_(clock.now_ns()),
+      assert_period_(std::chrono::duration<double>(participant.config().qos.liveliness_lease_s / 4.0)) {
   status_.node_name(node_name);
   status_.header().vehicle_id(vehicle_id);
   status_.header().frame_id("");
   status_.state("starting");
   status_.health(msg::HEALTH_OK);
   status_.pid(static_cast<std::uint64_t>(::getpid()));
+  // The liveliness, four times a lease, whatever the node's loop is doing:
+  // only a dead (or frozen) process stops it.
+  asserter_ = std::thread([this] {
+    std::unique_lock<std::mutex> lock(assert_mutex_);
+    while (!stop_asserting_) {
+      writer_.native()->assert_liveliness();
+      assert_wake_.wait_for(lock, assert_period_, [this] { return stop_asserting_; });
+    }
+  });
 }
 
 Heartbeat::~Heartbeat() {
+  {
+    std::lock_guard<std::mutex> lock(assert_mutex_);
+    stop_asserting_ = true;
+  }
+  assert_wake_.notify_all();
+  asserter_.join();
   std::lock_guard<std::mutex> lock(mutex_);
   writer_.native()->dispose(&status_, fdds::HANDLE_NIL);
 }

@@ -7,12 +7,15 @@
 // or when it disposes of its instance on a clean exit.
 #pragma once
 
+#include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "shared/core/clock.hpp"
@@ -51,6 +54,11 @@ class Heartbeat {
   msg::NodeStatus status_;
   std::int64_t start_ns_;
   std::mutex mutex_;
+  std::chrono::duration<double> assert_period_;
+  std::mutex assert_mutex_;
+  std::condition_variable assert_wake_;
+  bool stop_asserting_ = false;
+  std::thread asserter_;  // last: starts once the rest exists
 };
 
 class PeerMonitor {

@@ -62,9 +62,13 @@ void apply_common(QosClass qos_class, const QosSettings& s, EntityQos& qos) {
     case QosClass::kStatus:
       reliability = fdds::RELIABLE_RELIABILITY_QOS;
       durability = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
-      qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+      // Per writer, asserted by the Heartbeat's own thread (node_status.hpp).
+      // Not AUTOMATIC: in Fast DDS 2.9 any alive AUTOMATIC writer of a
+      // participant keeps every remote AUTOMATIC writer its readers match
+      // alive too (fixed upstream in 2.10+), so a node, having a status
+      // writer of its own, would never see a killed peer's lease expire.
+      qos.liveliness().kind = fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
       qos.liveliness().lease_duration = duration(s.liveliness_lease_s);
-      // Assert several times per lease so one lost announcement is not a loss.
       qos.liveliness().announcement_period = duration(s.liveliness_lease_s / 4.0);
       break;
     case QosClass::kPx4Out:

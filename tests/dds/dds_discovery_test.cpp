@@ -152,5 +152,57 @@ TEST(DdsDiscovery, KilledWriterLosesLivelinessWithinTheLease) {
   EXPECT_TRUE(shm_port_files(domain.id()).empty());
 }
 
+// (e) The same through PeerMonitor, as the nodes see their peers, from a
+// participant that, like every node, publishes a heartbeat of its own: a
+// peer killed with SIGKILL is reported lost within
+// the lease, by name. (With AUTOMATIC liveliness Fast DDS 2.9 would keep the
+// dead peer alive for as long as the local heartbeat writer lives.)
+TEST(DdsDiscovery, PeerMonitorReportsAKilledPeerLostWithinTheLease) {
+  DomainLease domain;
+  // UDP only, as in (d): SIGKILL leaves no shared-memory files behind.
+  ChildProcess writer(probe("heartbeat", domain.id(), {"--profile", "udp_loopback", "--lease-s", "1.0"}),
+                      temp_path("peer_writer.log"));
+  const core::SystemClock clock;
+  std::atomic<int> ups{0}, losses{0};
+  std::atomic<std::int64_t> lost_at_ns{0};
+  {
+    dds::Participant participant("peer_reader", test_dds_config(domain.id()));
+    dds::Heartbeat own(participant, "peer_reader", "test", clock);
+    std::atomic<bool> stop_beating{false};
+    std::thread beating([&] {
+      while (!stop_beating) {
+        own.publish();
+        std::this_thread::sleep_for(500ms);
+      }
+    });
+    dds::PeerMonitor peers(participant, "peer_reader", [&](const std::string& name, bool up) {
+      if (name != "probe_heartbeat") return;
+      if (up) {
+        ++ups;
+      } else {
+        ++losses;
+        lost_at_ns = clock.now_ns();
+      }
+    });
+    const auto until = std::chrono::steady_clock::now() + 15s;
+    while (ups.load() == 0 && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(10ms);
+    ASSERT_EQ(ups.load(), 1) << writer.output();
+    std::this_thread::sleep_for(2s);  // a while, with the local heartbeat going
+    const std::int64_t killed_at_ns = clock.now_ns();
+    writer.signal(SIGKILL);
+    ASSERT_TRUE(writer.wait(5s).has_value());
+    const auto wait_until = std::chrono::steady_clock::now() + 5s;
+    while (losses.load() == 0 && std::chrono::steady_clock::now() < wait_until) std::this_thread::sleep_for(5ms);
+    ASSERT_EQ(losses.load(), 1) << "the killed peer was never reported lost";
+    const double delay_s = double(lost_at_ns.load() - killed_at_ns) * 1e-9;
+    std::printf("peer lost %.3f s after SIGKILL (lease 1.0 s)\n", delay_s);
+    EXPECT_LE(delay_s, 1.0 + 0.3);
+    EXPECT_FALSE(peers.is_alive("probe_heartbeat"));
+    stop_beating = true;
+    beating.join();
+  }
+  EXPECT_TRUE(shm_port_files(domain.id()).empty());
+}
+
 }  // namespace
 }  // namespace tandem::testing
