@@ -17,6 +17,8 @@ control:
   replan_lead_s: 0.05         # a replan starts where the tracked reference will be this far ahead (about a plan's time)
   replan_tracking_error_m: 1.5  # plan again from the hull's pose when the tracking error passes this
   wait_for_map_s: 5.0         # a new goal waits this long for the UAV's first cloud, then plans on range scans alone
+  uav_node_name: uav_node     # its NodeStatus lost (liveliness, 1 s): the UAV is gone ...
+  speed_without_uav_mps: 1.2  # ... and plans sail no faster than this on the last map and own scans, until it is back (0: no change)
   goal_seeking:               # direct goal seeking, used while no plan exists
     heading_gain_nm_per_rad: 60.0
     yaw_rate_damping_nms: 40.0

@@ -283,7 +283,12 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
         simulation.command_thrust(core::HullControl::Zero(), 0.0);
       }
     }
+    const std::uint64_t trips_before = simulation.hull().watchdog_trips();
     simulation.advance(step_s);
+    if (simulation.hull().watchdog_trips() != trips_before) {
+      spdlog::warn("watchdog: no fresh ThrusterCommand, thrust zeroed at {:.2f} s (trip {})", simulation.time_s(),
+                   simulation.hull().watchdog_trips());
+    }
 
     const auto now = Steady::now();
     if (now >= next_heartbeat) {

@@ -8,6 +8,10 @@ add_library(tandem_test_support STATIC
   support/temp_config.cpp
 )
 target_link_libraries(tandem_test_support PUBLIC tandem_dds PRIVATE tandem_warnings)
+# Whole missions as processes, for the fault tests.
+add_library(tandem_mission_harness STATIC support/mission_harness.cpp)
+target_link_libraries(tandem_mission_harness PUBLIC tandem_test_support tandem_report tandem_sim GTest::gtest
+                      PRIVATE tandem_warnings)
 target_compile_definitions(tandem_test_support PUBLIC
   TANDEM_BINARY_DIR="${PROJECT_BINARY_DIR}" TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -102,6 +106,13 @@ add_executable(mission_test nodes/mission_test.cpp)
 target_link_libraries(mission_test PRIVATE tandem_test_support tandem_runner GTest::gtest_main tandem_warnings)
 target_compile_definitions(mission_test PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(mission_test sim_node uav_node usv_node recorder otter_bridge px4_bridge)
+# Faults during whole missions (nodes killed and restarted).
+add_executable(fault_test nodes/fault_test.cpp)
+target_link_libraries(fault_test PRIVATE tandem_mission_harness GTest::gtest_main tandem_warnings)
+target_compile_definitions(fault_test PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(fault_test sim_node uav_node usv_node recorder)
+gtest_discover_tests(fault_test DISCOVERY_TIMEOUT 30
+  PROPERTIES LABELS "slow;faults" TIMEOUT 300 RUN_SERIAL TRUE FIXTURES_REQUIRED dds_shm)
 # One at a time: a mission's asynchronous parts (perception, planning) are
 # sensitive to how busy the two cores are.
 gtest_discover_tests(mission_test DISCOVERY_TIMEOUT 30

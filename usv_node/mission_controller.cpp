@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <limits>
 
 #include "usv_node/control/reference_sampler.hpp"
 
@@ -31,6 +32,14 @@ MissionController::MissionController(const MissionConfig& config, const core::Ot
       nmpc_(model, config.nmpc),
       current_(model, config.current_estimator),
       pid_(model, config.pid) {}
+
+void MissionController::set_uav_available(bool available) {
+  if (available == uav_available_) return;
+  uav_available_ = available;
+  if (config_.speed_without_uav_mps <= 0.0) return;
+  planning_.set_speed_limit(available ? std::numeric_limits<double>::infinity() : config_.speed_without_uav_mps,
+                            available ? "UAV back" : "UAV lost");
+}
 
 void MissionController::set_goal(const GoalRequest& goal) {
   std::lock_guard<std::mutex> lock(goal_mutex_);

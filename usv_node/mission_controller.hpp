@@ -60,6 +60,10 @@ struct MissionConfig {
   // With a new goal and no obstacle cloud yet, wait this long for the UAV's
   // map before planning (0: plan at once).
   double wait_for_map_s = 5.0;
+  // Without the UAV (its node lost) the map grows from the vessel's own
+  // range scans only, which see less far: plans sail no faster than this
+  // until it is back (0: no change).
+  double speed_without_uav_mps = 1.2;
   // A state older than this is not predicted forward to now (s).
   double max_prediction_s = 1.0;
   // How the plan is tracked: "nmpc" (the seed's tracker), "pid" (its PID +
@@ -97,6 +101,9 @@ class MissionController {
 
   // A new goal or a cancel; thread-safe (DDS callbacks call it).
   void set_goal(const GoalRequest& goal);
+  // The UAV's node lost (false) or back (true): the speed limit above.
+  void set_uav_available(bool available);
+  bool uav_available() const { return uav_available_; }
   // Called from step() with each plan the worker hands out, before it is
   // tracked (the node publishes it); start_time_s is set. A plan may come
   // twice: first its initial trajectory (optimisation_pending), then with
@@ -117,6 +124,7 @@ class MissionController {
   double tracker_time_s() const { return tracker_time_s_; }
 
  private:
+  bool uav_available_ = true;
   void take_plans(bool wait_for_first, double state_time_s);
   core::HullControl track(const core::HullState& x_now, double t_now, double cruise_mps, double tolerance_m,
                           ControlStep& out);

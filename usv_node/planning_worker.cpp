@@ -85,6 +85,16 @@ void PlanningWorker::set_goal(std::uint32_t goal_id, const PlanGoal& goal) {
   wake_.notify_all();
 }
 
+void PlanningWorker::set_speed_limit(double max_speed_mps, const std::string& reason) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (max_speed_mps == speed_limit_mps_) return;
+    speed_limit_mps_ = max_speed_mps;
+    speed_limit_reason_ = reason.empty() ? "speed limit" : reason;
+  }
+  wake_.notify_all();
+}
+
 void PlanningWorker::request_replan(const std::string& reason) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -167,7 +177,8 @@ void PlanningWorker::step() {
   std::optional<PlanStart> plan_start;
   std::optional<std::pair<std::uint32_t, PlanGoal>> goal;
   bool goal_changed = false;
-  std::string replan_reason;
+  std::string replan_reason, speed_reason;
+  double speed_limit = 0.0;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     clouds.swap(clouds_);
@@ -180,6 +191,8 @@ void PlanningWorker::step() {
     goal_changed = goal_changed_ && vessel_.has_value();
     if (goal_changed) goal_changed_ = false;
     if (vessel_.has_value()) replan_reason.swap(replan_reason_);
+    if (vessel_.has_value()) speed_reason.swap(speed_limit_reason_);
+    speed_limit = speed_limit_mps_;
   }
   for (const auto& c : clouds) {
     map_.add_cloud(c);
@@ -208,6 +221,8 @@ void PlanningWorker::step() {
   } else if (!replan_reason.empty()) {
     trigger = replan_reason;
     plan_start.reset();  // from where the hull is
+  } else if (!speed_reason.empty() && !last_failed_) {
+    trigger = speed_reason;
   }
   if (trigger.empty()) return;
 
@@ -215,6 +230,7 @@ void PlanningWorker::step() {
   request.start = plan_start ? plan_start->pose : *vessel;
   request.start_speed_mps = std::max(0.0, plan_start ? plan_start->surge_mps : surge);
   request.goal = goal->second;
+  request.max_speed_mps = speed_limit;
   PlanUpdate update;
   if (plan_start) update.start_time_s = plan_start->time_s;
   planning_ = true;
@@ -308,7 +324,8 @@ void PlanningWorker::loop() {
     {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait_for(lock, kIdleWait, [&] {
-        return stop_ || !clouds_.empty() || !scans_.empty() || goal_changed_ || !replan_reason_.empty();
+        return stop_ || !clouds_.empty() || !scans_.empty() || goal_changed_ || !replan_reason_.empty() ||
+               !speed_limit_reason_.empty();
       });
       if (stop_) return;
     }

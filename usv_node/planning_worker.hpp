@@ -140,6 +140,10 @@ class PlanningWorker {
   // Plans again for the current goal at the next step, with `reason` as the
   // trigger, from the vessel's pose (not from a PlanStart).
   void request_replan(const std::string& reason);
+  // Plans from now on sail no faster than `max_speed_mps` (infinity: the
+  // planning speed); a change replans the current goal, with `reason` as
+  // the trigger, from the plan start (the hull slows along its own path).
+  void set_speed_limit(double max_speed_mps, const std::string& reason);
   void cancel_goal();
 
   // The newest plan not yet taken.
@@ -184,6 +188,8 @@ class PlanningWorker {
   std::optional<std::pair<std::uint32_t, PlanGoal>> goal_;
   bool goal_changed_ = false;
   std::string replan_reason_;  // non-empty: a replan asked for
+  double speed_limit_mps_ = std::numeric_limits<double>::infinity();
+  std::string speed_limit_reason_;  // non-empty: the limit changed, replan from the plan start
   std::optional<PlanUpdate> mailbox_;
   WorkerStats stats_;
   bool stop_ = false;

@@ -26,6 +26,8 @@ UsvNodeConfig load_usv_node_config(const std::string& path) {
   control.read("replan_lead_s", mission.replan_lead_s, core::in_range(0.0, 10.0));
   control.read("replan_tracking_error_m", mission.replan_tracking_error_m, core::in_range(0.1, 100.0));
   control.read("wait_for_map_s", mission.wait_for_map_s, core::in_range(0.0, 600.0));
+  control.read("speed_without_uav_mps", mission.speed_without_uav_mps, core::in_range(0.0, 3.0));
+  control.read("uav_node_name", config.uav_node_name);
   control.read("default_cruise_speed_mps", mission.default_cruise_speed_mps,
                core::in_range(0.1, 3.0));
   if (config.command_valid_for_s <= config.control_period_s) {

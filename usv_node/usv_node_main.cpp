@@ -3,6 +3,7 @@
 // thread, publishes it, and tracks it (NMPC by default) with thruster commands.
 #include <spdlog/spdlog.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -44,8 +45,11 @@ int run(const usv::UsvNodeConfig& node_config, double run_for_s) {
   if (sim_time) mission_clock = std::make_unique<dds::MissionClock>(participant);
   const core::Clock& clock = sim_time ? static_cast<const core::Clock&>(*mission_clock) : wall_clock;
   dds::Heartbeat heartbeat(participant, config.basics.node_name, vehicle, clock);
-  dds::PeerMonitor peers(participant, config.basics.node_name, [](const std::string& n, bool up) {
+  // The UAV's node: lost (liveliness) or back, acted on by the control loop.
+  std::atomic<int> uav_news{0};  // 0 nothing new, 1 back, 2 lost
+  dds::PeerMonitor peers(participant, config.basics.node_name, [&](const std::string& n, bool up) {
     spdlog::info("peer {} {}", n, up ? "up" : "lost");
+    if (n == config.uav_node_name) uav_news = up ? 1 : 2;
   });
   dds::Writer<msg::ThrusterCommand> thrust_writer(participant, dds::topics::kThrust);
   dds::Writer<msg::Trajectory> plan_writer(participant, dds::topics::kPlan);
@@ -156,6 +160,23 @@ int run(const usv::UsvNodeConfig& node_config, double run_for_s) {
   double distance_to_go = NAN, tracking_error = NAN;
   double frame_to_command_s = NAN;  // the newest camera frame in the map to the first command of a plan
   while (!core::Shutdown::requested()) {
+    if (const int news = uav_news.exchange(0)) {
+      const bool back = news == 1;
+      if (back != mission.uav_available()) {
+        const std::uint64_t fused = planning.stats().clouds;
+        if (back) {
+          spdlog::info("UAV back: its clouds are fused again, plans at full speed ({} ObstacleCloud fused so far)",
+                       fused);
+        } else {
+          spdlog::warn("UAV lost: sailing on the last map and the own range scans{} ({} ObstacleCloud fused so far)",
+                       config.mission.speed_without_uav_mps > 0
+                           ? fmt::format(", at most {:.2f} m/s", config.mission.speed_without_uav_mps)
+                           : "",
+                       fused);
+        }
+        mission.set_uav_available(back);
+      }
+    }
     // On simulated time every new vessel state is one control step.
     const auto taken = sim_time ? vessel.take_next(period)
                                 : vessel.take_newest(std::chrono::duration<double>(config.state_timeout_s));

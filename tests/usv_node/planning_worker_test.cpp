@@ -211,3 +211,49 @@ TEST(PlanningWorker, WithoutInitialFirstEachPlanComesOptimised) {
 
 }  // namespace
 }  // namespace tandem::usv
+
+namespace tandem::usv {
+namespace {
+
+double top_speed(const Trajectory& t) {
+  double top = 0.0;
+  for (const auto& p : t) top = std::max(top, p.u_mps);
+  return top;
+}
+
+// Without the UAV the vessel slows down: a speed limit replans the current
+// goal at once, from the plan start, and lifting it replans at full speed.
+TEST(PlanningWorker, ASpeedLimitReplansSlowerAndLiftingItReplansAtFullSpeed) {
+  const core::OtterModel model;
+  const sim::Scenario s = sim::load_scenario(std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/paper.yaml");
+  PlanningWorkerConfig config = config_for(s);
+  config.optimise = false;  // the planner's own speed profile
+  auto worker = PlanningWorker::synchronous(config, model);
+  give_whole_map_and_goal(*worker, s);
+  worker->step();
+  const auto full = worker->take_plan();
+  ASSERT_TRUE(full && full->result.ok());
+  EXPECT_GT(top_speed(full->result.trajectory), 1.5);
+
+  worker->set_speed_limit(1.2, "UAV lost");
+  worker->step();
+  const auto slow = worker->take_plan();
+  ASSERT_TRUE(slow && slow->result.ok()) << (slow ? slow->result.reason : "no plan");
+  EXPECT_EQ(slow->trigger, "UAV lost");
+  EXPECT_LE(top_speed(slow->result.trajectory), 1.2 + 1e-6);
+  EXPECT_GT(slow->result.trajectory.back().t_s, full->result.trajectory.back().t_s);
+
+  worker->set_speed_limit(1.2, "again");  // no change: no replan
+  worker->step();
+  EXPECT_FALSE(worker->take_plan().has_value());
+
+  worker->set_speed_limit(std::numeric_limits<double>::infinity(), "UAV back");
+  worker->step();
+  const auto back = worker->take_plan();
+  ASSERT_TRUE(back && back->result.ok());
+  EXPECT_EQ(back->trigger, "UAV back");
+  EXPECT_GT(top_speed(back->result.trajectory), 1.5);
+}
+
+}  // namespace
+}  // namespace tandem::usv

@@ -59,7 +59,7 @@ PlanResult PathPlanner::plan(const PlanRequest& request) {
   result.search_time_s = report.search_time_s;
   const auto t1 = std::chrono::steady_clock::now();
   if (!result.path.empty()) {
-    result.trajectory = builder_->build(result.path, request.start_speed_mps);
+    result.trajectory = builder_->build(result.path, request.start_speed_mps, request.max_speed_mps);
   } else if (result.status == PlanStatus::kAlreadyAtGoal) {
     TrajectoryPoint p;
     p.x_m = request.start.x_m;

@@ -43,6 +43,9 @@ struct PlanRequest {
   double start_speed_mps = 0.0;  // the vessel's surge speed now (0: from rest)
   PlanGoal goal;
   double time_budget_s = 0.0;    // 0: PlannerConfig::time_budget_s
+  // The trajectory sails no faster than this (on the path planned at the
+  // planning speed): infinity, the planning speed.
+  double max_speed_mps = std::numeric_limits<double>::infinity();
 };
 
 struct PlanResult {

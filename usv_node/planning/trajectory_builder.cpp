@@ -90,7 +90,7 @@ SteadyMotion TrajectoryBuilder::steady(double speed_mps, double heading_rate_1pm
   }
 }
 
-Trajectory TrajectoryBuilder::build(const Path& path, double start_speed_mps) const {
+Trajectory TrajectoryBuilder::build(const Path& path, double start_speed_mps, double max_speed_mps) const {
   Trajectory out;
   if (path.empty()) return out;
   const auto& segments = path.segments();
@@ -100,7 +100,8 @@ Trajectory TrajectoryBuilder::build(const Path& path, double start_speed_mps) co
   // the sideslip needs to build up (see step 5).
   const double course_rate_limit = (1.0 - config_.yaw_rate_headroom) * limits_.max_yaw_rate_radps;
   auto segment_limit = [&](const PathSegment& seg) {
-    const double top = seg.direction == Direction::kForward ? limits_.ahead_speed_mps : limits_.astern_speed_mps;
+    const double top = seg.direction == Direction::kForward ? std::min(limits_.ahead_speed_mps, max_speed_mps)
+                                                            : std::min(limits_.astern_speed_mps, max_speed_mps);
     const double k = seg.curvature_1pm();
     return k > 0.0 ? std::min(top, course_rate_limit / k) : top;
   };

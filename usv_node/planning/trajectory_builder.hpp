@@ -31,6 +31,7 @@
 
 #include <map>
 #include <utility>
+#include <limits>
 #include <vector>
 
 #include "shared/core/otter_model.hpp"
@@ -72,9 +73,11 @@ class TrajectoryBuilder {
                     const std::vector<double>& heading_rates);
 
   // The trajectory along `path` starting at `start_speed_mps` (>= 0, the
-  // vessel's speed along its heading; 0 from rest). An empty path gives an
-  // empty trajectory.
-  Trajectory build(const Path& path, double start_speed_mps) const;
+  // vessel's speed along its heading; 0 from rest), sailing no faster than
+  // `max_speed_mps` (below the planning speed: slower everywhere, on the same
+  // path). An empty path gives an empty trajectory.
+  Trajectory build(const Path& path, double start_speed_mps,
+                   double max_speed_mps = std::numeric_limits<double>::infinity()) const;
   const HullLimits& limits() const { return limits_; }
 
  private:
