@@ -57,7 +57,9 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
   dds::Writer<msg::RangeScan> scan_writer(participant, dds::topics::kRangeScan);
   dds::Writer<msg::Clock> clock_writer(participant, dds::topics::kClock);
   dds::Writer<msg::MissionGoal> goal_writer(participant, dds::topics::kGoal);
-  dds::Writer<msg::ObstacleCloud> truth_writer(participant, dds::topics::kObstacles);
+  // Only when asked for: with DDS Security, obstacle clouds are the UAV's to publish.
+  std::optional<dds::Writer<msg::ObstacleCloud>> truth_writer;
+  if (config.ground_truth_obstacles) truth_writer.emplace(participant, dds::topics::kObstacles);
 
   Inputs in;
   dds::Reader<msg::ThrusterCommand> thrust_reader(
@@ -226,7 +228,7 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
       const auto cloud = sim::oracle_cloud(simulation.snapshot(), region, config.ground_truth_spacing_m);
       dds::stamp(truth_msg, clock, "world", uav);
       sim::fill_oracle_cloud(cloud, pose.translation(), config.ground_truth_spacing_m, truth_msg);
-      truth_writer.write(truth_msg);
+      truth_writer->write(truth_msg);
     }
     if (camera_due.due(t)) {
       if (camera) {

@@ -57,6 +57,9 @@ add_dependencies(px4_bridge_test sim_node px4_bridge dds_probe)
 # usv_node against bad clouds and goals.
 tandem_add_test(bad_input_test DDS SOURCES nodes/bad_input_test.cpp LIBS tandem_test_support)
 add_dependencies(bad_input_test usv_node dds_probe)
+# DDS Security: outsiders locked out, permissions by role.
+tandem_add_test(security_test DDS SOURCES nodes/security_test.cpp LIBS tandem_test_support)
+add_dependencies(security_test sim_node dds_probe)
 tandem_add_test(camera_renderer_test SOURCES sim/camera_renderer_test.cpp LIBS tandem_sim)
 tandem_add_test(simulation_test SOURCES sim/simulation_test.cpp LIBS tandem_sim)
 tandem_add_test(obstacle_oracle_test SOURCES sim/obstacle_oracle_test.cpp LIBS tandem_sim)
@@ -107,12 +110,26 @@ target_link_libraries(mission_test PRIVATE tandem_test_support tandem_runner GTe
 target_compile_definitions(mission_test PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(mission_test sim_node uav_node usv_node recorder otter_bridge px4_bridge)
 # Faults during whole missions (nodes killed and restarted).
-add_executable(fault_test nodes/fault_test.cpp)
+add_executable(fault_test nodes/fault_test.cpp nodes/secure_mission_test.cpp)
 target_link_libraries(fault_test PRIVATE tandem_mission_harness GTest::gtest_main tandem_warnings)
 target_compile_definitions(fault_test PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(fault_test sim_node uav_node usv_node recorder)
 gtest_discover_tests(fault_test DISCOVERY_TIMEOUT 30
   PROPERTIES LABELS "slow;faults" TIMEOUT 300 RUN_SERIAL TRUE FIXTURES_REQUIRED dds_shm)
+# Missions over a lossy network, each inside a network namespace of its own
+# with nothing but loopback (the lossy transport cannot be bound to
+# 127.0.0.1; unshare needs root, as CI runs).
+add_executable(network_fault_test nodes/network_fault_test.cpp)
+target_link_libraries(network_fault_test PRIVATE tandem_mission_harness GTest::gtest_main tandem_warnings)
+target_compile_definitions(network_fault_test PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(network_fault_test sim_node uav_node usv_node recorder)
+foreach(case Loss/NetworkFaults.TheMissionCompletesWhenThisShareOfTheVehiclesDatagramsIsLost/20Percent
+             Loss/NetworkFaults.TheMissionCompletesWhenThisShareOfTheVehiclesDatagramsIsLost/30Percent
+             NetworkPartition.ATwoSecondPartitionMidMissionDelaysButDoesNotStopTheMission)
+  add_test(NAME ${case}
+    COMMAND unshare -n sh -c "ip link set lo up && exec \"$0\" --gtest_filter=\"$1\"" $<TARGET_FILE:network_fault_test> ${case})
+  set_tests_properties(${case} PROPERTIES LABELS "slow;faults" TIMEOUT 300 RUN_SERIAL TRUE FIXTURES_REQUIRED dds_shm)
+endforeach()
 # One at a time: a mission's asynchronous parts (perception, planning) are
 # sensitive to how busy the two cores are.
 gtest_discover_tests(mission_test DISCOVERY_TIMEOUT 30

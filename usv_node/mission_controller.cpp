@@ -181,8 +181,31 @@ ControlStep MissionController::step(const core::HullState& x, double state_time_
 
 core::HullControl MissionController::track(const core::HullState& x_now, double t_now, double cruise_mps,
                                            double tolerance_m, ControlStep& out) {
-  const double t_ref = t_now - plan_->start_time_s;
   const auto& ref = plan_->tracked();
+  double t_ref = t_now - plan_->start_time_s;
+  // Fallen far behind the timed reference (thrust lost for a while, a gust):
+  // the reference waits at the nearest point of the path behind it, so the
+  // tracker does not cut across to where the reference ran on to (through
+  // whatever lies between) while the replan asked for below is made.
+  {
+    const TrajectoryPoint now_ref = sample_trajectory(ref, t_ref);
+    if (std::hypot(x_now[0] - now_ref.x_m, x_now[1] - now_ref.y_m) > config_.replan_tracking_error_m) {
+      double best_t = t_ref, best_d = std::numeric_limits<double>::infinity();
+      for (const TrajectoryPoint& p : ref) {
+        if (p.t_s > t_ref) break;
+        const double d = std::hypot(x_now[0] - p.x_m, x_now[1] - p.y_m);
+        if (d < best_d) {
+          best_d = d;
+          best_t = p.t_s;
+        }
+      }
+      if (best_t < t_ref) {
+        plan_->start_time_s += t_ref - best_t;
+        t_ref = best_t;
+        ++reference_waits_;
+      }
+    }
+  }
   // The next plan begins where this reference will be replan_lead_s from now.
   const double t_next = t_ref + config_.replan_lead_s;
   if (t_next < ref.back().t_s) {

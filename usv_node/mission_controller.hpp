@@ -104,6 +104,8 @@ class MissionController {
   // The UAV's node lost (false) or back (true): the speed limit above.
   void set_uav_available(bool available);
   bool uav_available() const { return uav_available_; }
+  // Times the reference waited for a hull that fell far behind it.
+  std::uint64_t reference_waits() const { return reference_waits_; }
   // Called from step() with each plan the worker hands out, before it is
   // tracked (the node publishes it); start_time_s is set. A plan may come
   // twice: first its initial trajectory (optimisation_pending), then with
@@ -124,6 +126,7 @@ class MissionController {
   double tracker_time_s() const { return tracker_time_s_; }
 
  private:
+  std::uint64_t reference_waits_ = 0;
   bool uav_available_ = true;
   void take_plans(bool wait_for_first, double state_time_s);
   core::HullControl track(const core::HullState& x_now, double t_now, double cruise_mps, double tolerance_m,

@@ -254,6 +254,7 @@ int run(const usv::UsvNodeConfig& node_config, double run_for_s) {
       if (std::isfinite(distance_to_go)) heartbeat.set_value("distance_to_go_m", distance_to_go);
       if (std::isfinite(tracking_error)) heartbeat.set_value("tracking_error_m", tracking_error);
       if (std::isfinite(frame_to_command_s)) heartbeat.set_value("frame_to_command_s", frame_to_command_s);
+      heartbeat.set_value("reference_waits", static_cast<double>(mission.reference_waits()));
       heartbeat.set_value("clouds_refused", static_cast<double>(clouds_refused.total()));
       heartbeat.set_value("goals_refused", static_cast<double>(goals_refused.total()));
       for (const auto& [why, n] : clouds_refused.counts()) heartbeat.set_value("clouds_refused_" + why, static_cast<double>(n));
@@ -279,15 +280,15 @@ int run(const usv::UsvNodeConfig& node_config, double run_for_s) {
   std::string seen;
   for (const auto& p : peers.alive_peers()) seen += (seen.empty() ? "" : ", ") + p;
   spdlog::info("summary: final state {}; received {} VesselState, fused {} ObstacleCloud and {} "
-               "RangeScan, made {} plans ({} failed), {} optimisations ({} infeasible), tracked with {}{}, sent {} "
-               "ThrusterCommand; "
+               "RangeScan, made {} plans ({} failed), {} optimisations ({} infeasible), tracked with {}{} (the reference "
+               "waited for the hull {} times), sent {} ThrusterCommand; "
                "distance to go {:.1f} m; refused ObstacleCloud: {}; refused MissionGoal: {}; peers: {}",
                last_state, vessel.count(), stats.clouds, stats.scans, stats.plans, stats.failed_plans,
                stats.optimisations, stats.failed_optimisations, config.mission.tracker,
                mission.tracker_calls() > 0
                    ? fmt::format(" (mean solve {:.2f} ms)", 1e3 * mission.tracker_time_s() / mission.tracker_calls())
                    : "",
-               thrust_writer.written(), distance_to_go, clouds_refused.summary(), goals_refused.summary(),
+               mission.reference_waits(), thrust_writer.written(), distance_to_go, clouds_refused.summary(), goals_refused.summary(),
                seen.empty() ? "none" : seen);
   return dds::kExitOk;
 }

@@ -1,7 +1,14 @@
 #include "shared/dds/participant.hpp"
 
+#include <unistd.h>
+
+#include <fstream>
+#include <memory>
+#include <random>
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
@@ -29,6 +36,50 @@ rtps::Locator_t loopback_udp_locator() {
   return locator;
 }
 
+// True when this process's network namespace has no interface but lo
+// (/proc/net/dev is per namespace; /sys/class/net is not).
+bool only_loopback_in_this_network_namespace() {
+  std::ifstream dev("/proc/net/dev");
+  std::string line;
+  int interfaces = 0;
+  bool only_lo = true;
+  for (int n = 0; std::getline(dev, line); ++n) {
+    if (n < 2) continue;  // two header lines
+    const auto colon = line.find(':');
+    if (colon == std::string::npos) continue;
+    std::string iface = line.substr(0, colon);
+    iface.erase(0, iface.find_first_not_of(' '));
+    ++interfaces;
+    if (iface != "lo") only_lo = false;
+  }
+  return interfaces > 0 && only_lo;
+}
+
+// The lossy test transport: UDP through Fast DDS's test transport, every
+// datagram this participant sends dropped with probability
+// test_loss_fraction, and all of them while test_partition_file exists. It
+// cannot be restricted to 127.0.0.1, so it runs only inside a network
+// namespace that has nothing but loopback (the tests make one).
+std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> lossy_udp_transport(const DdsConfig& config) {
+  if (!only_loopback_in_this_network_namespace()) {
+    throw DdsError("the lossy_udp profile runs only in a network namespace with nothing but loopback "
+                   "(unshare -n), never on a real network");
+  }
+  auto udp = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
+  udp->maxInitialPeersRange = kInitialPeersRange;
+  const double loss = config.test_loss_fraction;
+  const std::string partition_file = config.test_partition_file;
+  auto rng = std::make_shared<std::mt19937_64>(std::random_device{}());
+  auto rng_mutex = std::make_shared<std::mutex>();
+  udp->messages_filter_ = [loss, partition_file, rng, rng_mutex](eprosima::fastrtps::rtps::CDRMessage_t&) {
+    if (!partition_file.empty() && ::access(partition_file.c_str(), F_OK) == 0) return true;
+    if (loss <= 0.0) return false;
+    std::lock_guard<std::mutex> lock(*rng_mutex);
+    return std::uniform_real_distribution<double>(0.0, 1.0)(*rng) < loss;
+  };
+  return udp;
+}
+
 fdds::DomainParticipantQos loopback_qos(const std::string& name, const DdsConfig& config,
                                         bool with_shm) {
   fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
@@ -41,10 +92,14 @@ fdds::DomainParticipantQos loopback_qos(const std::string& name, const DdsConfig
     qos.transport().user_transports.push_back(shm);
   }
   // UDP is always there for discovery; with the whitelist it binds 127.0.0.1 only.
-  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-  udp->interfaceWhiteList.emplace_back("127.0.0.1");
-  udp->maxInitialPeersRange = kInitialPeersRange;
-  qos.transport().user_transports.push_back(udp);
+  if (config.profile == "lossy_udp" || config.profile == "lossy_udp_shm") {
+    qos.transport().user_transports.push_back(lossy_udp_transport(config));
+  } else {
+    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    udp->interfaceWhiteList.emplace_back("127.0.0.1");
+    udp->maxInitialPeersRange = kInitialPeersRange;
+    qos.transport().user_transports.push_back(udp);
+  }
 
   // Unicast discovery only: with metatraffic unicast set, no multicast
   // locator is added, so no socket joins 239.255.0.1.
@@ -66,7 +121,7 @@ fdds::DomainParticipantQos loopback_qos(const std::string& name, const DdsConfig
 void read_dds_config(core::ConfigReader& reader, DdsConfig& config) {
   reader.read("domain_id", config.domain_id, core::in_range(0, kMaxDomainId));
   reader.read("profile", config.profile,
-              core::one_of({"loopback", "udp_loopback", "field"}));
+              core::one_of({"loopback", "udp_loopback", "lossy_udp", "lossy_udp_shm", "field"}));
   if (reader.has("field_profile_file")) {
     reader.read("field_profile_file", config.field_profile_file, core::not_empty());
     config.field_profile_file = reader.resolve_path(config.field_profile_file);
@@ -75,6 +130,14 @@ void read_dds_config(core::ConfigReader& reader, DdsConfig& config) {
   double shm_mib = config.shm_segment_bytes / double(1u << 20);
   reader.read("shm_segment_mib", shm_mib, core::in_range(0.5, 1024.0));
   config.shm_segment_bytes = static_cast<std::uint32_t>(shm_mib * double(1u << 20));
+  auto security = reader.section("security");
+  if (security.has("dir")) {
+    security.read("dir", config.security_dir, core::not_empty());
+    config.security_dir = security.resolve_path(config.security_dir);
+  }
+  security.read("identity", config.security_identity);
+  reader.read("test_loss_fraction", config.test_loss_fraction, core::in_range(0.0, 1.0));
+  reader.read("test_partition_file", config.test_partition_file);
   reader.read("liveliness_lease_s", config.qos.liveliness_lease_s, core::in_range(0.05, 60.0));
   reader.read("command_deadline_s", config.qos.command_deadline_s, core::in_range(0.01, 10.0));
   reader.read("obstacles_depth", config.qos.obstacles_depth, core::in_range(1, 100));
@@ -93,9 +156,35 @@ int domain_id_from_environment(int fallback) {
   return static_cast<int>(value);
 }
 
+// The DDS Security plugins and their files, on top of a transport profile.
+void add_security(fdds::DomainParticipantQos& qos, const std::string& name, const DdsConfig& config) {
+  if (config.security_dir.empty()) return;
+  const std::string dir = "file://" + config.security_dir + "/";
+  const std::string id = config.security_identity.empty() ? name : config.security_identity;
+  for (const std::string& file : {std::string("ca.pem"), std::string("governance.p7s"), id + ".cert.pem",
+                                  id + ".key.pem", id + ".permissions.p7s"}) {
+    if (::access((config.security_dir + "/" + file).c_str(), R_OK) != 0) {
+      throw DdsError("DDS Security: cannot read " + config.security_dir + "/" + file +
+                     " (scripts/make_test_pki.sh makes a test set)");
+    }
+  }
+  auto& p = qos.properties().properties();
+  p.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", dir + "ca.pem");
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", dir + id + ".cert.pem");
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", dir + id + ".key.pem");
+  p.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", dir + "ca.pem");
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", dir + "governance.p7s");
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", dir + id + ".permissions.p7s");
+  p.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
 fdds::DomainParticipantQos participant_qos(const std::string& name, const DdsConfig& config) {
   if (config.profile != "field") {
-    return loopback_qos(name, config, config.profile != "udp_loopback");
+    auto qos = loopback_qos(name, config, config.profile == "loopback" || config.profile == "lossy_udp_shm");
+    add_security(qos, name, config);
+    return qos;
   }
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   if (factory->load_XML_profiles_file(config.field_profile_file) != ReturnCode_t::RETCODE_OK) {
@@ -108,6 +197,7 @@ fdds::DomainParticipantQos participant_qos(const std::string& name, const DdsCon
                    config.field_profile_file + "'");
   }
   qos.name(name);
+  add_security(qos, name, config);
   return qos;
 }
 

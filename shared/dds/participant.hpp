@@ -35,8 +35,22 @@ struct DdsConfig {
   // loopback:     UDP on 127.0.0.1 + shared memory (default)
   // udp_loopback: UDP on 127.0.0.1 only (tests that partition the network:
   //               shared memory ignores network namespaces)
+  // lossy_udp:    tests only, inside a network namespace with nothing but
+  //               loopback: UDP through Fast DDS's test transport, dropping
+  //               what this participant sends (test_loss_fraction, partition)
+  // lossy_udp_shm: the same plus shared memory (peers on this host that have
+  //               it too bypass the loss)
   // field:        the XML profile below: real interfaces, for real vehicles
   std::string profile = "loopback";
+  // DDS Security (off while security_dir is empty): the folder
+  // scripts/make_test_pki.sh (or your own PKI) fills: ca.pem,
+  // governance.p7s, <identity>.cert.pem, <identity>.key.pem and
+  // <identity>.permissions.p7s. Authentication PKI-DH, access control by
+  // the signed governance and permissions, AES-GCM encryption.
+  std::string security_dir;
+  std::string security_identity;     // empty: the participant's name
+  double test_loss_fraction = 0.0;   // lossy_udp: each datagram sent is dropped with this probability
+  std::string test_partition_file;   // lossy_udp: while this file exists, every datagram is dropped
   std::string field_profile_file = "config/dds/field_profile.xml";  // in YAML: relative to that file
   std::string field_profile_name = "tandem_field_participant";
   // Shared-memory segment per participant: room for several camera frames

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <optional>
 #include <mutex>
 #include <thread>
@@ -44,7 +45,9 @@ struct Options {
   std::string scenario;
   int clouds = 10;
   double within_m = 0.6;
-  double max_state_age_ms = 0.0;  // sim-topics: the median age of a VesselState on arrival must be below (0: no check)
+  double max_state_age_ms = 0.0;
+  std::string security_dir;  // DDS Security: the PKI folder (empty: none)
+  std::string identity;      // ... and whose certificate and permissions  // sim-topics: the median age of a VesselState on arrival must be below (0: no check)
 };
 
 dds::DdsConfig config_of(const Options& o) {
@@ -52,6 +55,8 @@ dds::DdsConfig config_of(const Options& o) {
   c.domain_id = o.domain;
   c.profile = o.profile;
   c.qos.liveliness_lease_s = o.lease_s;
+  c.security_dir = o.security_dir;
+  c.security_identity = o.identity;
   return c;
 }
 
@@ -468,6 +473,59 @@ int send_bad_input(const Options& o) {
   return kOk;
 }
 
+// An outsider on a secured domain (no security, or an identity Tandem's CA
+// did not sign): for --for-s it listens for VesselState and NodeStatus and
+// sends ThrusterCommands. Success (0): it matched no one and received
+// nothing. A participant the security plugins refuse outright (a rogue
+// certificate) is a success too: it cannot even join.
+int outsider(const Options& o) {
+  const core::SystemClock clock;
+  std::unique_ptr<dds::Participant> participant;
+  try {
+    participant = std::make_unique<dds::Participant>("probe_outsider", config_of(o));
+  } catch (const dds::DdsError& e) {
+    std::printf("refused at the door: %s\n", e.what());
+    return kOk;
+  }
+  std::atomic<int> states{0}, statuses{0};
+  dds::Reader<msg::VesselState> state_reader(*participant, dds::topics::kVesselState,
+                                             [&](const msg::VesselState&, const auto&) { ++states; });
+  dds::Reader<msg::NodeStatus> status_reader(*participant, dds::topics::kStatus,
+                                             [&](const msg::NodeStatus&, const auto&) { ++statuses; });
+  dds::Writer<msg::ThrusterCommand> writer(*participant, dds::topics::kThrust);
+  int most_matched = 0;
+  const auto until = Steady::now() + secs(o.for_s);
+  msg::ThrusterCommand c;
+  while (Steady::now() < until && !core::Shutdown::requested()) {
+    dds::stamp(c, clock, "body", "usv1");
+    c.tau_u_n(200.0);
+    c.tau_r_nm(50.0);
+    c.valid_for_s(0.5);
+    writer.write(c);
+    most_matched = std::max({most_matched, writer.matched(), state_reader.matched(), status_reader.matched()});
+    std::this_thread::sleep_for(secs(o.period_s));
+  }
+  std::printf("outsider: matched %d, received %d VesselState and %d NodeStatus, sent %u ThrusterCommand\n",
+              most_matched, states.load(), statuses.load(), writer.written());
+  return most_matched == 0 && states == 0 && statuses == 0 ? kOk : kWrongContent;
+}
+
+// With --identity's certificate and permissions, tries to create a
+// ThrusterCommand writer. Success (0): the access control refuses it,
+// while a writer the permissions grant (its NodeStatus) is created.
+int forbidden_writer(const Options& o) {
+  dds::Participant participant("probe_" + o.identity, config_of(o));
+  dds::Writer<msg::NodeStatus> allowed(participant, dds::topics::kStatus);
+  try {
+    dds::Writer<msg::ThrusterCommand> writer(participant, dds::topics::kThrust);
+  } catch (const dds::DdsError& e) {
+    std::printf("%s may not publish ThrusterCommand: %s\n", o.identity.c_str(), e.what());
+    return kOk;
+  }
+  std::printf("%s created a ThrusterCommand writer\n", o.identity.c_str());
+  return kWrongContent;
+}
+
 int heartbeat(const Options& o) {
   const core::SystemClock clock;
   dds::Participant participant("probe_heartbeat", config_of(o));
@@ -488,7 +546,7 @@ int main(int argc, char** argv) {
   using namespace tandem::testing;
   Options o;
   CLI::App app{"dds_probe: one end of a multi-process DDS test"};
-  app.add_option("mode", o.mode, "publish-cloud, receive-cloud, publish-plan, receive-plan, receive-plan-pair, publish-camera, check-camera-clouds, heartbeat, sim-topics, drive-vessel, fly-uav, send-bad-input")
+  app.add_option("mode", o.mode, "publish-cloud, receive-cloud, publish-plan, receive-plan, receive-plan-pair, publish-camera, check-camera-clouds, heartbeat, sim-topics, drive-vessel, fly-uav, send-bad-input, outsider, forbidden-writer")
       ->required();
   app.add_option("--domain", o.domain)->required();
   app.add_option("--profile", o.profile);
@@ -504,6 +562,8 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", o.scenario);
   app.add_option("--clouds", o.clouds);
   app.add_option("--within-m", o.within_m);
+  app.add_option("--security-dir", o.security_dir);
+  app.add_option("--identity", o.identity);
   CLI11_PARSE(app, argc, argv);
   tandem::core::Shutdown::install();
   try {
@@ -519,6 +579,8 @@ int main(int argc, char** argv) {
     if (o.mode == "drive-vessel") return drive_vessel(o);
     if (o.mode == "fly-uav") return fly_uav(o);
     if (o.mode == "send-bad-input") return send_bad_input(o);
+    if (o.mode == "outsider") return outsider(o);
+    if (o.mode == "forbidden-writer") return forbidden_writer(o);
   } catch (const std::exception& e) {
     std::printf("error: %s\n", e.what());
     return kDdsError;

@@ -15,8 +15,9 @@ namespace tandem::testing {
 
 using namespace std::chrono_literals;
 
-MissionHarness::MissionHarness(std::string scenario, bool lockstep)
-    : scenario_(std::move(scenario)), lockstep_(lockstep), record_dir_(temp_path("record_" + scenario_)) {
+MissionHarness::MissionHarness(std::string scenario, bool lockstep, bool record)
+    : scenario_(std::move(scenario)), lockstep_(lockstep), record_(record),
+      record_dir_(temp_path("record_" + scenario_)) {
   if (lockstep_) {
     config_.edit("sim_node.yaml", "  mode: realtime", "  mode: lockstep");
     config_.edit("usv_node.yaml", "time_source: wall", "time_source: sim");
@@ -41,7 +42,8 @@ std::vector<std::string> MissionHarness::command_of(const std::string& name) con
 
 void MissionHarness::start(std::vector<std::string> env) {
   env_ = std::move(env);
-  for (const char* name : {"recorder", "usv_node", "uav_node"}) restart(name);
+  if (record_) restart("recorder");
+  for (const char* name : {"usv_node", "uav_node"}) restart(name);
   std::this_thread::sleep_for(1s);  // lockstep starts once the USV's reader is there
   restart("sim_node");
 }
@@ -119,8 +121,10 @@ MissionHarness::Result MissionHarness::finish() {
     for (const auto& f : orphaned_shm_files()) std::filesystem::remove("/dev/shm/" + f);
   }
   r.scenario = sim::load_scenario(config_.path("scenarios/" + scenario_ + ".yaml"));
-  r.log = report::read_mission_log(record_dir_);
-  r.figures = report::compute_figures(report::report_inputs(r.log, r.scenario));
+  if (record_) {
+    r.log = report::read_mission_log(record_dir_);
+    r.figures = report::compute_figures(report::report_inputs(r.log, r.scenario));
+  }
   return r;
 }
 

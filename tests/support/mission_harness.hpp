@@ -23,7 +23,8 @@ namespace tandem::testing {
 class MissionHarness {
  public:
   // `lockstep`: sim_node and the nodes on simulated time; else real time.
-  MissionHarness(std::string scenario, bool lockstep);
+  // Without `record` no recorder runs (the result then has no log or figures).
+  MissionHarness(std::string scenario, bool lockstep, bool record = true);
   ~MissionHarness();
 
   // The configuration copy the nodes read: edit it before start().
@@ -64,6 +65,7 @@ class MissionHarness {
 
   std::string scenario_;
   bool lockstep_;
+  bool record_;
   DomainLease domain_;
   TempConfigDir config_;
   std::string record_dir_;
