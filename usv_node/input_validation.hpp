@@ -12,7 +12,7 @@
 #include <mutex>
 #include <string>
 
-#include "usv_node/planning_worker.hpp"
+#include "usv_node/operating_area.hpp"
 
 namespace tandem::usv {
 

@@ -37,17 +37,11 @@
 
 #include "shared/core/otter_model.hpp"
 #include "usv_node/map_fusion.hpp"
+#include "usv_node/operating_area.hpp"
 #include "usv_node/optimisation/trajectory_optimiser.hpp"
 #include "usv_node/planning/path_planner.hpp"
 
 namespace tandem::usv {
-
-struct OperatingArea {
-  double x_min_m = 0.0;
-  double x_max_m = 200.0;
-  double y_min_m = 0.0;
-  double y_max_m = 100.0;
-};
 
 struct PlanningWorkerConfig {
   OperatingArea area;

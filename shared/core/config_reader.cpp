@@ -191,7 +191,12 @@ void ConfigReader::read_impl(const std::string& key, T& value, const Check<T>* c
 
 void ConfigReader::check_unknown(const YAML::Node& node, const std::string& prefix) const {
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+    // A key must be a plain word: "{[a, b]: 1}" or "? {a: 1}" is no setting.
+    if (!kv.first.IsScalar()) {
+      throw ConfigError(where(kv.first) + ": a key" + (prefix.empty() ? "" : " in '" + prefix + "'") +
+                        " that is not a plain word (a list or a mapping used as a key)");
+    }
+    const std::string key = kv.first.Scalar();
     const std::string path = prefix.empty() ? key : prefix + "." + key;
     if (consumed_->count(path) == 0) {
       throw ConfigError(where(kv.first) + ": unknown key '" + path +

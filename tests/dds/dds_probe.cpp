@@ -47,7 +47,8 @@ struct Options {
   double within_m = 0.6;
   double max_state_age_ms = 0.0;
   std::string security_dir;  // DDS Security: the PKI folder (empty: none)
-  std::string identity;      // ... and whose certificate and permissions  // sim-topics: the median age of a VesselState on arrival must be below (0: no check)
+  std::string identity;      // ... and whose certificate and permissions
+  std::string out;           // write-cloud-corpus: the folder  // sim-topics: the median age of a VesselState on arrival must be below (0: no check)
 };
 
 dds::DdsConfig config_of(const Options& o) {
@@ -526,6 +527,44 @@ int forbidden_writer(const Options& o) {
   return kWrongContent;
 }
 
+// Writes seed inputs for the cloud fuzz target into --out: ObstacleClouds
+// serialised as a DDS peer sends them (a good one, and one of each bad kind).
+int write_cloud_corpus(const Options& o) {
+  dds::PubSubTypeOf<msg::ObstacleCloud>::type type;
+  const auto write = [&](const std::string& name, msg::ObstacleCloud& c) {
+    eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&c)());
+    type.serialize(&c, &payload);
+    std::FILE* f = std::fopen((o.out + "/" + name).c_str(), "wb");
+    if (f == nullptr) return false;
+    std::fwrite(payload.data, 1, payload.length, f);
+    std::fclose(f);
+    return true;
+  };
+  const std::uint64_t now = 1'700'000'000'000'000'000 - 100'000'000;
+  msg::ObstacleCloud c;
+  c.header().frame_id("world");
+  c.header().vehicle_id("uav1");
+  c.header().stamp_ns(now);
+  c.points_xyz_m() = {30.0f, 50.0f, -1.0f, 30.5f, 50.0f, -1.0f};
+  c.cluster_ids() = {0, 0};
+  c.observed_region_xy_m() = {20.0f, 40.0f, 40.0f, 40.0f, 40.0f, 60.0f};
+  bool ok = write("good", c);
+  msg::ObstacleCloud nan = c;
+  nan.points_xyz_m()[1] = std::nanf("");
+  ok = ok && write("non_finite", nan);
+  msg::ObstacleCloud far = c;
+  far.points_xyz_m()[0] = 9000.0f;
+  ok = ok && write("outside_area", far);
+  msg::ObstacleCloud frame = c;
+  frame.header().frame_id("camera");
+  ok = ok && write("wrong_frame", frame);
+  msg::ObstacleCloud old = c;
+  old.header().stamp_ns(1);
+  ok = ok && write("stale", old);
+  std::printf("%s\n", ok ? "corpus written" : "cannot write the corpus");
+  return ok ? kOk : kDdsError;
+}
+
 int heartbeat(const Options& o) {
   const core::SystemClock clock;
   dds::Participant participant("probe_heartbeat", config_of(o));
@@ -546,7 +585,7 @@ int main(int argc, char** argv) {
   using namespace tandem::testing;
   Options o;
   CLI::App app{"dds_probe: one end of a multi-process DDS test"};
-  app.add_option("mode", o.mode, "publish-cloud, receive-cloud, publish-plan, receive-plan, receive-plan-pair, publish-camera, check-camera-clouds, heartbeat, sim-topics, drive-vessel, fly-uav, send-bad-input, outsider, forbidden-writer")
+  app.add_option("mode", o.mode, "publish-cloud, receive-cloud, publish-plan, receive-plan, receive-plan-pair, publish-camera, check-camera-clouds, heartbeat, sim-topics, drive-vessel, fly-uav, send-bad-input, outsider, forbidden-writer, write-cloud-corpus")
       ->required();
   app.add_option("--domain", o.domain)->required();
   app.add_option("--profile", o.profile);
@@ -564,6 +603,7 @@ int main(int argc, char** argv) {
   app.add_option("--within-m", o.within_m);
   app.add_option("--security-dir", o.security_dir);
   app.add_option("--identity", o.identity);
+  app.add_option("--out", o.out);
   CLI11_PARSE(app, argc, argv);
   tandem::core::Shutdown::install();
   try {
@@ -580,6 +620,7 @@ int main(int argc, char** argv) {
     if (o.mode == "fly-uav") return fly_uav(o);
     if (o.mode == "send-bad-input") return send_bad_input(o);
     if (o.mode == "outsider") return outsider(o);
+    if (o.mode == "write-cloud-corpus") return write_cloud_corpus(o);
     if (o.mode == "forbidden-writer") return forbidden_writer(o);
   } catch (const std::exception& e) {
     std::printf("error: %s\n", e.what());

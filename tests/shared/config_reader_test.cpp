@@ -45,6 +45,18 @@ TEST(ConfigReader, UnknownKeyAnywhereIsAnErrorWithFileLineAndPath) {
             "t.yaml:4: unknown key 'sub.typo' (misspelt, or not a setting of this component)");
 }
 
+// Found by the scenario fuzz target: a list used as a key ("{x: 1, [2, 3]: 4}")
+// escaped as a yaml-cpp conversion error and ended the process.
+TEST(ConfigReader, AKeyThatIsNotAWordIsAConfigError) {
+  auto r = ConfigReader::from_string("goal: {x_m: 70, [64, 59]: 1}\n", "t.yaml");
+  auto goal = r.section("goal");
+  double x = 0;
+  goal.read("x_m", x);
+  const std::string e = error_of([&] { r.finish(); });
+  EXPECT_NE(e.find("t.yaml:1"), std::string::npos) << e;
+  EXPECT_NE(e.find("not a plain word"), std::string::npos) << e;
+}
+
 TEST(ConfigReader, WrongTypeOrRangeNamesKeyAndExpectation) {
   auto r = ConfigReader::from_string("a: fast\nb: -1\nc: [1, 2]\nmode: warp\n", "t.yaml");
   double a = 0, b = 0, c = 0;
