@@ -130,6 +130,14 @@ foreach(case Loss/NetworkFaults.TheMissionCompletesWhenThisShareOfTheVehiclesDat
     COMMAND unshare -n sh -c "ip link set lo up && exec \"$0\" --gtest_filter=\"$1\"" $<TARGET_FILE:network_fault_test> ${case})
   set_tests_properties(${case} PROPERTIES LABELS "slow;faults" TIMEOUT 300 RUN_SERIAL TRUE FIXTURES_REQUIRED dds_shm)
 endforeach()
+# Soak: a long mission loop in lockstep (2 simulated minutes here;
+# TANDEM_SOAK_SIM_MIN=30 build/tests/soak_test for the long run).
+add_executable(soak_test nodes/soak_test.cpp)
+target_link_libraries(soak_test PRIVATE tandem_mission_harness GTest::gtest_main tandem_warnings)
+target_compile_definitions(soak_test PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(soak_test sim_node uav_node usv_node recorder)
+gtest_discover_tests(soak_test DISCOVERY_TIMEOUT 30
+  PROPERTIES LABELS "slow;soak" TIMEOUT 600 RUN_SERIAL TRUE FIXTURES_REQUIRED dds_shm)
 # One at a time: a mission's asynchronous parts (perception, planning) are
 # sensitive to how busy the two cores are.
 gtest_discover_tests(mission_test DISCOVERY_TIMEOUT 30
