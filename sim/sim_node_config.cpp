@@ -68,9 +68,7 @@ void read_px4_emulator(core::ConfigReader& r, SimNodeConfig& c) {
   r.read("px4_namespace", p.px4_namespace);
   std::vector<double> origin{p.local_origin_in_world_m(0), p.local_origin_in_world_m(1),
                              p.local_origin_in_world_m(2)};
-  r.read("local_origin_in_world_m", origin,
-         core::Check<std::vector<double>>{[](const std::vector<double>& v) { return v.size() == 3; },
-                                          "three numbers: north, east, down"});
+  r.read("local_origin_in_world_m", origin, core::has_size(3, "north, east, down"));
   p.local_origin_in_world_m = Eigen::Vector3d(origin[0], origin[1], origin[2]);
   r.read("boot_time_s", p.boot_time_s, core::in_range(0.0, 1e6));
   r.read("offboard_loss_timeout_s", p.offboard_loss_timeout_s, core::in_range(0.1, 60.0));

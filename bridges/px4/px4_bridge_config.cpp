@@ -13,9 +13,7 @@ Px4BridgeConfig load_px4_bridge_config(const std::string& path) {
   dds::read_node_basics(reader, c.basics);
   reader.read("px4_namespace", c.px4_namespace);
   std::vector<double> origin{0.0, 0.0, 0.0};
-  reader.read("px4_origin_in_world_m", origin,
-              core::Check<std::vector<double>>{[](const std::vector<double>& v) { return v.size() == 3; },
-                                               "three numbers: north, east, down"});
+  reader.read("px4_origin_in_world_m", origin, core::has_size(3, "north, east, down"));
   c.px4_origin_in_world_m = Eigen::Vector3d(origin[0], origin[1], origin[2]);
   reader.read("stream_period_s", c.stream_period_s, core::in_range(0.005, 0.4));
   reader.read("clock_window_s", c.clock_window_s, core::in_range(0.1, 600.0));

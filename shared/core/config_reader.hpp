@@ -45,6 +45,11 @@ Check<T> in_range(T lo, T hi) {
           "a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]"};
 }
 Check<std::string> one_of(std::vector<std::string> choices);
+// A list of exactly `n` numbers; `expected` says what they are ("north, east, down").
+inline Check<std::vector<double>> has_size(std::size_t n, const std::string& expected) {
+  return {[n](const std::vector<double>& v) { return v.size() == n; },
+          std::to_string(n) + " numbers: " + expected};
+}
 Check<std::string> not_empty();
 
 class ConfigReader {

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <string>
+
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
@@ -71,6 +74,41 @@ TEST(ParticipantQos, DomainIdFromEnvironmentIsValidated) {
   EXPECT_THROW(domain_id_from_environment(3), DdsError);
   ::unsetenv("TANDEM_DOMAIN_ID");
   EXPECT_EQ(domain_id_from_environment(3), 3);
+}
+
+}  // namespace
+}  // namespace tandem::dds
+
+namespace tandem::dds {
+namespace {
+
+// The lossy test transport cannot be bound to 127.0.0.1: outside a network
+// namespace that has nothing but loopback it refuses to start.
+TEST(ParticipantQos, TheLossyTestProfileRefusesARealNetwork) {
+  std::ifstream dev("/proc/net/dev");
+  std::string line;
+  bool other_than_lo = false;
+  for (int n = 0; std::getline(dev, line); ++n) {
+    if (n >= 2 && line.find(':') != std::string::npos && line.substr(0, line.find(':')).find("lo") == std::string::npos) {
+      other_than_lo = true;
+    }
+  }
+  if (!other_than_lo) GTEST_SKIP() << "this machine has only loopback: nothing to refuse";
+  DdsConfig config;
+  config.profile = "lossy_udp";
+  EXPECT_THROW(participant_qos("lossy", config), DdsError);
+}
+
+// With security, every file the plugins need must be there, or a clear error.
+TEST(ParticipantQos, SecurityNamesTheFileItCannotRead) {
+  DdsConfig config;
+  config.security_dir = "/nonexistent/pki";
+  try {
+    participant_qos("usv_node", config);
+    FAIL() << "no error";
+  } catch (const DdsError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/pki/ca.pem"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
