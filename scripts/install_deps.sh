@@ -18,8 +18,9 @@ packages=(
   libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
   # tests and benchmarks; clang for the libFuzzer targets
   libgtest-dev libgmock-dev libbenchmark-dev clang
-  # tools the tests use: ss (socket check), unshare (network namespaces)
-  iproute2 util-linux procps
+  # tools the tests use: ss (socket check), unshare and ip (network
+  # namespaces), openssl (the DDS Security test PKI)
+  iproute2 util-linux procps openssl
 )
 
 missing=()
