@@ -115,7 +115,7 @@ target_link_libraries(fault_test PRIVATE tandem_mission_harness GTest::gtest_mai
 target_compile_definitions(fault_test PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(fault_test sim_node uav_node usv_node recorder)
 gtest_discover_tests(fault_test DISCOVERY_TIMEOUT 30
-  PROPERTIES LABELS "slow;faults" TIMEOUT 300 RUN_SERIAL TRUE FIXTURES_REQUIRED dds_shm)
+  PROPERTIES LABELS faults TIMEOUT 300 RUN_SERIAL TRUE FIXTURES_REQUIRED dds_shm)
 # Missions over a lossy network, each inside a network namespace of its own
 # with nothing but loopback (the lossy transport cannot be bound to
 # 127.0.0.1; unshare needs root, as CI runs).
@@ -128,7 +128,7 @@ foreach(case Loss/NetworkFaults.TheMissionCompletesWhenThisShareOfTheVehiclesDat
              NetworkPartition.ATwoSecondPartitionMidMissionDelaysButDoesNotStopTheMission)
   add_test(NAME ${case}
     COMMAND unshare -n sh -c "ip link set lo up && exec \"$0\" --gtest_filter=\"$1\"" $<TARGET_FILE:network_fault_test> ${case})
-  set_tests_properties(${case} PROPERTIES LABELS "slow;faults" TIMEOUT 300 RUN_SERIAL TRUE FIXTURES_REQUIRED dds_shm)
+  set_tests_properties(${case} PROPERTIES LABELS faults TIMEOUT 300 RUN_SERIAL TRUE FIXTURES_REQUIRED dds_shm)
 endforeach()
 # Soak: a long mission loop in lockstep (2 simulated minutes here;
 # TANDEM_SOAK_SIM_MIN=30 build/tests/soak_test for the long run).
@@ -137,7 +137,7 @@ target_link_libraries(soak_test PRIVATE tandem_mission_harness GTest::gtest_main
 target_compile_definitions(soak_test PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(soak_test sim_node uav_node usv_node recorder)
 gtest_discover_tests(soak_test DISCOVERY_TIMEOUT 30
-  PROPERTIES LABELS "slow;soak" TIMEOUT 600 RUN_SERIAL TRUE FIXTURES_REQUIRED dds_shm)
+  PROPERTIES LABELS soak TIMEOUT 600 RUN_SERIAL TRUE FIXTURES_REQUIRED dds_shm)
 # One at a time: a mission's asynchronous parts (perception, planning) are
 # sensitive to how busy the two cores are.
 gtest_discover_tests(mission_test DISCOVERY_TIMEOUT 30
