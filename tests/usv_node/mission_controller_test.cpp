@@ -184,3 +184,31 @@ TEST(MissionController, AReplanStartsFromTheReferenceALeadAhead) {
 
 }  // namespace
 }  // namespace tandem::usv
+
+namespace tandem::usv {
+namespace {
+
+// Thrust lost for 3 s (a partition: the commands do not arrive) leaves the
+// hull far behind its timed reference: the reference waits at the nearest
+// point behind it, so the tracker is not sent after where it ran on to.
+TEST(MissionController, TheReferenceWaitsForAHullThatFellFarBehind) {
+  Harness h(0.0);
+  h.see_open_water();
+  h.goal(1, 110.0, 30.0);
+  for (int i = 0; i < 100; ++i) h.step();
+  ASSERT_EQ(h.mission->reference_waits(), 0u);
+  // 3 s during which the controller computes commands nobody receives.
+  for (int i = 0; i < 30; ++i) {
+    h.worker->update_vessel({h.x(0), h.x(1), h.x(2)}, h.x(3));
+    h.worker->step();
+    h.mission->step(h.x, h.t, h.t);
+    for (int k = 0; k < 10; ++k) h.x = h.model.step(h.x, core::HullControl::Zero(), 0.01);
+    h.t += 0.1;
+  }
+  const ControlStep back = h.step();
+  EXPECT_GE(h.mission->reference_waits(), 1u);
+  EXPECT_LT(back.tracking_error_m, 1.0) << "measured against the reference that waited";
+}
+
+}  // namespace
+}  // namespace tandem::usv
