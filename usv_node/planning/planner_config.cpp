@@ -14,7 +14,7 @@ namespace {
 constexpr double kMaxSpeedMps = 3.0;          // the Otter's top speed is 3.09 m/s
 constexpr double kMaxDistanceM = 100.0;
 constexpr double kMaxTimeS = 60.0;
-constexpr int kMinHeadingBins = 72;            // the issue asks for at least 72
+constexpr int kMinHeadingBins = 72;            // 5 degrees or finer
 constexpr int kMaxHeadingBins = 720;
 constexpr double kMaxPenalty = 100.0;
 
