@@ -186,24 +186,25 @@ core::HullControl MissionController::track(const core::HullState& x_now, double 
   // Fallen far behind the timed reference (thrust lost for a while, a gust):
   // the reference waits at the nearest point of the path behind it, so the
   // tracker does not cut across to where the reference ran on to (through
-  // whatever lies between) while the replan asked for below is made.
-  {
-    const TrajectoryPoint now_ref = sample_trajectory(ref, t_ref);
-    if (std::hypot(x_now[0] - now_ref.x_m, x_now[1] - now_ref.y_m) > config_.replan_tracking_error_m) {
-      double best_t = t_ref, best_d = std::numeric_limits<double>::infinity();
-      for (const TrajectoryPoint& p : ref) {
-        if (p.t_s > t_ref) break;
-        const double d = std::hypot(x_now[0] - p.x_m, x_now[1] - p.y_m);
-        if (d < best_d) {
-          best_d = d;
-          best_t = p.t_s;
-        }
+  // whatever lies between), and a replan is asked for below.
+  TrajectoryPoint here = sample_trajectory(ref, t_ref);
+  bool waited = false;
+  if (std::hypot(x_now[0] - here.x_m, x_now[1] - here.y_m) > config_.replan_tracking_error_m) {
+    double best_t = t_ref, best_d = std::numeric_limits<double>::infinity();
+    for (const TrajectoryPoint& p : ref) {
+      if (p.t_s > t_ref) break;
+      const double d = std::hypot(x_now[0] - p.x_m, x_now[1] - p.y_m);
+      if (d < best_d) {
+        best_d = d;
+        best_t = p.t_s;
       }
-      if (best_t < t_ref) {
-        plan_->start_time_s += t_ref - best_t;
-        t_ref = best_t;
-        ++reference_waits_;
-      }
+    }
+    if (best_t < t_ref) {
+      plan_->start_time_s += t_ref - best_t;
+      t_ref = best_t;
+      here = sample_trajectory(ref, t_ref);
+      waited = true;
+      ++reference_waits_;
     }
   }
   // The next plan begins where this reference will be replan_lead_s from now.
@@ -214,11 +215,10 @@ core::HullControl MissionController::track(const core::HullState& x_now, double 
   } else {
     planning_.clear_plan_start();
   }
-  const TrajectoryPoint here = sample_trajectory(ref, t_ref);
   out.tracking_error_m = std::hypot(x_now[0] - here.x_m, x_now[1] - here.y_m);
-  // Too far off the reference (a gust, a manoeuvre it could not follow):
-  // plan again from where the hull is.
-  if (out.tracking_error_m > config_.replan_tracking_error_m && !pending_ &&
+  // Too far off the reference (a gust, a manoeuvre it could not follow), or
+  // so far behind it that it waited: plan again from where the hull is.
+  if ((out.tracking_error_m > config_.replan_tracking_error_m || waited) && !pending_ &&
       planning_.phase() == WorkerPhase::kIdle &&
       t_now - last_error_replan_s_ > config_.tracking_error_replan_interval_s) {
     planning_.request_replan("tracking error");

@@ -56,13 +56,8 @@ Mission sail(const std::string& scenario, std::chrono::seconds timeout, Vessel v
   TempConfigDir config;
   const bool bridge = vessel == Vessel::kHardwareBridges;
   if (bridge) {
-    config.edit("sim_node.yaml",
-                "otter_emulator:               # the Otter's own TCP interface, for the hardware bridge\n  enabled: false",
-                "otter_emulator:\n  enabled: true");
-    config.edit("sim_node.yaml", "port: 2009", "port: 0");
-    config.edit("sim_node.yaml",
-                "px4_emulator:                 # the UAV behind PX4's own DDS topics, for px4_bridge\n  enabled: false",
-                "px4_emulator:\n  enabled: true");
+    config.enable_otter_emulator();
+    config.enable_px4_emulator();
     // PX4's origin where a drone's EKF would put it: not at the world's.
     config.edit("sim_node.yaml", "local_origin_in_world_m: [0.0, 0.0, 0.0]", "local_origin_in_world_m: [20.0, 45.0, 0.3]");
     config.edit("px4_bridge.yaml", "px4_origin_in_world_m: [0.0, 0.0, 0.0]", "px4_origin_in_world_m: [20.0, 45.0, 0.3]");

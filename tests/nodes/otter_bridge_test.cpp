@@ -25,9 +25,7 @@ TEST(OtterBridge, CarriesTheVesselsStateAndCommandsBetweenDdsAndTheObs) {
   DomainLease domain;
   const std::string d = std::to_string(domain.id());
   TempConfigDir config;
-  config.edit("sim_node.yaml", "otter_emulator:               # the Otter's own TCP interface, for the hardware bridge\n  enabled: false",
-              "otter_emulator:\n  enabled: true");
-  config.edit("sim_node.yaml", "port: 2009", "port: 0");
+  config.enable_otter_emulator();
   config.edit("sim_node.yaml", "camera_period_s: 0.1", "camera_period_s: 0");
   ChildProcess sim({built_executable("sim/sim_node"), "--config", config.path("sim_node.yaml"), "--domain", d},
                    temp_path("bridge_sim.log"));
@@ -83,9 +81,7 @@ TEST(OtterBridge, ReportsTheLostObsAndReconnectsWhenItIsBack) {
   DomainLease domain;
   const std::string d = std::to_string(domain.id());
   TempConfigDir config;
-  config.edit("sim_node.yaml", "otter_emulator:               # the Otter's own TCP interface, for the hardware bridge\n  enabled: false",
-              "otter_emulator:\n  enabled: true");
-  config.edit("sim_node.yaml", "port: 2009", "port: 0");
+  config.enable_otter_emulator();
   config.edit("sim_node.yaml", "camera_period_s: 0.1", "camera_period_s: 0");
   const std::vector<std::string> sim_command{built_executable("sim/sim_node"), "--config",
                                              config.path("sim_node.yaml"), "--domain", d};

@@ -25,8 +25,7 @@ TEST(Px4Bridge, FliesTheSimulatedDroneThroughPx4sTopicsAndLetsPx4HoldWhenSetpoin
   TempConfigDir config;
   // PX4's local origin away from the world's, on both sides: the bridge's
   // frame conversion is part of what arrives.
-  config.edit("sim_node.yaml", "px4_emulator:                 # the UAV behind PX4's own DDS topics, for px4_bridge\n  enabled: false",
-              "px4_emulator:\n  enabled: true");
+  config.enable_px4_emulator();
   config.edit("sim_node.yaml", "local_origin_in_world_m: [0.0, 0.0, 0.0]", "local_origin_in_world_m: [12.0, -7.0, 0.5]");
   config.edit("px4_bridge.yaml", "px4_origin_in_world_m: [0.0, 0.0, 0.0]", "px4_origin_in_world_m: [12.0, -7.0, 0.5]");
   config.edit("sim_node.yaml", "camera_period_s: 0.1", "camera_period_s: 0");

@@ -175,9 +175,7 @@ std::optional<core::OtterGps> last_gps(const std::vector<std::string>& lines) {
 TEST(SimNode, ServesTheOttersOwnInterfaceOnLoopback) {
   DomainLease domain;
   TempConfigDir config;
-  config.edit("sim_node.yaml", "otter_emulator:               # the Otter's own TCP interface, for the hardware bridge\n  enabled: false",
-              "otter_emulator:\n  enabled: true");
-  config.edit("sim_node.yaml", "port: 2009", "port: 0");
+  config.enable_otter_emulator();
   config.edit("sim_node.yaml", "camera_period_s: 0.1", "camera_period_s: 0");
   ChildProcess sim({built_executable("sim/sim_node"), "--config", config.path("sim_node.yaml"),
                     "--domain", std::to_string(domain.id())},

@@ -37,6 +37,18 @@ void TempConfigDir::edit(const std::string& relative, const std::string& from,
   std::ofstream(path(relative)) << text;
 }
 
+void TempConfigDir::enable_otter_emulator() const {
+  edit("sim_node.yaml",
+       "otter_emulator:               # the Otter's own TCP interface, for the hardware bridge\n  enabled: false",
+       "otter_emulator:\n  enabled: true");
+  edit("sim_node.yaml", "port: 2009", "port: 0");
+}
+
+void TempConfigDir::enable_px4_emulator() const {
+  edit("sim_node.yaml", "px4_emulator:                 # the UAV behind PX4's own DDS topics, for px4_bridge\n  enabled: false",
+       "px4_emulator:\n  enabled: true");
+}
+
 void TempConfigDir::append(const std::string& relative, const std::string& text) const {
   std::ofstream(path(relative), std::ios::app) << text;
 }

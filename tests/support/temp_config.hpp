@@ -20,6 +20,10 @@ class TempConfigDir {
   void edit(const std::string& relative, const std::string& from, const std::string& to) const;
   // Appends text to the file.
   void append(const std::string& relative, const std::string& text) const;
+  // sim_node serves the Otter's own interface (on an ephemeral port) instead
+  // of its vessel topics, or plays PX4 behind PX4's DDS topics.
+  void enable_otter_emulator() const;
+  void enable_px4_emulator() const;
 
  private:
   std::string root_;  // holds config/ and models/
