@@ -36,6 +36,8 @@ Heartbeat::~Heartbeat() {
   asserter_.join();
   std::lock_guard<std::mutex> lock(mutex_);
   writer_.native()->dispose(&status_, fdds::HANDLE_NIL);
+  // A moment for the peers to hear it before the participant goes.
+  writer_.native()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 500'000'000));
 }
 
 void Heartbeat::set_state(const std::string& state, msg::Health health, const std::string& detail) {
@@ -91,7 +93,11 @@ void PeerMonitor::on_status(const msg::NodeStatus& status, const fdds::SampleInf
 }
 
 void PeerMonitor::on_liveliness(const fdds::LivelinessChangedStatus& status) {
-  if (status.not_alive_count_change <= 0) return;
+  // Lost: its liveliness lapsed, or its writer went away (a clean exit
+  // whose goodbye did not arrive first).
+  const bool lapsed = status.not_alive_count_change > 0;
+  const bool removed = status.alive_count_change < 0 && status.not_alive_count_change == 0;
+  if (!lapsed && !removed) return;
   std::string name;
   {
     std::lock_guard<std::mutex> lock(mutex_);
