@@ -90,6 +90,11 @@ int run(const usv::UsvNodeConfig& node_config, double run_for_s) {
   std::mutex cloud_age_mutex;
   double cloud_age_sum_s = 0.0, cloud_age_max_s = 0.0;
   std::uint64_t cloud_ages = 0;
+  // Clouds accepted, counted on arrival (the planner fuses them later, on
+  // its own thread). A cloud that arrives while the UAV's node is marked
+  // lost is reported once a loss: its data is back before its status.
+  std::atomic<std::uint64_t> clouds_accepted{0};
+  std::atomic<bool> uav_marked_lost{false}, cloud_while_lost_logged{false};
   dds::Reader<msg::ObstacleCloud> cloud_reader(
       participant, dds::topics::kObstacles,
       [&](const msg::ObstacleCloud& c, const eprosima::fastdds::dds::SampleInfo&) {
@@ -101,6 +106,11 @@ int run(const usv::UsvNodeConfig& node_config, double run_for_s) {
         }
         const double age_s = clock.now_s() - 1e-9 * static_cast<double>(c.header().stamp_ns());
         planning.add_cloud(usv::cloud_input_of(c, config.planning.map.min_point_height_m));
+        const std::uint64_t accepted = ++clouds_accepted;
+        if (uav_marked_lost && !cloud_while_lost_logged.exchange(true)) {
+          spdlog::info("an ObstacleCloud arrived while the UAV is marked lost ({} ObstacleCloud accepted so far)",
+                       accepted);
+        }
         std::lock_guard<std::mutex> lock(cloud_age_mutex);
         cloud_age_sum_s += age_s;
         cloud_age_max_s = std::max(cloud_age_max_s, age_s);
@@ -163,17 +173,19 @@ int run(const usv::UsvNodeConfig& node_config, double run_for_s) {
     if (const int news = uav_news.exchange(0)) {
       const bool back = news == 1;
       if (back != mission.uav_available()) {
-        const std::uint64_t fused = planning.stats().clouds;
+        const std::uint64_t accepted = clouds_accepted;
         if (back) {
-          spdlog::info("UAV back: its clouds are fused again, plans at full speed ({} ObstacleCloud fused so far)",
-                       fused);
+          spdlog::info("UAV back: its clouds are fused again, plans at full speed ({} ObstacleCloud accepted so far)",
+                       accepted);
         } else {
-          spdlog::warn("UAV lost: sailing on the last map and the own range scans{} ({} ObstacleCloud fused so far)",
+          cloud_while_lost_logged = false;
+          spdlog::warn("UAV lost: sailing on the last map and the own range scans{} ({} ObstacleCloud accepted so far)",
                        config.mission.speed_without_uav_mps > 0
                            ? fmt::format(", at most {:.2f} m/s", config.mission.speed_without_uav_mps)
                            : "",
-                       fused);
+                       accepted);
         }
+        uav_marked_lost = !back;
         mission.set_uav_available(back);
       }
     }

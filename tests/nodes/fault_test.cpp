@@ -26,9 +26,9 @@ void expect_safe_arrival(const MissionHarness::Result& r) {
   for (const auto& [name, code] : r.exit_codes) EXPECT_EQ(code, 0) << name << ":\n" << r.outputs.at(name);
 }
 
-// The number in "(N ObstacleCloud fused so far)" after `from`.
-long fused_so_far(const std::string& log, std::size_t from) {
-  static const std::regex re(R"(\(([0-9]+) ObstacleCloud fused so far\))");
+// The number in "(N ObstacleCloud accepted so far)" after `from`.
+long accepted_so_far(const std::string& log, std::size_t from) {
+  static const std::regex re(R"(\(([0-9]+) ObstacleCloud accepted so far\))");
   std::smatch m;
   const std::string rest = log.substr(from);
   return std::regex_search(rest, m, re) ? std::stol(m[1]) : -1;
@@ -55,9 +55,11 @@ TEST(Faults, TheUavKilledMidMissionIsReportedAndTheUsvSailsOnThenUsesItsCloudsAg
   ASSERT_NE(slowed, std::string::npos);
   EXPECT_NE(mission.wait_for("usv_node", "(UAV lost)", 5s, slowed), std::string::npos)
       << "a plan at the slower speed" << mission.output("usv_node");
-  const long fused_when_lost = fused_so_far(mission.node("usv_node").output(), slowed);
+  const long accepted_when_lost = accepted_so_far(mission.node("usv_node").output(), slowed);
+  ASSERT_GT(accepted_when_lost, 0);
 
   std::this_thread::sleep_for(3s);
+  const double restarted_at = time_of_day_now_s();
   mission.restart("uav_node");
   const auto back = mission.wait_for("usv_node", "UAV back", 15s, slowed);
   ASSERT_NE(back, std::string::npos) << mission.output("usv_node");
@@ -65,11 +67,22 @@ TEST(Faults, TheUavKilledMidMissionIsReportedAndTheUsvSailsOnThenUsesItsCloudsAg
   const MissionHarness::Result r = mission.finish();
   expect_safe_arrival(r);
   const std::string& final_log = r.outputs.at("usv_node");
-  EXPECT_EQ(fused_so_far(final_log, back), fused_when_lost) << "no cloud while the UAV was gone";
+  // No cloud between the loss and the restart. The restarted node's first
+  // cloud may come before its status does: then it is the next one after
+  // the loss, and it arrived after the restart.
+  const auto early = final_log.find("an ObstacleCloud arrived while the UAV is marked lost", slowed);
+  std::printf("the restarted UAV's first cloud came %s its status\n",
+              early != std::string::npos ? "before" : "after");
+  if (early != std::string::npos) {
+    EXPECT_GE(log_time_of_day_s(final_log, early), restarted_at) << final_log.substr(slowed);
+    EXPECT_EQ(accepted_so_far(final_log, early), accepted_when_lost + 1) << final_log.substr(slowed);
+  } else {
+    EXPECT_EQ(accepted_so_far(final_log, back), accepted_when_lost) << final_log.substr(slowed);
+  }
   static const std::regex fused(R"(fused ([0-9]+) ObstacleCloud and)");
   std::smatch m;
   ASSERT_TRUE(std::regex_search(final_log, m, fused)) << final_log;
-  EXPECT_GT(std::stol(m[1]), fused_when_lost + 10) << "the restarted UAV's clouds were fused";
+  EXPECT_GT(std::stol(m[1]), accepted_when_lost + 10) << "the restarted UAV's clouds were fused";
 }
 
 // usv_node dies mid-mission in real time: sim_node's command watchdog zeroes
