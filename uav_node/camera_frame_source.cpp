@@ -115,23 +115,10 @@ std::optional<Frame> DdsCameraSource::next(std::chrono::milliseconds timeout) {
   if (!taken.fresh || !taken.value) return std::nullopt;
   Frame f;
   if (auto problem = frame_from_message(*taken.value, f)) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    ++rejections_[*problem];
+    rejections_.count(*problem);
     return std::nullopt;
   }
   return f;
-}
-
-std::uint64_t DdsCameraSource::rejected() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  std::uint64_t n = 0;
-  for (const auto& [reason, count] : rejections_) n += count;
-  return n;
-}
-
-std::map<std::string, std::uint64_t> DdsCameraSource::rejections() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return rejections_;
 }
 
 }  // namespace tandem::uav

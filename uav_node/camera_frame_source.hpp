@@ -5,12 +5,12 @@
 
 #include <atomic>
 #include <map>
-#include <mutex>
 #include <string>
 
 #include "CameraFrame.h"
 #include "ObstacleCloud.h"
 #include "shared/core/latest_sample.hpp"
+#include "shared/core/rejection_counter.hpp"
 #include "shared/dds/participant.hpp"
 #include "shared/dds/reader.hpp"
 #include "shared/dds/topics.hpp"
@@ -40,15 +40,14 @@ class DdsCameraSource : public CameraSource {
   std::string describe() const override { return "DDS " + std::string(dds::topics::kCamera.name); }
 
   std::uint64_t received() const { return latest_.count(); }
-  std::uint64_t rejected() const;
-  std::map<std::string, std::uint64_t> rejections() const;
+  std::uint64_t rejected() const { return rejections_.total(); }
+  std::map<std::string, std::uint64_t> rejections() const { return rejections_.counts(); }
 
  private:
   std::string vehicle_id_;
   core::LatestSample<msg::CameraFrame> latest_;
   dds::Reader<msg::CameraFrame> reader_;
-  mutable std::mutex mutex_;
-  std::map<std::string, std::uint64_t> rejections_;
+  core::RejectionCounter rejections_;
 };
 
 }  // namespace tandem::uav

@@ -205,7 +205,7 @@ int run(const uav::UavNodeConfig& config, double run_for_s) {
         std::uint64_t rejected = 0;
         for (const auto& [reason, n] : pstats.rejected) rejected += n;
         if (dds_source != nullptr) {
-          for (const auto& [reason, n] : dds_source->rejections()) rejected += n;
+          rejected += dds_source->rejected();
           heartbeat.set_value("camera_frames_rx", static_cast<double>(dds_source->received()));
         }
         heartbeat.set_value("frames_processed", static_cast<double>(pstats.frames));

@@ -40,29 +40,4 @@ const char* check_goal(const std::string& frame_id, double x_m, double y_m, doub
   return nullptr;
 }
 
-bool RejectionCounter::count(const std::string& reason) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  const std::uint64_t n = ++counts_[reason];
-  return n == 1 || n % 100 == 0;
-}
-
-std::map<std::string, std::uint64_t> RejectionCounter::counts() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return counts_;
-}
-
-std::uint64_t RejectionCounter::total() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  std::uint64_t n = 0;
-  for (const auto& [reason, c] : counts_) n += c;
-  return n;
-}
-
-std::string RejectionCounter::summary() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  std::string out;
-  for (const auto& [reason, c] : counts_) out += (out.empty() ? "" : ", ") + std::to_string(c) + " " + reason;
-  return out.empty() ? "none" : out;
-}
-
 }  // namespace tandem::usv

@@ -8,8 +8,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <map>
-#include <mutex>
 #include <string>
 
 #include "usv_node/operating_area.hpp"
@@ -46,20 +44,5 @@ const char* check_cloud(const CloudView& cloud, const InputLimits& limits, const
 const char* check_goal(const std::string& frame_id, double x_m, double y_m, double psi_rad, double tolerance_m,
                        double cruise_speed_mps, const InputLimits& limits, const OperatingArea& area);
 
-// Refusals by reason, safe to count from DDS callbacks.
-class RejectionCounter {
- public:
-  // Counts one; true when this one should be logged (the first of its
-  // reason, then every hundredth).
-  bool count(const std::string& reason);
-  std::map<std::string, std::uint64_t> counts() const;
-  std::uint64_t total() const;
-  // "3 stale, 1 wrong_frame" (or "none").
-  std::string summary() const;
-
- private:
-  mutable std::mutex mutex_;
-  std::map<std::string, std::uint64_t> counts_;
-};
 
 }  // namespace tandem::usv

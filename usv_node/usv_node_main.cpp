@@ -12,6 +12,7 @@
 
 #include "shared/core/clock.hpp"
 #include "shared/core/latest_sample.hpp"
+#include "shared/core/rejection_counter.hpp"
 #include "shared/core/shutdown.hpp"
 #include "shared/dds/mission_clock.hpp"
 #include "shared/dds/node_runtime.hpp"
@@ -65,8 +66,8 @@ int run(const usv::UsvNodeConfig& node_config, double run_for_s) {
         vessel.put(x, s.header().stamp_ns());
       });
   // Input from the network is checked whole before it is used (input_validation.hpp).
-  usv::RejectionCounter clouds_refused, goals_refused;
-  const auto refuse = [](usv::RejectionCounter& counter, const char* what, const char* reason) {
+  core::RejectionCounter clouds_refused, goals_refused;
+  const auto refuse = [](core::RejectionCounter& counter, const char* what, const char* reason) {
     if (counter.count(reason)) {
       spdlog::warn("refused {}: {} ({} refused so far: {})", what, reason, what, counter.summary());
     }

@@ -10,6 +10,7 @@ add_library(tandem_core STATIC
   distance_field.cpp
   metrics.cpp
   pinhole.cpp
+  rejection_counter.cpp
 )
 target_include_directories(tandem_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tandem_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE tandem_warnings)

@@ -89,16 +89,5 @@ TEST(GoalCheck, RefusesGoalsOutsideTheAreaOrNotANumber) {
   EXPECT_STREQ(check_goal("body", 150.0, 50.0, 0.0, 2.0, 1.5, limits, area), "wrong_frame");
 }
 
-TEST(RejectionCounter, CountsByReasonAndLogsTheFirstThenEveryHundredth) {
-  RejectionCounter c;
-  int logged = 0;
-  for (int i = 0; i < 250; ++i) logged += c.count("stale") ? 1 : 0;
-  EXPECT_TRUE(c.count("wrong_frame"));
-  EXPECT_EQ(logged, 3);  // the 1st, 100th and 200th
-  EXPECT_EQ(c.total(), 251u);
-  EXPECT_EQ(c.summary(), "250 stale, 1 wrong_frame");
-  EXPECT_EQ(RejectionCounter().summary(), "none");
-}
-
 }  // namespace
 }  // namespace tandem::usv
