@@ -107,9 +107,18 @@ TEST(Faults, TheUsvKilledMidMissionLeavesTheVesselWithoutThrustAndARestartedUsvF
   EXPECT_TRUE(mission.wait_for_arrival(90s)) << mission.output("usv_node");
   const MissionHarness::Result r = mission.finish();
   expect_safe_arrival(r);
-  // The second usv_node planned from where the vessel was, not from the start.
+  // The second usv_node took the goal (latched) and planned from where the
+  // vessel lay. Its first plan may be replaced before the control loop takes
+  // it (a cloud changed the map meanwhile) and is then not logged, so the
+  // first plan logged is the one checked, whatever its number.
   const std::string second = mission.node("usv_node").output();
-  EXPECT_NE(second.find("plan 1 (new goal): success"), std::string::npos) << second;
+  const auto goal_at = second.find("goal 1:");
+  ASSERT_NE(goal_at, std::string::npos) << second;
+  static const std::regex plan_line(R"(plan [0-9]+ \([^)]+\): (\w+))");
+  std::smatch m;
+  const std::string after_goal = second.substr(goal_at);
+  ASSERT_TRUE(std::regex_search(after_goal, m, plan_line)) << second;
+  EXPECT_EQ(m[1], "success") << second;
 }
 
 // sim_node is restarted mid-mission (real time): the world starts again at
