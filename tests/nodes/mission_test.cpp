@@ -14,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <regex>
 #include <thread>
 
 #include "sim/scenario.hpp"
@@ -177,7 +178,13 @@ TEST(Mission, DefaultScenarioOverDdsReachesTheGoalAndMatchesTheInProcessRunner) 
   expect_safe_arrival(m);
   EXPECT_LT(m.figures.metrics.tracking_rmse_m, 0.15);
   EXPECT_GT(m.figures.optimised_plans, 0);
-  EXPECT_NE(m.usv_log.find("state: waiting_for_map"), std::string::npos) << "the goal waited for the UAV's map";
+  // The first plan was made on the UAV's map: the goal waits for it
+  // ("state: waiting_for_map") unless a cloud came before the goal did.
+  static const std::regex first_plan(R"(plan ([0-9]+) \([^)]+\): success)");
+  std::smatch first;
+  ASSERT_TRUE(std::regex_search(m.usv_log, first, first_plan)) << m.usv_log;
+  EXPECT_NE(m.usv_log.find("plan " + first[1].str() + " in force: first command", first.position(0)), std::string::npos)
+      << "the first plan had no obstacle cloud in its map\n" << m.usv_log;
 
   expect_the_in_process_runners_figures(m);
 }
