@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <memory>
 #include <random>
@@ -27,6 +28,11 @@ constexpr int kMaxDomainId = 232;
 // Participants per domain reachable through the initial peer: enough for the
 // three nodes, bridges, a recorder and test probes on one machine.
 constexpr std::uint32_t kInitialPeersRange = 16;
+
+eprosima::fastrtps::Duration_t duration_of(double seconds) {
+  const auto sec = static_cast<std::int32_t>(seconds);
+  return eprosima::fastrtps::Duration_t(sec, static_cast<std::uint32_t>((seconds - sec) * 1e9));
+}
 
 rtps::Locator_t loopback_udp_locator() {
   rtps::Locator_t locator;
@@ -109,6 +115,9 @@ fdds::DomainParticipantQos loopback_qos(const std::string& name, const DdsConfig
   builtin.initialPeersList.clear();
   builtin.initialPeersList.push_back(loopback_udp_locator());
   builtin.metatrafficMulticastLocatorList.clear();
+  builtin.discovery_config.leaseDuration = duration_of(config.participant_lease_s);
+  builtin.discovery_config.leaseDuration_announcementperiod =
+      duration_of(std::min(3.0, config.participant_lease_s / 4.0));
 
   // User data: with no explicit list each transport offers its default
   // locator: shared memory (preferred between processes of one host) and UDP
@@ -128,6 +137,7 @@ void read_dds_config(core::ConfigReader& reader, DdsConfig& config) {
   }
   reader.read("field_profile_name", config.field_profile_name, core::not_empty());
   double shm_mib = config.shm_segment_bytes / double(1u << 20);
+  reader.read("participant_lease_s", config.participant_lease_s, core::in_range(0.2, 3600.0));
   reader.read("shm_segment_mib", shm_mib, core::in_range(0.5, 1024.0));
   config.shm_segment_bytes = static_cast<std::uint32_t>(shm_mib * double(1u << 20));
   auto security = reader.section("security");

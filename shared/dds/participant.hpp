@@ -58,6 +58,9 @@ struct DdsConfig {
   // flight. Large samples still travel as 64 KB fragments (the smallest
   // transport's message size), but through shared memory, not the network stack.
   std::uint32_t shm_segment_bytes = 32u << 20;
+  // Participant lease (loopback profiles; the field profile sets its own in
+  // its XML): a peer silent this long is dropped from discovery.
+  double participant_lease_s = 20.0;
   QosSettings qos;
 };
 

@@ -41,6 +41,7 @@ struct Options {
   double for_s = 0.0;
   double timeout_s = 10.0;
   double lease_s = 1.0;
+  double participant_lease_s = 20.0;
   int bad = 0;
   std::string scenario;
   int clouds = 10;
@@ -56,6 +57,7 @@ dds::DdsConfig config_of(const Options& o) {
   c.domain_id = o.domain;
   c.profile = o.profile;
   c.qos.liveliness_lease_s = o.lease_s;
+  c.participant_lease_s = o.participant_lease_s;
   c.security_dir = o.security_dir;
   c.security_identity = o.identity;
   return c;
@@ -596,6 +598,7 @@ int main(int argc, char** argv) {
   app.add_option("--for-s", o.for_s);
   app.add_option("--timeout-s", o.timeout_s);
   app.add_option("--lease-s", o.lease_s);
+  app.add_option("--participant-lease-s", o.participant_lease_s);
   app.add_option("--max-state-age-ms", o.max_state_age_ms);
   app.add_option("--bad", o.bad);
   app.add_option("--scenario", o.scenario);

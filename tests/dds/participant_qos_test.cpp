@@ -41,6 +41,25 @@ TEST(ParticipantQos, LoopbackProfileIsUdpOn127001PlusSharedMemoryWithoutMulticas
   EXPECT_TRUE(qos.wire_protocol().default_multicast_locator_list.empty());
 }
 
+TEST(ParticipantQos, LoopbackParticipantLeaseIsFastDdsDefaultUnlessConfigured) {
+  DdsConfig config;
+  auto discovery = participant_qos("p", config).wire_protocol().builtin.discovery_config;
+  EXPECT_EQ(discovery.leaseDuration, eprosima::fastrtps::Duration_t(20, 0));
+  EXPECT_EQ(discovery.leaseDuration_announcementperiod, eprosima::fastrtps::Duration_t(3, 0));
+
+  auto reader = core::ConfigReader::from_string("participant_lease_s: 5.0\n", "dds.yaml");
+  read_dds_config(reader, config);
+  reader.finish();
+  discovery = participant_qos("p", config).wire_protocol().builtin.discovery_config;
+  EXPECT_EQ(discovery.leaseDuration, eprosima::fastrtps::Duration_t(5, 0));
+  EXPECT_EQ(discovery.leaseDuration_announcementperiod, eprosima::fastrtps::Duration_t(1, 250000000));
+
+  for (const char* bad : {"participant_lease_s: 0.05\n", "participant_lease_s: 7200\n"}) {
+    auto r = core::ConfigReader::from_string(bad, "dds.yaml");
+    EXPECT_THROW(read_dds_config(r, config), core::ConfigError) << bad;
+  }
+}
+
 TEST(ParticipantQos, UdpLoopbackProfileHasNoSharedMemory) {
   DdsConfig config;
   config.profile = "udp_loopback";

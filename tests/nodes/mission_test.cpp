@@ -70,6 +70,7 @@ Mission sail(const std::string& scenario, std::chrono::seconds timeout, Vessel v
   const std::string d = std::to_string(domain.id());
   const std::string record_dir = temp_path("record_" + scenario);
   Mission m;
+  bool all_clean = true;
   {
     ChildProcess recorder({built_executable("tools/recorder"), "--out", record_dir, "--domain", d},
                           temp_path("recorder_" + scenario + ".log"));
@@ -107,18 +108,25 @@ Mission sail(const std::string& scenario, std::chrono::seconds timeout, Vessel v
     for (ChildProcess* p : {&sim, &uav, &usv, &recorder}) p->signal(SIGTERM);
     if (otter) otter->signal(SIGTERM);
     if (px4) px4->signal(SIGTERM);
-    EXPECT_EQ(sim.wait(10s), std::optional<int>(0)) << sim.output();
+    // Each must exit with 0; one that does not (a crash) fails the test,
+    // and its shared-memory files are cleaned up below.
+    auto expect_clean_exit = [&all_clean](ChildProcess& p) {
+      const auto code = p.wait(10s);
+      EXPECT_EQ(code, std::optional<int>(0)) << p.output();
+      if (code != std::optional<int>(0)) all_clean = false;
+    };
+    expect_clean_exit(sim);
     if (otter) {
-      EXPECT_EQ(otter->wait(10s), std::optional<int>(0)) << otter->output();
+      expect_clean_exit(*otter);
       m.bridge_log = otter->output();
     }
     if (px4) {
-      EXPECT_EQ(px4->wait(10s), std::optional<int>(0)) << px4->output();
+      expect_clean_exit(*px4);
       m.px4_log = px4->output();
     }
-    EXPECT_EQ(uav.wait(10s), std::optional<int>(0)) << uav.output();
-    EXPECT_EQ(usv.wait(10s), std::optional<int>(0)) << usv.output();
-    EXPECT_EQ(recorder.wait(10s), std::optional<int>(0)) << recorder.output();
+    expect_clean_exit(uav);
+    expect_clean_exit(usv);
+    expect_clean_exit(recorder);
     m.usv_log = usv.output();
   }
   // Every process exited cleanly (above). Now and then, when the machine is
@@ -132,6 +140,14 @@ Mission sail(const std::string& scenario, std::chrono::seconds timeout, Vessel v
     }
     std::printf("removing %s, left by Fast DDS after a clean stop\n", f.c_str());
     std::filesystem::remove("/dev/shm/" + f);
+  }
+  // A process that crashed (the test has failed already) leaves its
+  // segments too: remove those no process holds, so later tests start clean.
+  if (!all_clean) {
+    for (const auto& f : orphaned_shm_files()) {
+      std::printf("removing %s, left by a process that did not exit cleanly\n", f.c_str());
+      std::filesystem::remove("/dev/shm/" + f);
+    }
   }
   m.scenario = sim::load_scenario(config.path("scenarios/" + scenario + ".yaml"));
   m.log = report::read_mission_log(record_dir);

@@ -116,8 +116,11 @@ MissionHarness::Result MissionHarness::finish() {
     }
     std::filesystem::remove("/dev/shm/" + f);
   }
-  // And the segments of the participants it killed (held by no process).
-  if (killed_) {
+  // And the segments of the participants it killed, or of one that crashed
+  // (a failed test already), held by no process.
+  bool crashed = false;
+  for (const auto& [name, code] : r.exit_codes) crashed = crashed || code != 0;
+  if (killed_ || crashed) {
     for (const auto& f : orphaned_shm_files()) std::filesystem::remove("/dev/shm/" + f);
   }
   r.scenario = sim::load_scenario(config_.path("scenarios/" + scenario_ + ".yaml"));
