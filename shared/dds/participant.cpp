@@ -29,11 +29,6 @@ constexpr int kMaxDomainId = 232;
 // three nodes, bridges, a recorder and test probes on one machine.
 constexpr std::uint32_t kInitialPeersRange = 16;
 
-eprosima::fastrtps::Duration_t duration_of(double seconds) {
-  const auto sec = static_cast<std::int32_t>(seconds);
-  return eprosima::fastrtps::Duration_t(sec, static_cast<std::uint32_t>((seconds - sec) * 1e9));
-}
-
 rtps::Locator_t loopback_udp_locator() {
   rtps::Locator_t locator;
   locator.kind = LOCATOR_KIND_UDPv4;
@@ -115,9 +110,9 @@ fdds::DomainParticipantQos loopback_qos(const std::string& name, const DdsConfig
   builtin.initialPeersList.clear();
   builtin.initialPeersList.push_back(loopback_udp_locator());
   builtin.metatrafficMulticastLocatorList.clear();
-  builtin.discovery_config.leaseDuration = duration_of(config.participant_lease_s);
+  builtin.discovery_config.leaseDuration = to_duration(config.participant_lease_s);
   builtin.discovery_config.leaseDuration_announcementperiod =
-      duration_of(std::min(3.0, config.participant_lease_s / 4.0));
+      to_duration(std::min(3.0, config.participant_lease_s / 4.0));
 
   // User data: with no explicit list each transport offers its default
   // locator: shared memory (preferred between processes of one host) and UDP

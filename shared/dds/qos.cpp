@@ -21,13 +21,13 @@ const char* to_string(QosClass qos_class) {
   return "unknown";
 }
 
-namespace {
-
-eprosima::fastrtps::Duration_t duration(double seconds) {
+eprosima::fastrtps::Duration_t to_duration(double seconds) {
   const double whole = std::floor(seconds);
   return eprosima::fastrtps::Duration_t(static_cast<int32_t>(whole),
                                         static_cast<uint32_t>((seconds - whole) * 1e9));
 }
+
+namespace {
 
 // The parts shared by writers and readers, applied to either QoS type.
 template <class EntityQos>
@@ -54,7 +54,7 @@ void apply_common(QosClass qos_class, const QosSettings& s, EntityQos& qos) {
       break;
     case QosClass::kCommand:
       reliability = fdds::RELIABLE_RELIABILITY_QOS;
-      qos.deadline().period = duration(s.command_deadline_s);
+      qos.deadline().period = to_duration(s.command_deadline_s);
       break;
     case QosClass::kSetpoint:
       reliability = fdds::RELIABLE_RELIABILITY_QOS;
@@ -68,8 +68,8 @@ void apply_common(QosClass qos_class, const QosSettings& s, EntityQos& qos) {
       // alive too (fixed upstream in 2.10+), so a node, having a status
       // writer of its own, would never see a killed peer's lease expire.
       qos.liveliness().kind = fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
-      qos.liveliness().lease_duration = duration(s.liveliness_lease_s);
-      qos.liveliness().announcement_period = duration(s.liveliness_lease_s / 4.0);
+      qos.liveliness().lease_duration = to_duration(s.liveliness_lease_s);
+      qos.liveliness().announcement_period = to_duration(s.liveliness_lease_s / 4.0);
       break;
     case QosClass::kPx4Out:
       // A best-effort reader matches PX4's writers whatever their durability.

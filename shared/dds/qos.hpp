@@ -17,6 +17,9 @@ struct QosSettings {
   int latched_depth = 2;             // kLatched: samples a late joiner receives (initial + optimised plan)
 };
 
+// Seconds as a DDS duration (whole seconds and nanoseconds).
+eprosima::fastrtps::Duration_t to_duration(double seconds);
+
 eprosima::fastdds::dds::DataWriterQos writer_qos(QosClass qos_class, const QosSettings& settings);
 eprosima::fastdds::dds::DataReaderQos reader_qos(QosClass qos_class, const QosSettings& settings);
 
