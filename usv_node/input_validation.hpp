@@ -44,5 +44,4 @@ const char* check_cloud(const CloudView& cloud, const InputLimits& limits, const
 const char* check_goal(const std::string& frame_id, double x_m, double y_m, double psi_rad, double tolerance_m,
                        double cruise_speed_mps, const InputLimits& limits, const OperatingArea& area);
 
-
 }  // namespace tandem::usv
