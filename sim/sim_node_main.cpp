@@ -15,6 +15,7 @@
 
 #include "shared/core/clock.hpp"
 #include "shared/core/shutdown.hpp"
+#include "shared/core/schedule.hpp"
 #include "shared/dds/node_runtime.hpp"
 #include "shared/dds/node_status.hpp"
 #include "sim/sim_messages.hpp"
@@ -133,8 +134,8 @@ int run(const sim::SimNodeConfig& config, double run_for_s) {
 
   std::optional<sim::CameraWorker> camera;
   if (!lockstep && config.camera_period_s > 0) camera.emplace(simulation, camera_writer, uav);
-  sim::Schedule camera_due(config.camera_period_s), scan_due(config.scan_period_s);
-  sim::Schedule truth_due(config.ground_truth_obstacles ? config.ground_truth_period_s : 0.0);
+  core::Schedule camera_due(config.camera_period_s), scan_due(config.scan_period_s);
+  core::Schedule truth_due(config.ground_truth_obstacles ? config.ground_truth_period_s : 0.0);
   msg::ObstacleCloud truth_msg;
   std::uint64_t frame_index = 0, lockstep_timeouts = 0;
   msg::VesselState state_msg, true_msg;

@@ -1,6 +1,6 @@
 // Pieces of sim_node's loop that are not the wiring: the mission clock on
-// simulated time, a schedule on simulated time, and the camera publisher
-// that renders off the simulation thread.
+// simulated time and the camera publisher that renders off the simulation
+// thread.
 #pragma once
 
 #include <atomic>
@@ -107,22 +107,6 @@ class CameraWorker {
   std::atomic<std::uint64_t> published_{0};
   std::atomic<std::uint64_t> skipped_{0};
   std::thread thread_;  // last: starts after everything it uses exists
-};
-
-// Every `period_s` of simulated time (0: never).
-class Schedule {
- public:
-  explicit Schedule(double period_s) : period_s_(period_s) {}
-  bool due(double t_s) {
-    if (period_s_ <= 0.0 || t_s + 1e-9 < next_s_) return false;
-    next_s_ += period_s_;
-    if (next_s_ <= t_s) next_s_ = t_s + period_s_;
-    return true;
-  }
-
- private:
-  double period_s_;
-  double next_s_ = 0.0;
 };
 
 }  // namespace tandem::sim

@@ -6,6 +6,8 @@
 #include <exception>
 #include <iostream>
 
+#include "shared/core/shutdown.hpp"
+
 namespace tandem::dds {
 
 void read_node_basics(core::ConfigReader& reader, NodeBasics& basics) {
@@ -46,6 +48,8 @@ void setup_logging(const std::string& node_name, const std::string& level) {
   logger->set_level(spdlog::level::from_str(level));
   spdlog::set_default_logger(logger);
 }
+
+void install_shutdown_handlers() { core::Shutdown::install(); }
 
 int run_guarded(const std::string& node_name, const std::function<int()>& body) {
   try {

@@ -47,4 +47,38 @@ int run_guarded(const std::string& node_name, const std::function<int()>& body);
 
 enum ExitCode { kExitOk = 0, kExitFailure = 1, kExitConfig = 2, kExitDds = 3 };
 
+// What a node's main says about itself.
+struct NodeMainSpec {
+  std::string name;            // the program's name, in error lines
+  std::string description;     // the --help text's first line
+  std::string default_config;  // --config's default
+};
+
+// The whole main of a node: parses the common options (and the node's own,
+// added by `add_options`), loads the config with `load`, applies --domain,
+// sets up logging and the SIGINT / SIGTERM handlers, then returns `run`'s
+// exit code; failures map to exit codes as in run_guarded. `Config` has a
+// NodeBasics member `basics`.
+template <class Config>
+int node_main(int argc, char** argv, const NodeMainSpec& spec,
+              const std::function<void(CLI::App&)>& add_options,
+              const std::function<Config(const std::string& config_path)>& load,
+              const std::function<int(const Config&, const CommandLine&)>& run) {
+  CLI::App app{spec.description};
+  CommandLine cli;
+  add_common_options(app, cli, spec.default_config);
+  if (add_options) add_options(app);
+  CLI11_PARSE(app, argc, argv);
+  return run_guarded(spec.name, [&] {
+    Config config = load(cli.config_path);
+    apply_command_line(cli, config.basics);
+    setup_logging(config.basics.node_name, cli.log_level);
+    install_shutdown_handlers();
+    return run(config, cli);
+  });
+}
+
+// Installs the SIGINT / SIGTERM handlers (core::Shutdown).
+void install_shutdown_handlers();
+
 }  // namespace tandem::dds

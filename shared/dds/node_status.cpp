@@ -140,6 +140,12 @@ std::vector<std::string> PeerMonitor::alive_peers() const {
   return names;
 }
 
+std::string PeerMonitor::alive_summary() const {
+  std::string names;
+  for (const auto& name : alive_peers()) names += (names.empty() ? "" : ", ") + name;
+  return names.empty() ? "none" : names;
+}
+
 bool PeerMonitor::is_alive(const std::string& node_name) const {
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = peers_.find(node_name);

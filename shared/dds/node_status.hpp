@@ -69,6 +69,8 @@ class PeerMonitor {
   PeerMonitor(Participant& participant, std::string self_name, Callback callback = {});
 
   std::vector<std::string> alive_peers() const;
+  // The peers alive now, for a node's summary line: "a, b", or "none".
+  std::string alive_summary() const;
   bool is_alive(const std::string& node_name) const;
   std::optional<msg::NodeStatus> last_status(const std::string& node_name) const;
   int times_lost(const std::string& node_name) const;
