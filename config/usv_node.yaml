@@ -29,8 +29,8 @@ control:
     window_s: 2.0             # the model's prediction over this window against the measured track
     gain: 0.05                # share of the window's correction per 0.1 s (more reacts faster, and to noise)
   nmpc:
-    horizon_steps: 50         # 2.5 s at 0.05 s (the seed's 30 are 1.5 s: at 1.9 m/s the hull then sees a turn too late)
-  tracker: nmpc               # nmpc (the seed's tracker), pid (its PID + LOS baseline), path_follower
+    horizon_steps: 50         # 2.5 s at 0.05 s (the paper's 30 are 1.5 s: at 1.9 m/s the hull then sees a turn too late)
+  tracker: nmpc               # nmpc (the paper's tracker), pid (its PID + LOS baseline), path_follower
   path_following:             # look-ahead on the path (tracker: path_follower)
     lookahead_m: 6.0
     search_window_m: 15.0
@@ -49,13 +49,13 @@ inputs:                       # what an ObstacleCloud or MissionGoal must satisf
   max_future_s: 0.5           # stamped further ahead than this: future (clocks apart, or forged)
   area_margin_m: 100.0        # a point further outside the map area: refused (goals must be inside the area)
 planning:                     # the lattice / Hybrid A* planner (usv_node/planning/README.md)
-  planning_speed_mps: 1.9     # cruise speed of the trajectories (the seed's mean speed is 1.675 m/s)
+  planning_speed_mps: 1.9     # cruise speed of the trajectories (the paper's mean speed is 1.675 m/s)
   motion_model: dubins        # dubins (ahead only) or reeds_shepp
   hull_half_width_m: 0.54
   safety_margin_m: 1.0        # inflation = half-width + margin, for map and planner
   escape_min_clearance_m: 0.1 # a start inside the margin (an obstacle came closer) plans with the clearance it has, down to half-width + this
   time_budget_s: 0.5
-optimisation:                 # the seed's GOP against the hull dynamics (usv_node/optimisation/trajectory_optimiser.hpp)
+optimisation:                 # the paper's GOP against the hull dynamics (usv_node/optimisation/trajectory_optimiser.hpp)
   enabled: true               # false: track the planner's trajectory as it is
   w_state: [50, 50, 20, 15, 15, 15]   # W_x over x, y, psi, u, v, r
   w_tau: [5, 5]               # W_tau over tau_u, tau_r

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The seed's experiments from nothing: installs what is missing, builds the
+# The paper's experiments from nothing: installs what is missing, builds the
 # experiment runner, runs config/experiments/paper_table.yaml (every
-# scenario x method x seed, and the variants beyond the seed, on all cores),
+# scenario x method x seed, and the variants beyond the paper, on all cores),
 # and regenerates the README's experiment section: its tables (between the
 # markers "experiments:begin" and "experiments:end") and its two figures
 # (docs/experiments_trajectories.png, docs/experiments_trackers.png).

@@ -144,5 +144,5 @@ gtest_discover_tests(soak_test DISCOVERY_TIMEOUT 30
 gtest_discover_tests(mission_test DISCOVERY_TIMEOUT 30
   PROPERTIES LABELS slow TIMEOUT 480 RUN_SERIAL TRUE FIXTURES_REQUIRED dds_shm)
 
-# The experiment runner (tools/experiments): determinism and the seed's ordering.
+# The experiment runner (tools/experiments): determinism and the paper's ordering.
 tandem_add_test(experiments_test SOURCES tools/experiments_test.cpp LIBS tandem_experiments)

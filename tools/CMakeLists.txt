@@ -28,7 +28,7 @@ target_link_libraries(tandem_runner PUBLIC tandem_report tandem_usv_config tande
 add_executable(run_mission run_mission.cpp)
 target_link_libraries(run_mission PRIVATE tandem_runner CLI11::CLI11 tandem_warnings)
 
-# The seed's experiments: batches of in-process missions, their CSV and tables.
+# The paper's experiments: batches of in-process missions, their CSV and tables.
 add_library(tandem_experiments STATIC experiments.cpp)
 target_link_libraries(tandem_experiments PUBLIC tandem_runner PRIVATE tandem_warnings)
 add_executable(run_experiments run_experiments.cpp)

@@ -18,7 +18,7 @@ struct MethodRun {
   MissionLog log;
 };
 
-// The seed's trajectory comparison: the scenario's true obstacles (grey; those
+// The paper's trajectory comparison: the scenario's true obstacles (grey; those
 // that appear later lighter, where they appear; a moving one where it is at
 // the start, its path thin), start and final goal (report::final_goal, its
 // tolerance circle), and each run's sailed track (vessel samples) in its own
@@ -29,7 +29,7 @@ struct MethodRun {
 void draw_method_comparison(const sim::Scenario& scenario, const std::vector<MethodRun>& runs,
                             const std::string& title, const std::string& png_path);
 
-// The seed's tracker comparison (execution states and controls of PID against
+// The paper's tracker comparison (execution states and controls of PID against
 // NMPC): six panels against mission time from each run's first plan until
 // usv_node reports arrival (or the record ends): surge speed u, yaw rate r,
 // heading psi (unwrapped), tracking error (distance to the tracked reference

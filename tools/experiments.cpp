@@ -362,7 +362,7 @@ std::string summary_markdown(const ExperimentConfig& experiment, const std::vect
   std::ostringstream o;
   o << "# Experiment '" << experiment.name << "'\n\n";
   if (!experiment.description.empty()) o << experiment.description << "\n\n";
-  o << "## The seed's comparison\n\n";
+  o << "## The paper's comparison\n\n";
   group_tables(o, experiment.comparison, rows, "###");
   o << "\n" << ordering_markdown(experiment, rows);
   for (const auto& v : experiment.variants) {
@@ -407,7 +407,7 @@ std::string readme_tables(const ExperimentConfig& experiment, const std::vector<
     << "):\n\n";
   table(o, c.methods, select(rows, c.name));
   if (!experiment.variants.empty()) {
-    o << "\nBeyond the seed (each variant over its scenarios and seeds):\n\n"
+    o << "\nBeyond the paper (each variant over its scenarios and seeds):\n\n"
          "| variant | method | runs | success | collisions | length (m) | tracking RMSE (m) | max error (m) | "
          "mean speed (m/s) | energy (kJ) | min clearance (m) | mission time (s) |\n"
          "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -429,7 +429,7 @@ std::string readme_tables(const ExperimentConfig& experiment, const std::vector<
 
 namespace {
 
-// The seed's ordering on one set of runs, as one line.
+// The paper's ordering on one set of runs, as one line.
 std::string ordering_line(const std::string& label, const std::vector<std::string>& methods,
                           const std::vector<const RunRow*>& rows) {
   std::map<std::string, MethodStats> st;
@@ -472,7 +472,7 @@ std::string ordering_line(const std::string& label, const std::vector<std::strin
 
 std::string ordering_markdown(const ExperimentConfig& experiment, const std::vector<RunRow>& rows) {
   const RunGroup& c = experiment.comparison;
-  std::string out = "The seed's ordering (means over the seeds):\n\n";
+  std::string out = "The paper's ordering (means over the seeds):\n\n";
   out += ordering_line("all scenarios", c.methods, select(rows, c.name));
   for (const auto& s : c.scenarios) out += ordering_line(s, c.methods, select(rows, c.name, s));
   return out;

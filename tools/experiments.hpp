@@ -1,14 +1,14 @@
-// The seed's experiments as batches of in-process missions (mission_runner.hpp):
+// The paper's experiments as batches of in-process missions (mission_runner.hpp):
 // every scenario x method x seed of an experiment file, with the methods the
 // seed compares:
 //
 //   LOP      no UAV map: the USV plans and replans on its own range scans
 //            alone (optimised, NMPC)
 //   GP+LOP   the UAV's map; the lattice / Hybrid A* trajectory as it is, NMPC
-//   GOP+LOP  the UAV's map; the optimised trajectory, NMPC (the seed's method)
+//   GOP+LOP  the UAV's map; the optimised trajectory, NMPC (the paper's method)
 //   GOP+LP   the UAV's map; the optimised trajectory, the PID + line-of-sight tracker
 //
-// and variants beyond the seed (the UAV's map from its trained network,
+// and variants beyond the paper (the UAV's map from its trained network,
 // current and waves, moving vessels), each a block of runs of its own.
 //
 // Runs are deterministic: the wall-time budgets of the planner, the
@@ -41,7 +41,7 @@ Method method_from_name(const std::string& name);
 
 // A block of runs: every scenario x method x seed.
 struct RunGroup {
-  std::string name;  // empty for the seed's comparison; a variant's name otherwise
+  std::string name;  // empty for the paper's comparison; a variant's name otherwise
   std::string description;
   std::vector<std::string> scenarios;  // names of config/scenarios/
   std::vector<std::string> methods;    // see Method
@@ -53,8 +53,8 @@ struct RunGroup {
 struct ExperimentConfig {
   std::string name;
   std::string description;
-  RunGroup comparison;             // the seed's comparison (the file's top level)
-  std::vector<RunGroup> variants;  // beyond the seed
+  RunGroup comparison;             // the paper's comparison (the file's top level)
+  std::vector<RunGroup> variants;  // beyond the paper
   double timeout_s = 200.0;        // simulated, per run
   // The figures: the comparison's runs of this scenario and seed (empty: none).
   std::string figure_scenario;
@@ -114,14 +114,14 @@ std::string runs_csv(const std::vector<RunRow>& rows);
 // the seeds, with units and definitions.
 std::string summary_markdown(const ExperimentConfig& experiment, const std::vector<RunRow>& rows);
 
-// The seed's published figures (its tables 1 and 2, the paper-like scenario).
+// The paper's published figures (its tables 1 and 2, the paper-like scenario).
 struct SeedRow {
   const char* method;
   double length_m;  // NaN: not given
   double tracking_rmse_m;
   double tracking_max_m;
   double mean_speed_mps;
-  double control_time_s;  // the seed's "time" column
+  double control_time_s;  // the paper's "time" column
 };
 const std::vector<SeedRow>& seed_rows();
 
@@ -131,7 +131,7 @@ const std::vector<SeedRow>& seed_rows();
 std::string readme_tables(const ExperimentConfig& experiment, const std::vector<RunRow>& rows,
                           const std::string& scenario);
 
-// The seed's ordering on the comparison's rows, as sentences that say
+// The paper's ordering on the comparison's rows, as sentences that say
 // whether it holds over all scenarios and per scenario: GOP+LOP the
 // shortest and the most accurate; NMPC (GOP+LOP) more accurate than PID
 // (GOP+LP).
@@ -139,7 +139,7 @@ std::string ordering_markdown(const ExperimentConfig& experiment, const std::vec
 
 // Tandem's own goals for its method (GOP+LOP), each with the measured value
 // and whether it is met: on `scenario` in calm water tracking RMSE at most
-// 0.05 m, maximum at most 0.12 m, mean speed at least the seed's 1.675
+// 0.05 m, maximum at most 0.12 m, mean speed at least the paper's 1.675
 // m/s; no collision in any run of GOP+LOP; in the variant named `current`
 // (if any) RMSE at most 0.15 m; the whole batch within 120 s (`batch_s`).
 std::string goals_markdown(const ExperimentConfig& experiment, const std::vector<RunRow>& rows,

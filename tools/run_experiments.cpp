@@ -1,8 +1,8 @@
-// run_experiments: the seed's comparisons as a batch of in-process missions
+// run_experiments: the paper's comparisons as a batch of in-process missions
 // (tools/experiments.hpp), deterministic, with a progress line per run.
 //   run_experiments [--experiment FILE] [--config DIR] [--out DIR] [--jobs N] [--records]
 // Writes to DIR: runs.csv (every run, every figure), summary.md (every
-// table), readme.md (the README's tables and the seed's ordering) and, when
+// table), readme.md (the README's tables and the paper's ordering) and, when
 // the experiment names a figure scenario, trajectories.png (the methods'
 // tracks on its map) and trackers.png (NMPC against PID: states and controls).
 #include <spdlog/spdlog.h>
@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   std::string out_dir;
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
   bool records = false;
-  CLI::App app{"run_experiments: the seed's method comparison over scenarios and seeds, in one process"};
+  CLI::App app{"run_experiments: the paper's method comparison over scenarios and seeds, in one process"};
   app.add_option("--experiment", experiment_file, "the experiment file")->check(CLI::ExistingFile);
   app.add_option("--config", config_dir, "the nodes' configuration folder")->check(CLI::ExistingDirectory);
   app.add_option("--out", out_dir, "where the results go (default: report/experiments/<name>)");

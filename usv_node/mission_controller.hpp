@@ -66,7 +66,7 @@ struct MissionConfig {
   double speed_without_uav_mps = 1.2;
   // A state older than this is not predicted forward to now (s).
   double max_prediction_s = 1.0;
-  // How the plan is tracked: "nmpc" (the seed's tracker), "pid" (its PID +
+  // How the plan is tracked: "nmpc" (the paper's tracker), "pid" (its PID +
   // line-of-sight baseline) or "path_follower" (look-ahead on the path only).
   std::string tracker = "nmpc";
   NmpcConfig nmpc;

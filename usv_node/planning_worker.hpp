@@ -12,7 +12,7 @@
 //  - the caller asks (request_replan: usv_node does when the tracking error
 //    passes its threshold).
 // After a successful plan it optimises the planner's trajectory against the
-// hull dynamics (the seed's GOP; `optimise`), on the same thread, and the
+// hull dynamics (the paper's GOP; `optimise`), on the same thread, and the
 // update carries both: the initial trajectory and the optimised one, which
 // is the one to track when the optimiser found a feasible trajectory. On its
 // own threads (and with initial_first) the worker hands out the initial trajectory first (an update

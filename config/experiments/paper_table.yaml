@@ -1,7 +1,7 @@
-# The seed's comparison (its tables 1 and 2) on Tandem's scenarios: the four
-# methods, three seeds each (the seed changes the sensors' noise and the
+# The paper's comparison (its tables 1 and 2) on Tandem's scenarios: the four
+# methods, three seeds each (the random seed changes the sensors' noise and the
 # disturbances), the UAV's map from ground-truth clouds of what its camera
-# sees; then variants beyond the seed, each a block of runs of its own.
+# sees; then variants beyond the paper, each a block of runs of its own.
 # bash scripts/run_experiments.sh (or build/tools/run_experiments --experiment <this file>)
 name: paper_table
 description: "LOP, GP+LOP, GOP+LOP and GOP+LP on the paper-like scenario and two others"
@@ -34,6 +34,6 @@ variants:
   - name: moving_vessels
     description: "three vessels crossing a 160 m route"
     scenarios: [crossing_vessels]
-    methods: [GOP+LOP]            # long missions with many replans: the seed's method only
+    methods: [GOP+LOP]            # long missions with many replans: the paper's method only
     seeds: [1, 2, 3]
 figures: {scenario: paper, seed: 1}   # trajectories.png and trackers.png from these runs

@@ -1,4 +1,4 @@
-# The seed paper's setting: a 200 x 100 m area with many block obstacles, and
+# The paper's setting: a 200 x 100 m area with many block obstacles, and
 # a crossing of about 50 m between them (its tables report ~53 m paths).
 name: paper
 description: "200 x 100 m with many blocks; start and goal about 50 m apart"

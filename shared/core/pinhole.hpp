@@ -1,5 +1,5 @@
 // The pinhole camera both the simulator's renderer and the UAV's perception
-// use: the seed's u = fx x / z + cx, v = fy y / z + cy in the camera frame
+// use: the paper's u = fx x / z + cx, v = fy y / z + cy in the camera frame
 // (x right, y down, z along the optical axis), and its inverse, a pixel's
 // ray. Pixel (u, v) (column, row) has its centre at image coordinates (u, v),
 // OpenCV's convention. The world is NED; T_world_camera is the camera's pose

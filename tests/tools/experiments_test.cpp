@@ -1,6 +1,6 @@
 // The experiment runner: the same run twice gives the same numbers to the
 // last digit (all but the measured control time), and on a small fixed
-// batch the ordering of the seed's table 1 holds: with the UAV's map and the
+// batch the ordering of the paper's table 1 holds: with the UAV's map and the
 // optimised trajectory (GOP+LOP) the way is the shortest and the tracking
 // the most accurate, against the range scans alone (LOP) and the planner's
 // trajectory as it is (GP+LOP), and that of its table 2: the NMPC tracks

@@ -1,5 +1,5 @@
 # The UAV's perception (middleware-free): segmentation (the trained network
-# through OpenCV's dnn, or the classical baseline), the seed's image
+# through OpenCV's dnn, or the classical baseline), the paper's image
 # expansion and clusters, pixels to world with depth or the water plane,
 # the voxel grid, and the camera sources.
 # The classical baseline's fitted parameters, built in (the fallback of the fallback).

@@ -1,4 +1,4 @@
-// The UAV's perception, frame in, obstacle points out (the seed's first
+// The UAV's perception, frame in, obstacle points out (the paper's first
 // contribution): segment the downward image into water and obstacles, expand
 // the obstacle mask by the safety margin, split it into connected clusters,
 // put every cluster pixel into the world with its depth (the frame's depth
@@ -27,7 +27,7 @@ namespace tandem::uav {
 
 struct PerceptionConfig {
   SegmenterConfig segmenter;
-  double expansion_margin_m = 0.25;  // the seed's image expansion: obstacle mask dilated by this on the water
+  double expansion_margin_m = 0.25;  // the paper's image expansion: obstacle mask dilated by this on the water
   int min_cluster_px = 4;            // smaller connected components are dropped (noise)
   double voxel_m = 0.25;             // voxel grid of the published points
   // "auto": the frame's depth map, else stereo when the frame has a pair,

@@ -1,4 +1,4 @@
-// The seed's post-processing of the obstacle mask: "image expansion" (the
+// The paper's post-processing of the obstacle mask: "image expansion" (the
 // mask dilated by a safety margin) and connected components as obstacle
 // clusters.
 #pragma once

@@ -1,4 +1,4 @@
-// From obstacle pixels to world points (the seed's equation): for pixel
+// From obstacle pixels to world points (the paper's equation): for pixel
 // (u, v) with depth s along the optical axis,
 //   p_world = T_world_camera * (s K^-1 [u v 1]^T),  T_world_camera = T_world_uav * T_uav_camera,
 // and where the depth is missing the pixel's ray meets the water plane z = 0

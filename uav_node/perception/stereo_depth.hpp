@@ -1,4 +1,4 @@
-// Depth from the rectified stereo pair (the seed's source of s): OpenCV's
+// Depth from the rectified stereo pair (the paper's source of s): OpenCV's
 // semi-global block matching on the grey images, depth = fx * baseline /
 // disparity along the left camera's optical axis.
 #pragma once

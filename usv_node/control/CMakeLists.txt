@@ -1,4 +1,4 @@
-# tandem_control: the USV's trajectory tracking controllers (the seed's NMPC
+# tandem_control: the USV's trajectory tracking controllers (the paper's NMPC
 # and its PID + line-of-sight baseline) and the reference generators their
 # tests and benchmarks use.
 add_library(tandem_control STATIC

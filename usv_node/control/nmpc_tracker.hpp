@@ -1,4 +1,4 @@
-// NMPC trajectory tracker: the seed's local controller (Sec. "Tracking
+// NMPC trajectory tracker: the paper's local controller (Sec. "Tracking
 // control with NMPC").
 //
 // Every control period (0.1 s) it solves, from the measured state X_0,
@@ -8,16 +8,16 @@
 //   X_{i+1} = OtterModel::step(X_i, tau_i, dt),  N = 30, dt = 0.05 s,
 //   each propeller thrust within [min_thrust_n, max_thrust_n],
 // e_i = X_i - X^ref(t + i dt) with the heading error wrapped into (-pi, pi],
-// t_{-1} the command applied in the previous period. The seed's weights are
+// t_{-1} the command applied in the previous period. The paper's weights are
 // 3x3 over (surge, sway, yaw) forces; the sway entry is 0 and the Otter has no
 // sway actuator, so the 2-vector (tau_u, tau_r) gets diag(2, 2) and diag(4, 4).
 //
-// Units (the seed does not state them): the state error is in SI (m, rad,
+// Units (the paper does not state them): the state error is in SI (m, rad,
 // m/s, rad/s); the controls in the cost are normalised by the hull's control
 // range (tau_u / tau_u_scale, tau_r / tau_r_scale, by default the largest
 // forward surge force and the largest yaw moment of the two propellers), so
 // that a weight of 2 on a force does not drown the 10 on a metre of
-// position error. Without this scaling the seed's weights in newtons track
+// position error. Without this scaling the paper's weights in newtons track
 // to decimetres only.
 //
 // Decision variables: the port and starboard thrusts of each control block,

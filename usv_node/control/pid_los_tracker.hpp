@@ -1,4 +1,4 @@
-// PID baseline tracker: the seed's "GOP+LP" (plain PID tracking of the
+// PID baseline tracker: the paper's "GOP+LP" (plain PID tracking of the
 // optimised trajectory), with line-of-sight guidance so that it follows the
 // same time-parameterised reference as the NMPC.
 //

@@ -1,4 +1,4 @@
-# tandem_optimisation: the seed's global trajectory optimisation (GOP) of the
+# tandem_optimisation: the paper's global trajectory optimisation (GOP) of the
 # planner's initial trajectory against the Otter hull dynamics, with NLopt.
 add_library(tandem_optimisation STATIC
   trajectory_optimiser.cpp

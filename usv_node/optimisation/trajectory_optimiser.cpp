@@ -154,7 +154,7 @@ void read_optimiser_config(core::ConfigReader& reader, OptimiserConfig& c) {
 // ---------------------------------------------------------------------------
 
 struct TrajectoryOptimiser::Evaluation {
-  double seed_cost = 0.0;     // the seed's cost (no penalties, not normalised)
+  double paper_cost = 0.0;     // the paper's cost (no penalties, not normalised)
   double clearance = 0.0;     // sum of squared hinges of the tightened clearance constraints (m^2)
   double speed = 0.0;         // the same for the speed bounds ((m/s)^2, (rad/s)^2)
   double terminal = 0.0;      // the same for the goal, normalised by the tolerances
@@ -249,12 +249,12 @@ void TrajectoryOptimiser::prepare(const Trajectory& x_ref, const core::HullState
     k(1, 5) = m33 * c.feedback_yaw_rate_gain_1ps;
     gain_[i] = to_thrusts * k;
   }
-  // The warm start's seed cost normalises the objective.
+  // The warm start's paper cost normalises the objective.
   normaliser_ = 1.0;
   const std::vector<double> zero(static_cast<std::size_t>(variable_count(x_ref)), 0.0);
   Evaluation e;
   evaluate(nullptr, 0.0, zero.data(), nullptr, TermWeights{}, e);
-  normaliser_ = std::isfinite(e.seed_cost) && e.seed_cost > 1e-9 ? e.seed_cost : 1.0;
+  normaliser_ = std::isfinite(e.paper_cost) && e.paper_cost > 1e-9 ? e.paper_cost : 1.0;
 }
 
 void TrajectoryOptimiser::evaluate(const core::DistanceField* field, double inflation_radius_m, const double* p,
@@ -284,7 +284,7 @@ void TrajectoryOptimiser::evaluate(const core::DistanceField* field, double infl
     }
   }
 
-  const double seed_scale = w.seed / normaliser_;
+  const double paper_scale = w.paper / normaliser_;
   const double clear_target = inflation_radius_m + c.clearance_buffer_m;
   const core::HullState& x_final = x_ref_.back();
   const double pos_tol = c.terminal_position_tolerance_m * (1.0 - c.terminal_buffer);
@@ -293,7 +293,7 @@ void TrajectoryOptimiser::evaluate(const core::DistanceField* field, double infl
   const double u_lo = c.min_surge_speed_mps + c.speed_buffer;
   const double r_hi = c.max_yaw_rate_radps - c.speed_buffer;
 
-  double seed = 0.0;
+  double paper = 0.0;
   double g_clear = 0.0;
   double g_speed = 0.0;
   double g_term = 0.0;
@@ -302,8 +302,8 @@ void TrajectoryOptimiser::evaluate(const core::DistanceField* field, double infl
   const auto stage = [&](std::size_t i, core::HullState& dl) {
     const core::HullState& x = states_[i];
     const core::HullState e = x - x_ref_[i];
-    seed += 0.5 * e.dot(c.w_state.cwiseProduct(e));
-    dl = seed_scale * c.w_state.cwiseProduct(e);
+    paper += 0.5 * e.dot(c.w_state.cwiseProduct(e));
+    dl = paper_scale * c.w_state.cwiseProduct(e);
     if (i == 0) return;  // the initial state is given: no constraint on it
     double dv = 0.0;
     if (field != nullptr) {
@@ -343,12 +343,12 @@ void TrajectoryOptimiser::evaluate(const core::DistanceField* field, double infl
     }
   };
 
-  // Control costs (seed: 1/2 tau^T W_tau tau + 1/2 dtau^T W_u dtau).
+  // Control costs (the paper's: 1/2 tau^T W_tau tau + 1/2 dtau^T W_u dtau).
   for (std::size_t i = 0; i < steps; ++i) {
-    seed += 0.5 * taus_[i].dot(c.w_tau.cwiseProduct(taus_[i]));
+    paper += 0.5 * taus_[i].dot(c.w_tau.cwiseProduct(taus_[i]));
     if (i > 0) {
       const core::HullControl d = taus_[i] - taus_[i - 1];
-      seed += 0.5 * d.dot(c.w_tau_rate.cwiseProduct(d));
+      paper += 0.5 * d.dot(c.w_tau_rate.cwiseProduct(d));
     }
   }
 
@@ -368,7 +368,7 @@ void TrajectoryOptimiser::evaluate(const core::DistanceField* field, double infl
       core::HullControl gs = c.w_tau.cwiseProduct(taus_[i]);
       if (i > 0) gs += c.w_tau_rate.cwiseProduct(taus_[i] - taus_[i - 1]);
       if (i + 1 < steps) gs -= c.w_tau_rate.cwiseProduct(taus_[i + 1] - taus_[i]);
-      mu_tau += seed_scale * gs;
+      mu_tau += paper_scale * gs;
       // tau_u = Tp + Ts, tau_r = (Tp - Ts) l.
       const Thrusts mu(clip_slope_[i][0] * (mu_tau[0] + l * mu_tau[1]),
                        clip_slope_[i][1] * (mu_tau[0] - l * mu_tau[1]));
@@ -380,13 +380,13 @@ void TrajectoryOptimiser::evaluate(const core::DistanceField* field, double infl
       lambda = dl;
     }
   }
-  out.seed_cost = seed;
+  out.paper_cost = paper;
   out.clearance = g_clear;
   out.speed = g_speed;
   out.terminal = g_term;
-  out.value = seed_scale * seed + w.clearance * g_clear + w.speed * g_speed + w.terminal * g_term;
+  out.value = paper_scale * paper + w.clearance * g_clear + w.speed * g_speed + w.terminal * g_term;
   out.violation = violation;
-  out.feasible = violation <= 0.0 && std::isfinite(seed);
+  out.feasible = violation <= 0.0 && std::isfinite(paper);
 }
 
 double TrajectoryOptimiser::objective(const Trajectory& x_ref, const core::HullState& x0,
@@ -437,7 +437,7 @@ Trajectory TrajectoryOptimiser::rollout(const Trajectory& x_ref, const core::Hul
   return trajectory_of_rollout(x_ref);
 }
 
-double TrajectoryOptimiser::seed_cost(const Trajectory& t, const Trajectory& x_ref) const {
+double TrajectoryOptimiser::paper_cost(const Trajectory& t, const Trajectory& x_ref) const {
   const OptimiserConfig& c = config_;
   double j = 0.0;
   for (std::size_t i = 0; i < t.size(); ++i) {
@@ -508,11 +508,11 @@ struct TrajectoryOptimiser::Problem {
   std::vector<double> work;
 
   void record(unsigned n, const double* x, const Evaluation& e) {
-    if (e.feasible && e.seed_cost < best_feasible_cost) {
-      best_feasible_cost = e.seed_cost;
+    if (e.feasible && e.paper_cost < best_feasible_cost) {
+      best_feasible_cost = e.paper_cost;
       best_feasible = Eigen::Map<const Eigen::VectorXd>(x, n);
     }
-    const double v = e.violation + 1e-12 * e.seed_cost;
+    const double v = e.violation + 1e-12 * e.paper_cost;
     if (!e.feasible && v < least_violation_value) {
       least_violation_value = v;
       least_violation = Eigen::Map<const Eigen::VectorXd>(x, n);
@@ -646,7 +646,7 @@ OptimiserResult TrajectoryOptimiser::optimise(const Trajectory& x_ref, const cor
     evaluate(field, inflation_radius_m, chosen.data(), nullptr, TermWeights{}, e);
   }
   result.trajectory = trajectory_of_rollout(x_ref);
-  result.cost_optimised = seed_cost(result.trajectory, x_ref);
+  result.cost_optimised = paper_cost(result.trajectory, x_ref);
   result.feasibility = check(result.trajectory, x_ref, x0, field, inflation_radius_m);
   result.solve_time_s = seconds_since(t0);
   if (!result.feasibility.feasible) {

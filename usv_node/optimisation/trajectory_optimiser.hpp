@@ -1,4 +1,4 @@
-// The seed's global trajectory optimisation (GOP, algorithm 2): the
+// The paper's global trajectory optimisation (GOP, algorithm 2): the
 // planner's initial trajectory X_ref refined against the Otter's hull
 // dynamics with NLopt.
 //
@@ -30,7 +30,7 @@
 //
 // Cost and exact gradient come from one forward rollout and one reverse
 // (adjoint) pass through the RK4 Jacobians (step_with_jacobians) and the
-// feedback; no finite differences. The solver minimises the seed's cost
+// feedback; no finite differences. The solver minimises the paper's cost
 // divided by that of the warm start (the same minimiser, values near 1)
 // plus squared-hinge penalties on the clearance, speed and goal constraints
 // tightened by a buffer, with continuation (weights x penalty_growth) while
@@ -150,8 +150,8 @@ struct OptimiserResult {
   OptimiserStatus status = OptimiserStatus::kInvalidInput;
   std::string reason;        // always set
   Trajectory trajectory;     // states and reference controls, every dt
-  double cost_reference = 0.0;  // the seed's cost of the warm start (X_ref's controls, tracking loop closed)
-  double cost_optimised = 0.0;  // the seed's cost of `trajectory`
+  double cost_reference = 0.0;  // the paper's cost of the warm start (X_ref's controls, tracking loop closed)
+  double cost_optimised = 0.0;  // the paper's cost of `trajectory`
   FeasibilityReport feasibility;
   double solve_time_s = 0.0;
   int iterations = 0;        // objective evaluations, all rounds
@@ -180,8 +180,8 @@ class TrajectoryOptimiser {
                    double penalty_scale = 1.0);
   // The trajectory that the corrections `p` produce (rolled out from x0).
   Trajectory rollout(const Trajectory& x_ref, const core::HullState& x0, const Eigen::VectorXd& p);
-  // The seed's cost of a trajectory (its states and controls) against x_ref.
-  double seed_cost(const Trajectory& trajectory, const Trajectory& x_ref) const;
+  // The paper's cost of a trajectory (its states and controls) against x_ref.
+  double paper_cost(const Trajectory& trajectory, const Trajectory& x_ref) const;
   // Checks a trajectory: re-simulates its controls from x0, bounds, clearance, goal.
   FeasibilityReport check(const Trajectory& trajectory, const Trajectory& x_ref, const core::HullState& x0,
                           const core::DistanceField* field, double inflation_radius_m) const;
@@ -192,7 +192,7 @@ class TrajectoryOptimiser {
   struct Evaluation;  // one rollout's cost, constraint terms and feasibility
   struct Problem;     // the context NLopt's callbacks see
   struct TermWeights {
-    double seed = 1.0;  // on the seed's cost divided by its warm-start value
+    double paper = 1.0;  // on the paper's cost divided by its warm-start value
     double clearance = 0.0;
     double speed = 0.0;
     double terminal = 0.0;
@@ -201,7 +201,7 @@ class TrajectoryOptimiser {
   using Thrusts = Eigen::Vector2d;  // (port, starboard)
 
   // Fills the per-problem buffers: X_ref's states with psi unwrapped, its
-  // thrusts, the feedback gains, x0 with psi next to X_ref's, and the seed
+  // thrusts, the feedback gains, x0 with psi next to X_ref's, and the paper's
   // cost of the warm start (the normaliser).
   void prepare(const Trajectory& x_ref, const core::HullState& x0);
   // Rolls `p` out from the prepared x0 into states_ and taus_ (with the

@@ -1,4 +1,4 @@
-// The analytic expansion of the seed's algorithm 1: from a search node, the
+// The analytic expansion of the paper's algorithm 1: from a search node, the
 // shortest Dubins (or Reeds-Shepp) curve to the goal, collision-checked;
 // when it is free the search is over.
 //

@@ -1,4 +1,4 @@
-// The search: Hybrid A* on a state lattice (x, y, heading bin), the seed's
+// The search: Hybrid A* on a state lattice (x, y, heading bin), the paper's
 // algorithm 1.
 //
 // Nodes hold a continuous pose; the lattice only decides which nodes are

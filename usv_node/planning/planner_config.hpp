@@ -14,7 +14,7 @@ namespace tandem::usv {
 
 // The OMPL state space the planner works in.
 //  kDubins: ahead only (the default: reversing an Otter is slow and costly).
-//  kReedsShepp: ahead and astern, the seed paper's option.
+//  kReedsShepp: ahead and astern, the paper's option.
 enum class MotionModelKind { kDubins, kReedsShepp };
 const char* to_string(MotionModelKind kind);
 
@@ -94,7 +94,7 @@ struct HeuristicConfig {
 
 // From path to time-parameterised trajectory.
 struct TrajectoryConfig {
-  double dt_s = 0.05;               // the seed's sampling period
+  double dt_s = 0.05;               // the paper's sampling period
   // Fractions of what the propellers can do: the surge acceleration at the
   // planning speed with full ahead thrust, and the deceleration of full
   // astern thrust (drag ignored, so a lower bound).

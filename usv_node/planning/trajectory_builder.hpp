@@ -1,7 +1,7 @@
 // From path to initial trajectory: the path of arcs and lines,
 // time-parameterised every dt (0.05 s) with a speed profile the hull can
 // follow, and the full state X = [x, y, psi, u, v, r] filled consistently:
-// the seed's X_ref for the trajectory optimisation.
+// the paper's X_ref for the trajectory optimisation.
 //
 // Speed profile (along the arc length s): at most the planning speed ahead
 // (the reverse speed astern); on arcs at most (1 - yaw_rate_headroom) *

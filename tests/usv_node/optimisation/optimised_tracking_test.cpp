@@ -1,4 +1,4 @@
-// The seed's chain on every scenario: planner trajectory -> optimiser ->
+// The paper's chain on every scenario: planner trajectory -> optimiser ->
 // NMPC in closed loop with the simulator's plant (propeller dynamics, RK4 at
 // 0.01 s, calm water), and the PID + line-of-sight baseline on the same
 // optimised reference.
