@@ -10,7 +10,7 @@
 
 #include "sim/obstacle_oracle.hpp"
 #include "sim/sim_messages.hpp"
-#include "sim/sim_node_runtime.hpp"
+#include "shared/core/schedule.hpp"
 #include "sim/simulation.hpp"
 #include "uav_node/camera_frame_source.hpp"
 #include "uav_node/overhead_guidance.hpp"
@@ -102,9 +102,9 @@ RunResult run_mission(const RunnerConfig& config,
   sim::GoalChangeSchedule goal_changes(scenario.goal_changes);
 
   const double step_s = config.sim.lockstep_period_s;
-  sim::Schedule camera_due(config.obstacles == ObstacleSource::kCamera ? config.sim.camera_period_s : 0.0);
-  sim::Schedule truth_due(config.obstacles == ObstacleSource::kTruth ? config.sim.ground_truth_period_s : 0.0);
-  sim::Schedule scan_due(config.sim.scan_period_s);
+  core::Schedule camera_due(config.obstacles == ObstacleSource::kCamera ? config.sim.camera_period_s : 0.0);
+  core::Schedule truth_due(config.obstacles == ObstacleSource::kTruth ? config.sim.ground_truth_period_s : 0.0);
+  core::Schedule scan_due(config.sim.scan_period_s);
   const double hull_radius_m = config.usv.planning.planner.hull_half_width_m;
   msg::VesselState state_msg;
   msg::RangeScan scan_msg;
