@@ -105,7 +105,7 @@ RunResult run_mission(const RunnerConfig& config,
   core::Schedule camera_due(config.obstacles == ObstacleSource::kCamera ? config.sim.camera_period_s : 0.0);
   core::Schedule truth_due(config.obstacles == ObstacleSource::kTruth ? config.sim.ground_truth_period_s : 0.0);
   core::Schedule scan_due(config.sim.scan_period_s);
-  const double hull_radius_m = config.usv.planning.planner.hull_half_width_m;
+  const double hull_radius_m = config.usv.planning.planner.footprint.half_width_m;
   msg::VesselState state_msg;
   msg::RangeScan scan_msg;
   msg::CameraFrame frame_msg;

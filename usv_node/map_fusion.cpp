@@ -102,8 +102,4 @@ bool ObstacleMap::update_distance_field() {
   return true;
 }
 
-double ObstacleMap::clearance_m(const Eigen::Vector2d& p) const {
-  return field_.distance(p.x(), p.y()) - config_.inflation_radius_m();
-}
-
 }  // namespace tandem::usv

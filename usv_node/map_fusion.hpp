@@ -8,8 +8,9 @@
 //  - A range scan marks misses along each beam (Bresenham) and a hit at its
 //    end; a beam without a return clears up to the sensor's range.
 //  - The distance field is recomputed when the occupancy changed; a planner
-//    treats a position as free when its distance exceeds the hull's
-//    half-width plus a safety margin (inflation by distance, exact).
+//    treats a position as free when its distance exceeds the hull
+//    footprint's inflation radius (core::HullFootprint: inflation by
+//    distance, exact).
 // No DDS types here: usv_node converts messages into these inputs.
 #pragma once
 
@@ -27,11 +28,8 @@ struct MapConfig {
   double resolution_m = 0.25;
   double margin_m = 5.0;             // the grid extends this far beyond the operating area
   double max_distance_m = 30.0;      // distance field cap
-  double hull_half_width_m = 0.54;   // Otter beam 1.08 m
-  double safety_margin_m = 1.0;
   double min_point_height_m = 0.0;   // cloud points lower than this above the water are ignored
   core::LogOddsParams log_odds;
-  double inflation_radius_m() const { return hull_half_width_m + safety_margin_m; }
 };
 
 struct CloudInput {
@@ -73,8 +71,6 @@ class ObstacleMap {
   const MapStats& stats() const { return stats_; }
   // Increases whenever the distance field changes (planners cache against it).
   std::uint64_t version() const { return version_; }
-  // Distance to the nearest mapped obstacle minus the inflation radius.
-  double clearance_m(const Eigen::Vector2d& p) const;
 
  private:
   void trace_ray(const Eigen::Vector2d& from, const Eigen::Vector2d& to, bool hit_at_end);

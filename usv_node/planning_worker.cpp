@@ -163,8 +163,10 @@ bool PlanningWorker::remaining_path_blocked() const {
   // Only what lies ahead of the vessel matters: from the closest sample on.
   const auto samples = current_->result.path.sample(config_.path_check_spacing_m);
   const std::size_t from = closest_sample(samples, vessel_);
+  const core::DistanceField& field = map_.distance_field();
+  const double radius_m = config_.planner.footprint.inflation_radius_m();
   for (std::size_t i = from; i < samples.size(); ++i) {
-    if (map_.clearance_m(Eigen::Vector2d(samples[i].x_m, samples[i].y_m)) < 0.0) return true;
+    if (field.distance(samples[i].x_m, samples[i].y_m) < radius_m) return true;
   }
   return false;
 }
@@ -253,7 +255,7 @@ void PlanningWorker::step() {
   // A failed replan keeps the plan before it (for the blocked check too)
   // while that plan's rest still clears the hull.
   const bool same_goal = current_ && current_->result.ok() && current_->goal_id == update.goal_id;
-  if (last_failed_ && same_goal && remaining_path_distance_m() >= config_.map.hull_half_width_m) {
+  if (last_failed_ && same_goal && remaining_path_distance_m() >= config_.planner.footprint.half_width_m) {
     update.previous_still_clear = true;
   } else {
     current_ = update;
@@ -283,7 +285,7 @@ void PlanningWorker::optimise(PlanUpdate& update, const core::DistanceField& fie
   core::HullState x0;
   x0 << p.x_m, p.y_m, p.psi_rad, p.u_mps, p.v_mps, p.r_radps;
   TrajectoryOptimiser optimiser(model_, config_.optimiser);
-  update.optimised = optimiser.optimise(update.result.trajectory, x0, &field, config_.planner.inflation_radius_m());
+  update.optimised = optimiser.optimise(update.result.trajectory, x0, &field, config_.planner.footprint.inflation_radius_m());
   update.optimisation_pending = false;
 }
 

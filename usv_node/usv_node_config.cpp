@@ -80,9 +80,6 @@ UsvNodeConfig load_usv_node_config(const std::string& path) {
   auto optimisation = reader.section("optimisation");
   optimisation.read("enabled", config.planning.optimise);
   read_optimiser_config(optimisation, config.planning.optimiser);
-  // One inflation for map and planner: the planner's hull half-width and margin.
-  m.hull_half_width_m = config.planning.planner.hull_half_width_m;
-  m.safety_margin_m = config.planning.planner.safety_margin_m;
   reader.finish();
   return config;
 }

@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
     }
     TrajectoryOptimiser optimiser(model, OptimiserConfig{});
     const OptimiserResult opt = optimiser.optimise(plan.trajectory, test::reference_state(plan.trajectory.front()),
-                                                   &map.field, pc.inflation_radius_m());
+                                                   &map.field, pc.footprint.inflation_radius_m());
     refs.push_back(opt.ok() ? opt.trajectory : plan.trajectory);
     paper_plan = plan.trajectory;
   }

@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
       usv::OptimiserResult res;
       std::vector<double> times;
       for (int rep = 0; rep < (ablation ? 1 : 5); ++rep) {
-        res = opt.optimise(plan.trajectory, x0, &field, pc.inflation_radius_m());
+        res = opt.optimise(plan.trajectory, x0, &field, pc.footprint.inflation_radius_m());
         times.push_back(res.solve_time_s);
       }
       std::sort(times.begin(), times.end());

@@ -34,7 +34,7 @@ BENCHMARK(BM_DistanceField800x400)->Unit(benchmark::kMillisecond);
 void BM_ObstacleHeuristicFull(benchmark::State& state) {
   const Map map("paper");
   const PlannerConfig config;
-  const GridCollisionChecker checker(map.field, config.inflation_radius_m(), config.collision_min_step_m);
+  const GridCollisionChecker checker(map.field, config.footprint.inflation_radius_m(), config.collision_min_step_m);
   ObstacleHeuristic heuristic(config.heuristic, config.penalties);
   const PlanGoal goal = map.request().goal;
   for (auto _ : state) {

@@ -47,6 +47,9 @@ int run_guarded(const std::string& node_name, const std::function<int()>& body);
 
 enum ExitCode { kExitOk = 0, kExitFailure = 1, kExitConfig = 2, kExitDds = 3 };
 
+// Installs the SIGINT / SIGTERM handlers (core::Shutdown).
+void install_shutdown_handlers();
+
 // What a node's main says about itself.
 struct NodeMainSpec {
   std::string name;            // the program's name, in error lines
@@ -77,8 +80,5 @@ int node_main(int argc, char** argv, const NodeMainSpec& spec,
     return run(config, cli);
   });
 }
-
-// Installs the SIGINT / SIGTERM handlers (core::Shutdown).
-void install_shutdown_handlers();
 
 }  // namespace tandem::dds

@@ -33,8 +33,6 @@ TEST(ObstacleMap, CloudPointsBecomeObstaclesAndTheDistanceFieldFollows) {
   EXPECT_TRUE(map.update_distance_field());
   EXPECT_FALSE(map.update_distance_field());  // nothing changed since
   EXPECT_NEAR(map.distance_field().distance(35.0, 20.0), 4.0, 0.3);
-  // Clearance: distance minus (half-width + margin).
-  EXPECT_NEAR(map.clearance_m(Eigen::Vector2d(35.0, 20.0)), 4.0 - 1.54, 0.3);
 }
 
 TEST(ObstacleMap, AMovingObstacleClearsBehindItself) {

@@ -239,7 +239,7 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
     // The checker walks a motion in steps that need this much clearance.
     const double slack_m = std::sqrt(2.0) * config_.collision_min_step_m / 2.0 + 0.01;
     const double distance = checker_.clearance(start.x_m, start.y_m) + checker_.inflation_radius_m();
-    const double floor = config_.hull_half_width_m + config_.escape_min_clearance_m;
+    const double floor = config_.footprint.half_width_m + config_.escape_min_clearance_m;
     if (distance < checker_.inflation_radius_m() && distance - slack_m >= floor) {
       relaxed.emplace(checker_.field(), distance - slack_m, config_.collision_min_step_m);
     }

@@ -31,8 +31,7 @@ const char* to_string(MotionModelKind kind) {
 void validate(const PlannerConfig& c) {
   require(c.planning_speed_mps > 0.0 && c.planning_speed_mps <= kMaxSpeedMps,
           "planning_speed_mps must be in (0, 3]");
-  require(c.hull_half_width_m > 0.0, "hull_half_width_m must be positive");
-  require(c.safety_margin_m >= 0.0, "safety_margin_m must be >= 0");
+  core::validate(c.footprint);
   require(c.time_budget_s > 0.0, "time_budget_s must be positive");
   require(c.collision_min_step_m > 0.0, "collision_min_step_m must be positive");
   require(c.ompl_check_resolution_m > 0.0, "ompl_check_resolution_m must be positive");
@@ -84,8 +83,7 @@ void read_planner_config(core::ConfigReader& reader, PlannerConfig& config) {
   std::string model = to_string(c.motion_model);
   reader.read("motion_model", model, core::one_of({"dubins", "reeds_shepp"}));
   c.motion_model = model == "dubins" ? MotionModelKind::kDubins : MotionModelKind::kReedsShepp;
-  reader.read("hull_half_width_m", c.hull_half_width_m, core::in_range(0.01, kMaxDistanceM));
-  reader.read("safety_margin_m", c.safety_margin_m, core::in_range(0.0, kMaxDistanceM));
+  core::read_hull_footprint(reader, c.footprint);
   reader.read("escape_min_clearance_m", c.escape_min_clearance_m, core::in_range(-1.0, kMaxDistanceM));
   reader.read("time_budget_s", c.time_budget_s, core::in_range(1e-4, kMaxTimeS));
   reader.read("collision_min_step_m", c.collision_min_step_m, core::in_range(1e-3, 1.0));

@@ -6,9 +6,7 @@
 
 #include <string>
 
-namespace tandem::core {
-class ConfigReader;
-}
+#include "shared/core/hull_footprint.hpp"
 
 namespace tandem::usv {
 
@@ -115,8 +113,7 @@ struct TrajectoryConfig {
 struct PlannerConfig {
   double planning_speed_mps = 1.6;  // cruise speed the turning radius is derived at
   MotionModelKind motion_model = MotionModelKind::kDubins;
-  double hull_half_width_m = 0.54;  // Otter beam 1.08 m / 2 (otter_model.md)
-  double safety_margin_m = 1.0;     // clearance kept beyond the half-width
+  core::HullFootprint footprint;    // the hull's half-width and safety margin
   // Escape: a start inside the safety margin (an obstacle came closer, a
   // vessel crossed, the map grew) is planned from with the clearance it has:
   // the search keeps at least the start's distance to the obstacles, never
@@ -142,8 +139,6 @@ struct PlannerConfig {
   PenaltyConfig penalties;
   HeuristicConfig heuristic;
   TrajectoryConfig trajectory;
-
-  double inflation_radius_m() const { return hull_half_width_m + safety_margin_m; }
 };
 
 // Throws std::invalid_argument naming the first setting out of range.

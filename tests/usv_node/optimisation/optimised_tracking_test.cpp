@@ -31,7 +31,7 @@ TEST_P(OptimisedTracking, NmpcTracksTheOptimisedTrajectoryAndBeatsPid) {
   OptimiserConfig oc;
   oc.max_time_s = 2.0;
   TrajectoryOptimiser optimiser(model, oc);
-  const OptimiserResult opt = optimiser.optimise(x_ref, x0, &map.field, planner_config.inflation_radius_m());
+  const OptimiserResult opt = optimiser.optimise(x_ref, x0, &map.field, planner_config.footprint.inflation_radius_m());
   ASSERT_TRUE(opt.ok()) << opt.reason;
   const Trajectory& ref = opt.trajectory;
 

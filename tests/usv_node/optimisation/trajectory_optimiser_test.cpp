@@ -147,7 +147,7 @@ TEST(TrajectoryOptimiser, EvaluationLimitReturnsTheBestFeasibleTrajectoryAndSays
   config.max_penalty_rounds = 1;
   TrajectoryOptimiser opt(model, config);
   const Trajectory& x_ref = p.plan.trajectory;
-  const double inflation = p.planner_config.inflation_radius_m();
+  const double inflation = p.planner_config.footprint.inflation_radius_m();
   const OptimiserResult r = opt.optimise(x_ref, start_state(x_ref), &p.map->field, inflation);
   EXPECT_EQ(r.status, OptimiserStatus::kStoppedEarly) << r.reason;
   EXPECT_TRUE(r.ok());
@@ -188,7 +188,7 @@ TEST_P(EveryScenario, LowersCostAndIsFeasible) {
   config.max_time_s = 5.0;
   TrajectoryOptimiser opt(model, config);
   const Trajectory& x_ref = p.plan.trajectory;
-  const double inflation = p.planner_config.inflation_radius_m();
+  const double inflation = p.planner_config.footprint.inflation_radius_m();
   const OptimiserResult r = opt.optimise(x_ref, start_state(x_ref), &p.map->field, inflation);
   std::cout << GetParam() << ": " << x_ref.size() << " samples, " << to_string(r.status) << " (" << r.reason
             << "), cost " << r.cost_reference << " -> " << r.cost_optimised << ", " << r.solve_time_s * 1e3

@@ -27,7 +27,7 @@ struct Problem {
   test::ScenarioMap map{"paper"};
   PlannerConfig config;
   double radius = tightest_steady_turn(core::OtterModel(), config.planning_speed_mps, config.turn).radius_m();
-  GridCollisionChecker checker{map.field, config.inflation_radius_m(), config.collision_min_step_m};
+  GridCollisionChecker checker{map.field, config.footprint.inflation_radius_m(), config.collision_min_step_m};
   ob::SpaceInformationPtr si = make_space_information(checker, config.motion_model, radius, 0.1);
 
   ob::ProblemDefinitionPtr problem(const ob::GoalPtr& goal = nullptr) const {

@@ -35,7 +35,7 @@ Check check_plan(const test::ScenarioMap& map, const PathPlanner& planner, const
                  const PlanResult& result) {
   Check c;
   const PlannerConfig& config = planner.config();
-  const double half_width = config.hull_half_width_m;
+  const double half_width = config.footprint.half_width_m;
   auto look = [&](double x, double y) {
     c.min_field_clearance_m = std::min(c.min_field_clearance_m, map.field.distance(x, y) - half_width);
     c.min_true_clearance_m =
@@ -46,8 +46,8 @@ Check check_plan(const test::ScenarioMap& map, const PathPlanner& planner, const
   EXPECT_TRUE(planner.collision_checker().path_valid(result.path));
   // Clearance at least the safety margin (distance field), and no closer to
   // the true obstacles than the rasterisation allows.
-  EXPECT_GE(c.min_field_clearance_m, config.safety_margin_m - 1e-9);
-  EXPECT_GE(c.min_true_clearance_m, config.safety_margin_m - kRasterToleranceM);
+  EXPECT_GE(c.min_field_clearance_m, config.footprint.safety_margin_m - 1e-9);
+  EXPECT_GE(c.min_true_clearance_m, config.footprint.safety_margin_m - kRasterToleranceM);
   // Curvature never above the hull's: its tightest turn at the planning speed.
   const double hull_radius = tightest_steady_turn(core::OtterModel(), config.planning_speed_mps, TurnDerivationConfig{})
                                  .radius_m();
@@ -120,7 +120,7 @@ TEST_F(PathPlannerTest, ReplansWhenAnObstacleAppearsOnThePath) {
   EXPECT_TRUE(planner.collision_checker().path_valid(second.path));
   double closest = std::numeric_limits<double>::infinity();
   for (const Pose2& p : second.path.sample(kDenseStepM)) closest = std::min(closest, distance_m(p, mid));
-  EXPECT_GT(closest, 3.0 + planner.config().inflation_radius_m() - 0.5);
+  EXPECT_GT(closest, 3.0 + planner.config().footprint.inflation_radius_m() - 0.5);
 }
 
 // A start inside the safety margin (an obstacle came closer) plans out of
@@ -134,7 +134,7 @@ TEST_F(PathPlannerTest, AStartInsideTheMarginEscapesWithTheClearanceItHas) {
   while (map.field.distance(38.0, y) < 1.0) y += 0.01;
   r.start = {38.0, y, 1.5707963};
   const PlannerConfig config;
-  ASSERT_LT(map.field.distance(38.0, y), config.inflation_radius_m());
+  ASSERT_LT(map.field.distance(38.0, y), config.footprint.inflation_radius_m());
   PathPlanner planner(map.field, core::OtterModel(), config);
   const PlanResult escaped = planner.plan(r);
   ASSERT_TRUE(escaped.ok()) << escaped.reason;
@@ -143,7 +143,7 @@ TEST_F(PathPlannerTest, AStartInsideTheMarginEscapesWithTheClearanceItHas) {
     closest = std::min(closest, map.field.distance(p.x_m, p.y_m));
   }
   EXPECT_GT(closest, 1.0 - 0.1) << "hardly closer than the start was";
-  EXPECT_GT(closest, config.hull_half_width_m + config.escape_min_clearance_m);
+  EXPECT_GT(closest, config.footprint.half_width_m + config.escape_min_clearance_m);
   PlannerConfig strict;
   strict.escape_min_clearance_m = -1.0;  // no escape
   PathPlanner no_escape(map.field, core::OtterModel(), strict);

@@ -25,7 +25,7 @@ TEST(PlannerConfig, DefaultsAreValid) {
   EXPECT_NO_THROW(validate(config));
   EXPECT_EQ(config.motion_model, MotionModelKind::kDubins);
   EXPECT_GE(config.lattice.heading_bins, 72);
-  EXPECT_DOUBLE_EQ(config.inflation_radius_m(), 0.54 + 1.0);
+  EXPECT_DOUBLE_EQ(config.footprint.inflation_radius_m(), 0.54 + 1.0);
   EXPECT_DOUBLE_EQ(config.trajectory.dt_s, 0.05);
 }
 
@@ -44,7 +44,7 @@ trajectory: {dt_s: 0.1, acceleration_fraction: 0.3, end_speed_mps: 0.5}
 )");
   EXPECT_DOUBLE_EQ(c.planning_speed_mps, 1.8);
   EXPECT_EQ(c.motion_model, MotionModelKind::kReedsShepp);
-  EXPECT_DOUBLE_EQ(c.safety_margin_m, 0.8);
+  EXPECT_DOUBLE_EQ(c.footprint.safety_margin_m, 0.8);
   EXPECT_DOUBLE_EQ(c.time_budget_s, 0.2);
   EXPECT_DOUBLE_EQ(c.turn.yaw_moment_fraction, 0.9);
   EXPECT_EQ(c.lattice.heading_bins, 144);
@@ -65,7 +65,7 @@ trajectory: {dt_s: 0.1, acceleration_fraction: 0.3, end_speed_mps: 0.5}
 TEST(PlannerConfig, AbsentKeysKeepTheirDefaults) {
   const PlannerConfig c = read("safety_margin_m: 2.0\n");
   const PlannerConfig d;
-  EXPECT_DOUBLE_EQ(c.safety_margin_m, 2.0);
+  EXPECT_DOUBLE_EQ(c.footprint.safety_margin_m, 2.0);
   EXPECT_DOUBLE_EQ(c.planning_speed_mps, d.planning_speed_mps);
   EXPECT_EQ(c.lattice.heading_bins, d.lattice.heading_bins);
 }
@@ -106,7 +106,7 @@ TEST(PlannerConfig, LoadsTheSectionOfAFile) {
     out << "node_name: usv_node\nplanning:\n  safety_margin_m: 1.5\n  lattice: {heading_bins: 96}\n";
   }
   const PlannerConfig c = load_planner_config(path, "planning");
-  EXPECT_DOUBLE_EQ(c.safety_margin_m, 1.5);
+  EXPECT_DOUBLE_EQ(c.footprint.safety_margin_m, 1.5);
   EXPECT_EQ(c.lattice.heading_bins, 96);
   std::remove(path.c_str());
   EXPECT_THROW(load_planner_config(path, "planning"), core::ConfigError);  // gone
