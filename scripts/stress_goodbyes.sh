@@ -1,7 +1,7 @@
 #!/bin/bash
 # Peers saying goodbye to a long-lived participant, over and over: a stress of
 # Fast DDS's removal of a remote participant against that participant's lease
-# check (see README, "Reliability and security").
+# check (see docs/reliability_and_security.md, "Fast DDS 2.9.1 and a peer leaving").
 #   bash scripts/stress_goodbyes.sh [CYCLES] [PEERS] [PARTICIPANT_LEASE_S] [DOMAIN]
 # Needs a build (build/tests/dds_probe). Prints how many processes aborted.
 set -u

@@ -373,8 +373,8 @@ std::string summary_markdown(const ExperimentConfig& experiment, const std::vect
   return o.str();
 }
 
-const std::vector<SeedRow>& seed_rows() {
-  static const std::vector<SeedRow> rows = {
+const std::vector<PaperRow>& paper_rows() {
+  static const std::vector<PaperRow> rows = {
       {"LOP", 56.34, 0.120, 0.3045, 1.513, 0.0667},
       {"GP+LOP", 55.32, 0.118, 0.3047, 1.608, 0.0697},
       {"GOP+LOP", 52.85, 0.113, 0.2312, 1.675, 0.0506},
@@ -383,8 +383,8 @@ const std::vector<SeedRow>& seed_rows() {
   return rows;
 }
 
-std::string readme_tables(const ExperimentConfig& experiment, const std::vector<RunRow>& rows,
-                          const std::string& scenario) {
+std::string doc_tables(const ExperimentConfig& experiment, const std::vector<RunRow>& rows,
+                       const std::string& scenario) {
   std::ostringstream o;
   const RunGroup& c = experiment.comparison;
   const auto opt = [](double x, int digits) { return std::isnan(x) ? std::string() : fixed(x, digits); };
@@ -398,8 +398,8 @@ std::string readme_tables(const ExperimentConfig& experiment, const std::vector<
     o << "| " << m << " | " << cell(st.length, 2) << " | " << cell(st.rmse, 3) << " | " << cell(st.max, 3) << " | "
       << cell(st.speed, 3) << " | " << cell(st.control_ms, 3) << " | " << st.arrived << "/" << st.runs << " |\n";
   }
-  for (const SeedRow& s : seed_rows()) {
-    o << "| seed, " << s.method << " | " << opt(s.length_m, 2) << " | " << opt(s.tracking_rmse_m, 3) << " | "
+  for (const PaperRow& s : paper_rows()) {
+    o << "| paper, " << s.method << " | " << opt(s.length_m, 2) << " | " << opt(s.tracking_rmse_m, 3) << " | "
       << opt(s.tracking_max_m, 4) << " | " << opt(s.mean_speed_mps, 3) << " | "
       << opt(1e3 * s.control_time_s, 1) << " | |\n";
   }

@@ -1,6 +1,6 @@
 // The paper's experiments as batches of in-process missions (mission_runner.hpp):
 // every scenario x method x seed of an experiment file, with the methods the
-// seed compares:
+// paper compares:
 //
 //   LOP      no UAV map: the USV plans and replans on its own range scans
 //            alone (optimised, NMPC)
@@ -115,7 +115,7 @@ std::string runs_csv(const std::vector<RunRow>& rows);
 std::string summary_markdown(const ExperimentConfig& experiment, const std::vector<RunRow>& rows);
 
 // The paper's published figures (its tables 1 and 2, the paper-like scenario).
-struct SeedRow {
+struct PaperRow {
   const char* method;
   double length_m;  // NaN: not given
   double tracking_rmse_m;
@@ -123,13 +123,13 @@ struct SeedRow {
   double mean_speed_mps;
   double control_time_s;  // the paper's "time" column
 };
-const std::vector<SeedRow>& seed_rows();
+const std::vector<PaperRow>& paper_rows();
 
-// The tables the README shows: the comparison on `scenario` next to the
-// seed's rows, the comparison over all its scenarios, and one line per
+// The tables docs/experiments.md shows: the comparison on `scenario` next to
+// the paper's rows, the comparison over all its scenarios, and one line per
 // variant and method.
-std::string readme_tables(const ExperimentConfig& experiment, const std::vector<RunRow>& rows,
-                          const std::string& scenario);
+std::string doc_tables(const ExperimentConfig& experiment, const std::vector<RunRow>& rows,
+                       const std::string& scenario);
 
 // The paper's ordering on the comparison's rows, as sentences that say
 // whether it holds over all scenarios and per scenario: GOP+LOP the

@@ -2,9 +2,10 @@
 // (tools/experiments.hpp), deterministic, with a progress line per run.
 //   run_experiments [--experiment FILE] [--config DIR] [--out DIR] [--jobs N] [--records]
 // Writes to DIR: runs.csv (every run, every figure), summary.md (every
-// table), readme.md (the README's tables and the paper's ordering) and, when
-// the experiment names a figure scenario, trajectories.png (the methods'
-// tracks on its map) and trackers.png (NMPC against PID: states and controls).
+// table), tables.md (the tables of docs/experiments.md and the paper's
+// ordering) and, when the experiment names a figure scenario,
+// trajectories.png (the methods' tracks on its map) and trackers.png (NMPC
+// against PID: states and controls).
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -59,7 +60,7 @@ int main(int argc, char** argv) {
     std::ofstream(out / "summary.md") << summary;
     const std::string figure_scenario =
         experiment.figure_scenario.empty() ? experiment.comparison.scenarios.front() : experiment.figure_scenario;
-    std::ofstream(out / "readme.md") << experiments::readme_tables(experiment, rows, figure_scenario) << "\n"
+    std::ofstream(out / "tables.md") << experiments::doc_tables(experiment, rows, figure_scenario) << "\n"
                                      << experiments::ordering_markdown(experiment, rows) << "\n"
                                      << experiments::goals_markdown(experiment, rows, figure_scenario, total_s)
                                      << "\n(" << rows.size() << " runs in " << static_cast<int>(total_s + 0.5)

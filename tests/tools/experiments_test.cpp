@@ -51,7 +51,7 @@ TEST(Experiments, TheSameRunTwiceGivesTheSameNumbers) {
   EXPECT_NE(fa.metrics.tracking_rmse_m, c.figures.metrics.tracking_rmse_m);
 }
 
-TEST(Experiments, TheSeedsOrderingHoldsOnASmallBatch) {
+TEST(Experiments, ThePapersOrderingHoldsOnASmallBatch) {
   ExperimentConfig e;
   e.name = "ordering";
   e.comparison.scenarios = {"paper"};
@@ -158,8 +158,8 @@ TEST(Experiments, GoalsAndOrderingSayWhatHolds) {
   const std::string order = ordering_markdown(e, rows);
   EXPECT_NE(order.find("GOP+LOP is **not** the shortest"), std::string::npos) << order;
   EXPECT_NE(order.find("NMPC against PID: **worse** RMSE, **worse** maximum"), std::string::npos) << order;
-  const std::string tables = readme_tables(e, rows, "paper");
-  EXPECT_NE(tables.find("| seed, GOP+LOP | 52.85 | 0.113 | 0.2312 | 1.675 |"), std::string::npos) << tables;
+  const std::string tables = doc_tables(e, rows, "paper");
+  EXPECT_NE(tables.find("| paper, GOP+LOP | 52.85 | 0.113 | 0.2312 | 1.675 |"), std::string::npos) << tables;
   EXPECT_NE(tables.find("| current | GOP+LOP | 1 |"), std::string::npos) << tables;
 }
 
