@@ -38,6 +38,13 @@ find_program(FASTDDSGEN fastddsgen REQUIRED)
 add_library(tandem::ompl INTERFACE IMPORTED)
 target_include_directories(tandem::ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(tandem::ompl INTERFACE ${OMPL_LIBRARIES})
+# GeographicLib (libgeographiclib-dev) ships a find module that sets
+# variables, outside CMake's module path, and no config or target: wrap them.
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+add_library(tandem::geographiclib INTERFACE IMPORTED)
+target_include_directories(tandem::geographiclib SYSTEM INTERFACE ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(tandem::geographiclib INTERFACE ${GeographicLib_LIBRARIES})
 
 # Warnings for the project's own code only (not for generated sources).
 add_library(tandem_warnings INTERFACE)

@@ -11,6 +11,8 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen
   # numerics, vision, planning, optimisation
   libeigen3-dev libopencv-dev libompl-dev libnlopt-dev libnlopt-cxx-dev
+  # geodesy: latitude/longitude <-> the local plane (shared/core/geodesy.cpp)
+  libgeographiclib-dev
   # OMPL's CMake config links these Boost libraries by file name, but its
   # package does not depend on their -dev packages
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev

@@ -13,4 +13,6 @@ add_library(tandem_core STATIC
   rejection_counter.cpp
 )
 target_include_directories(tandem_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tandem_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE tandem_warnings)
+# GeographicLib (geodesy.cpp) stays private: geodesy.hpp does not expose it.
+target_link_libraries(tandem_core PUBLIC Eigen3::Eigen yaml-cpp
+                      PRIVATE tandem::geographiclib tandem_warnings)

@@ -1,15 +1,17 @@
 #include "shared/core/geodesy.hpp"
 
+#include <GeographicLib/Geocentric.hpp>
+#include <GeographicLib/LocalCartesian.hpp>
+
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
+#include <vector>
 
 namespace tandem::core {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
-constexpr double kRadToDeg = 180.0 / kPi;
 constexpr double kHalfTurnDeg = 180.0;
 constexpr double kFullTurnDeg = 360.0;
 constexpr double kMaxAbsLongitudeDeg = 180.0;
@@ -17,33 +19,24 @@ constexpr double kMaxAbsLongitudeDeg = 180.0;
 constexpr double kNmeaDegreeScale = 100.0;
 constexpr double kMinutesPerDegree = 60.0;
 
-// First eccentricity squared, e^2 = f (2 - f).
-constexpr double kWgs84EccentricitySquared = kWgs84Flattening * (2.0 - kWgs84Flattening);
-
-double curvature_denominator(double lat_deg) {
-  const double s = std::sin(lat_deg * kDegToRad);
-  return 1.0 - kWgs84EccentricitySquared * s * s;
-}
-
-// Wraps an angle difference into [-180, 180).
-double wrap_half_turn_deg(double deg) {
-  double w = std::fmod(deg + kHalfTurnDeg, kFullTurnDeg);
-  if (w < 0.0) w += kFullTurnDeg;
-  return w - kHalfTurnDeg;
-}
+// to_geodetic's search for the surface point under (north, east): stop when
+// the height is below this (ECEF coordinates of ~6.4e6 m carry ~1e-9 m of
+// rounding) or after this many Newton steps (two reach it within 5 km,
+// three at 100 km and at 1000 km).
+constexpr double kSurfaceHeightToleranceM = 1e-9;
+constexpr int kMaxSurfaceIterations = 8;
+// GeographicLib's rotation matrix is 3 x 3, row-major; element (2, 2) is the
+// ENU up component of the ellipsoid normal at the point.
+constexpr std::size_t kRotationElements = 9;
+constexpr std::size_t kUpOfNormal = 8;
 
 }  // namespace
 
-double wgs84_meridian_radius_m(double lat_deg) {
-  const double d = curvature_denominator(lat_deg);
-  return kWgs84SemiMajorAxisM * (1.0 - kWgs84EccentricitySquared) / (d * std::sqrt(d));
+double wrap_longitude_deg(double lon_deg) {
+  double w = std::fmod(lon_deg + kHalfTurnDeg, kFullTurnDeg);
+  if (w < 0.0) w += kFullTurnDeg;
+  return w - kHalfTurnDeg;
 }
-
-double wgs84_prime_vertical_radius_m(double lat_deg) {
-  return kWgs84SemiMajorAxisM / std::sqrt(curvature_denominator(lat_deg));
-}
-
-double wrap_longitude_deg(double lon_deg) { return wrap_half_turn_deg(lon_deg); }
 
 LocalGeodeticFrame::LocalGeodeticFrame(double origin_lat_deg, double origin_lon_deg)
     : origin_{origin_lat_deg, origin_lon_deg} {
@@ -53,20 +46,27 @@ LocalGeodeticFrame::LocalGeodeticFrame(double origin_lat_deg, double origin_lon_
     throw std::invalid_argument(
         "LocalGeodeticFrame: the origin must be finite, |lat| <= 89 deg, |lon| <= 180 deg");
   }
-  meridian_radius_m_ = wgs84_meridian_radius_m(origin_lat_deg);
-  east_radius_m_ =
-      wgs84_prime_vertical_radius_m(origin_lat_deg) * std::cos(origin_lat_deg * kDegToRad);
+  const GeographicLib::Geocentric wgs84(kWgs84SemiMajorAxisM, kWgs84Flattening);
+  enu_ = std::make_shared<const GeographicLib::LocalCartesian>(origin_lat_deg, origin_lon_deg,
+                                                               0.0, wgs84);
 }
 
 LocalPoint LocalGeodeticFrame::to_local(const GeodeticPoint& p) const {
-  const double dlat_rad = (p.lat_deg - origin_.lat_deg) * kDegToRad;
-  const double dlon_rad = wrap_half_turn_deg(p.lon_deg - origin_.lon_deg) * kDegToRad;
-  return LocalPoint{dlat_rad * meridian_radius_m_, dlon_rad * east_radius_m_};
+  double east = 0.0, north = 0.0, up = 0.0;
+  enu_->Forward(p.lat_deg, p.lon_deg, 0.0, east, north, up);
+  return LocalPoint{north, east};
 }
 
 GeodeticPoint LocalGeodeticFrame::to_geodetic(const LocalPoint& p) const {
-  const double lat_deg = origin_.lat_deg + (p.north_m / meridian_radius_m_) * kRadToDeg;
-  const double lon_deg = origin_.lon_deg + (p.east_m / east_radius_m_) * kRadToDeg;
+  // The ellipsoid point whose ENU north and east are p's: Newton on the ENU
+  // up component until the point's height above the ellipsoid is zero.
+  std::vector<double> rotation(kRotationElements);
+  double up = 0.0, lat_deg = 0.0, lon_deg = 0.0, height_m = 0.0;
+  for (int i = 0; i < kMaxSurfaceIterations; ++i) {
+    enu_->Reverse(p.east_m, p.north_m, up, lat_deg, lon_deg, height_m, rotation);
+    if (!(std::abs(height_m) > kSurfaceHeightToleranceM)) break;  // NaN stops too
+    up -= height_m / rotation[kUpOfNormal];
+  }
   return GeodeticPoint{lat_deg, wrap_longitude_deg(lon_deg)};
 }
 

@@ -1,5 +1,5 @@
 // Local geodetic conversion: WGS-84 latitude/longitude <-> north/east metres
-// in a flat frame around a fixed origin, plus the NMEA ddmm.mmmm helpers.
+// in a local plane around a fixed origin, plus the NMEA ddmm.mmmm helpers.
 //
 // Why: the planner, the simulator and the hull model work in a local metric
 // plane (x north, y east, shared/core/otter_model.hpp), while the Otter's OBS
@@ -7,44 +7,41 @@
 // or the OBS emulator converts between them with one LocalGeodeticFrame whose
 // origin is the mission's geodetic origin.
 //
-// Projection: a local flat ("equirectangular") approximation that uses the
-// WGS-84 ellipsoid's radii of curvature at the origin latitude lat0,
-//   M(lat0) = a (1 - e^2) / (1 - e^2 sin^2 lat0)^(3/2)   meridian radius
-//   N(lat0) = a / sqrt(1 - e^2 sin^2 lat0)               prime-vertical radius
-//   north = (lat - lat0) M(lat0),  east = (lon - lon0) N(lat0) cos(lat0)
-// (angles in radians), and its exact inverse. Altitude is ignored: the frame
-// lies on the ellipsoid surface (the sea).
+// Projection: GeographicLib's LocalCartesian, the exact WGS-84 conversion
+// geodetic -> ECEF -> east/north/up (ENU) at the origin, height 0 (the sea
+// lies on the ellipsoid). The local plane is the horizontal part of that ENU
+// vector, renamed into the project's NED-style axes:
+//   north_m (x) = ENU north,   east_m (y) = ENU east,
+// and the ENU up component (the sea's fall below the tangent plane, about
+// d^2 / 2R: 0.5 m at 2.5 km; NED's down is -up) is dropped. The inverse
+// takes the point of the ellipsoid (height 0) whose ENU north and east are
+// the given ones, so both directions describe the same surface point and
+// round trips are exact to rounding (< 1e-8 m and 1e-12 deg within 5 km,
+// < 1e-7 m at 1000 km): two programs that share an origin (a bridge and the
+// OBS emulator) agree exactly.
 //
-// Accuracy (tests/shared/geodesy_test.cpp, GeodesyAccuracy.*): against the
-// horizontal components of an exact WGS-84 geodetic -> ECEF -> ENU conversion
-// at the same origin, over a 2 km x 2 km square centred on the origin, the
-// largest horizontal error is 0.18 m at lat0 = 45 deg, 0.35 m at lat0 =
-// 63.4 deg (Trondheim) and 0.48 m at lat0 = 70 deg (below 1 mm at the
-// equator). It is a systematic shear, not noise: the east scale is taken at
-// lat0 (east error ~ east * dlat * tan(lat0)) and the meridians' convergence
-// is ignored (north error ~ east^2 tan(lat0) / 2N), so it grows with the
-// square of the distance from the origin. Over the 200 m x 100 m operating
-// area it is 1.6 mm at 63.4 deg and 2.2 mm at 70 deg with the origin at its
-// centre, 6.5 mm (63.4 deg) with the origin at a corner: far below GNSS
-// noise; over 5 km x 5 km it reaches 2.2 m (lat0 = 63.4 deg).
-// Round trips (geodetic -> local -> geodetic and back) are exact to
-// floating-point rounding (< 1e-8 m) at any distance, because the inverse is
-// exact: two programs that share an origin (a bridge and the OBS emulator)
-// agree exactly.
-// Use a full ENU/geodesic conversion where the area is larger than a few km.
+// Accuracy (tests/shared/geodesy_test.cpp): the conversion is exact, not an
+// approximation (it matches an independent closed-form ECEF -> ENU to well
+// under a micrometre over 5 km x 5 km at 63.4 deg north, where the former
+// flat "equirectangular" approximation was 2.2 m off). What it is not is a
+// distance-preserving map: a tangent plane's horizontal coordinates of a
+// point at geodesic distance s from the origin are shorter than s by about
+// s^3 / 6R^2 (0.06 mm at 2.5 km, 0.5 mm at 5 km, 0.5 m at 50 km), so keep
+// the origin within a few tens of kilometres of where the vessel works.
 #pragma once
 
+#include <memory>
 #include <optional>
+
+namespace GeographicLib {
+class LocalCartesian;
+}
 
 namespace tandem::core {
 
-// WGS-84 defining constants (NIMA TR8350.2).
+// WGS-84 defining constants (NIMA TR8350.2); the frame uses this ellipsoid.
 inline constexpr double kWgs84SemiMajorAxisM = 6378137.0;
 inline constexpr double kWgs84Flattening = 1.0 / 298.257223563;
-
-// Radii of curvature of the WGS-84 ellipsoid at geodetic latitude lat_deg [m].
-double wgs84_meridian_radius_m(double lat_deg);
-double wgs84_prime_vertical_radius_m(double lat_deg);
 
 struct GeodeticPoint {
   double lat_deg = 0.0;  // geodetic latitude, north positive, [-90, 90]
@@ -59,31 +56,32 @@ struct LocalPoint {
 // Wraps a longitude into [-180, 180).
 double wrap_longitude_deg(double lon_deg);
 
+// Immutable; copies share the conversion, and const calls from several
+// threads are safe.
 class LocalGeodeticFrame {
  public:
-  // Origins closer to a pole than this are refused: the flat projection's
-  // east scale N cos(lat0) vanishes there.
+  // Origins closer to a pole than this are refused. The conversion itself
+  // serves any origin; the limit keeps origins away from where longitudes
+  // stop meaning anything, and is what the bridges' configuration checks
+  // (bridges/otter/otter_link.cpp) accept.
   static constexpr double kMaxOriginAbsLatitudeDeg = 89.0;
 
   // Throws std::invalid_argument for a non-finite origin, |lat0| above
   // kMaxOriginAbsLatitudeDeg or |lon0| above 180.
   LocalGeodeticFrame(double origin_lat_deg, double origin_lon_deg);
 
-  // Longitude differences are taken the short way round (across the
-  // antimeridian too). Non-finite input gives non-finite output.
+  // Non-finite input, or a latitude outside [-90, 90], gives non-finite
+  // output. Longitudes on either side of the antimeridian are handled (the
+  // conversion goes through ECEF).
   LocalPoint to_local(const GeodeticPoint& p) const;
   // Result longitude wrapped into [-180, 180).
   GeodeticPoint to_geodetic(const LocalPoint& p) const;
 
   const GeodeticPoint& origin() const { return origin_; }
-  double meridian_radius_m() const { return meridian_radius_m_; }
-  // N(lat0) cos(lat0): metres east per radian of longitude.
-  double east_radius_m() const { return east_radius_m_; }
 
  private:
   GeodeticPoint origin_;
-  double meridian_radius_m_;
-  double east_radius_m_;
+  std::shared_ptr<const GeographicLib::LocalCartesian> enu_;
 };
 
 // NMEA angle fields: ddmm.mmmm (latitude) / dddmm.mmmm (longitude), unsigned,

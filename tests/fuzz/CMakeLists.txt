@@ -16,7 +16,8 @@ set(nmea_fuzz_sources
 add_custom_command(
   OUTPUT ${nmea_fuzz}
   COMMAND ${TANDEM_CLANGXX} -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined
-          -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR} ${nmea_fuzz_sources} -o ${nmea_fuzz}
+          -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR} ${nmea_fuzz_sources}
+          ${GeographicLib_LIBRARIES} -o ${nmea_fuzz}
   DEPENDS ${nmea_fuzz_sources} ${PROJECT_SOURCE_DIR}/shared/core/nmea.hpp ${PROJECT_SOURCE_DIR}/shared/core/geodesy.hpp
   COMMENT "Building the NMEA fuzz target with clang (libFuzzer, ASan, UBSan)"
   VERBATIM)

@@ -7,28 +7,39 @@
 #include <cstdio>
 #include <random>
 #include <stdexcept>
-#include <string>
 
 namespace tandem::core {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
+constexpr double kE2 = kWgs84Flattening * (2.0 - kWgs84Flattening);  // e^2
 
-// --- The exact reference: WGS-84 geodetic -> ECEF -> local ENU -------------
-// (standard closed forms, e.g. Bowring / Hofmann-Wellenhof; height 0: points
-// on the ellipsoid, i.e. the sea surface).
+// --- An independent reference: WGS-84 geodetic -> ECEF -> local ENU ------
+// (the standard closed forms, e.g. Hofmann-Wellenhof; height 0: points on
+// the ellipsoid, i.e. the sea surface), written out here without
+// GeographicLib.
 struct Ecef {
   double x, y, z;
 };
 
+double prime_vertical_radius_m(double lat_deg) {
+  const double s = std::sin(lat_deg * kDeg);
+  return kWgs84SemiMajorAxisM / std::sqrt(1.0 - kE2 * s * s);
+}
+
+double meridian_radius_m(double lat_deg) {
+  const double s = std::sin(lat_deg * kDeg);
+  const double d = 1.0 - kE2 * s * s;
+  return kWgs84SemiMajorAxisM * (1.0 - kE2) / (d * std::sqrt(d));
+}
+
 Ecef geodetic_to_ecef(double lat_deg, double lon_deg) {
-  const double e2 = kWgs84Flattening * (2.0 - kWgs84Flattening);
   const double lat = lat_deg * kDeg;
   const double lon = lon_deg * kDeg;
-  const double n = kWgs84SemiMajorAxisM / std::sqrt(1.0 - e2 * std::sin(lat) * std::sin(lat));
+  const double n = prime_vertical_radius_m(lat_deg);
   return Ecef{n * std::cos(lat) * std::cos(lon), n * std::cos(lat) * std::sin(lon),
-              n * (1.0 - e2) * std::sin(lat)};
+              n * (1.0 - kE2) * std::sin(lat)};
 }
 
 // Horizontal (north, east) components of the ENU vector from the origin to p.
@@ -43,62 +54,110 @@ LocalPoint exact_enu(const GeodeticPoint& origin, const GeodeticPoint& p) {
   return LocalPoint{north, east};
 }
 
-// Largest horizontal distance between the flat frame's local coordinates and
-// the exact ENU ones over the rectangle [n0, n1] x [e0, e1] (local metres),
-// sampled every `step_m`.
-double max_error_m(double lat0_deg, double lon0_deg, double n0, double n1, double e0, double e1,
-                   double step_m) {
+// The flat ("equirectangular") approximation geodesy.cpp used before
+// GeographicLib, kept here only to show what the exact conversion fixes:
+// north = dlat M(lat0), east = dlon N(lat0) cos(lat0).
+LocalPoint former_flat_to_local(const GeodeticPoint& origin, const GeodeticPoint& p) {
+  return LocalPoint{(p.lat_deg - origin.lat_deg) * kDeg * meridian_radius_m(origin.lat_deg),
+                    (p.lon_deg - origin.lon_deg) * kDeg *
+                        prime_vertical_radius_m(origin.lat_deg) * std::cos(origin.lat_deg * kDeg)};
+}
+
+struct Errors {
+  double frame_m = 0.0;   // LocalGeodeticFrame against the exact ENU
+  double former_m = 0.0;  // the former flat approximation against the exact ENU
+};
+
+// Largest horizontal distance from the exact ENU over the square of half side
+// `half_m` centred on the origin, sampled every `step_m`.
+Errors max_errors(double lat0_deg, double lon0_deg, double half_m, double step_m) {
   const LocalGeodeticFrame frame(lat0_deg, lon0_deg);
-  double worst = 0.0;
-  for (double n = n0; n <= n1 + 1e-9; n += step_m) {
-    for (double e = e0; e <= e1 + 1e-9; e += step_m) {
+  Errors worst;
+  for (double n = -half_m; n <= half_m + 1e-9; n += step_m) {
+    for (double e = -half_m; e <= half_m + 1e-9; e += step_m) {
       const GeodeticPoint g = frame.to_geodetic(LocalPoint{n, e});
       const LocalPoint exact = exact_enu(frame.origin(), g);
-      worst = std::max(worst, std::hypot(exact.north_m - n, exact.east_m - e));
+      const LocalPoint local = frame.to_local(g);
+      const LocalPoint flat = former_flat_to_local(frame.origin(), g);
+      worst.frame_m = std::max(
+          {worst.frame_m, std::hypot(exact.north_m - local.north_m, exact.east_m - local.east_m),
+           std::hypot(exact.north_m - n, exact.east_m - e)});
+      worst.former_m =
+          std::max(worst.former_m, std::hypot(exact.north_m - flat.north_m, exact.east_m - flat.east_m));
     }
   }
   return worst;
 }
 
-// The same over a rectangle centred on the origin.
-double max_error_m(double lat0_deg, double lon0_deg, double half_north_m, double half_east_m,
-                   double step_m) {
-  return max_error_m(lat0_deg, lon0_deg, -half_north_m, half_north_m, -half_east_m, half_east_m,
-                     step_m);
+// --- Known points --------------------------------------------------------
+// The expected values are the closed forms below evaluated with 40-digit
+// arithmetic (mpmath), not with this code or GeographicLib.
+
+TEST(Geodesy, OneDegreeNorthOfTheEquatorLiesOnTheMeridianEllipse) {
+  // From (0, 0) the ENU axes are ECEF's: north = z, up = x - a. For the
+  // point (1 deg, 0): z = a (1 - e^2) sin(1 deg) / sqrt(1 - e^2 sin^2(1 deg))
+  // = 110568.7748246 m. The meridian arc from 0 to 1 deg, the well-known
+  // 110574.388 m, is 5.61 m longer: the local plane is the tangent plane, not
+  // a distance-preserving map.
+  const LocalGeodeticFrame frame(0.0, 0.0);
+  const LocalPoint p = frame.to_local(GeodeticPoint{1.0, 0.0});
+  EXPECT_NEAR(p.north_m, 110568.7748246, 1e-6);
+  EXPECT_NEAR(p.east_m, 0.0, 1e-9);
+  EXPECT_NEAR(110574.388 - p.north_m, 5.613, 1e-3);
+  const GeodeticPoint g = frame.to_geodetic(LocalPoint{110568.7748246, 0.0});
+  EXPECT_NEAR(g.lat_deg, 1.0, 1e-11);
+  EXPECT_NEAR(g.lon_deg, 0.0, 1e-12);
 }
 
-TEST(Geodesy, Wgs84RadiiMatchPublishedValues) {
-  // Equator: M = a (1 - e^2) = 6 335 439.327 m, N = a. Pole: M = N = a^2 / b
-  // = 6 399 593.626 m (NIMA TR8350.2, Table 3.x / standard references).
-  EXPECT_NEAR(wgs84_meridian_radius_m(0.0), 6335439.327, 1e-3);
-  EXPECT_NEAR(wgs84_prime_vertical_radius_m(0.0), 6378137.0, 1e-6);
-  EXPECT_NEAR(wgs84_meridian_radius_m(90.0), 6399593.626, 1e-3);
-  EXPECT_NEAR(wgs84_prime_vertical_radius_m(90.0), 6399593.626, 1e-3);
+TEST(Geodesy, OneArcMinuteOfLongitudeAt63North) {
+  // Along the parallel from (63 deg, 0) to (63 deg, 1'): east = N(63) cos(63)
+  // sin(1') = 844.5470550 m, and the parallel curves away from the tangent
+  // plane's east axis: north = N(63) cos(63) sin(63) (1 - cos(1')) =
+  // 0.1094462 m (the flat approximation said 0).
+  const LocalGeodeticFrame frame(63.0, 0.0);
+  const LocalPoint p = frame.to_local(GeodeticPoint{63.0, 1.0 / 60.0});
+  EXPECT_NEAR(p.east_m, 844.5470550, 1e-6);
+  EXPECT_NEAR(p.north_m, 0.1094462, 1e-6);
+  const GeodeticPoint g = frame.to_geodetic(p);
+  EXPECT_NEAR(g.lat_deg, 63.0, 1e-12);
+  EXPECT_NEAR(g.lon_deg, 1.0 / 60.0, 1e-12);
 }
 
-TEST(Geodesy, DegreeOfLatitudeMatchesTheStandardSeries) {
-  // Length of one degree of latitude on WGS-84, the standard series
-  // 111132.954 - 559.822 cos(2 lat) + 1.175 cos(4 lat) m (accurate to about
-  // 1 cm): 110574.28 m at the equator, 111131.78 m at 45 deg.
-  for (const double lat0 : {0.0, 45.0, 63.44}) {
-    const LocalGeodeticFrame frame(lat0, 0.0);
-    const LocalPoint p = frame.to_local(GeodeticPoint{lat0 + 0.001, 0.0});
-    const double series_m =
-        111132.954 - 559.822 * std::cos(2.0 * lat0 * kDeg) + 1.175 * std::cos(4.0 * lat0 * kDeg);
-    EXPECT_NEAR(p.north_m / 0.001, series_m, 0.05) << "lat0 = " << lat0;
-    EXPECT_NEAR(p.east_m, 0.0, 1e-9);
+TEST(Geodesy, FiveKilometresAtTrondheimIsExactWhereTheFlatApproximationWasMetresOff) {
+  // A point about 3.2 km north-east of an origin at Trondheim's latitude:
+  // exact ENU (40 digits) north 2230.1636377 m, east 2244.3225354 m.
+  const GeodeticPoint origin{63.44, 10.395};
+  const GeodeticPoint point{63.46, 10.44};
+  const LocalGeodeticFrame frame(origin.lat_deg, origin.lon_deg);
+  const LocalPoint p = frame.to_local(point);
+  EXPECT_NEAR(p.north_m, 2230.1636377, 1e-6);
+  EXPECT_NEAR(p.east_m, 2244.3225354, 1e-6);
+  const LocalPoint flat = former_flat_to_local(origin, point);
+  std::printf("(63.46, 10.44) from (63.44, 10.395): frame (%.7f, %.7f) m, former flat (%.4f, %.4f) m\n",
+              p.north_m, p.east_m, flat.north_m, flat.east_m);
+  EXPECT_GT(std::hypot(flat.north_m - 2230.1636377, flat.east_m - 2244.3225354), 1.0);
+
+  // The whole 5 km x 5 km square: the flat approximation's error grew with
+  // the square of the distance to 2.2 m; the frame stays at rounding level.
+  const Errors err = max_errors(origin.lat_deg, origin.lon_deg, 2500.0, 100.0);
+  std::printf("5 km x 5 km at 63.44 deg: frame %.3g m, former flat %.4f m from the exact ENU\n",
+              err.frame_m, err.former_m);
+  EXPECT_LT(err.frame_m, 1e-6);
+  EXPECT_GT(err.former_m, 2.0);
+}
+
+TEST(Geodesy, MatchesTheExactEnuAtAnyLatitude) {
+  for (const double lat0 : {-70.0, -45.0, 0.0, 45.0, 70.0, 88.9}) {
+    const Errors err = max_errors(lat0, -70.6, 5000.0, 500.0);
+    EXPECT_LT(err.frame_m, 1e-6) << "lat0 = " << lat0;
   }
-  // East scale: N(lat0) cos(lat0) per radian.
-  const LocalGeodeticFrame frame(45.0, 0.0);
-  const LocalPoint q = frame.to_local(GeodeticPoint{45.0, 1.0});
-  EXPECT_NEAR(q.east_m, wgs84_prime_vertical_radius_m(45.0) * std::cos(45.0 * kDeg) * kDeg, 1e-6);
 }
 
 TEST(Geodesy, RoundTripsAreExact) {
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> offset(-5000.0, 5000.0);
-  for (const double lat0 : {-70.0, -33.9, 0.0, 45.0, 63.44}) {
-    for (const double lon0 : {-179.999, -70.6, 0.0, 10.395, 179.999}) {
+  for (const double lat0 : {-70.0, -33.9, 0.0, 45.0, 63.44, 89.0}) {
+    for (const double lon0 : {-180.0, -179.999, -70.6, 0.0, 10.395, 179.999, 180.0}) {
       const LocalGeodeticFrame frame(lat0, lon0);
       for (int i = 0; i < 100; ++i) {
         const LocalPoint p{offset(rng), offset(rng)};
@@ -110,8 +169,21 @@ TEST(Geodesy, RoundTripsAreExact) {
         EXPECT_NEAR(back.east_m, p.east_m, 1e-8);
         const GeodeticPoint again = frame.to_geodetic(back);
         EXPECT_NEAR(again.lat_deg, g.lat_deg, 1e-12);
-        EXPECT_NEAR(again.lon_deg, g.lon_deg, 1e-12);
+        EXPECT_NEAR(std::remainder(again.lon_deg - g.lon_deg, 360.0), 0.0, 1e-12);
       }
+    }
+  }
+}
+
+TEST(Geodesy, RoundTripsHoldFarFromTheOrigin) {
+  // Far beyond the operating area (where the up component and the surface
+  // search matter most): 100 km and 1000 km.
+  const LocalGeodeticFrame frame(63.44, 10.395);
+  for (const double d : {1e5, 1e6}) {
+    for (const LocalPoint p : {LocalPoint{d, 0.0}, LocalPoint{0.0, d}, LocalPoint{-d, -d}}) {
+      const LocalPoint back = frame.to_local(frame.to_geodetic(p));
+      EXPECT_NEAR(back.north_m, p.north_m, 1e-7) << d;
+      EXPECT_NEAR(back.east_m, p.east_m, 1e-7) << d;
     }
   }
 }
@@ -119,10 +191,27 @@ TEST(Geodesy, RoundTripsAreExact) {
 TEST(Geodesy, LongitudeDifferencesCrossTheAntimeridianTheShortWay) {
   const LocalGeodeticFrame frame(0.0, 179.9995);
   const LocalPoint p = frame.to_local(GeodeticPoint{0.0, -179.9995});
-  // 0.001 deg of longitude at the equator: a * pi / 180000 = 111.32 m east.
-  EXPECT_NEAR(p.east_m, kWgs84SemiMajorAxisM * 0.001 * kDeg, 1e-6);
+  // 0.001 deg of longitude at the equator: a sin(0.001 deg) = 111.32 m east.
+  EXPECT_NEAR(p.east_m, kWgs84SemiMajorAxisM * std::sin(0.001 * kDeg), 1e-6);
   const GeodeticPoint g = frame.to_geodetic(p);
   EXPECT_NEAR(g.lon_deg, -179.9995, 1e-12);
+}
+
+TEST(Geodesy, NonFiniteOrImpossibleInputGivesNonFiniteOutput) {
+  const LocalGeodeticFrame frame(63.44, 10.395);
+  EXPECT_FALSE(std::isfinite(frame.to_local(GeodeticPoint{std::nan(""), 10.0}).north_m));
+  EXPECT_FALSE(std::isfinite(frame.to_local(GeodeticPoint{91.0, 10.0}).north_m));
+  const GeodeticPoint g = frame.to_geodetic(LocalPoint{std::nan(""), 0.0});
+  EXPECT_FALSE(std::isfinite(g.lat_deg));
+}
+
+TEST(Geodesy, CopiesConvertAlike) {
+  const LocalGeodeticFrame frame(63.44, 10.395);
+  const LocalGeodeticFrame copy = frame;
+  const GeodeticPoint g{63.45, 10.4};
+  EXPECT_EQ(copy.to_local(g).north_m, frame.to_local(g).north_m);
+  EXPECT_EQ(copy.to_local(g).east_m, frame.to_local(g).east_m);
+  EXPECT_EQ(copy.origin().lat_deg, 63.44);
 }
 
 TEST(Geodesy, RefusesOriginsItCannotServe) {
@@ -131,47 +220,6 @@ TEST(Geodesy, RefusesOriginsItCannotServe) {
   EXPECT_THROW(LocalGeodeticFrame(std::nan(""), 0.0), std::invalid_argument);
   EXPECT_THROW(LocalGeodeticFrame(0.0, 181.0), std::invalid_argument);
   EXPECT_NO_THROW(LocalGeodeticFrame(-89.0, -180.0));
-}
-
-// The figures quoted in geodesy.hpp. The bounds are the measured maxima
-// rounded up by about 5 %, so a change in the projection shows here.
-TEST(GeodesyAccuracy, TwoKilometreSquareAgainstExactEnu) {
-  struct Case {
-    double lat0_deg;
-    double bound_m;
-  };
-  for (const Case c : {Case{0.0, 0.001}, Case{45.0, 0.185}, Case{63.44, 0.37},
-                       Case{70.0, 0.505}, Case{-45.0, 0.185}}) {
-    const double err = max_error_m(c.lat0_deg, 10.395, 1000.0, 1000.0, 50.0);
-    RecordProperty("max_error_m_lat_" + std::to_string(static_cast<int>(c.lat0_deg)),
-                   std::to_string(err));
-    std::printf("lat0 %6.2f deg: max error over 2 km x 2 km = %.4f m\n", c.lat0_deg, err);
-    EXPECT_LT(err, c.bound_m) << "lat0 = " << c.lat0_deg;
-  }
-}
-
-TEST(GeodesyAccuracy, FiveKilometreSquareAtTrondheim) {
-  // "A few km": the error grows with the square of the distance.
-  const double err = max_error_m(63.44, 10.395, 2500.0, 2500.0, 100.0);
-  std::printf("lat0  63.44 deg: max error over 5 km x 5 km = %.4f m\n", err);
-  EXPECT_LT(err, 2.3);
-  EXPECT_GT(err, 2.0);  // the quadratic growth itself: 0.35 m * 2.5^2 = 2.19 m
-}
-
-TEST(GeodesyAccuracy, OperatingAreaIsMillimetreAccurate) {
-  // The 200 m x 100 m operating area, origin at its centre: 1.6 mm at
-  // Trondheim's latitude, 2.2 mm at 70 deg.
-  for (const double lat0 : {0.0, 45.0, 63.44, 70.0}) {
-    const double err = max_error_m(lat0, 10.395, 100.0, 50.0, 10.0);
-    std::printf("lat0 %6.2f deg: max error over 200 m x 100 m = %.5f m\n", lat0, err);
-    EXPECT_LT(err, lat0 <= 63.44 ? 0.0017 : 0.0025) << "lat0 = " << lat0;
-  }
-  // The simulator's area (sim/world.hpp: x 0..200 m, y 0..100 m) with the
-  // origin at its corner: twice the distance, four times the error.
-  const double corner = max_error_m(63.44, 10.395, 0.0, 200.0, 0.0, 100.0, 10.0);
-  std::printf("lat0  63.44 deg: max error over 200 m x 100 m, origin at a corner = %.5f m\n",
-              corner);
-  EXPECT_LT(corner, 0.007);
 }
 
 TEST(NmeaAngles, DdmmToDegreesAndBack) {
