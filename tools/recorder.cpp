@@ -10,8 +10,13 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <cstdint>
 #include <mutex>
+#include <optional>
+#include <string>
+#include <utility>
 
+#include "shared/core/schedule.hpp"
 #include "shared/core/shutdown.hpp"
 #include "shared/dds/participant.hpp"
 #include "shared/dds/reader.hpp"
@@ -19,112 +24,187 @@
 #include "tools/mission_log.hpp"
 
 namespace tandem {
+namespace {
 
-int record(int argc, char** argv) {
-  std::string out;
-  int domain = -1;
-  std::string usv = "usv1";
-  std::string uav = "uav1";
-  double run_for_s = 0.0;
-  CLI::App app{"recorder: writes a mission's record from its DDS topics"};
-  app.add_option("--out", out, "the record's folder")->required();
-  app.add_option("--domain", domain, "DDS domain (default: TANDEM_DOMAIN_ID, else 0)");
-  app.add_option("--usv", usv, "the vessel's vehicle id");
-  app.add_option("--uav", uav, "the UAV's vehicle id");
-  app.add_option("--run-for", run_for_s, "stop after this many seconds (0: at SIGINT / SIGTERM)");
-  CLI11_PARSE(app, argc, argv);
-  core::Shutdown::install();
-  dds::DdsConfig config;
-  // The nodes' precedence: --domain, then TANDEM_DOMAIN_ID, then 0.
-  config.domain_id = domain >= 0 ? domain : dds::domain_id_from_environment(0);
-  try {
-    std::mutex mutex;
-    report::MissionLogBuilder log;
-    report::MissionLog recorded;
-    {
-      dds::Participant participant("recorder", config);
-      auto seconds = [](std::uint64_t ns) { return static_cast<double>(ns) * 1e-9; };
-      using Info = eprosima::fastdds::dds::SampleInfo;
+using SampleInfo = eprosima::fastdds::dds::SampleInfo;
 
-      dds::Reader<msg::VesselState> vessel(participant, dds::topics::kVesselStateTrue,
-                                           [&](const msg::VesselState& s, const Info&) {
-                                             if (s.header().vehicle_id() != usv) return;
-                                             std::lock_guard<std::mutex> lock(mutex);
-                                             log.vessel({seconds(s.header().stamp_ns()), s.x_m(), s.y_m(), s.psi_rad(),
-                                                         s.u_mps(), s.v_mps(), s.r_radps(), s.energy_j()});
-                                           });
-      dds::Reader<msg::ThrusterCommand> thrust(participant, dds::topics::kThrust,
-                                               [&](const msg::ThrusterCommand& c, const Info&) {
-                                                 if (c.header().vehicle_id() != usv) return;
-                                                 std::lock_guard<std::mutex> lock(mutex);
-                                                 log.command({seconds(c.header().stamp_ns()), c.tau_u_n(), c.tau_r_nm(),
-                                                              c.compute_time_s(), c.plan_id()});
-                                               });
-      dds::Reader<msg::UavState> uav_state(participant, dds::topics::kUavState,
-                                           [&](const msg::UavState& s, const Info&) {
-                                             if (s.header().vehicle_id() != uav) return;
-                                             std::lock_guard<std::mutex> lock(mutex);
-                                             log.uav({seconds(s.header().stamp_ns()), s.position_m()[0],
-                                                      s.position_m()[1], s.position_m()[2]});
-                                           });
-      dds::Reader<msg::Trajectory> plans(participant, dds::topics::kPlan, [&](const msg::Trajectory& t, const Info&) {
-        if (t.header().vehicle_id() != usv) return;
-        report::PlanRecord p;
-        p.plan_id = t.plan_id();
-        p.optimised = t.kind() == msg::TRAJECTORY_KIND_OPTIMISED;
-        p.start_s = seconds(t.header().stamp_ns());
-        p.trigger = t.trigger();
-        p.map_stamp_s = seconds(t.map_stamp_ns());
-        for (const auto& q : t.points()) {
-          p.points.push_back({q.t_s(), q.x_m(), q.y_m(), q.psi_rad(), q.u_mps(), q.v_mps(), q.r_radps(), q.tau_u_n(),
-                              q.tau_r_nm()});
-        }
-        std::lock_guard<std::mutex> lock(mutex);
-        log.plan(std::move(p));
-      });
-      dds::Reader<msg::ObstacleCloud> clouds(participant, dds::topics::kObstacles,
-                                             [&](const msg::ObstacleCloud& c, const Info&) {
-                                               if (c.source() != msg::OBSTACLE_SOURCE_UAV_CAMERA) return;
-                                               const double t = seconds(c.header().stamp_ns());
-                                               std::lock_guard<std::mutex> lock(mutex);
-                                               const auto& p = c.points_xyz_m();
-                                               for (std::size_t i = 0; i + 2 < p.size(); i += 3) {
-                                                 log.mapped(t, p[i], p[i + 1]);
-                                               }
-                                             });
-      dds::Reader<msg::NodeStatus> status(participant, dds::topics::kStatus,
-                                          [&](const msg::NodeStatus& s, const Info&) {
-                                            std::lock_guard<std::mutex> lock(mutex);
-                                            log.state(seconds(s.header().stamp_ns()), s.node_name(), s.state());
-                                          });
-      dds::Reader<msg::Clock> clock(participant, dds::topics::kClock, [&](const msg::Clock& c, const Info&) {
-        std::lock_guard<std::mutex> lock(mutex);
-        log.world_time_offset(seconds(c.header().stamp_ns()) - seconds(c.sim_time_ns()));
-      });
-      spdlog::info("recorder: recording domain {} into {}", config.domain_id, out);
-      const auto start = std::chrono::steady_clock::now();
-      while (!core::Shutdown::wait_for(std::chrono::milliseconds(100))) {
-        if (run_for_s > 0.0 && std::chrono::steady_clock::now() - start >= std::chrono::duration<double>(run_for_s)) {
-          break;
-        }
-      }
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        recorded = log.log();
-      }
-    }  // The readers and the participant leave the domain here, before the
-       // disk is touched: Fast DDS's threads never wait on the file writes.
-    report::write_mission_log(recorded, out);
-    const auto& l = recorded;
+double ns_to_s(std::uint64_t ns) { return static_cast<double>(ns) * 1e-9; }
+
+// The command line.
+struct RecorderOptions {
+  std::string out_dir;    // the record's folder
+  int domain_id = -1;     // -1: TANDEM_DOMAIN_ID, else 0
+  std::string usv_id = "usv1";
+  std::string uav_id = "uav1";
+  double run_for_s = 0.0;  // 0: until SIGINT / SIGTERM
+};
+
+// Joins the domain, builds the record from the samples as they come (on the
+// listener threads, under one lock), and once stopped leaves the domain and
+// writes the record.
+class Recorder {
+ public:
+  explicit Recorder(RecorderOptions options) : options_(std::move(options)) {
+    // The nodes' precedence: --domain, then TANDEM_DOMAIN_ID, then 0.
+    dds_config_.domain_id = options_.domain_id >= 0 ? options_.domain_id : dds::domain_id_from_environment(0);
+  }
+
+  // Records until a stop, then writes the record; the exit code.
+  int run() {
+    try {
+      join_domain();
+      spdlog::info("recorder: recording domain {} into {}", dds_config_.domain_id, options_.out_dir);
+      wait_for_stop();
+      take_record();
+      leave_domain();
+      write_record();
+    } catch (const std::exception& e) {
+      leave_domain();
+      spdlog::error("recorder: {}", e.what());
+      return 1;
+    }
+    return 0;
+  }
+
+ private:
+  void join_domain() {
+    participant_.emplace("recorder", dds_config_);
+    dds::Participant& p = *participant_;
+    vessel_reader_.emplace(p, dds::topics::kVesselStateTrue,
+                           [this](const msg::VesselState& s, const SampleInfo&) { on_vessel_state(s); });
+    thrust_reader_.emplace(p, dds::topics::kThrust,
+                           [this](const msg::ThrusterCommand& c, const SampleInfo&) { on_thrust(c); });
+    uav_reader_.emplace(p, dds::topics::kUavState,
+                        [this](const msg::UavState& s, const SampleInfo&) { on_uav_state(s); });
+    plan_reader_.emplace(p, dds::topics::kPlan, [this](const msg::Trajectory& t, const SampleInfo&) { on_plan(t); });
+    obstacle_reader_.emplace(p, dds::topics::kObstacles,
+                             [this](const msg::ObstacleCloud& c, const SampleInfo&) { on_obstacles(c); });
+    status_reader_.emplace(p, dds::topics::kStatus,
+                           [this](const msg::NodeStatus& s, const SampleInfo&) { on_status(s); });
+    clock_reader_.emplace(p, dds::topics::kClock, [this](const msg::Clock& c, const SampleInfo&) { on_clock(c); });
+  }
+
+  // Until SIGINT / SIGTERM or --run-for, looking every 0.1 s.
+  void wait_for_stop() {
+    const core::Deadline deadline(options_.run_for_s);
+    core::Ticker poll(0.1);
+    while (poll.wait()) {
+      if (deadline.passed()) break;
+    }
+  }
+
+  // The record so far, copied while the readers may still be delivering.
+  void take_record() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    recorded_ = log_.log();
+  }
+
+  // The readers and the participant leave the domain here, before the
+  // disk is touched: Fast DDS's threads never wait on the file writes.
+  // (Readers first, in the reverse of their creation, then the participant.)
+  void leave_domain() {
+    clock_reader_.reset();
+    status_reader_.reset();
+    obstacle_reader_.reset();
+    plan_reader_.reset();
+    uav_reader_.reset();
+    thrust_reader_.reset();
+    vessel_reader_.reset();
+    participant_.reset();
+  }
+
+  void write_record() const {
+    report::write_mission_log(recorded_, options_.out_dir);
+    const auto& l = recorded_;
     spdlog::info("recorder: wrote {} vessel states, {} commands, {} UAV states, {} trajectories, {} mapped points",
                  l.vessel.size(), l.commands.size(), l.uav.size(), l.plans.size(), l.mapped.size());
-  } catch (const std::exception& e) {
-    spdlog::error("recorder: {}", e.what());
-    return 1;
   }
-  return 0;
-}
 
+  // ---- Listener threads ----
+
+  void on_vessel_state(const msg::VesselState& s) {
+    if (s.header().vehicle_id() != options_.usv_id) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    log_.vessel({ns_to_s(s.header().stamp_ns()), s.x_m(), s.y_m(), s.psi_rad(), s.u_mps(), s.v_mps(), s.r_radps(),
+                 s.energy_j()});
+  }
+
+  void on_thrust(const msg::ThrusterCommand& c) {
+    if (c.header().vehicle_id() != options_.usv_id) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    log_.command({ns_to_s(c.header().stamp_ns()), c.tau_u_n(), c.tau_r_nm(), c.compute_time_s(), c.plan_id()});
+  }
+
+  void on_uav_state(const msg::UavState& s) {
+    if (s.header().vehicle_id() != options_.uav_id) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    log_.uav({ns_to_s(s.header().stamp_ns()), s.position_m()[0], s.position_m()[1], s.position_m()[2]});
+  }
+
+  void on_plan(const msg::Trajectory& t) {
+    if (t.header().vehicle_id() != options_.usv_id) return;
+    report::PlanRecord p;
+    p.plan_id = t.plan_id();
+    p.optimised = t.kind() == msg::TRAJECTORY_KIND_OPTIMISED;
+    p.start_s = ns_to_s(t.header().stamp_ns());
+    p.trigger = t.trigger();
+    p.map_stamp_s = ns_to_s(t.map_stamp_ns());
+    for (const auto& q : t.points()) {
+      p.points.push_back(
+          {q.t_s(), q.x_m(), q.y_m(), q.psi_rad(), q.u_mps(), q.v_mps(), q.r_radps(), q.tau_u_n(), q.tau_r_nm()});
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    log_.plan(std::move(p));
+  }
+
+  // The UAV camera's clouds only: what the UAV mapped.
+  void on_obstacles(const msg::ObstacleCloud& c) {
+    if (c.source() != msg::OBSTACLE_SOURCE_UAV_CAMERA) return;
+    const double t_s = ns_to_s(c.header().stamp_ns());
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto& xyz = c.points_xyz_m();
+    for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) log_.mapped(t_s, xyz[i], xyz[i + 1]);
+  }
+
+  void on_status(const msg::NodeStatus& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    log_.state(ns_to_s(s.header().stamp_ns()), s.node_name(), s.state());
+  }
+
+  void on_clock(const msg::Clock& c) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    log_.world_time_offset(ns_to_s(c.header().stamp_ns()) - ns_to_s(c.sim_time_ns()));
+  }
+
+  const RecorderOptions options_;
+  dds::DdsConfig dds_config_;
+  std::mutex mutex_;  // log_, between the listener threads
+  report::MissionLogBuilder log_;
+  report::MissionLog recorded_;  // log_ as it was when the recording stopped
+  // In the domain from join_domain() to leave_domain().
+  std::optional<dds::Participant> participant_;
+  std::optional<dds::Reader<msg::VesselState>> vessel_reader_;
+  std::optional<dds::Reader<msg::ThrusterCommand>> thrust_reader_;
+  std::optional<dds::Reader<msg::UavState>> uav_reader_;
+  std::optional<dds::Reader<msg::Trajectory>> plan_reader_;
+  std::optional<dds::Reader<msg::ObstacleCloud>> obstacle_reader_;
+  std::optional<dds::Reader<msg::NodeStatus>> status_reader_;
+  std::optional<dds::Reader<msg::Clock>> clock_reader_;
+};
+
+}  // namespace
 }  // namespace tandem
 
-int main(int argc, char** argv) { return tandem::record(argc, argv); }
+int main(int argc, char** argv) {
+  tandem::RecorderOptions options;
+  CLI::App app{"recorder: writes a mission's record from its DDS topics"};
+  app.add_option("--out", options.out_dir, "the record's folder")->required();
+  app.add_option("--domain", options.domain_id, "DDS domain (default: TANDEM_DOMAIN_ID, else 0)");
+  app.add_option("--usv", options.usv_id, "the vessel's vehicle id");
+  app.add_option("--uav", options.uav_id, "the UAV's vehicle id");
+  app.add_option("--run-for", options.run_for_s, "stop after this many seconds (0: at SIGINT / SIGTERM)");
+  CLI11_PARSE(app, argc, argv);
+  tandem::core::Shutdown::install();
+  tandem::Recorder recorder(std::move(options));
+  return recorder.run();
+}

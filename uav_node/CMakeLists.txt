@@ -14,5 +14,6 @@ target_link_libraries(tandem_uav_dds PUBLIC tandem_perception tandem_dds PRIVATE
 add_library(tandem_uav_config STATIC uav_node_config.cpp)
 target_link_libraries(tandem_uav_config PUBLIC tandem_uav tandem_uav_dds PRIVATE tandem_warnings)
 
-add_executable(uav_node uav_node_main.cpp)
+# The node: UavNode (uav_node.cpp, its readers and writers) and its main.
+add_executable(uav_node uav_node_main.cpp uav_node.cpp)
 target_link_libraries(uav_node PRIVATE tandem_uav_config tandem_warnings)
