@@ -2,13 +2,11 @@ cmake_minimum_required(VERSION 3.22)
 project(tandem VERSION 0.1.0 LANGUAGES CXX)
 
 # Tandem: cooperative USV-UAV navigation over Fast DDS, without ROS.
-# Targets, and the only direction their dependencies may point:
-#   tandem_msgs (idl/) <- tandem_core (shared/core) <- tandem_dds (shared/dds)
-#   tandem_core <- tandem_sim (sim/)    tandem_core <- tandem_usv (usv_node/)
-#   tandem_core <- tandem_uav (uav_node/)
-#   tandem_core <- tandem_otter_bridge (bridges/otter/)
-#   tandem_dds <- tandem_px4_bridge (bridges/px4/)
-#   executables (sim_node, uav_node, usv_node, the bridges) link a library plus tandem_dds.
+# The targets and the only direction their dependencies may point (core <-
+# dds <- the nodes' DDS-facing code; algorithm libraries free of DDS; nodes
+# never include each other) are written in one place: the table in
+# tests/tools/check_dependencies.cmake, which the ctest
+# Dependencies.IncludesFollowTheWrittenDirection checks on every #include.
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

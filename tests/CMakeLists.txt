@@ -146,3 +146,18 @@ gtest_discover_tests(mission_test DISCOVERY_TIMEOUT 30
 
 # The experiment runner (tools/experiments): determinism and the paper's ordering.
 tandem_add_test(experiments_test SOURCES tools/experiments_test.cpp LIBS tandem_experiments)
+
+# The dependency rules (the table in tools/check_dependencies.cmake) over every
+# #include of the tree; and the check failing, as it must, on a small tree
+# that breaks them on purpose (tools/dependency_fixture/README.md).
+set(check_dependencies ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_dependencies.cmake)
+add_test(NAME Dependencies.IncludesFollowTheWrittenDirection
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${check_dependencies})
+add_test(NAME Dependencies.TheCheckFailsOnABrokenRule
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/tools/dependency_fixture -P ${check_dependencies})
+set_tests_properties(Dependencies.IncludesFollowTheWrittenDirection Dependencies.TheCheckFailsOnABrokenRule
+  PROPERTIES LABELS unit TIMEOUT 60)
+# Passes only on the core's include of the DDS layer, named by file, line and
+# rule, followed by the failure's count of all six problems.
+set_tests_properties(Dependencies.TheCheckFailsOnABrokenRule PROPERTIES PASS_REGULAR_EXPRESSION
+  "shared/core/wrong_way[.]hpp:5: #include \"shared/dds/participant[.]hpp\": includes dds [^\n]*; rule 'core' [^\n]* may include only: core\n.*check_dependencies: 6 problems in 11 files")

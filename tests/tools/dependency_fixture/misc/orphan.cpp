@@ -1,0 +1,2 @@
+// Breaks the table: no rule covers misc/.
+int orphan() { return 0; }

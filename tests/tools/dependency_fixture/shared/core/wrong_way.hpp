@@ -1,0 +1,5 @@
+// Breaks rule 'core': the core includes the DDS layer.
+#pragma once
+
+#include <vector>
+#include "shared/dds/participant.hpp"

@@ -1,0 +1,4 @@
+// Follows the rules: sim/ includes the core.
+#pragma once
+
+#include "shared/core/otter_model.hpp"

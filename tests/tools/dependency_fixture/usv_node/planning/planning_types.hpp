@@ -1,0 +1,2 @@
+// Follows the rules.
+#pragma once
