@@ -1,6 +1,6 @@
 // The bridge's link to the Maritime Robotics Otter's on-board system (OBS):
 // one TCP client that speaks the OBS's NMEA-style protocol
-// (shared/core/nmea.hpp, shared/reference/hardware_interfaces.md).
+// (shared/core/nmea.hpp, docs/bridges_and_hardware.md).
 //
 // Why: otter_bridge connects Tandem's topics to the real Otter. This is its
 // middleware-free core, so it can be tested against the simulator's OBS
