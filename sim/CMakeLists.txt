@@ -25,5 +25,9 @@ target_link_libraries(tandem_sim_dds PUBLIC tandem_sim tandem_dds PRIVATE tandem
 add_library(tandem_sim_config STATIC sim_node_config.cpp)
 target_link_libraries(tandem_sim_config PUBLIC tandem_sim_dds PRIVATE tandem_warnings)
 
+# The node itself (SimNode: its DDS entities and its loop), and its main.
+add_library(tandem_sim_node STATIC sim_node.cpp)
+target_link_libraries(tandem_sim_node PUBLIC tandem_sim_config PRIVATE tandem_warnings)
+
 add_executable(sim_node sim_node_main.cpp)
-target_link_libraries(sim_node PRIVATE tandem_sim_config tandem_warnings)
+target_link_libraries(sim_node PRIVATE tandem_sim_node tandem_warnings)

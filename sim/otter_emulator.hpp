@@ -1,6 +1,6 @@
 // The simulator's emulation of the Otter's on-board system (OBS): a TCP
 // server on 127.0.0.1 that speaks the OBS's NMEA-style protocol
-// (shared/core/nmea.hpp, shared/reference/hardware_interfaces.md).
+// (shared/core/nmea.hpp, docs/bridges_and_hardware.md).
 //
 // Why: a hardware bridge written for the real Otter can then be pointed at
 // the simulator unchanged ("OBS emulation"), which is the strongest test that
