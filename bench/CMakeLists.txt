@@ -1,6 +1,11 @@
 # Benchmarks: each prints a table; the README quotes the figures.
+# The DDS domain lock the tests take too (tests/support/domain_lease.hpp):
+# tests/CMakeLists.txt defines it, here when the tests are not built.
+if(NOT TARGET tandem_domain_lease)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/support ${CMAKE_CURRENT_BINARY_DIR}/domain_lease)
+endif()
 add_executable(dds_latency dds_latency.cpp)
-target_link_libraries(dds_latency PRIVATE tandem_dds tandem_warnings)
+target_link_libraries(dds_latency PRIVATE tandem_dds tandem_domain_lease tandem_warnings)
 
 add_executable(sim_bench sim_bench.cpp)
 target_link_libraries(sim_bench PRIVATE tandem_sim benchmark::benchmark tandem_warnings)

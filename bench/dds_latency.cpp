@@ -24,7 +24,6 @@
 #include <pthread.h>
 #include <signal.h>
 #include <spawn.h>
-#include <sys/file.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -52,6 +51,7 @@
 #include "shared/dds/participant.hpp"
 #include "shared/dds/reader.hpp"
 #include "shared/dds/writer.hpp"
+#include "tests/support/domain_lease.hpp"
 
 extern char** environ;
 
@@ -60,12 +60,11 @@ namespace {
 
 // ---------------------------------------------------------------- constants
 
-// Domains kept for benchmarks and tests that lock them (see DomainLock); the
-// upper bound is also the largest id whose RTPS ports fit in 16 bits.
-constexpr int kFirstFreeDomain = 200;
-constexpr int kLastFreeDomain = 232;
+// The largest domain id whose RTPS ports fit in 16 bits. Without --domain
+// the sender leases a free one of testing::kFirstBenchDomain..
+// kLastBenchDomain (tests/support/domain_lease.hpp).
 constexpr int kMaxDomainId = 232;
-constexpr const char* kDomainLockPattern = "/tmp/tandem-dds-domain-%d.lock";
+static_assert(testing::kLastBenchDomain <= kMaxDomainId);
 
 // The first samples of each size grow the writer's and reader's pools and
 // touch fresh shared-memory buffers: they are sent but not counted.
@@ -339,38 +338,6 @@ int run_receiver(const ReceiverOptions& options) {
 }
 
 // ---------------------------------------------------------------- sender side
-
-// Holds /tmp/tandem-dds-domain-<id>.lock for the first free id in
-// [kFirstFreeDomain, kLastFreeDomain], so concurrent tests and benchmarks
-// never share a domain. The lock goes with the descriptor at exit.
-class DomainLock {
- public:
-  DomainLock() {
-    for (int id = kFirstFreeDomain; id <= kLastFreeDomain; ++id) {
-      char path[sizeof "/tmp/tandem-dds-domain-999.lock" + 1];
-      std::snprintf(path, sizeof path, kDomainLockPattern, id);
-      const int fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-      if (fd < 0) continue;
-      if (flock(fd, LOCK_EX | LOCK_NB) == 0) {
-        fd_ = fd;
-        domain_ = id;
-        return;
-      }
-      close(fd);
-    }
-    throw BenchError("no free DDS domain: every lock in /tmp/tandem-dds-domain-" +
-                     std::to_string(kFirstFreeDomain) + ".." + std::to_string(kLastFreeDomain) +
-                     ".lock is held");
-  }
-  ~DomainLock() { close(fd_); }
-  DomainLock(const DomainLock&) = delete;
-  DomainLock& operator=(const DomainLock&) = delete;
-  int domain() const { return domain_; }
-
- private:
-  int fd_ = -1;
-  int domain_ = -1;
-};
 
 // This very binary, by its real path (the receiver then shows up in ps and
 // ss as dds_latency, not as "exe"); /proc/self/exe when it was replaced on disk.
@@ -652,10 +619,10 @@ int main_impl(int argc, char** argv) {
 
   return dds::run_guarded("dds_latency", [&]() -> int {
     block_stop_signals();  // before the first DDS thread: see block_stop_signals
-    std::optional<DomainLock> lock;
+    std::optional<testing::DomainLease> lock;
     if (domain < 0) {
-      lock.emplace();
-      domain = lock->domain();
+      lock.emplace(testing::kFirstBenchDomain, testing::kLastBenchDomain);
+      domain = lock->id();
     }
     std::vector<std::string> words(argv, argv + argc);
     std::vector<Row> rows;

@@ -2,12 +2,14 @@
 # and multi-process DDS tests. Every test is a ctest test (gtest_discover_tests).
 include(GoogleTest)
 
+# The DDS domain lock (tandem_domain_lease), shared with the benchmarks.
+add_subdirectory(support)
 add_library(tandem_test_support STATIC
   support/child_process.cpp
   support/dds_test_env.cpp
   support/temp_config.cpp
 )
-target_link_libraries(tandem_test_support PUBLIC tandem_dds PRIVATE tandem_warnings)
+target_link_libraries(tandem_test_support PUBLIC tandem_dds tandem_domain_lease PRIVATE tandem_warnings)
 # Whole missions as processes, for the fault tests.
 add_library(tandem_mission_harness STATIC support/mission_harness.cpp)
 target_link_libraries(tandem_mission_harness PUBLIC tandem_test_support tandem_report tandem_sim GTest::gtest

@@ -1,36 +1,13 @@
 #include "tests/support/dds_test_env.hpp"
 
 #include <dirent.h>
-#include <fcntl.h>
-#include <sys/file.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <fstream>
 #include <set>
-#include <stdexcept>
 
 namespace tandem::testing {
-
-DomainLease::DomainLease(int first, int last) {
-  for (int id = first; id <= last; ++id) {
-    const std::string path = "/tmp/tandem-dds-domain-" + std::to_string(id) + ".lock";
-    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-    if (fd < 0) continue;
-    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
-      id_ = id;
-      fd_ = fd;
-      return;
-    }
-    ::close(fd);
-  }
-  throw std::runtime_error("no free DDS domain id in [" + std::to_string(first) + ", " +
-                           std::to_string(last) + "]");
-}
-
-DomainLease::~DomainLease() {
-  if (fd_ >= 0) ::close(fd_);  // closing releases the lock
-}
 
 dds::DdsConfig test_dds_config(int domain_id, const std::string& profile) {
   dds::DdsConfig config;
