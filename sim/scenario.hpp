@@ -33,7 +33,7 @@ struct ScenarioGoal {
   Pose2 pose;
   bool heading_free = true;
   double tolerance_m = 2.0;
-  double cruise_speed_mps = 1.6;
+  double cruise_speed_mps = 0.0;  // the speed asked for; 0: the USV's configured default
 };
 
 // The goal becomes `goal` at `at_s` (simulation time).

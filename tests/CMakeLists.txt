@@ -148,6 +148,8 @@ gtest_discover_tests(mission_test DISCOVERY_TIMEOUT 30
 
 # The experiment runner (tools/experiments): determinism and the paper's ordering.
 tandem_add_test(experiments_test SOURCES tools/experiments_test.cpp LIBS tandem_experiments)
+# A goal's cruise speed, planned and sailed (a whole mission in one process, tools/mission_runner).
+tandem_add_test(mission_runner_test SOURCES tools/mission_runner_test.cpp LIBS tandem_runner)
 
 # The dependency rules (the table in tools/check_dependencies.cmake) over every
 # #include of the tree; and the check failing, as it must, on a small tree

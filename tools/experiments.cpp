@@ -131,7 +131,7 @@ RunRow run_one(const std::string& config_dir, const RunSpec& spec) {
                      : spec.uav_map == "camera" ? runner::ObstacleSource::kCamera
                                                 : runner::ObstacleSource::kTruth;
   config.usv.planning.optimise = spec.method.optimise;
-  config.usv.mission.tracker = spec.method.tracker;
+  config.usv.mission.tracker = usv::tracker_from_string(spec.method.tracker);
   config.timeout_s = spec.timeout_s;
   // Deterministic: expansion and evaluation limits instead of wall-time budgets.
   constexpr double kNoWallLimit_s = 3600.0;

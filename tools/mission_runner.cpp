@@ -12,6 +12,7 @@
 #include "sim/sim_messages.hpp"
 #include "shared/core/schedule.hpp"
 #include "sim/simulation.hpp"
+#include "tools/plan_record.hpp"
 #include "uav_node/camera_frame_source.hpp"
 #include "uav_node/overhead_guidance.hpp"
 #include "uav_node/perception/perception_pipeline.hpp"
@@ -64,32 +65,18 @@ RunResult run_mission(const RunnerConfig& config,
   const std::string usv_name = config.usv.basics.node_name;
   // The trajectories as usv_node publishes them (the tracked ones, initial
   // and optimised), and the UAV's corridor: the newest of them.
-  msg::Trajectory plan_msg;
+  usv::PlanMessages plan_messages;
   std::vector<Eigen::Vector2d> corridor;
   mission.on_new_plan([&](const usv::PlanUpdate& update) {
-    const auto add = [&](msg::TrajectoryKind kind) {
-      usv::fill_trajectory(update, kind, plan_msg);
-      report::PlanRecord p;
-      p.plan_id = plan_msg.plan_id();
-      p.optimised = kind == msg::TRAJECTORY_KIND_OPTIMISED;
-      p.start_s = update.start_time_s;
-      p.trigger = plan_msg.trigger();
-      p.map_stamp_s = 1e-9 * static_cast<double>(plan_msg.map_stamp_ns());
-      corridor.clear();
-      for (const auto& q : plan_msg.points()) {
-        p.points.push_back({q.t_s(), q.x_m(), q.y_m(), q.psi_rad(), q.u_mps(), q.v_mps(), q.r_radps(), q.tau_u_n(),
-                            q.tau_r_nm()});
-        corridor.emplace_back(q.x_m(), q.y_m());
-      }
-      record.plan(std::move(p));
-    };
     if (!update.result.ok()) {
       spdlog::warn("t {:.1f} s: plan {} ({}) failed: {} - {}", simulation.time_s(), update.plan_id, update.trigger,
                    usv::to_string(update.result.status), update.result.reason);
-      return;
     }
-    add(msg::TRAJECTORY_KIND_INITIAL);
-    if (update.has_optimised()) add(msg::TRAJECTORY_KIND_OPTIMISED);
+    for (const msg::Trajectory& plan_msg : plan_messages.of(update)) {
+      corridor.clear();
+      for (const auto& q : plan_msg.points()) corridor.emplace_back(q.x_m(), q.y_m());
+      record.plan(report::plan_record_of(plan_msg, update.start_time_s));
+    }
   });
 
   // The goals: the scenario's at the start (goal 1), then its goal changes.
@@ -165,7 +152,7 @@ RunResult run_mission(const RunnerConfig& config,
 
     // usv_node's answer to this state, and uav_node's.
     out = mission.step(x, t, t);
-    record.state(t, usv_name, out.state);
+    record.state(t, usv_name, usv::to_string(out.state));
     record.command({t, out.tau[0], out.tau[1], out.control_time_s, out.plan_id});
     simulation.command_thrust(out.tau, std::min(config.usv.command_valid_for_s, config.sim.command_watchdog_s));
     const double c = std::cos(x(2)), s = std::sin(x(2));
@@ -177,16 +164,16 @@ RunResult run_mission(const RunnerConfig& config,
     simulation.command_uav({target.position_ned_m, target.velocity_ff_ned_mps, target.yaw_rad});
 
     if (progress && t >= next_progress_s) {
-      progress(t, out.state, out.distance_to_go_m);
+      progress(t, usv::to_string(out.state), out.distance_to_go_m);
       next_progress_s = t + 1.0;
     }
-    if (out.state == "arrived" && goal_changes.remaining() == 0) {
+    if (out.state == usv::MissionState::kArrived && goal_changes.remaining() == 0) {
       result.arrived = true;
       break;
     }
     simulation.advance(step_s);
   }
-  result.final_state = out.state;
+  result.final_state = usv::to_string(out.state);
   result.sim_time_s = simulation.time_s();
   result.log = record.log();
   result.wall_time_s = std::chrono::duration<double>(Steady::now() - wall_start).count();

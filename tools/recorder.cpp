@@ -22,6 +22,7 @@
 #include "shared/dds/reader.hpp"
 #include "shared/dds/topics.hpp"
 #include "tools/mission_log.hpp"
+#include "tools/plan_record.hpp"
 
 namespace tandem {
 namespace {
@@ -143,16 +144,7 @@ class Recorder {
 
   void on_plan(const msg::Trajectory& t) {
     if (t.header().vehicle_id() != options_.usv_id) return;
-    report::PlanRecord p;
-    p.plan_id = t.plan_id();
-    p.optimised = t.kind() == msg::TRAJECTORY_KIND_OPTIMISED;
-    p.start_s = ns_to_s(t.header().stamp_ns());
-    p.trigger = t.trigger();
-    p.map_stamp_s = ns_to_s(t.map_stamp_ns());
-    for (const auto& q : t.points()) {
-      p.points.push_back(
-          {q.t_s(), q.x_m(), q.y_m(), q.psi_rad(), q.u_mps(), q.v_mps(), q.r_radps(), q.tau_u_n(), q.tau_r_nm()});
-    }
+    report::PlanRecord p = report::plan_record_of(t, ns_to_s(t.header().stamp_ns()));
     std::lock_guard<std::mutex> lock(mutex_);
     log_.plan(std::move(p));
   }

@@ -22,5 +22,5 @@ target_link_libraries(tandem_usv PUBLIC tandem_core tandem_planning tandem_optim
 add_library(tandem_usv_config STATIC usv_node_config.cpp usv_messages.cpp)
 target_link_libraries(tandem_usv_config PUBLIC tandem_usv tandem_dds PRIVATE tandem_warnings)
 
-add_executable(usv_node usv_node_main.cpp)
+add_executable(usv_node usv_node_main.cpp usv_node.cpp)
 target_link_libraries(usv_node PRIVATE tandem_usv_config tandem_warnings)

@@ -2,8 +2,11 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <utility>
 
 #include "usv_node/control/reference_sampler.hpp"
 
@@ -20,7 +23,60 @@ std::vector<Eigen::Vector2d> path_points(const Trajectory& trajectory) {
   return points;
 }
 
+constexpr std::pair<MissionState, const char*> kStateNames[] = {
+    {MissionState::kWaitingForState, "waiting_for_state"},
+    {MissionState::kStateLost, "state_lost"},
+    {MissionState::kIdle, "idle"},
+    {MissionState::kWaitingForMap, "waiting_for_map"},
+    {MissionState::kPlanning, "planning"},
+    {MissionState::kOptimising, "optimising"},
+    {MissionState::kTracking, "tracking"},
+    {MissionState::kReplanning, "replanning"},
+    {MissionState::kTrackingFallback, "tracking_fallback"},
+    {MissionState::kArrived, "arrived"},
+    {MissionState::kAborted, "aborted"},
+};
+
+constexpr std::pair<TrackerKind, const char*> kTrackerNames[] = {
+    {TrackerKind::kNmpc, "nmpc"},
+    {TrackerKind::kPid, "pid"},
+    {TrackerKind::kPathFollower, "path_follower"},
+};
+
 }  // namespace
+
+const char* to_string(MissionState state) {
+  for (const auto& [s, name] : kStateNames) {
+    if (s == state) return name;
+  }
+  return "unknown";
+}
+
+std::optional<MissionState> mission_state_from_string(const std::string& name) {
+  for (const auto& [s, n] : kStateNames) {
+    if (name == n) return s;
+  }
+  return std::nullopt;
+}
+
+bool is_degraded(MissionState state) {
+  return state == MissionState::kStateLost || state == MissionState::kAborted ||
+         state == MissionState::kTrackingFallback;
+}
+
+const char* to_string(TrackerKind kind) {
+  for (const auto& [k, name] : kTrackerNames) {
+    if (k == kind) return name;
+  }
+  return "unknown";
+}
+
+TrackerKind tracker_from_string(const std::string& name) {
+  for (const auto& [k, n] : kTrackerNames) {
+    if (name == n) return k;
+  }
+  throw std::invalid_argument("tracker '" + name + "': expected nmpc, pid or path_follower");
+}
 
 MissionController::MissionController(const MissionConfig& config, const core::OtterModel& model,
                                      PlanningWorker& planning)
@@ -42,8 +98,18 @@ void MissionController::set_uav_available(bool available) {
 }
 
 void MissionController::set_goal(const GoalRequest& goal) {
+  const double asked = goal.cruise_speed_mps > 0 ? goal.cruise_speed_mps : config_.default_cruise_speed_mps;
+  if (!goal.cancel && asked > planning_.planning_speed_mps()) {
+    spdlog::warn("goal {}: {:.2f} m/s asked for; trajectories sail at most the planning speed, {:.2f} m/s",
+                 goal.goal_id, asked, planning_.planning_speed_mps());
+  }
   std::lock_guard<std::mutex> lock(goal_mutex_);
   goal_ = goal;
+}
+
+double MissionController::cruise_speed_of(const GoalRequest& goal) const {
+  const double asked = goal.cruise_speed_mps > 0 ? goal.cruise_speed_mps : config_.default_cruise_speed_mps;
+  return std::min(asked, planning_.planning_speed_mps());
 }
 
 void MissionController::take_plans(bool wait_for_first, double state_time_s) {
@@ -111,7 +177,7 @@ ControlStep MissionController::step(const core::HullState& x, double state_time_
           spdlog::warn("goal {}: no obstacle cloud from the UAV after {:.1f} s; planning on the range scans alone",
                        g->goal_id, config_.wait_for_map_s);
         }
-        planning_.set_goal(g->goal_id, g->goal);
+        planning_.set_goal(g->goal_id, g->goal, cruise_speed_of(*g));
         forwarded_ = g;
         forwarded_now = true;
         goal_seen_s_ = std::numeric_limits<double>::quiet_NaN();
@@ -140,22 +206,22 @@ ControlStep MissionController::step(const core::HullState& x, double state_time_
   out.plan_id = plan_ ? plan_->plan_id : 0;
 
   if (!g || g->cancel) {
-    out.state = "idle";
+    out.state = MissionState::kIdle;
     planning_.clear_plan_start();
   } else if (waiting_for_map) {
-    out.state = "waiting_for_map";
+    out.state = MissionState::kWaitingForMap;
     out.distance_to_go_m = std::hypot(g->goal.pose.x_m - x[0], g->goal.pose.y_m - x[1]);
   } else {
     out.distance_to_go_m = std::hypot(g->goal.pose.x_m - x[0], g->goal.pose.y_m - x[1]);
     if (out.distance_to_go_m < g->goal.tolerance_m) {
-      out.state = "arrived";
+      out.state = MissionState::kArrived;
       planning_.clear_plan_start();
     } else if (plan_) {
       // Tracking; replanning while the worker works on a new plan or one
       // waits for its start (also one for a new goal: the old plan is
       // tracked until the new one takes over).
       const bool replanning = pending_ || plan_->goal_id != g->goal_id || planning_.phase() != WorkerPhase::kIdle;
-      out.state = replanning ? "replanning" : "tracking";
+      out.state = replanning ? MissionState::kReplanning : MissionState::kTracking;
       // A state a little old (a state period plus the transport) is predicted
       // forward to now with the command in force, so the loop has no dead time.
       core::HullState x_now = x;
@@ -163,15 +229,14 @@ ControlStep MissionController::step(const core::HullState& x, double state_time_
         const int steps = static_cast<int>(std::ceil(age / 0.01));
         for (int i = 0; i < steps; ++i) x_now = model_.step(x_now, last_tau_, age / steps);
       }
-      const double cruise = g->cruise_speed_mps > 0 ? g->cruise_speed_mps : config_.default_cruise_speed_mps;
-      out.tau = track(x_now, t_now, cruise, g->goal.tolerance_m, out);
+      out.tau = track(x_now, t_now, cruise_speed_of(*g), g->goal.tolerance_m, out);
     } else {
       planning_.clear_plan_start();
       const auto stats = planning_.stats();
       if (stats.failed_plans > 0 && !plan_ && planning_.phase() == WorkerPhase::kIdle) {
-        out.state = "aborted";  // no path now; planning again when the map changes
+        out.state = MissionState::kAborted;  // no path now; planning again when the map changes
       } else {
-        out.state = planning_.phase() == WorkerPhase::kOptimising ? "optimising" : "planning";
+        out.state = planning_.phase() == WorkerPhase::kOptimising ? MissionState::kOptimising : MissionState::kPlanning;
       }
     }
   }
@@ -226,7 +291,7 @@ core::HullControl MissionController::track(const core::HullState& x_now, double 
   }
   core::HullControl tau = core::HullControl::Zero();
   const auto start = Steady::now();
-  if (config_.tracker == "nmpc") {
+  if (config_.tracker == TrackerKind::kNmpc) {
     // The current on the mission clock: it outlives plans (the NMPC is reset on each).
     current_.observe(x_now, t_now);
     nmpc_.set_current_estimate(current_.estimate());
@@ -235,8 +300,8 @@ core::HullControl MissionController::track(const core::HullState& x_now, double 
     tau = o.tau;
     ++tracker_calls_;
     tracker_time_s_ += o.solve_time_s;
-    if (o.status == NmpcStatus::kFallback || o.status == NmpcStatus::kStopped) out.state = "tracking_fallback";
-  } else if (config_.tracker == "pid") {
+    if (o.status == NmpcStatus::kFallback || o.status == NmpcStatus::kStopped) out.state = MissionState::kTrackingFallback;
+  } else if (config_.tracker == TrackerKind::kPid) {
     tau = pid_.step(x_now, t_ref, ref).tau;
   } else {
     tau = follower_.command(x_now, cruise_mps, tolerance_m);

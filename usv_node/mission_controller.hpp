@@ -48,8 +48,40 @@
 
 namespace tandem::usv {
 
+// The mission's state, as listed above (NodeStatus.state carries its name).
+enum class MissionState {
+  kWaitingForState,
+  kStateLost,
+  kIdle,
+  kWaitingForMap,
+  kPlanning,
+  kOptimising,
+  kTracking,
+  kReplanning,
+  kTrackingFallback,
+  kArrived,
+  kAborted,
+};
+const char* to_string(MissionState state);
+// The state named `name` (as to_string writes it); nullopt for any other name.
+std::optional<MissionState> mission_state_from_string(const std::string& name);
+// States an operator should look at: the vessel's state stale, the NMPC on
+// its safe command, no path to the goal.
+bool is_degraded(MissionState state);
+
+// How the plan is tracked.
+enum class TrackerKind {
+  kNmpc,          // the paper's NMPC
+  kPid,           // its PID + line-of-sight baseline
+  kPathFollower,  // look-ahead on the path only, no timing
+};
+const char* to_string(TrackerKind kind);  // nmpc, pid, path_follower
+// Throws std::invalid_argument for a name to_string does not write.
+TrackerKind tracker_from_string(const std::string& name);
+
 struct MissionConfig {
-  double default_cruise_speed_mps = 1.6;
+  // The speed a goal that asks for none (cruise_speed_mps <= 0) is sailed at.
+  double default_cruise_speed_mps = 1.9;
   // A replan begins where the tracked reference will be this far ahead (s):
   // about what planning and optimising take.
   double replan_lead_s = 0.05;
@@ -66,9 +98,7 @@ struct MissionConfig {
   double speed_without_uav_mps = 1.2;
   // A state older than this is not predicted forward to now (s).
   double max_prediction_s = 1.0;
-  // How the plan is tracked: "nmpc" (the paper's tracker), "pid" (its PID +
-  // line-of-sight baseline) or "path_follower" (look-ahead on the path only).
-  std::string tracker = "nmpc";
+  TrackerKind tracker = TrackerKind::kNmpc;
   NmpcConfig nmpc;
   CurrentEstimatorConfig current_estimator;  // the current the NMPC predicts with
   PidConfig pid;
@@ -80,12 +110,14 @@ struct MissionConfig {
 struct GoalRequest {
   std::uint32_t goal_id = 0;
   PlanGoal goal;
-  double cruise_speed_mps = 0.0;  // <= 0: the configured default
+  // The speed asked for: the trajectories sail no faster (and never above
+  // the planning speed); <= 0: MissionConfig::default_cruise_speed_mps.
+  double cruise_speed_mps = 0.0;
   bool cancel = false;
 };
 
 struct ControlStep {
-  std::string state;
+  MissionState state = MissionState::kIdle;
   core::HullControl tau = core::HullControl::Zero();
   std::uint32_t plan_id = 0;           // the plan in force (0: none)
   bool plan_took_over = false;         // this is the first step of plan_id
@@ -129,6 +161,9 @@ class MissionController {
   std::uint64_t reference_waits_ = 0;
   bool uav_available_ = true;
   void take_plans(bool wait_for_first, double state_time_s);
+  // The speed `goal` is sailed at: its own, else the configured default,
+  // never above the planning speed.
+  double cruise_speed_of(const GoalRequest& goal) const;
   core::HullControl track(const core::HullState& x_now, double t_now, double cruise_mps, double tolerance_m,
                           ControlStep& out);
 

@@ -76,10 +76,11 @@ void PlanningWorker::clear_plan_start() {
   plan_start_.reset();
 }
 
-void PlanningWorker::set_goal(std::uint32_t goal_id, const PlanGoal& goal) {
+void PlanningWorker::set_goal(std::uint32_t goal_id, const PlanGoal& goal, double cruise_speed_mps) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     goal_ = std::make_pair(goal_id, goal);
+    goal_cruise_mps_ = cruise_speed_mps;
     goal_changed_ = true;
   }
   wake_.notify_all();
@@ -194,7 +195,8 @@ void PlanningWorker::step() {
     if (goal_changed) goal_changed_ = false;
     if (vessel_.has_value()) replan_reason.swap(replan_reason_);
     if (vessel_.has_value()) speed_reason.swap(speed_limit_reason_);
-    speed_limit = speed_limit_mps_;
+    // The slower of the goal's speed and the limit (the UAV lost).
+    speed_limit = std::min(speed_limit_mps_, goal_cruise_mps_);
   }
   for (const auto& c : clouds) {
     map_.add_cloud(c);

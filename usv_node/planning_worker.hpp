@@ -130,7 +130,11 @@ class PlanningWorker {
   WorkerPhase phase() const {
     return planning_ ? WorkerPhase::kPlanning : optimising_ ? WorkerPhase::kOptimising : WorkerPhase::kIdle;
   }
-  void set_goal(std::uint32_t goal_id, const PlanGoal& goal);
+  // A new goal (the same goal again plans again). Its trajectories sail no
+  // faster than `cruise_speed_mps` (infinity: the planning speed, the top
+  // speed of every trajectory).
+  void set_goal(std::uint32_t goal_id, const PlanGoal& goal,
+                double cruise_speed_mps = std::numeric_limits<double>::infinity());
   // Plans again for the current goal at the next step, with `reason` as the
   // trigger, from the vessel's pose (not from a PlanStart).
   void request_replan(const std::string& reason);
@@ -147,6 +151,8 @@ class PlanningWorker {
   // run on while the planner works).
   std::optional<PlanUpdate> wait_for_plan(std::chrono::milliseconds timeout);
   WorkerStats stats() const;
+  // The top speed of every trajectory (PlannerConfig::planning_speed_mps).
+  double planning_speed_mps() const { return config_.planner.planning_speed_mps; }
   // Runs mapping and planning once on the caller's thread (tests, the
   // in-process runner); the worker thread is not started then.
   static std::unique_ptr<PlanningWorker> synchronous(const PlanningWorkerConfig& config,
@@ -180,6 +186,7 @@ class PlanningWorker {
   std::atomic<bool> optimising_{false};  // the optimiser works (or has a plan waiting)
   double surge_mps_ = 0.0;
   std::optional<std::pair<std::uint32_t, PlanGoal>> goal_;
+  double goal_cruise_mps_ = std::numeric_limits<double>::infinity();  // the goal's speed
   bool goal_changed_ = false;
   std::string replan_reason_;  // non-empty: a replan asked for
   double speed_limit_mps_ = std::numeric_limits<double>::infinity();

@@ -73,4 +73,15 @@ void fill_trajectory(const PlanUpdate& plan, msg::TrajectoryKind kind, msg::Traj
   }
 }
 
+std::vector<msg::Trajectory>& PlanMessages::of(const PlanUpdate& update) {
+  out_.clear();
+  if (!update.result.ok()) return out_;
+  if (update.plan_id != initial_sent_) {
+    fill_trajectory(update, msg::TRAJECTORY_KIND_INITIAL, out_.emplace_back());
+    initial_sent_ = update.plan_id;
+  }
+  if (update.has_optimised()) fill_trajectory(update, msg::TRAJECTORY_KIND_OPTIMISED, out_.emplace_back());
+  return out_;
+}
+
 }  // namespace tandem::usv

@@ -1,6 +1,7 @@
 // Tandem's messages <-> usv_node's middleware-free inputs and outputs.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "MissionGoal.h"
@@ -21,5 +22,20 @@ PlanGoal plan_goal_of(const msg::MissionGoal& goal);
 // planner's trajectory for TRAJECTORY_KIND_INITIAL, the optimiser's for
 // TRAJECTORY_KIND_OPTIMISED (with its status and clearance).
 void fill_trajectory(const PlanUpdate& plan, msg::TrajectoryKind kind, msg::Trajectory& out);
+
+// The Trajectory messages a plan's updates add, each once: its initial
+// trajectory the first time a successful plan is seen, its optimised one
+// when the optimiser found it feasible. A failed plan adds none, so a late
+// joiner of the plan topic (transient local, depth 2) gets the plan in
+// force. usv_node publishes them; the in-process runner records them.
+class PlanMessages {
+ public:
+  // The messages `update` adds, headers left to the caller (valid until the next call).
+  std::vector<msg::Trajectory>& of(const PlanUpdate& update);
+
+ private:
+  std::uint32_t initial_sent_ = 0;  // plan id of the last initial trajectory added
+  std::vector<msg::Trajectory> out_;
+};
 
 }  // namespace tandem::usv

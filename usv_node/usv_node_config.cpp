@@ -41,7 +41,9 @@ UsvNodeConfig load_usv_node_config(const std::string& path) {
   seek.read("slowdown_distance_m", g.slowdown_distance_m, core::positive<double>());
   seek.read("max_heading_error_for_speed_rad", g.max_heading_error_for_speed_rad,
             core::in_range(0.1, 3.2));
-  control.read("tracker", mission.tracker, core::one_of({"nmpc", "pid", "path_follower"}));
+  std::string tracker = to_string(mission.tracker);
+  control.read("tracker", tracker, core::one_of({"nmpc", "pid", "path_follower"}));
+  mission.tracker = tracker_from_string(tracker);
   auto nmpc = control.section("nmpc");
   read_nmpc_config(nmpc, mission.nmpc);
   auto current = control.section("current_estimator");

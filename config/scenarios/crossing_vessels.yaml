@@ -4,7 +4,7 @@ description: "three vessels crossing the route, at 1 to 2.5 m/s"
 seed: 61
 area: {x_min_m: 0, x_max_m: 200, y_min_m: 0, y_max_m: 100}
 start: {x_m: 15, y_m: 50, psi_rad: 0.0}
-goal: {x_m: 175, y_m: 50, heading_free: true, tolerance_m: 2.0, cruise_speed_mps: 1.7}
+goal: {x_m: 175, y_m: 50, heading_free: true, tolerance_m: 2.0}
 obstacles:
   - {kind: boat, name: ferry, size_m: [14, 5], height_m: 3.0, colour_rgb: [235, 235, 240],
      path_m: [[60, 95], [60, 5]], speed_mps: 2.0, loop: true}

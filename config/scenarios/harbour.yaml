@@ -5,7 +5,7 @@ description: "piers from a quay, moored boats and a breakwater gap"
 seed: 51
 area: {x_min_m: 0, x_max_m: 200, y_min_m: 0, y_max_m: 100}
 start: {x_m: 22, y_m: 15, psi_rad: 1.5708}
-goal: {x_m: 170, y_m: 80, heading_free: true, tolerance_m: 2.0, cruise_speed_mps: 1.4}
+goal: {x_m: 170, y_m: 80, heading_free: true, tolerance_m: 2.0}
 obstacles:
   - {kind: shoreline, name: quay, height_m: 2.0, colour_rgb: [150, 150, 145],
      polygon_m: [[0, 0], [200, 0], [200, 6], [0, 6]]}

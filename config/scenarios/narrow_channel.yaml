@@ -4,7 +4,7 @@ description: "a narrow channel between shorelines, with a bend"
 seed: 41
 area: {x_min_m: 0, x_max_m: 200, y_min_m: 0, y_max_m: 100}
 start: {x_m: 10, y_m: 50, psi_rad: 0.0}
-goal: {x_m: 180, y_m: 62, heading_free: true, tolerance_m: 2.0, cruise_speed_mps: 1.5}
+goal: {x_m: 180, y_m: 62, heading_free: true, tolerance_m: 2.0}
 obstacles:
   - {kind: shoreline, name: north_bank, height_m: 2.5, colour_rgb: [90, 120, 60],
      polygon_m: [[0, 57], [80, 57], [110, 69], [200, 69], [200, 100], [0, 100]]}

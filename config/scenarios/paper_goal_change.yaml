@@ -14,7 +14,7 @@ description: "paper, with the goal moved 16 m further on at t = 12 s"
 seed: 11
 area: {x_min_m: 0, x_max_m: 200, y_min_m: 0, y_max_m: 100}
 start: {x_m: 20, y_m: 50, psi_rad: 0.0}
-goal: {x_m: 70, y_m: 52, heading_free: true, tolerance_m: 1.5, cruise_speed_mps: 1.7}
+goal: {x_m: 70, y_m: 52, heading_free: true, tolerance_m: 1.5}
 goal_changes:
   - {at_s: 12.0, x_m: 80, y_m: 65}
 obstacles:                     # the blocks that stand between start and goal

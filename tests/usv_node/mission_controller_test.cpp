@@ -11,6 +11,9 @@
 #include "usv_node/control/reference_sampler.hpp"
 
 namespace tandem::usv {
+
+// gtest prints a state by its name.
+void PrintTo(MissionState state, std::ostream* os) { *os << to_string(state); }
 namespace {
 
 struct Harness {
@@ -58,19 +61,19 @@ struct Harness {
 
 TEST(MissionController, IdleWithoutAGoalThenWaitsForTheMapBeforePlanning) {
   Harness h(5.0);
-  EXPECT_EQ(h.step().state, "idle");
+  EXPECT_EQ(h.step().state, MissionState::kIdle);
   h.goal(1, 60.0, 30.0);
   for (int i = 0; i < 10; ++i) {
     const ControlStep out = h.step();
-    EXPECT_EQ(out.state, "waiting_for_map");
+    EXPECT_EQ(out.state, MissionState::kWaitingForMap);
     EXPECT_EQ(out.tau, core::HullControl::Zero()) << "no thrust before a plan";
     EXPECT_NEAR(out.distance_to_go_m, 50.0, 0.5);
   }
   EXPECT_TRUE(h.plans.empty()) << "nothing is planned before the UAV's first cloud";
   h.see_open_water();
-  EXPECT_EQ(h.step().state, "planning") << "the goal goes to the planner once the map is there";
+  EXPECT_EQ(h.step().state, MissionState::kPlanning) << "the goal goes to the planner once the map is there";
   const ControlStep first = h.step();
-  EXPECT_EQ(first.state, "tracking");
+  EXPECT_EQ(first.state, MissionState::kTracking);
   ASSERT_EQ(h.plans.size(), 1u);
   EXPECT_EQ(h.plans[0].trigger, "new goal");
   EXPECT_NEAR(h.plans[0].start_time_s, 1.2, 1e-9) << "planned from the vessel's pose, at once";
@@ -83,12 +86,12 @@ TEST(MissionController, PlansOnRangeScansAloneWhenTheMapDoesNotCome) {
   Harness h(2.0);
   h.goal(1, 60.0, 30.0);
   int waiting = 0;
-  std::string state;
-  for (int i = 0; i < 40 && state != "tracking"; ++i) {
+  MissionState state = MissionState::kIdle;
+  for (int i = 0; i < 40 && state != MissionState::kTracking; ++i) {
     state = h.step().state;
-    if (state == "waiting_for_map") ++waiting;
+    if (state == MissionState::kWaitingForMap) ++waiting;
   }
-  EXPECT_EQ(state, "tracking");
+  EXPECT_EQ(state, MissionState::kTracking);
   EXPECT_NEAR(waiting * 0.1, 2.0, 0.15) << "waited wait_for_map_s, then planned";
   ASSERT_FALSE(h.plans.empty());
   EXPECT_EQ(h.plans[0].map_stamp_ns, 0u);
@@ -98,13 +101,13 @@ TEST(MissionController, SailsToTheGoalAndAGoalChangedOnTheWay) {
   Harness h(0.0);
   h.see_open_water();
   h.goal(1, 60.0, 30.0);
-  std::string state;
+  MissionState state = MissionState::kIdle;
   for (int i = 0; i < 150; ++i) state = h.step().state;  // 15 s: on the way
-  EXPECT_EQ(state, "tracking");
+  EXPECT_EQ(state, MissionState::kTracking);
   EXPECT_GT(h.x(0), 20.0);
   h.goal(2, 50.0, 50.0);
   const ControlStep change = h.step();
-  EXPECT_EQ(change.state, "replanning") << "the old plan is tracked until the new one takes over";
+  EXPECT_EQ(change.state, MissionState::kReplanning) << "the old plan is tracked until the new one takes over";
   EXPECT_NE(change.tau, core::HullControl::Zero());
   const double t_next = h.t;
   const ControlStep next = h.step();
@@ -117,8 +120,8 @@ TEST(MissionController, SailsToTheGoalAndAGoalChangedOnTheWay) {
   EXPECT_TRUE(next.plan_took_over);
   EXPECT_EQ(next.plan_id, h.plans[1].plan_id);
   int i = 0;
-  for (; i < 600 && state != "arrived"; ++i) state = h.step().state;
-  EXPECT_EQ(state, "arrived");
+  for (; i < 600 && state != MissionState::kArrived; ++i) state = h.step().state;
+  EXPECT_EQ(state, MissionState::kArrived);
   EXPECT_LT(std::hypot(h.x(0) - 50.0, h.x(1) - 50.0), 2.0);
   // Holding station: no thrust at the goal.
   EXPECT_EQ(h.step().tau, core::HullControl::Zero());
@@ -134,7 +137,7 @@ TEST(MissionController, ACancelledGoalStopsTheMission) {
   cancel.cancel = true;
   h.mission->set_goal(cancel);
   const ControlStep out = h.step();
-  EXPECT_EQ(out.state, "idle");
+  EXPECT_EQ(out.state, MissionState::kIdle);
   EXPECT_EQ(out.tau, core::HullControl::Zero());
 }
 
@@ -164,7 +167,7 @@ TEST(MissionController, AReplanStartsFromTheReferenceALeadAhead) {
   }
   ASSERT_EQ(h.plans.size(), 2u);
   EXPECT_EQ(h.plans[1].trigger, "obstacle on path");
-  EXPECT_EQ(out.state, "replanning");
+  EXPECT_EQ(out.state, MissionState::kReplanning);
   // The PlanStart was set on the step before: lead ahead of that step's time.
   EXPECT_NEAR(h.plans[1].start_time_s, t_request - 0.1 + 0.5, 1e-6);
   const TrajectoryPoint from = h.plans[1].tracked().front();

@@ -1,0 +1,293 @@
+#include "usv_node/usv_node.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "shared/core/shutdown.hpp"
+#include "shared/dds/node_runtime.hpp"
+#include "shared/dds/topics.hpp"
+#include "usv_node/input_validation.hpp"
+
+namespace tandem::usv {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// On simulated time the first plan of a goal is waited for this long (wall
+// time): the simulation does not run on while the planner works.
+constexpr std::chrono::milliseconds kFirstPlanWait{2000};
+
+// On simulated time each plan goes out optimised (see PlanningWorkerConfig::initial_first).
+UsvNodeConfig adjusted_for_time_source(UsvNodeConfig config) {
+  if (config.basics.time_source == "sim") config.planning.initial_first = false;
+  return config;
+}
+
+template <class Msg>
+auto callback(UsvNode* node, void (UsvNode::*handler)(const Msg&)) {
+  return [node, handler](const Msg& m, const eprosima::fastdds::dds::SampleInfo&) { (node->*handler)(m); };
+}
+
+}  // namespace
+
+UsvNode::UsvNode(const UsvNodeConfig& config)
+    : config_(adjusted_for_time_source(config)),
+      sim_time_(config_.basics.time_source == "sim"),
+      model_(config_.vessel),
+      planning_(config_.planning, model_),
+      mission_(config_.mission, model_, planning_),
+      participant_(config_.basics.node_name, config_.basics.dds),
+      mission_clock_(sim_time_ ? std::make_unique<dds::MissionClock>(participant_) : nullptr),
+      clock_(sim_time_ ? static_cast<const core::Clock&>(*mission_clock_) : wall_clock_),
+      heartbeat_(participant_, config_.basics.node_name, config_.basics.vehicle_id, clock_),
+      thrust_writer_(participant_, dds::topics::kThrust),
+      plan_writer_(participant_, dds::topics::kPlan),
+      distance_to_go_m_(kNaN),
+      tracking_error_m_(kNaN),
+      frame_to_command_s_(kNaN),
+      progress_due_(config_.progress_log_period_s),
+      heartbeat_due_(config_.basics.heartbeat_period_s),
+      peers_(participant_, config_.basics.node_name, [this](const std::string& n, bool up) { on_peer(n, up); }),
+      state_reader_(participant_, dds::topics::kVesselState, callback(this, &UsvNode::on_vessel_state)),
+      goal_reader_(participant_, dds::topics::kGoal, callback(this, &UsvNode::on_goal)),
+      cloud_reader_(participant_, dds::topics::kObstacles, callback(this, &UsvNode::on_cloud)),
+      scan_reader_(participant_, dds::topics::kRangeScan, callback(this, &UsvNode::on_scan)) {
+  if (sim_time_) mission_.wait_for_first_plan(kFirstPlanWait);
+  mission_.on_new_plan([this](const PlanUpdate& update) { publish_plan(update); });
+  heartbeat_.set_state(to_string(MissionState::kWaitingForState));
+}
+
+// --- the topics -------------------------------------------------------------
+
+void UsvNode::on_vessel_state(const msg::VesselState& s) {
+  if (s.header().vehicle_id() != config_.basics.vehicle_id) return;
+  core::HullState x;
+  x << s.x_m(), s.y_m(), s.psi_rad(), s.u_mps(), s.v_mps(), s.r_radps();
+  planning_.update_vessel({x(0), x(1), x(2)}, x(3));
+  vessel_.put(x, s.header().stamp_ns());
+}
+
+void UsvNode::refuse(core::RejectionCounter& counter, const char* what, const char* reason) {
+  if (counter.count(reason)) {
+    spdlog::warn("refused {}: {} ({} refused so far: {})", what, reason, what, counter.summary());
+  }
+}
+
+void UsvNode::on_goal(const msg::MissionGoal& g) {
+  if (g.header().vehicle_id() != config_.basics.vehicle_id) return;
+  if (const char* why = check_goal(g.header().frame_id(), g.x_m(), g.y_m(), g.psi_rad(), g.position_tolerance_m(),
+                                   g.cruise_speed_mps(), config_.inputs, config_.planning.area)) {
+    refuse(goals_refused_, "goal", why);
+    return;
+  }
+  spdlog::info("goal {}: ({:.1f}, {:.1f}) m{}", g.goal_id(), g.x_m(), g.y_m(), g.cancel() ? " cancelled" : "");
+  mission_.set_goal({g.goal_id(), plan_goal_of(g), g.cruise_speed_mps(), g.cancel()});
+}
+
+void UsvNode::on_cloud(const msg::ObstacleCloud& c) {
+  const CloudView view{c.header().frame_id(), c.header().stamp_ns(), c.points_xyz_m().data(),
+                       c.points_xyz_m().size()};
+  if (const char* why = check_cloud(view, config_.inputs, config_.planning.area, clock_.now_ns())) {
+    refuse(clouds_refused_, "ObstacleCloud", why);
+    return;
+  }
+  const double age_s = clock_.now_s() - 1e-9 * static_cast<double>(c.header().stamp_ns());
+  planning_.add_cloud(cloud_input_of(c, config_.planning.map.min_point_height_m));
+  const std::uint64_t accepted = ++clouds_accepted_;
+  // The UAV's data can be back before its status: reported once a loss.
+  if (uav_marked_lost_ && !cloud_while_lost_logged_.exchange(true)) {
+    spdlog::info("an ObstacleCloud arrived while the UAV is marked lost ({} ObstacleCloud accepted so far)",
+                 accepted);
+  }
+  std::lock_guard<std::mutex> lock(cloud_age_mutex_);
+  cloud_age_sum_s_ += age_s;
+  cloud_age_max_s_ = std::max(cloud_age_max_s_, age_s);
+  ++cloud_ages_;
+}
+
+void UsvNode::on_scan(const msg::RangeScan& s) {
+  if (s.header().vehicle_id() != config_.basics.vehicle_id) return;
+  planning_.add_scan(scan_input_of(s));
+}
+
+void UsvNode::on_peer(const std::string& node_name, bool up) {
+  spdlog::info("peer {} {}", node_name, up ? "up" : "lost");
+  if (node_name == config_.uav_node_name) uav_news_ = up ? 1 : 2;
+}
+
+// --- the control loop -------------------------------------------------------
+
+int UsvNode::run(double run_for_s) {
+  const core::Deadline deadline(run_for_s);
+  core::Ticker ticker(config_.control_period_s);
+  while (!core::Shutdown::requested() && !deadline.passed()) {
+    handle_uav_news();
+    const TakenState taken = take_state();
+    // On simulated time nothing happens between two vessel states.
+    if (sim_time_ && !taken.fresh && taken.value) continue;
+    control_step(taken);
+    if (heartbeat_due_.due(since_start_.elapsed_s())) publish_heartbeat();
+    // On wall time a steady period: the NMPC's warm start and its
+    // thrust-rate cost assume it.
+    if (!sim_time_) ticker.wait();
+  }
+  log_summary();
+  return dds::kExitOk;
+}
+
+UsvNode::TakenState UsvNode::take_state() {
+  const std::chrono::duration<double> period(config_.control_period_s);
+  // On simulated time every new vessel state is one control step.
+  return sim_time_ ? vessel_.take_next(period)
+                   : vessel_.take_newest(std::chrono::duration<double>(config_.state_timeout_s));
+}
+
+void UsvNode::handle_uav_news() {
+  const int news = uav_news_.exchange(0);
+  if (news == 0) return;
+  const bool back = news == 1;
+  if (back == mission_.uav_available()) return;
+  const std::uint64_t accepted = clouds_accepted_;
+  if (back) {
+    spdlog::info("UAV back: its clouds are fused again, plans at full speed ({} ObstacleCloud accepted so far)",
+                 accepted);
+  } else {
+    cloud_while_lost_logged_ = false;
+    spdlog::warn("UAV lost: sailing on the last map and the own range scans{} ({} ObstacleCloud accepted so far)",
+                 config_.mission.speed_without_uav_mps > 0
+                     ? fmt::format(", at most {:.2f} m/s", config_.mission.speed_without_uav_mps)
+                     : "",
+                 accepted);
+  }
+  uav_marked_lost_ = !back;
+  mission_.set_uav_available(back);
+}
+
+void UsvNode::control_step(const TakenState& taken) {
+  if (!taken.fresh) {
+    set_state(taken.value ? MissionState::kStateLost : MissionState::kWaitingForState);
+    return;
+  }
+  const core::HullState& x = *taken.value;
+  // The reference is sampled at the time the state is for (its stamp), not
+  // at the moment it is handled here; on simulated time that is now.
+  const double state_time_s = taken.stamp_ns > 0 ? 1e-9 * static_cast<double>(taken.stamp_ns) : clock_.now_s();
+  out_ = mission_.step(x, state_time_s, sim_time_ ? state_time_s : clock_.now_s());
+  if (std::isfinite(out_.distance_to_go_m)) distance_to_go_m_ = out_.distance_to_go_m;
+  if (std::isfinite(out_.tracking_error_m)) tracking_error_m_ = out_.tracking_error_m;
+  set_state(out_.state);
+  // Commands go out only while the vessel's state is known: silence lets
+  // the vessel side's watchdog stop the propellers.
+  publish_command(taken);
+  if (config_.progress_log_period_s > 0 && progress_due_.due(since_start_.elapsed_s())) log_progress(x);
+}
+
+void UsvNode::set_state(MissionState state) {
+  if (state_ == state) return;
+  spdlog::info("state: {}", to_string(state));
+  heartbeat_.set_state(to_string(state), is_degraded(state) ? msg::HEALTH_WARN : msg::HEALTH_OK);
+  state_ = state;
+}
+
+void UsvNode::publish_command(const TakenState& taken) {
+  dds::stamp(command_, clock_, "body", config_.basics.vehicle_id);
+  // On simulated time the command answers exactly the state it was computed from.
+  if (sim_time_) command_.header().stamp_ns(taken.stamp_ns);
+  command_.tau_u_n(out_.tau[0]);
+  command_.tau_r_nm(out_.tau[1]);
+  command_.valid_for_s(config_.command_valid_for_s);
+  command_.plan_id(out_.plan_id);
+  command_.compute_time_s(out_.control_time_s);
+  thrust_writer_.write(command_);
+  const auto& plan = mission_.plan();
+  if (out_.plan_took_over && plan && plan->map_stamp_ns > 0) {
+    frame_to_command_s_ = 1e-9 * (static_cast<double>(command_.header().stamp_ns()) -
+                                  static_cast<double>(plan->map_stamp_ns));
+    spdlog::info("plan {} in force: first command {:.0f} ms after the newest camera frame in its map",
+                 plan->plan_id, 1e3 * frame_to_command_s_);
+  }
+}
+
+// Each plan is published before it is tracked, stamped at its start: its
+// initial trajectory first, then (when the optimiser is done) its optimised
+// one, each once (PlanMessages).
+void UsvNode::publish_plan(const PlanUpdate& update) {
+  const PlanResult& r = update.result;
+  if (update.plan_id != plan_logged_) {
+    spdlog::info("plan {} ({}): {} - {}; {:.1f} m, {} samples, {:.1f} ms", update.plan_id, update.trigger,
+                 to_string(r.status), r.reason, r.path.length_m(), r.trajectory.size(), 1e3 * r.total_time_s);
+    plan_logged_ = update.plan_id;
+  }
+  if (update.optimised) {
+    const OptimiserResult& o = *update.optimised;
+    spdlog::log(o.ok() ? spdlog::level::info : spdlog::level::warn,
+                "plan {} optimised: {} - {}; cost {:.4g} -> {:.4g}, min clearance {:.2f} m, {:.1f} ms{}",
+                update.plan_id, to_string(o.status), o.reason, o.cost_reference, o.cost_optimised,
+                o.feasibility.min_clearance_m, 1e3 * o.solve_time_s, o.ok() ? "" : "; tracking the initial trajectory");
+  }
+  for (msg::Trajectory& m : plan_messages_.of(update)) {
+    dds::stamp(m, clock_, "world", config_.basics.vehicle_id);
+    m.header().stamp_ns(static_cast<std::uint64_t>(core::seconds_to_ns(update.start_time_s)));
+    plan_writer_.write(m);
+  }
+}
+
+void UsvNode::log_progress(const core::HullState& x) {
+  spdlog::info("progress: {}, at ({:.1f}, {:.1f}) m, {:.1f} m to go, speed {:.2f} m/s, tracking error {:.2f} m",
+               to_string(out_.state), x[0], x[1], distance_to_go_m_, std::hypot(x[3], x[4]),
+               std::isfinite(tracking_error_m_) ? tracking_error_m_ : 0.0);
+}
+
+void UsvNode::publish_heartbeat() {
+  const auto stats = planning_.stats();
+  const auto set = [this](const std::string& key, double value) { heartbeat_.set_value(key, value); };
+  set("vessel_states_rx", static_cast<double>(vessel_.count()));
+  set("thrust_commands_tx", thrust_writer_.written());
+  set("clouds_fused", static_cast<double>(stats.clouds));
+  set("scans_fused", static_cast<double>(stats.scans));
+  set("plans", static_cast<double>(stats.plans));
+  set("plans_failed", static_cast<double>(stats.failed_plans));
+  set("last_plan_time_s", stats.last_plan_time_s);
+  set("optimisations", static_cast<double>(stats.optimisations));
+  set("optimisations_failed", static_cast<double>(stats.failed_optimisations));
+  set("last_optimisation_time_s", stats.last_optimisation_time_s);
+  if (mission_.tracker_calls() > 0) set("nmpc_mean_solve_s", mission_.tracker_time_s() / mission_.tracker_calls());
+  if (std::isfinite(distance_to_go_m_)) set("distance_to_go_m", distance_to_go_m_);
+  if (std::isfinite(tracking_error_m_)) set("tracking_error_m", tracking_error_m_);
+  if (std::isfinite(frame_to_command_s_)) set("frame_to_command_s", frame_to_command_s_);
+  set("reference_waits", static_cast<double>(mission_.reference_waits()));
+  set("clouds_refused", static_cast<double>(clouds_refused_.total()));
+  set("goals_refused", static_cast<double>(goals_refused_.total()));
+  for (const auto& [why, n] : clouds_refused_.counts()) set("clouds_refused_" + why, static_cast<double>(n));
+  for (const auto& [why, n] : goals_refused_.counts()) set("goals_refused_" + why, static_cast<double>(n));
+  heartbeat_.publish();
+}
+
+void UsvNode::log_summary() const {
+  {
+    std::lock_guard<std::mutex> lock(cloud_age_mutex_);
+    if (cloud_ages_ > 0) {
+      spdlog::info("ObstacleCloud age on arrival (camera frame stamp to here): mean {:.0f} ms, max {:.0f} ms",
+                   1e3 * cloud_age_sum_s_ / static_cast<double>(cloud_ages_), 1e3 * cloud_age_max_s_);
+    }
+  }
+  const auto stats = planning_.stats();
+  const std::string solve =
+      mission_.tracker_calls() > 0
+          ? fmt::format(" (mean solve {:.2f} ms)", 1e3 * mission_.tracker_time_s() / mission_.tracker_calls())
+          : "";
+  spdlog::info(
+      "summary: final state {}; received {} VesselState, fused {} ObstacleCloud and {} RangeScan, made {} plans ({} "
+      "failed), {} optimisations ({} infeasible), tracked with {}{} (the reference waited for the hull {} times), "
+      "sent {} ThrusterCommand; distance to go {:.1f} m; refused ObstacleCloud: {}; refused MissionGoal: {}; peers: {}",
+      state_ ? to_string(*state_) : "none", vessel_.count(), stats.clouds, stats.scans, stats.plans,
+      stats.failed_plans, stats.optimisations, stats.failed_optimisations, to_string(config_.mission.tracker), solve,
+      mission_.reference_waits(), thrust_writer_.written(), distance_to_go_m_, clouds_refused_.summary(),
+      goals_refused_.summary(), peers_.alive_summary());
+}
+
+}  // namespace tandem::usv

@@ -1,0 +1,122 @@
+// usv_node: the vessel's mind over DDS.
+//
+// UsvNode wires the middleware-free libraries to the topics: VesselState,
+// ObstacleCloud, RangeScan and MissionGoal come in (each checked before it
+// is used, input_validation.hpp), the PlanningWorker fuses the map and plans
+// off the control thread, the MissionController answers each vessel state
+// with thrust, and ThrusterCommand, Trajectory (the plans) and NodeStatus go
+// out. On wall time the control loop runs on a fixed period; on simulated
+// time (time_source: sim) every new vessel state is one control step.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "MissionGoal.h"
+#include "ObstacleCloud.h"
+#include "RangeScan.h"
+#include "ThrusterCommand.h"
+#include "Trajectory.h"
+#include "VesselState.h"
+#include "shared/core/clock.hpp"
+#include "shared/core/latest_sample.hpp"
+#include "shared/core/otter_model.hpp"
+#include "shared/core/rejection_counter.hpp"
+#include "shared/core/schedule.hpp"
+#include "shared/dds/mission_clock.hpp"
+#include "shared/dds/node_status.hpp"
+#include "shared/dds/participant.hpp"
+#include "shared/dds/reader.hpp"
+#include "shared/dds/writer.hpp"
+#include "usv_node/mission_controller.hpp"
+#include "usv_node/planning_worker.hpp"
+#include "usv_node/usv_messages.hpp"
+#include "usv_node/usv_node_config.hpp"
+
+namespace tandem::usv {
+
+class UsvNode {
+ public:
+  explicit UsvNode(const UsvNodeConfig& config);
+
+  // The control loop, until SIGINT / SIGTERM or `run_for_s` (0: no limit);
+  // logs the summary and returns the exit code.
+  int run(double run_for_s);
+
+ private:
+  using TakenState = core::LatestSample<core::HullState>::Taken;
+
+  // The topics' callbacks (on Fast DDS's threads).
+  void on_vessel_state(const msg::VesselState& state);
+  void on_goal(const msg::MissionGoal& goal);
+  void on_cloud(const msg::ObstacleCloud& cloud);
+  void on_scan(const msg::RangeScan& scan);
+  void on_peer(const std::string& node_name, bool up);
+  void refuse(core::RejectionCounter& counter, const char* what, const char* reason);
+
+  // The control thread's steps.
+  TakenState take_state();
+  void handle_uav_news();
+  void control_step(const TakenState& taken);
+  void set_state(MissionState state);
+  void publish_command(const TakenState& taken);
+  void publish_plan(const PlanUpdate& update);
+  void log_progress(const core::HullState& x);
+  void publish_heartbeat();
+  void log_summary() const;
+
+  UsvNodeConfig config_;
+  bool sim_time_;
+  core::OtterModel model_;
+  PlanningWorker planning_;
+  MissionController mission_;
+
+  dds::Participant participant_;
+  core::SystemClock wall_clock_;
+  std::unique_ptr<dds::MissionClock> mission_clock_;  // on simulated time only
+  const core::Clock& clock_;                          // the one stamps come from
+  dds::Heartbeat heartbeat_;
+  dds::Writer<msg::ThrusterCommand> thrust_writer_;
+  dds::Writer<msg::Trajectory> plan_writer_;
+  PlanMessages plan_messages_;
+  std::uint32_t plan_logged_ = 0;  // the last plan whose outcome was logged
+  msg::ThrusterCommand command_;
+
+  // The control loop's view.
+  core::LatestSample<core::HullState> vessel_;
+  ControlStep out_;
+  std::optional<MissionState> state_;  // the state last logged and published
+  double distance_to_go_m_;
+  double tracking_error_m_;
+  double frame_to_command_s_;  // the newest camera frame in the map to the first command of a plan
+  core::Schedule progress_due_;
+  core::Schedule heartbeat_due_;
+  core::Stopwatch since_start_;
+
+  // Written by the callbacks.
+  core::RejectionCounter clouds_refused_;
+  core::RejectionCounter goals_refused_;
+  std::atomic<std::uint64_t> clouds_accepted_{0};  // counted on arrival (the worker fuses them later)
+  std::atomic<int> uav_news_{0};                   // 0 nothing new, 1 back, 2 lost
+  std::atomic<bool> uav_marked_lost_{false};
+  std::atomic<bool> cloud_while_lost_logged_{false};
+  // How old the clouds are when they arrive (the camera frame's stamp to
+  // here: rendering or exposure, transport, the UAV's perception).
+  mutable std::mutex cloud_age_mutex_;
+  double cloud_age_sum_s_ = 0.0;
+  double cloud_age_max_s_ = 0.0;
+  std::uint64_t cloud_ages_ = 0;
+
+  // Last: they call back as soon as they exist.
+  dds::PeerMonitor peers_;
+  dds::Reader<msg::VesselState> state_reader_;
+  dds::Reader<msg::MissionGoal> goal_reader_;
+  dds::Reader<msg::ObstacleCloud> cloud_reader_;
+  dds::Reader<msg::RangeScan> scan_reader_;
+};
+
+}  // namespace tandem::usv
