@@ -33,7 +33,6 @@ class ManualClock final : public Clock {
   explicit ManualClock(std::int64_t start_ns = 0) : now_ns_(start_ns) {}
   std::int64_t now_ns() const override { return now_ns_.load(); }
   void set_ns(std::int64_t t_ns) { now_ns_.store(t_ns); }
-  void advance_ns(std::int64_t dt_ns) { now_ns_.fetch_add(dt_ns); }
 
  private:
   std::atomic<std::int64_t> now_ns_;

@@ -5,10 +5,6 @@
 
 namespace tandem::core {
 
-bool GridGeometry::contains_point(double x_m, double y_m) const {
-  return contains(cell_x(x_m), cell_y(y_m));
-}
-
 int GridGeometry::cell_x(double x_m) const {
   return static_cast<int>(std::floor((x_m - origin_x_m) / resolution_m));
 }
@@ -60,11 +56,6 @@ void OccupancyGrid::set_occupied(int ix, int iy, bool occupied) {
   const bool before = l > params_.occupied_threshold;
   l = occupied ? params_.max : params_.min;
   if (occupied != before) changed_ = true;
-}
-
-void OccupancyGrid::clear() {
-  std::fill(log_odds_.begin(), log_odds_.end(), 0.0f);
-  changed_ = true;
 }
 
 bool OccupancyGrid::take_changed() {

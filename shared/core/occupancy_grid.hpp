@@ -22,7 +22,6 @@ struct GridGeometry {
   int size_y = 400;         // cells along y (east)
 
   bool contains(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < size_x && iy < size_y; }
-  bool contains_point(double x_m, double y_m) const;
   int cell_x(double x_m) const;  // may be outside [0, size_x)
   int cell_y(double y_m) const;
   Eigen::Vector2d centre(int ix, int iy) const;
@@ -58,11 +57,9 @@ class OccupancyGrid {
   void miss(int ix, int iy);
   // Marks occupied / free directly (ground truth, tests).
   void set_occupied(int ix, int iy, bool occupied);
-  void clear();
 
   // Changes since the last call of take_changed(): cells whose occupancy
   // flipped. Lets the distance field and the planner know when to redo work.
-  bool changed() const { return changed_; }
   bool take_changed();
 
  private:

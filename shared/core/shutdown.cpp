@@ -46,14 +46,6 @@ void Shutdown::install() {
 
 bool Shutdown::requested() { return g_requested.load(); }
 
-void Shutdown::request() {
-  g_requested.store(true);
-  if (g_pipe[1] >= 0) {
-    const char byte = 1;
-    [[maybe_unused]] ssize_t n = ::write(g_pipe[1], &byte, 1);
-  }
-}
-
 int Shutdown::signal_number() { return g_signal.load(); }
 
 bool Shutdown::wait_for(std::chrono::nanoseconds timeout) {

@@ -15,13 +15,11 @@ class Shutdown {
  public:
   // Installs the handlers (once per process; later calls do nothing).
   static void install();
-  // True once a signal arrived or request() was called.
+  // True once a signal arrived.
   static bool requested();
-  // Asks for a stop from inside the program (e.g. a run duration elapsed).
-  static void request();
   // Sleeps up to `timeout`, waking early on a stop request. Returns requested().
   static bool wait_for(std::chrono::nanoseconds timeout);
-  // The signal that asked for the stop (0 when none or request()).
+  // The signal that asked for the stop (0 when none).
   static int signal_number();
 };
 

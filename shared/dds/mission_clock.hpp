@@ -21,7 +21,6 @@ class MissionClock final : public core::Clock {
   // arrived times the published real-time factor (0 in lockstep: time moves
   // only with the simulator). 0 until the first Clock arrives.
   std::int64_t now_ns() const override;
-  bool synchronised() const { return last_stamp_ns_.load() != 0; }
 
  private:
   void on_clock(const msg::Clock& clock);

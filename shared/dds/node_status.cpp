@@ -75,7 +75,7 @@ PeerMonitor::PeerMonitor(Participant& participant, std::string self_name, Callba
       reader_(participant, topics::kStatus,
               [this](const msg::NodeStatus& s, const fdds::SampleInfo& i) { on_status(s, i); },
               ReaderEvents{[this](const fdds::LivelinessChangedStatus& s) { on_liveliness(s); },
-                           {}, {}, [this](const fdds::SampleInfo& i) { on_instance_state(i); }}) {}
+                           [this](const fdds::SampleInfo& i) { on_instance_state(i); }}) {}
 
 void PeerMonitor::on_status(const msg::NodeStatus& status, const fdds::SampleInfo& info) {
   if (status.node_name() == self_name_) return;
@@ -126,7 +126,6 @@ void PeerMonitor::mark_lost(const std::string& name) {
     Peer& peer = peers_[name];
     if (!peer.alive) return;
     peer.alive = false;
-    ++peer.lost_count;
   }
   if (callback_) callback_(name, false);
 }
@@ -157,12 +156,6 @@ std::optional<msg::NodeStatus> PeerMonitor::last_status(const std::string& node_
   auto it = peers_.find(node_name);
   if (it == peers_.end()) return std::nullopt;
   return it->second.last;
-}
-
-int PeerMonitor::times_lost(const std::string& node_name) const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  auto it = peers_.find(node_name);
-  return it == peers_.end() ? 0 : it->second.lost_count;
 }
 
 }  // namespace tandem::dds

@@ -73,13 +73,11 @@ class PeerMonitor {
   std::string alive_summary() const;
   bool is_alive(const std::string& node_name) const;
   std::optional<msg::NodeStatus> last_status(const std::string& node_name) const;
-  int times_lost(const std::string& node_name) const;
 
  private:
   struct Peer {
     msg::NodeStatus last;
     bool alive = false;
-    int lost_count = 0;
   };
   void on_status(const msg::NodeStatus& status, const eprosima::fastdds::dds::SampleInfo& info);
   void on_liveliness(const eprosima::fastdds::dds::LivelinessChangedStatus& status);

@@ -207,7 +207,7 @@ fdds::DomainParticipantQos participant_qos(const std::string& name, const DdsCon
 }
 
 Participant::Participant(const std::string& name, const DdsConfig& config)
-    : name_(name), config_(config) {
+    : config_(config) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   participant_ = factory->create_participant(config.domain_id, participant_qos(name, config));
   if (participant_ == nullptr) {

@@ -94,14 +94,12 @@ class Participant {
   eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
   const DdsConfig& config() const { return config_; }
-  const std::string& name() const { return name_; }
   int domain_id() const { return config_.domain_id; }
 
  private:
   eprosima::fastdds::dds::Topic* find_or_create_topic(const char* topic_name,
                                                        eprosima::fastdds::dds::TypeSupport type);
 
-  std::string name_;
   DdsConfig config_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;

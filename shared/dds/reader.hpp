@@ -25,8 +25,6 @@ namespace tandem::dds {
 // Optional hooks for the reader's status changes (listener thread).
 struct ReaderEvents {
   std::function<void(const eprosima::fastdds::dds::LivelinessChangedStatus&)> on_liveliness_changed;
-  std::function<void(const eprosima::fastdds::dds::RequestedDeadlineMissedStatus&)> on_deadline_missed;
-  std::function<void(const eprosima::fastdds::dds::SubscriptionMatchedStatus&)> on_matched;
   // A sample without data: an instance was disposed of or lost its writers.
   std::function<void(const eprosima::fastdds::dds::SampleInfo&)> on_instance_state;
 };
@@ -41,8 +39,7 @@ class Reader {
       : participant_(participant), listener_(*this), on_sample_(std::move(on_sample)),
         events_(std::move(events)) {
     using eprosima::fastdds::dds::StatusMask;
-    StatusMask mask = StatusMask::liveliness_changed() << StatusMask::requested_deadline_missed()
-                                                      << StatusMask::subscription_matched();
+    StatusMask mask = StatusMask::liveliness_changed();
     if (on_sample_) mask << StatusMask::data_available();
     reader_ = participant.subscriber()->create_datareader(
         participant.topic(topic), reader_qos(topic.qos, participant.config().qos), &listener_,
@@ -64,7 +61,6 @@ class Reader {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&out, &info) == ReturnCode_t::RETCODE_OK) {
       if (info.valid_data) {
-        ++received_;
         if (info_out) *info_out = info;
         return true;
       }
@@ -93,7 +89,6 @@ class Reader {
     return true;
   }
 
-  std::uint64_t received() const { return received_; }
   eprosima::fastdds::dds::DataReader* native() { return reader_; }
 
  private:
@@ -110,22 +105,12 @@ class Reader {
           if (owner_.events_.on_instance_state) owner_.events_.on_instance_state(info);
           continue;
         }
-        ++owner_.received_;
         owner_.on_sample_(owner_.sample_, info);
       }
     }
     void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
                                const eprosima::fastdds::dds::LivelinessChangedStatus& s) override {
       if (owner_.events_.on_liveliness_changed) owner_.events_.on_liveliness_changed(s);
-    }
-    void on_requested_deadline_missed(
-        eprosima::fastdds::dds::DataReader*,
-        const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& s) override {
-      if (owner_.events_.on_deadline_missed) owner_.events_.on_deadline_missed(s);
-    }
-    void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
-                                 const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
-      if (owner_.events_.on_matched) owner_.events_.on_matched(s);
     }
 
    private:
@@ -138,7 +123,6 @@ class Reader {
   ReaderEvents events_;
   std::mutex listener_mutex_;
   Msg sample_;  // reused by the listener: no allocation per sample once sized
-  std::atomic<std::uint64_t> received_{0};
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
 };
 

@@ -23,7 +23,7 @@ template <class Msg>
 class Writer {
  public:
   Writer(Participant& participant, const Topic<Msg>& topic)
-      : participant_(participant), topic_name_(topic.name) {
+      : participant_(participant) {
     writer_ = participant.publisher()->create_datawriter(
         participant.topic(topic), writer_qos(topic.qos, participant.config().qos));
     if (writer_ == nullptr) {
@@ -63,12 +63,10 @@ class Writer {
   }
 
   std::uint32_t written() const { return sequence_; }
-  const char* topic_name() const { return topic_name_; }
   eprosima::fastdds::dds::DataWriter* native() { return writer_; }
 
  private:
   Participant& participant_;
-  const char* topic_name_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::uint32_t sequence_ = 0;
 };

@@ -127,7 +127,7 @@ TEST(DdsDiscovery, KilledWriterLosesLivelinessWithinTheLease) {
                               lost_at_ns = clock.now_ns();
                             }
                           },
-                          {}, {}, {}});
+                          {}});
     const auto until = std::chrono::steady_clock::now() + 15s;
     while (alive.load() == 0 && std::chrono::steady_clock::now() < until) {
       std::this_thread::sleep_for(10ms);
