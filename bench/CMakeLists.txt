@@ -1,4 +1,4 @@
-# Benchmarks: each prints a table; the README quotes the figures.
+# Benchmarks: each prints a table; docs/benchmarks.md quotes the figures with their commands.
 # The DDS domain lock the tests take too (tests/support/domain_lease.hpp):
 # tests/CMakeLists.txt defines it, here when the tests are not built.
 if(NOT TARGET tandem_domain_lease)

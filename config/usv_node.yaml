@@ -13,13 +13,13 @@ control:
   period_s: 0.1               # thruster commands at 10 Hz
   command_valid_for_s: 0.5    # the vessel zeroes thrust when commands stop this long
   state_timeout_s: 1.0
-  default_cruise_speed_mps: 1.9
+  default_cruise_speed_mps: 1.9  # a goal asking for no speed (0) is sailed at this (at most planning.planning_speed_mps)
   replan_lead_s: 0.05         # a replan starts where the tracked reference will be this far ahead (about a plan's time)
-  replan_tracking_error_m: 1.5  # plan again from the hull's pose when the tracking error passes this
+  replan_tracking_error_m: 1.5  # plan again from the hull's pose when the tracking error passes this; a hull this far behind the reference makes the reference wait
   wait_for_map_s: 5.0         # a new goal waits this long for the UAV's first cloud, then plans on range scans alone
   uav_node_name: uav_node     # its NodeStatus lost (liveliness, 1 s): the UAV is gone ...
   speed_without_uav_mps: 1.2  # ... and plans sail no faster than this on the last map and own scans, until it is back (0: no change)
-  goal_seeking:               # direct goal seeking, used while no plan exists
+  goal_seeking:               # the heading and speed loop of tracker: path_follower
     heading_gain_nm_per_rad: 60.0
     yaw_rate_damping_nms: 40.0
     speed_gain_ns_per_m: 80.0
@@ -49,7 +49,7 @@ inputs:                       # what an ObstacleCloud or MissionGoal must satisf
   max_future_s: 0.5           # stamped further ahead than this: future (clocks apart, or forged)
   area_margin_m: 100.0        # a point further outside the map area: refused (goals must be inside the area)
 planning:                     # the lattice / Hybrid A* planner (usv_node/planning/README.md)
-  planning_speed_mps: 1.9     # cruise speed of the trajectories (the paper's mean speed is 1.675 m/s)
+  planning_speed_mps: 1.9     # the turning radius is derived at this speed, and no trajectory is planned faster (the paper's mean speed is 1.675 m/s)
   motion_model: dubins        # dubins (ahead only) or reeds_shepp
   hull_half_width_m: 0.54
   safety_margin_m: 1.0        # inflation = half-width + margin, for map and planner

@@ -1,6 +1,7 @@
-// Direct goal seeking: point the bow at the goal and hold a cruise speed,
-// slowing down on arrival. It needs no map and no plan, so it is what the
-// vessel does before a plan exists and the simplest closed loop there is.
+// Direct goal seeking: point the bow at a target and hold a cruise speed,
+// slowing down on arrival. It is the heading and speed loop of the
+// path_follower tracker (PathFollower steers it at a point ahead on the
+// path); without a plan usv_node commands zero thrust.
 #pragma once
 
 #include "shared/core/otter_model.hpp"

@@ -7,8 +7,7 @@ namespace tandem::usv {
 
 ObstacleMap::ObstacleMap(double x_min_m, double x_max_m, double y_min_m, double y_max_m,
                          const MapConfig& config)
-    : config_(config),
-      grid_(core::GridGeometry::covering(x_min_m - config.margin_m, x_max_m + config.margin_m,
+    : grid_(core::GridGeometry::covering(x_min_m - config.margin_m, x_max_m + config.margin_m,
                                          y_min_m - config.margin_m, y_max_m + config.margin_m,
                                          config.resolution_m),
             config.log_odds),
@@ -20,8 +19,6 @@ ObstacleMap::ObstacleMap(double x_min_m, double x_max_m, double y_min_m, double 
 void ObstacleMap::add_cloud(const CloudInput& cloud) {
   const core::GridGeometry& g = grid_.geometry();
   ++cloud_counter_;
-  ++stats_.clouds;
-  stats_.points += cloud.points_m.size();
   for (const auto& p : cloud.points_m) {
     const int ix = g.cell_x(p.x()), iy = g.cell_y(p.y());
     if (!g.contains(ix, iy)) continue;
@@ -82,7 +79,6 @@ void ObstacleMap::trace_ray(const Eigen::Vector2d& from, const Eigen::Vector2d& 
 }
 
 void ObstacleMap::add_scan(const ScanInput& scan) {
-  ++stats_.scans;
   for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const double a = scan.heading_rad + scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
     const Eigen::Vector2d dir(std::cos(a), std::sin(a));
@@ -98,7 +94,6 @@ bool ObstacleMap::update_distance_field() {
   if (!grid_.take_changed()) return false;
   field_.compute(grid_);
   ++version_;
-  ++stats_.distance_updates;
   return true;
 }
 

@@ -47,13 +47,6 @@ struct ScanInput {
   std::vector<float> ranges_m;  // +inf: no return
 };
 
-struct MapStats {
-  std::uint64_t clouds = 0;
-  std::uint64_t scans = 0;
-  std::uint64_t points = 0;
-  std::uint64_t distance_updates = 0;
-};
-
 class ObstacleMap {
  public:
   // The map over [x_min, x_max] x [y_min, y_max] (the operating area) plus margin.
@@ -67,17 +60,13 @@ class ObstacleMap {
   const core::OccupancyGrid& grid() const { return grid_; }
   core::OccupancyGrid& mutable_grid() { return grid_; }
   const core::DistanceField& distance_field() const { return field_; }
-  const MapConfig& config() const { return config_; }
-  const MapStats& stats() const { return stats_; }
   // Increases whenever the distance field changes (planners cache against it).
   std::uint64_t version() const { return version_; }
 
  private:
   void trace_ray(const Eigen::Vector2d& from, const Eigen::Vector2d& to, bool hit_at_end);
-  MapConfig config_;
   core::OccupancyGrid grid_;
   core::DistanceField field_;
-  MapStats stats_;
   std::uint64_t version_ = 0;
   std::vector<std::uint32_t> cloud_stamp_;  // per cell: the cloud that last hit it
   std::uint32_t cloud_counter_ = 0;

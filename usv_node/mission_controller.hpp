@@ -14,7 +14,7 @@
 //   tracking           following the plan in force with the tracker
 //   replanning         following it while a new plan is made or waits to take over
 //   tracking_fallback  the NMPC fell back to its safe command this step
-//   arrived            within the goal's tolerance: zero thrust, holding station
+//   arrived            within the goal's tolerance: zero thrust (the hull drifts with the current)
 //   aborted            no path to the goal now (planned again when the map changes)
 //
 // Plans come from the PlanningWorker (off this thread, or stepped by the

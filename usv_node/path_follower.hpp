@@ -1,7 +1,8 @@
 // Follows a planned path by steering at a point a fixed distance ahead along
 // it (a "carrot", in the spirit of line-of-sight guidance), with the goal
-// seeking controller doing heading and speed. It is what usv_node does with
-// the planner's path until a trajectory tracker takes over.
+// seeking controller doing heading and speed. It is the tracker
+// `control.tracker: path_follower`: it follows the path at the goal's cruise
+// speed and ignores the trajectory's timing (the NMPC and the PID track it).
 #pragma once
 
 #include <Eigen/Core>

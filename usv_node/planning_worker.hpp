@@ -2,8 +2,10 @@
 //
 // The worker owns the USV's map and planner and runs them on a thread of its
 // own: callers hand it obstacle clouds, range scans, the vessel's latest
-// state and the goal, and collect finished plans from a mailbox. The control
-// loop never waits for it. It plans when
+// state and the goal, and collect finished plans from a mailbox. On wall
+// time the control loop never waits for it (on simulated time the first
+// plan of a goal is waited for, MissionController::wait_for_first_plan). It
+// plans when
 //  - a new goal arrives,
 //  - the map changed and the remaining path now runs closer to an obstacle
 //    than the inflation radius (an obstacle appeared on it), or
@@ -48,11 +50,11 @@ struct PlanningWorkerConfig {
   MapConfig map;
   PlannerConfig planner;
   bool optimise = true;                 // run the trajectory optimiser after each plan
+  OptimiserConfig optimiser;
   // On the worker's own threads: hand out the initial trajectory at once and
   // optimise on a second thread (else each plan goes out optimised). Off on
   // simulated time, where the optimiser's wall time would let the
   // simulation run past most results.
-  OptimiserConfig optimiser;
   bool initial_first = true;
   std::size_t max_queued_inputs = 16;   // older clouds / scans are dropped beyond this
   double path_check_spacing_m = 0.25;   // sampling of the remaining path for the replan check
@@ -77,7 +79,10 @@ struct PlanUpdate {
   // it was planned from); NaN: from the vessel's pose when asked, at once.
   double start_time_s = std::numeric_limits<double>::quiet_NaN();
   std::uint32_t goal_id = 0;
-  std::string trigger;         // "new goal", "obstacle on path", "map changed"
+  // Why it was planned: "new goal", "obstacle on path", "map changed" (a
+  // failed plan's map changed), or the reason a caller gave: "tracking
+  // error", "UAV lost", "UAV back".
+  std::string trigger;
   PlanResult result;
   // The optimiser's result on result.trajectory (absent: optimisation off or
   // the plan failed). Only an ok() result is a trajectory to track.

@@ -44,6 +44,10 @@ UsvNodeConfig load_usv_node_config(const std::string& path) {
   std::string tracker = to_string(mission.tracker);
   control.read("tracker", tracker, core::one_of({"nmpc", "pid", "path_follower"}));
   mission.tracker = tracker_from_string(tracker);
+  // One control period: the trackers are stepped at it (the NMPC's move
+  // blocking and the PID's integrators assume it).
+  mission.nmpc.control_period_s = config.control_period_s;
+  mission.pid.control_period_s = config.control_period_s;
   auto nmpc = control.section("nmpc");
   read_nmpc_config(nmpc, mission.nmpc);
   auto current = control.section("current_estimator");

@@ -3,8 +3,9 @@
 #
 # Origin: Fossen's first-principles Otter model, Marine Systems Simulator
 # VESSELS/models/otter.m and PythonVehicleSimulator vehicles/otter.py (2024),
-# at payload mp = 25 kg, as given in shared/reference/otter_model.md
-# ("derived" = computed there from those models' formulas).
+# at payload mp = 25 kg. Each value and its source: docs/hull_model.md, the
+# "reference" of the comments below ("derived" = computed from those models'
+# formulas).
 # Every key is optional (absent = the built-in default); unknown keys are errors.
 
 mass:

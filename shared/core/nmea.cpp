@@ -564,8 +564,8 @@ std::string encode(const OtterStation& station) {
 
 std::string encode(const OtterAbort&) { return encode_sentence(kPmarAbt, {}); }
 
-// The decoders read fields by their position in the sentence (the reference's
-// field order, shown in nmea.hpp and shared/reference/hardware_interfaces.md).
+// The decoders read fields by their position in the sentence (the OBS's field
+// order, shown in nmea.hpp and docs/bridges_and_hardware.md).
 
 NmeaError decode(const NmeaSentence& s, OtterGps& out) {
   if (const NmeaError e = check_shape(s, kPmarGps, kGpsFields); e != NmeaError::kOk) return e;

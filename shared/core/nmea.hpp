@@ -1,5 +1,5 @@
 // The Maritime Robotics Otter's OBS control protocol: NMEA 0183-style framing
-// and the typed PMAR* sentences (shared/reference/hardware_interfaces.md).
+// and the typed PMAR* sentences (docs/bridges_and_hardware.md).
 //
 // Why: a hardware bridge talks to the real Otter over TCP with these
 // sentences, and the simulator's OBS emulator (sim/otter_emulator.hpp) speaks

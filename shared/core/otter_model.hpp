@@ -2,8 +2,9 @@
 //
 // The model is Fossen's first-principles Otter (Marine Systems Simulator
 // VESSELS/models/otter.m and PythonVehicleSimulator vehicles/otter.py, 2024)
-// reduced to the horizontal plane, with the numbers of
-// shared/reference/otter_model.md (payload mp = 25 kg).
+// reduced to the horizontal plane, at payload mp = 25 kg. Every number, its
+// source and the reference table the tests check: docs/hull_model.md (the
+// "reference" in the comments below).
 //
 // Frames: NED-style plane (x north, y east, psi from x towards y), body x
 // forward, y starboard. State X = [x, y, psi, u, v, r] (m, m, rad, m/s, m/s,
@@ -31,8 +32,8 @@ namespace tandem::core {
 
 class ConfigReader;  // shared/core/config_reader.hpp
 
-// Every coefficient of the model. Defaults: shared/reference/otter_model.md
-// ("derived" there = computed from the formulas of otter.m / otter.py).
+// Every coefficient of the model. Defaults: docs/hull_model.md, "Parameters"
+// ("derived" = computed from the formulas of otter.m / otter.py).
 // The file config/vessel/otter.yaml holds the same values; see
 // read_otter_params() for its layout.
 struct OtterParams {

@@ -40,7 +40,7 @@ std::optional<Eigen::Vector2d> project_to_pixel(const PinholeIntrinsics& k, cons
                                                 const Eigen::Vector3d& p_world_m);
 
 // The world point of pixel (u, v) at `depth_m` along the optical axis (the
-// seed's T_world_camera * (s K^-1 [u v 1]^T)).
+// paper's T_world_camera * (s K^-1 [u v 1]^T)).
 Eigen::Vector3d back_project(const PinholeIntrinsics& k, const Eigen::Isometry3d& T_world_camera, double u_px,
                              double v_px, double depth_m);
 

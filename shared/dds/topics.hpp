@@ -1,5 +1,5 @@
 // Every topic of the mission, in one place: its name, its message type and
-// the QoS class that governs it (see qos.hpp, and the table in the README).
+// the QoS class that governs it (see qos.hpp, and the table in docs/dds.md).
 #pragma once
 
 #include "CameraFramePubSubTypes.h"

@@ -74,7 +74,7 @@ double speedup_of(const std::string& summary) {
 // Lockstep: sim_node waits for usv_node's answer to every state, and the
 // pair runs on simulated time faster than the wall clock. The camera is off
 // here: this measures the control loop (with the camera at 10 Hz rendering
-// bounds the pace, see the README).
+// bounds the pace, see docs/benchmarks.md).
 TEST(SimNode, LockstepWithTheUsvRunsFasterThanRealTime) {
   DomainLease domain;
   TempConfigDir config;

@@ -1,4 +1,4 @@
-// Tests of the Otter 3-DOF hull model against shared/reference/otter_model.md.
+// Tests of the Otter 3-DOF hull model against the reference table of docs/hull_model.md.
 #include "shared/core/otter_model.hpp"
 
 #include <Eigen/LU>

@@ -67,9 +67,8 @@ void read_nmpc_config(core::ConfigReader& r, NmpcConfig& c) {
         [n](const std::vector<double>& v) { return v.size() == n && all_non_negative(v); },
         "a list of " + std::to_string(n) + " numbers >= 0"};
   };
-  r.read("horizon_steps", c.horizon_steps, core::in_range(2, 1000));
+  r.read("horizon_steps", c.horizon_steps);  // range: validate()
   r.read("step_s", c.step_s, core::positive<double>());
-  r.read("control_period_s", c.control_period_s, core::positive<double>());
   r.read("state_weights", c.state_weights, sized(6));
   r.read("control_weights", c.control_weights, sized(2));
   r.read("control_rate_weights", c.control_rate_weights, sized(2));
@@ -87,9 +86,9 @@ void read_nmpc_config(core::ConfigReader& r, NmpcConfig& c) {
   r.read("fallback_brake_n_per_mps", c.fallback_brake_n_per_mps, core::non_negative<double>());
   r.read("fallback_stop_speed_mps", c.fallback_stop_speed_mps, core::non_negative<double>());
   try {
-    c.validate();
+    c.validate();  // the rules that tie several keys together (and to the control period)
   } catch (const std::invalid_argument& e) {
-    r.fail("control_period_s", e.what());
+    throw core::ConfigError(r.file() + ": nmpc: " + e.what());
   }
 }
 

@@ -60,10 +60,12 @@ class ConfigReader;
 namespace tandem::usv {
 
 struct NmpcConfig {
-  int horizon_steps = 30;           // N (seed W_n)
-  double step_s = 0.05;             // dt of the prediction (seed)
-  double control_period_s = 0.1;    // how often step() is called (seed)
-  // Seed weights. State (x, y, psi, u, v, r); controls (tau_u, tau_r).
+  int horizon_steps = 30;           // N (the paper's W_n)
+  double step_s = 0.05;             // dt of the prediction (the paper's)
+  // How often step() is called (the paper's 0.1 s); usv_node sets it to its
+  // control.period_s, it is no key of its own.
+  double control_period_s = 0.1;
+  // The paper's weights. State (x, y, psi, u, v, r); controls (tau_u, tau_r).
   std::vector<double> state_weights = {10.0, 10.0, 4.0, 2.0, 2.0, 2.0};
   std::vector<double> control_weights = {2.0, 2.0};        // W_mpctau diag(2,0,2)
   std::vector<double> control_rate_weights = {4.0, 4.0};   // W_mpcu diag(4,0,4)

@@ -28,7 +28,6 @@ void PidConfig::validate() const {
 
 void read_pid_config(core::ConfigReader& r, PidConfig& c) {
   const auto nn = core::non_negative<double>();
-  r.read("control_period_s", c.control_period_s, core::positive<double>());
   r.read("surge_kp_n_per_mps", c.surge_kp_n_per_mps, nn);
   r.read("surge_ki_n_per_m", c.surge_ki_n_per_m, nn);
   r.read("surge_kd_ns2_per_m", c.surge_kd_ns2_per_m, nn);

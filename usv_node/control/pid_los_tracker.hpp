@@ -47,7 +47,7 @@ namespace tandem::usv {
 // s/rad), surge kp 150 N s/m, look-ahead 5 m, along-track gain 0.5 1/s. The
 // integral gains were set by hand and not searched.
 struct PidConfig {
-  double control_period_s = 0.1;
+  double control_period_s = 0.1;  // the integrators' dt; usv_node sets it to its control.period_s
   double surge_kp_n_per_mps = 150.0;
   double surge_ki_n_per_m = 60.0;
   double surge_kd_ns2_per_m = 0.0;

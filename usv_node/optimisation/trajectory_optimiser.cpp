@@ -126,10 +126,10 @@ void read_optimiser_config(core::ConfigReader& reader, OptimiserConfig& c) {
   reader.read("clearance_penalty_weight", c.clearance_penalty_weight, core::positive<double>());
   reader.read("clearance_buffer_m", c.clearance_buffer_m, core::non_negative<double>());
   reader.read("terminal_penalty_weight", c.terminal_penalty_weight, core::positive<double>());
-  reader.read("terminal_buffer", c.terminal_buffer, core::in_range(0.0, 0.99));
+  reader.read("terminal_buffer", c.terminal_buffer);  // range: validate()
   reader.read("speed_penalty_weight", c.speed_penalty_weight, core::positive<double>());
   reader.read("speed_buffer", c.speed_buffer, core::non_negative<double>());
-  reader.read("penalty_growth", c.penalty_growth, core::in_range(1.0, 1e6));
+  reader.read("penalty_growth", c.penalty_growth);  // range: validate()
   reader.read("max_penalty_rounds", c.max_penalty_rounds, core::positive<int>());
   if (reader.has("algorithm")) {
     std::string name;

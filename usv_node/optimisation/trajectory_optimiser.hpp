@@ -64,7 +64,7 @@ enum class OptimiserAlgorithm { kLbfgs, kLbfgsFiniteDifference, kSubplex, kBobyq
 const char* to_string(OptimiserAlgorithm algorithm);
 
 struct OptimiserConfig {
-  // Seed weights (diagonals): W_x over [x, y, psi, u, v, r], W_tau and W_u
+  // The paper's weights (diagonals): W_x over [x, y, psi, u, v, r], W_tau and W_u
   // over (tau_u, tau_r) (their sway entries are 0 and the sway force is 0).
   Eigen::Matrix<double, 6, 1> w_state = (Eigen::Matrix<double, 6, 1>() << 50, 50, 20, 15, 15, 15).finished();
   Eigen::Vector2d w_tau = Eigen::Vector2d(5.0, 5.0);

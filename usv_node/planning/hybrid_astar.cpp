@@ -7,7 +7,6 @@
 namespace tandem::usv {
 
 namespace {
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // Nodes reserved up front; the pool grows (once) if a search needs more.
 constexpr std::size_t kInitialNodeCapacity = 1u << 16;
 }  // namespace
@@ -16,16 +15,6 @@ double SearchHeuristic::cost_to_go(const Pose2& pose) const {
   const double obstacles = obstacles_.cost_to_go(pose.x_m, pose.y_m);
   if (!std::isfinite(obstacles)) return obstacles;
   return std::max(obstacles, nonholonomic_.cost_to_go(pose));
-}
-
-const char* to_string(SearchOutcome outcome) {
-  switch (outcome) {
-    case SearchOutcome::kReachedGoal: return "reached the goal";
-    case SearchOutcome::kExhausted: return "search space exhausted";
-    case SearchOutcome::kStopped: return "stopped (time budget)";
-    case SearchOutcome::kNodeLimit: return "node limit reached";
-  }
-  return "unknown";
 }
 
 HybridAStar::HybridAStar(const core::GridGeometry& map, const MotionPrimitiveSet& primitives,
@@ -115,7 +104,6 @@ SearchResult HybridAStar::search(const Pose2& start, const PlanGoal& goal, const
     result.outcome = outcome;
     result.path = path_to(best);
     result.cost = nodes_[static_cast<std::size_t>(best)].g;
-    result.remaining_estimate_m = nodes_[static_cast<std::size_t>(best)].h;
     result.nodes = static_cast<int>(nodes_.size());
     return result;
   };

@@ -53,13 +53,11 @@ enum class SearchOutcome {
   kStopped,       // the termination condition (time budget) fired
   kNodeLimit,     // SearchConfig::max_expansions reached
 };
-const char* to_string(SearchOutcome outcome);
 
 struct SearchResult {
   SearchOutcome outcome = SearchOutcome::kExhausted;
   Path path;                       // to the goal, or (partial) to the most promising node
   double cost = 0.0;               // SearchCost of `path`
-  double remaining_estimate_m = 0.0;  // heuristic at the end of `path` (0 at the goal)
   bool analytic_expansion = false; // the last part of the path is the analytic curve
   int expansions = 0;
   int nodes = 0;

@@ -6,7 +6,6 @@
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 
-#include <chrono>
 #include <cmath>
 #include <optional>
 #include <sstream>
@@ -24,10 +23,6 @@ namespace {
 // A quarter turn at radius R is the shortest curve between its ends, in the
 // Dubins and the Reeds-Shepp space alike: its length tells the space's radius.
 constexpr double kRadiusCheckTolerance = 1e-6;
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 bool finite(const Pose2& p) { return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.psi_rad); }
 
@@ -258,7 +253,6 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   // the start that check comes first, before any heuristic is computed: in
   // open water it is the whole plan.
   {
-    const auto t = std::chrono::steady_clock::now();
     Path curve;
     double cost = 0.0;
     if (analytic_.connect(start, MotionHistory{}, goal, checker, SearchCost(config_.penalties), curve, cost)) {
@@ -268,28 +262,21 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
       report_.search.cost = cost;
       report_.search.analytic_expansion = true;
       report_.search.analytic_attempts = 1;
-      report_.raw_length_m = curve.length_m();
       report_.path = std::move(curve);
-      report_.search_time_s = seconds_since(t);
       report_.status = PlanStatus::kSuccess;
       report_.reason = "path found (the direct curve from the start is free)";
       return finish(true);
     }
   }
 
-  const auto t0 = std::chrono::steady_clock::now();
   report_.heuristic_recomputed = obstacle_heuristic_.prepare(checker, goal);
   nonholonomic_heuristic_.set_goal(goal);
-  report_.heuristic_time_s = seconds_since(t0);
 
-  const auto t1 = std::chrono::steady_clock::now();
   SearchHeuristic heuristic(nonholonomic_heuristic_, obstacle_heuristic_);
   const bool reachable = std::isfinite(obstacle_heuristic_.cost_to_go(start.x_m, start.y_m));
   report_.search = search_.search(start, goal, checker, heuristic, analytic_, [&ptc] { return ptc.eval(); });
-  report_.raw_length_m = report_.search.path.length_m();
   report_.path = config_.search.shortcut_path ? shortcutter_.shortcut(report_.search.path, checker)
                                                : report_.search.path;
-  report_.search_time_s = seconds_since(t1);
 
   const std::string got = report_.path.empty() ? "no motion from the start is possible"
                                                : "the partial path ends " +

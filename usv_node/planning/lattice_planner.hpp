@@ -57,11 +57,6 @@ struct LatticeSolveReport {
   PlanGoal goal;
   SearchResult search;            // statistics; search.path is the path before shortcutting
   bool heuristic_recomputed = false;
-  // Preparing the obstacle-aware heuristic (open cells, seeds); its Dijkstra
-  // runs lazily during the search and counts there.
-  double heuristic_time_s = 0.0;
-  double search_time_s = 0.0;     // search (with the lazy Dijkstra) and shortcutting
-  double raw_length_m = 0.0;      // of the path as the search found it, before shortcutting
 };
 
 class LatticePlanner : public ompl::base::Planner {
@@ -81,8 +76,6 @@ class LatticePlanner : public ompl::base::Planner {
 
   const LatticeSolveReport& last_report() const { return report_; }
   const MotionPrimitiveSet& primitives() const { return primitives_; }
-  const ObstacleHeuristic& obstacle_heuristic() const { return obstacle_heuristic_; }
-  const NonholonomicHeuristic& nonholonomic_heuristic() const { return nonholonomic_heuristic_; }
   // The heuristic h of the search for `goal` at `pose` (for tests): prepares
   // the obstacle-aware part for that goal first.
   double heuristic(const Pose2& pose, const PlanGoal& goal);

@@ -35,7 +35,6 @@ class MotionPrimitiveSet {
   const std::vector<MotionPrimitive>& primitives() const { return primitives_; }
   int heading_bins() const { return heading_bins_; }
   double bin_width_rad() const { return bin_width_rad_; }
-  double turning_radius_m() const { return radius_m_; }
   double step_length_m() const { return step_m_; }
   // The distinct heading rates of the primitives, ascending.
   std::vector<double> heading_rates() const;
@@ -44,7 +43,6 @@ class MotionPrimitiveSet {
   std::vector<MotionPrimitive> primitives_;
   int heading_bins_;
   double bin_width_rad_;
-  double radius_m_;
   double step_m_;
 };
 

@@ -52,7 +52,6 @@ class ObstacleHeuristic {
   // all). Not thread-safe (it may carry the lazy Dijkstra on).
   double cost_to_go(double x_m, double y_m) const;
   int computations() const { return computations_; }
-  const core::GridGeometry& geometry() const { return grid_; }
 
  private:
   void compute_open_cells(const GridCollisionChecker& checker);

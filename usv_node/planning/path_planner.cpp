@@ -55,8 +55,6 @@ PlanResult PathPlanner::plan(const PlanRequest& request) {
   result.path = report.path;
   result.expansions = report.search.expansions;
   result.heuristic_recomputed = report.heuristic_recomputed;
-  result.heuristic_time_s = report.heuristic_time_s;
-  result.search_time_s = report.search_time_s;
   const auto t1 = std::chrono::steady_clock::now();
   if (!result.path.empty()) {
     result.trajectory = builder_->build(result.path, request.start_speed_mps, request.max_speed_mps);

@@ -55,8 +55,6 @@ struct PlanResult {
   Trajectory trajectory;         // along `path`; a single sample at the start for kAlreadyAtGoal
   int expansions = 0;
   bool heuristic_recomputed = false;
-  double heuristic_time_s = 0.0;
-  double search_time_s = 0.0;
   double trajectory_time_s = 0.0;
   double total_time_s = 0.0;
 
@@ -74,9 +72,8 @@ class PathPlanner {
   PlanResult plan(const PlanRequest& request);
   void map_changed();
 
+  // The tightest steady turn's radius at the planning speed.
   double turning_radius_m() const { return design_turn_.radius_m(); }
-  // The tightest steady turn at the planning speed (the radius comes from it).
-  const SteadyMotion& design_turn() const { return design_turn_; }
   const PlannerConfig& config() const { return config_; }
   const GridCollisionChecker& collision_checker() const { return checker_; }
   const ompl::base::SpaceInformationPtr& space_information() const { return si_; }

@@ -79,7 +79,7 @@ void validate(const PlannerConfig& c) {
 
 void read_planner_config(core::ConfigReader& reader, PlannerConfig& config) {
   PlannerConfig c = config;  // `config` is left alone when a value is rejected
-  reader.read("planning_speed_mps", c.planning_speed_mps, core::in_range(0.1, kMaxSpeedMps));
+  reader.read("planning_speed_mps", c.planning_speed_mps);  // ranges of these: validate()
   std::string model = to_string(c.motion_model);
   reader.read("motion_model", model, core::one_of({"dubins", "reeds_shepp"}));
   c.motion_model = model == "dubins" ? MotionModelKind::kDubins : MotionModelKind::kReedsShepp;
@@ -128,13 +128,10 @@ void read_planner_config(core::ConfigReader& reader, PlannerConfig& config) {
   trajectory.read("dt_s", c.trajectory.dt_s, core::in_range(1e-3, 1.0));
   trajectory.read("acceleration_fraction", c.trajectory.acceleration_fraction, core::in_range(0.01, 1.0));
   trajectory.read("deceleration_fraction", c.trajectory.deceleration_fraction, core::in_range(0.01, 1.0));
-  trajectory.read("reverse_speed_mps", c.trajectory.reverse_speed_mps, core::in_range(0.05, kMaxSpeedMps));
-  trajectory.read("end_speed_mps", c.trajectory.end_speed_mps, core::in_range(0.0, kMaxSpeedMps));
-  trajectory.read("yaw_rate_headroom", c.trajectory.yaw_rate_headroom, core::in_range(0.0, 0.9));
+  trajectory.read("reverse_speed_mps", c.trajectory.reverse_speed_mps);
+  trajectory.read("end_speed_mps", c.trajectory.end_speed_mps);
+  trajectory.read("yaw_rate_headroom", c.trajectory.yaw_rate_headroom);
 
-  if (c.trajectory.end_speed_mps > c.planning_speed_mps) {
-    trajectory.fail("end_speed_mps", "a speed no higher than planning_speed_mps");
-  }
   try {
     validate(c);  // the rules that tie several keys together
   } catch (const std::invalid_argument& e) {

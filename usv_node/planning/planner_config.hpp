@@ -41,7 +41,7 @@ struct LatticeConfig {
   // heading bins at exactly the hull's radius, so its length is rounded to
   // the nearest multiple of (radius * bin width); the straight and the gentle
   // turns get the same length.
-  double step_length_m = 2.0;     // 1.89 m at the Otter's 5.42 m radius (4 bins)
+  double step_length_m = 2.0;     // at 1.6 m/s: 1.89 m at the Otter's 5.42 m radius (4 bins)
   bool gentle_turns = true;       // add turns of one heading bin per primitive
 };
 

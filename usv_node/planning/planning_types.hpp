@@ -1,7 +1,7 @@
 // The small value types every part of the planner shares: a pose in the plane
 // and the goal of a planning request.
 //
-// Frames (shared/DESIGN.md): local NED-style plane, x north, y east, heading
+// Frames (as everywhere in Tandem): local NED-style plane, x north, y east, heading
 // psi from x towards y. A positive heading rate turns the bow to starboard.
 #pragma once
 

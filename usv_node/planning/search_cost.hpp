@@ -23,7 +23,6 @@ class SearchCost {
   // smallest clearance (distance - hull radius) is min_clearance_m.
   double motion_cost(double length_m, double heading_rate_1pm, Direction direction, double min_clearance_m,
                      const MotionHistory& before) const;
-  const PenaltyConfig& penalties() const { return p_; }
 
  private:
   PenaltyConfig p_;

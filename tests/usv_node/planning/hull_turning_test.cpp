@@ -24,7 +24,7 @@ TEST(HullTurning, TurningRadiusAtThePlanningSpeedIsTheHullsOwn) {
             << " deg\n";
   RecordProperty("turning_radius_at_1_6_mps_m", std::to_string(turn.radius_m()));
   EXPECT_NEAR(turn.speed_mps(), 1.6, 1e-3);
-  EXPECT_GT(turn.radius_m(), 5.0);  // otter_model.md: about 5-9 m at 1.5-2.3 m/s
+  EXPECT_GT(turn.radius_m(), 5.0);  // docs/hull_model.md: about 5-9 m at 1.5-2.3 m/s
   EXPECT_LT(turn.radius_m(), 9.0);
   EXPECT_GT(turn.yaw_rate_radps, 0.0);  // starboard
   // The yaw moment is the largest the propellers allow at that surge force.
@@ -53,7 +53,7 @@ TEST(HullTurning, SmallerYawMomentFractionGivesWiderTurns) {
   EXPECT_GT(reduced, full * 1.05);
 }
 
-// otter_model.md, "Behaviour to test against": the simulation reproduces it.
+// docs/hull_model.md, "The reference table the tests check": the simulation reproduces it.
 TEST(HullTurning, SimulationReproducesTheReferenceTable) {
   const core::OtterModel model;
   const TurnDerivationConfig config;
