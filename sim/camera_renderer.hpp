@@ -166,7 +166,6 @@ class CameraRenderer {
                        std::uint64_t frame_index) const;
 
   const CameraRendererConfig& config() const { return config_; }
-  std::uint64_t seed() const { return seed_; }
 
  private:
   CameraRendererConfig config_;

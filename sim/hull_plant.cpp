@@ -65,9 +65,9 @@ void HullPlant::advance(double duration_s) {
     // 4: energy at the speed through the water at the start of the step.
     const double c = std::cos(state_(2)), s = std::sin(state_(2));
     const double u_r = state_(3) - (c * current.x() + s * current.y());
-    power_w_ = propulsion_power_w(config_.propulsion, thrusts_.port_n, u_r) +
-               propulsion_power_w(config_.propulsion, thrusts_.starboard_n, u_r);
-    energy_j_ += power_w_ * h;
+    const double power_w = propulsion_power_w(config_.propulsion, thrusts_.port_n, u_r) +
+                           propulsion_power_w(config_.propulsion, thrusts_.starboard_n, u_r);
+    energy_j_ += power_w * h;
 
     state_ = model_.step(state_, applied_, h, current, external);
     disturbances_.advance(h);

@@ -65,11 +65,8 @@ class HullPlant {
   const core::PropellerThrusts& thrusts() const { return thrusts_; }
   double n_port_radps() const { return n_port_radps_; }
   double n_starboard_radps() const { return n_starboard_radps_; }
-  double power_w() const { return power_w_; }
   double energy_j() const { return energy_j_; }
   std::uint64_t watchdog_trips() const { return watchdog_trips_; }
-  Eigen::Vector2d current_world_mps() const { return disturbances_.current_world_mps(time_s_); }
-  const core::OtterModel& model() const { return model_; }
 
  private:
   const core::OtterModel& model_;
@@ -81,7 +78,6 @@ class HullPlant {
   core::PropellerThrusts thrusts_{0.0, 0.0};
   double n_port_radps_ = 0.0;
   double n_starboard_radps_ = 0.0;
-  double power_w_ = 0.0;
   double energy_j_ = 0.0;
   double valid_until_s_ = 0.0;
   double time_s_ = 0.0;

@@ -102,17 +102,6 @@ PropellerRpm propeller_rpm_from_tau(const core::OtterModel& model, const core::H
                       radps_to_rpm(model.propeller_speed_from_thrust(t.starboard_n))};
 }
 
-const char* to_string(OtterCommandMode mode) {
-  switch (mode) {
-    case OtterCommandMode::kNone: return "NONE";
-    case OtterCommandMode::kManual: return "MANUAL";
-    case OtterCommandMode::kAbort: return "ABORT";
-    case OtterCommandMode::kCourse: return "COURSE";
-    case OtterCommandMode::kStation: return "STATION";
-  }
-  return "UNKNOWN";
-}
-
 const char* to_mode_name(OtterCommandMode mode, bool timed_out) {
   switch (mode) {
     case OtterCommandMode::kManual: return timed_out ? "DRIFT" : "MAN";

@@ -112,8 +112,6 @@ struct OtterEmulatorState {
 };
 
 enum class OtterCommandMode { kNone, kManual, kAbort, kCourse, kStation };
-// "NONE", "MANUAL", ... for logs.
-const char* to_string(OtterCommandMode mode);
 // The PMARMOD mode the emulator reports by itself: kManual "MAN", kCourse
 // "CRS", kStation "STA", kNone / kAbort / a timed-out manual command "DRIFT".
 // (The reference names "MAN" and "CRS"; the others are this emulator's.)

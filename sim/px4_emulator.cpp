@@ -54,11 +54,7 @@ bool Px4ModeLogic::on_command(double t_s, const dds::px4::VehicleCommand_& comma
     accepted = command.param1() == 1.0f;  // arming a hovering vehicle: it is armed; disarming in flight: refused
     if (accepted) armed_ = true;
   }
-  if (accepted) {
-    ++commands_accepted_;
-  } else {
-    ++commands_denied_;
-  }
+  if (!accepted) ++commands_denied_;
   return accepted;
 }
 

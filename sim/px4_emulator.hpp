@@ -60,7 +60,6 @@ class Px4ModeLogic {
   std::uint8_t nav_state() const { return nav_state_; }
   std::uint8_t nav_state_user_intention() const { return user_intention_; }
   double nav_state_since_s() const { return nav_state_since_s_; }
-  std::uint64_t commands_accepted() const { return commands_accepted_; }
   std::uint64_t commands_denied() const { return commands_denied_; }
   std::uint64_t offboard_losses() const { return offboard_losses_; }
 
@@ -77,7 +76,7 @@ class Px4ModeLogic {
   bool heartbeat_position_ = false;
   std::optional<dds::px4::TrajectorySetpoint_> setpoint_;
   std::optional<UavSetpointCommand> hold_;  // where a hold (position mode or failsafe) keeps it
-  std::uint64_t commands_accepted_ = 0, commands_denied_ = 0, offboard_losses_ = 0;
+  std::uint64_t commands_denied_ = 0, offboard_losses_ = 0;
 };
 
 // The logic on DDS, on sim_node's participant.

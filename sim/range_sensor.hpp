@@ -39,7 +39,6 @@ class RangeSensor {
  public:
   RangeSensor(const RangeSensorConfig& config, std::uint64_t seed);
   RangeScanData scan(const WorldSnapshot& world, const core::HullState& vessel);
-  const RangeSensorConfig& config() const { return config_; }
 
  private:
   RangeSensorConfig config_;

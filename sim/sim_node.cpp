@@ -121,6 +121,7 @@ void SimNode::log_scenario() const {
                config_.scenario.name, config_.scenario.world.obstacles.size(), timed_obstacles_.size(),
                goal.pose.x_m, goal.pose.y_m, goal_changes_.remaining(), lockstep_ ? "lockstep" : "real time",
                participant_.domain_id(), config_.basics.dds.profile);
+  if (!config_.scenario.description.empty()) spdlog::info("scenario: {}", config_.scenario.description);
 }
 
 // Lockstep: start only once the USV's controller is there to answer (or give
@@ -356,11 +357,13 @@ void SimNode::publish_heartbeat() {
   heartbeat_.set_value("watchdog_trips", static_cast<double>(simulation_.hull().watchdog_trips()));
   heartbeat_.set_value("energy_j", simulation_.hull().energy_j());
   heartbeat_.set_value("camera_frames_tx", static_cast<double>(camera_frames_tx()));
+  if (camera_) heartbeat_.set_value("camera_frames_skipped", static_cast<double>(camera_->skipped()));
   if (lockstep_) heartbeat_.set_value("lockstep_timeouts", static_cast<double>(lockstep_timeouts_));
   if (otter_) {
     const auto stats = otter_->stats();
     heartbeat_.set_value("otter_commands_accepted", static_cast<double>(stats.commands_accepted));
     heartbeat_.set_value("otter_sentences_rejected", static_cast<double>(stats.rejected_total()));
+    heartbeat_.set_value("otter_telemetry_sets_dropped", static_cast<double>(stats.telemetry_sets_dropped));
   }
   if (px4_) {
     const auto stats = px4_->stats();

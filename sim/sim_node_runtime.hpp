@@ -29,7 +29,6 @@ class SimulationClock final : public core::Clock {
   std::int64_t now_ns() const override { return epoch_ns_.load() + sim_ns_.load(); }
   void set_sim_time(double t_s) { sim_ns_.store(core::seconds_to_ns(t_s)); }
   void set_epoch(std::int64_t epoch_ns) { epoch_ns_.store(epoch_ns); }
-  std::int64_t stamp_of(double t_s) const { return epoch_ns_.load() + core::seconds_to_ns(t_s); }
 
  private:
   std::atomic<std::int64_t> epoch_ns_;

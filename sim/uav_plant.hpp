@@ -54,7 +54,6 @@ class UavPlant {
   Eigen::Quaterniond attitude() const;
   Eigen::Vector3d angular_rate_radps() const { return angular_rate_; }
   double battery_fraction() const;
-  double time_s() const { return time_s_; }
 
   Eigen::Isometry3d T_world_body() const;
 

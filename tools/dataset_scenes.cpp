@@ -189,11 +189,10 @@ void render_split(const SplitSpec& spec, const std::function<void(const Labelled
       LabelledFrame out;
       out.camera = random_camera(rng, world.area, 15.0, 60.0, 6.0 * kPi / 180.0);
       out.time_s = time_s + 0.1 * f;
-      sim::RenderedFrame r = renderer.render(world, snapshot, out.camera.T_world_camera, out.time_s,
-                                             static_cast<std::uint64_t>(f));
+      const sim::RenderedFrame r = renderer.render(world, snapshot, out.camera.T_world_camera, out.time_s,
+                                                   static_cast<std::uint64_t>(f));
       cv::resize(r.rgb, out.rgb, cv::Size(spec.width_px, spec.height_px), 0, 0, cv::INTER_AREA);
       cv::resize(r.label, out.label, cv::Size(spec.width_px, spec.height_px), 0, 0, cv::INTER_NEAREST);
-      if (spec.keep_full_size) out.full = std::move(r);
       out.intrinsics = cfg.intrinsics;
       out.world = &world;
       out.terrain = terrains[t].first;

@@ -55,14 +55,12 @@ struct SplitSpec {
   int width_px = 320;
   int height_px = 240;
   std::string scenarios_dir;  // test split only; empty: none
-  bool keep_full_size = false;  // also hand over the 640 x 480 render (projection checks)
 };
 
 struct LabelledFrame {
   cv::Mat rgb;    // CV_8UC3 RGB at the split's size
   cv::Mat label;  // CV_8UC1, 1 obstacle, 0 water, at the split's size
-  sim::RenderedFrame full;  // the 640 x 480 render (when keep_full_size)
-  sim::PinholeIntrinsics intrinsics;  // of the full render
+  sim::PinholeIntrinsics intrinsics;  // of the 640 x 480 render
   CameraDraw camera;
   const sim::World* world = nullptr;  // valid during the callback
   double time_s = 0.0;

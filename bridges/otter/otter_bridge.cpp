@@ -102,7 +102,9 @@ void OtterBridge::publish_heartbeat(double now_s) {
   heartbeat_.set_state(node_state, !connected ? msg::HEALTH_ERROR : aborting ? msg::HEALTH_WARN : msg::HEALTH_OK,
                        link_.status(now_s));
   heartbeat_.set_value("obs_connects", static_cast<double>(stats.connects));
+  heartbeat_.set_value("obs_connect_attempts", static_cast<double>(stats.connect_attempts));
   heartbeat_.set_value("obs_drops", static_cast<double>(stats.drops));
+  heartbeat_.set_value("obs_bytes_received", static_cast<double>(stats.bytes_received));
   heartbeat_.set_value("obs_sentences_accepted", static_cast<double>(stats.sentences_accepted));
   heartbeat_.set_value("obs_sentences_rejected", static_cast<double>(stats.rejected_total()));
   heartbeat_.set_value("obs_manual_sent", static_cast<double>(stats.manual_sent));

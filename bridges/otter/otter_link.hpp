@@ -157,7 +157,6 @@ class OtterLink {
   void set_command(double tau_u_n, double tau_r_nm, double now_s);
 
   bool connected() const { return state_ == OtterLinkState::kConnected; }
-  OtterLinkState state() const { return state_; }
   // One line for NodeStatus: link state, peer, command state, last error.
   std::string status(double now_s) const;
 

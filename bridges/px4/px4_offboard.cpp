@@ -157,7 +157,6 @@ OffboardActions OffboardSupervisor::step(std::int64_t now_ns, std::optional<std:
     return actions;
   }
   actions.stream = true;
-  ++heartbeats_;
   ++stream_run_;
   if (in_offboard) {
     if (state_ != OffboardState::kOffboard) ++offboard_entries_;

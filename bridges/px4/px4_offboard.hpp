@@ -157,7 +157,6 @@ class OffboardSupervisor {
                        std::optional<std::int64_t> last_odometry_ns, const std::optional<Px4Status>& status);
 
   OffboardState state() const { return state_; }
-  std::uint64_t heartbeats_sent() const { return heartbeats_; }
   std::uint64_t mode_requests() const { return mode_requests_; }
   std::uint64_t arm_requests() const { return arm_requests_; }
   std::uint64_t offboard_entries() const { return offboard_entries_; }
@@ -168,7 +167,7 @@ class OffboardSupervisor {
   bool overridden_ = false;            // PX4 left offboard under a running stream
   int stream_run_ = 0;                 // heartbeats since the stream last started
   std::int64_t next_request_ns_ = 0;
-  std::uint64_t heartbeats_ = 0, mode_requests_ = 0, arm_requests_ = 0, offboard_entries_ = 0;
+  std::uint64_t mode_requests_ = 0, arm_requests_ = 0, offboard_entries_ = 0;
 };
 
 }  // namespace tandem::bridge
