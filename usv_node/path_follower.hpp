@@ -25,13 +25,11 @@ class PathFollower {
 
   // A new path (x, y per point, dense). Resets the progress.
   void set_path(std::vector<Eigen::Vector2d> path);
-  bool has_path() const { return !path_.empty(); }
   // The command for state `x`; zero once within `tolerance_m` of the path's end.
   core::HullControl command(const core::HullState& x, double cruise_speed_mps, double tolerance_m);
   // Distance from the vessel to the closest point of the path (cross-track).
   double cross_track_m() const { return cross_track_m_; }
   double remaining_m() const;
-  const Eigen::Vector2d& carrot() const { return carrot_; }
 
  private:
   const GoalSeekingController& controller_;

@@ -242,7 +242,6 @@ void PlanningWorker::step() {
   update.goal_id = goal->first;
   update.trigger = trigger;
   update.result = planner_.plan(request);
-  update.map_version = map_.version();
   update.map_stamp_ns = newest_cloud_ns_;
   update.clearance_min_m = map_.distance_field().max_distance_m();
   for (const auto& p : update.result.path.sample(config_.path_check_spacing_m)) {

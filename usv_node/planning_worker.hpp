@@ -87,7 +87,6 @@ struct PlanUpdate {
   // The optimiser's result on result.trajectory (absent: optimisation off or
   // the plan failed). Only an ok() result is a trajectory to track.
   std::optional<OptimiserResult> optimised;
-  std::uint64_t map_version = 0;
   // The stamp of the newest obstacle cloud in the map it was planned on (0:
   // none): a camera frame's stamp, the start of its way to the thrusters.
   std::uint64_t map_stamp_ns = 0;

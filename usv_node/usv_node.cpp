@@ -249,6 +249,7 @@ void UsvNode::publish_heartbeat() {
   set("thrust_commands_tx", thrust_writer_.written());
   set("clouds_fused", static_cast<double>(stats.clouds));
   set("scans_fused", static_cast<double>(stats.scans));
+  set("inputs_dropped", static_cast<double>(stats.dropped_inputs));  // clouds and scans beyond the worker's queue
   set("plans", static_cast<double>(stats.plans));
   set("plans_failed", static_cast<double>(stats.failed_plans));
   set("last_plan_time_s", stats.last_plan_time_s);

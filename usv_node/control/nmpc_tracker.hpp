@@ -143,7 +143,6 @@ class NmpcTracker {
   // The ocean current assumed by the prediction and the reference's
   // adaptation (world frame; CurrentEstimator's); default zero.
   void set_current_estimate(const Eigen::Vector2d& current_world_mps) { current_ = current_world_mps; }
-  const Eigen::Vector2d& current_estimate() const { return current_; }
 
   // --- for tests and benchmarks -------------------------------------------
   int num_variables() const { return num_vars_; }
@@ -155,8 +154,6 @@ class NmpcTracker {
   // (port, starboard thrust per block), for the prepared problem.
   double cost(const double* vars, double* grad);
   // The predicted states X_0..X_N of the last cost() evaluation.
-  const std::vector<core::HullState>& predicted_states() const { return xs_; }
-  const NmpcConfig& config() const { return config_; }
   // Overrides the per-call limits (e.g. to run to convergence).
   void set_limits(int max_evaluations, double max_solve_time_s, double relative_tolerance);
 

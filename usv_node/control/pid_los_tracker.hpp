@@ -79,7 +79,6 @@ class PidLosTracker {
   // on an empty reference. A non-finite state gives tau = 0.
   PidOutput step(const core::HullState& x, double t_s, const Trajectory& ref);
   void reset();
-  const PidConfig& config() const { return config_; }
 
  private:
   const core::OtterModel& model_;

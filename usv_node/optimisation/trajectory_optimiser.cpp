@@ -430,13 +430,6 @@ Trajectory TrajectoryOptimiser::trajectory_of_rollout(const Trajectory& x_ref) c
   return out;
 }
 
-Trajectory TrajectoryOptimiser::rollout(const Trajectory& x_ref, const core::HullState& x0, const Eigen::VectorXd& p) {
-  prepare(x_ref, x0);
-  Evaluation e;
-  evaluate(nullptr, 0.0, p.data(), nullptr, TermWeights{}, e);
-  return trajectory_of_rollout(x_ref);
-}
-
 double TrajectoryOptimiser::paper_cost(const Trajectory& t, const Trajectory& x_ref) const {
   const OptimiserConfig& c = config_;
   double j = 0.0;

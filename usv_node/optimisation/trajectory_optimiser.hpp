@@ -178,15 +178,12 @@ class TrajectoryOptimiser {
   double objective(const Trajectory& x_ref, const core::HullState& x0, const core::DistanceField* field,
                    double inflation_radius_m, const Eigen::VectorXd& p, Eigen::VectorXd* gradient,
                    double penalty_scale = 1.0);
-  // The trajectory that the corrections `p` produce (rolled out from x0).
-  Trajectory rollout(const Trajectory& x_ref, const core::HullState& x0, const Eigen::VectorXd& p);
   // The paper's cost of a trajectory (its states and controls) against x_ref.
   double paper_cost(const Trajectory& trajectory, const Trajectory& x_ref) const;
   // Checks a trajectory: re-simulates its controls from x0, bounds, clearance, goal.
   FeasibilityReport check(const Trajectory& trajectory, const Trajectory& x_ref, const core::HullState& x0,
                           const core::DistanceField* field, double inflation_radius_m) const;
 
-  const OptimiserConfig& config() const { return config_; }
 
  private:
   struct Evaluation;  // one rollout's cost, constraint terms and feasibility
