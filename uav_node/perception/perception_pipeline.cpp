@@ -70,7 +70,6 @@ PerceptionResult PerceptionPipeline::process(const Frame& frame) {
   out.cluster_count = static_cast<std::uint32_t>(clusters.count);
   out.post_ms = ms_since(t);
 
-  t = std::chrono::steady_clock::now();
   cv::Mat depth;
   const std::string& src = config_.depth_source;
   if ((src == "auto" || src == "depth_map") && !frame.depth_m.empty()) {
@@ -88,7 +87,6 @@ PerceptionResult PerceptionPipeline::process(const Frame& frame) {
     depth = expansion_depth(out.mask, expanded, depth_at_mask(depth, out.mask.size()), out.expansion_px,
                             config_.silhouette_jump_m);
   }
-  out.depth_ms = ms_since(t);
 
   t = std::chrono::steady_clock::now();
   const ProjectedPoints all =

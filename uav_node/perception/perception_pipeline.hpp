@@ -55,7 +55,6 @@ struct PerceptionResult {
   // Wall time of the stages (ms).
   double segment_ms = 0.0;
   double post_ms = 0.0;
-  double depth_ms = 0.0;
   double project_ms = 0.0;
   double total_ms = 0.0;
 };
@@ -70,7 +69,6 @@ class PerceptionPipeline {
 
   const Segmenter& segmenter() const { return *segmenter_; }
   const std::string& segmenter_note() const { return note_; }
-  const PerceptionConfig& config() const { return config_; }
 
  private:
   PerceptionConfig config_;
