@@ -16,7 +16,7 @@ using SampleInfo = eprosima::fastdds::dds::SampleInfo;
 
 UavNode::UavNode(const UavNodeConfig& config)
     : config_(config),
-      sim_time_(config.basics.time_source == "sim"),
+      sim_time_(config.basics.time_source == dds::TimeSource::kSim),
       participant_(config.basics.node_name, config.basics.dds),
       mission_clock_(sim_time_ ? std::make_unique<dds::MissionClock>(participant_) : nullptr),
       clock_(mission_clock_ ? static_cast<const core::Clock&>(*mission_clock_) : wall_clock_),

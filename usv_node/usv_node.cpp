@@ -23,7 +23,7 @@ constexpr std::chrono::milliseconds kFirstPlanWait{2000};
 
 // On simulated time each plan goes out optimised (see PlanningWorkerConfig::initial_first).
 UsvNodeConfig adjusted_for_time_source(UsvNodeConfig config) {
-  if (config.basics.time_source == "sim") config.planning.initial_first = false;
+  if (config.basics.time_source == dds::TimeSource::kSim) config.planning.initial_first = false;
   return config;
 }
 
@@ -36,7 +36,7 @@ auto callback(UsvNode* node, void (UsvNode::*handler)(const Msg&)) {
 
 UsvNode::UsvNode(const UsvNodeConfig& config)
     : config_(adjusted_for_time_source(config)),
-      sim_time_(config_.basics.time_source == "sim"),
+      sim_time_(config_.basics.time_source == dds::TimeSource::kSim),
       model_(config_.vessel),
       planning_(config_.planning, model_),
       mission_(config_.mission, model_, planning_),

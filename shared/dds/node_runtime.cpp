@@ -10,11 +10,15 @@
 
 namespace tandem::dds {
 
+const char* to_string(TimeSource source) { return source == TimeSource::kSim ? "sim" : "wall"; }
+
 void read_node_basics(core::ConfigReader& reader, NodeBasics& basics) {
   reader.read("node_name", basics.node_name, core::not_empty());
   reader.read("vehicle_id", basics.vehicle_id, core::not_empty());
   reader.read("heartbeat_period_s", basics.heartbeat_period_s, core::in_range(0.01, 60.0));
-  reader.read("time_source", basics.time_source, core::one_of({"wall", "sim"}));
+  std::string time_source = to_string(basics.time_source);
+  reader.read("time_source", time_source, core::one_of({"wall", "sim"}));
+  basics.time_source = time_source == "sim" ? TimeSource::kSim : TimeSource::kWall;
   auto dds = reader.section("dds");
   read_dds_config(dds, basics.dds);
   if (basics.heartbeat_period_s >= basics.dds.qos.liveliness_lease_s) {

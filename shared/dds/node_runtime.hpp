@@ -13,14 +13,19 @@
 
 namespace tandem::dds {
 
+// Where a node's time comes from (the key time_source).
+enum class TimeSource {
+  kWall,  // "wall": the node's own clock, control on timers
+  kSim,   // "sim": the mission clock on tandem/clock, control driven by each new vessel state (lockstep)
+};
+const char* to_string(TimeSource source);
+
 // Keys every node's YAML has at its top level.
 struct NodeBasics {
   std::string node_name;            // DDS participant and NodeStatus name
   std::string vehicle_id;           // written into every header
   double heartbeat_period_s = 0.5;  // NodeStatus period
-  // "wall": the node's own clock, control on timers. "sim": the mission clock
-  // on tandem/clock, control driven by each new vessel state (lockstep).
-  std::string time_source = "wall";
+  TimeSource time_source = TimeSource::kWall;  // read by usv_node and uav_node
   DdsConfig dds;                    // the "dds" section
 };
 void read_node_basics(core::ConfigReader& reader, NodeBasics& basics);
