@@ -206,8 +206,7 @@ struct Point {
 };
 
 Point expected_point(std::uint32_t i) {
-  return {static_cast<float>(i % kPointsPerRow) * kGridStepM,
-          static_cast<float>(i / kPointsPerRow) * kGridStepM,
+  return {static_cast<float>(i % kPointsPerRow) * kGridStepM, static_cast<float>(i / kPointsPerRow) * kGridStepM,
           kBaseDepthM - static_cast<float>(i % kDepthLevels) * kDepthStepM, i / kPointsPerCluster};
 }
 
@@ -238,8 +237,7 @@ bool cloud_is_valid(const msg::ObstacleCloud& cloud, std::uint32_t points) {
   if (points == 0) return true;
   for (const std::uint32_t i : {0u, points / 2, points - 1}) {
     const Point p = expected_point(i);
-    if (xyz[3 * i] != p.x || xyz[3 * i + 1] != p.y || xyz[3 * i + 2] != p.z ||
-        ids[i] != p.cluster) {
+    if (xyz[3 * i] != p.x || xyz[3 * i + 1] != p.y || xyz[3 * i + 2] != p.z || ids[i] != p.cluster) {
       return false;
     }
   }
@@ -296,22 +294,18 @@ int run_receiver(const ReceiverOptions& options) {
     // The timed path: clock first, then bookkeeping in preallocated memory.
     // fetch_add, because Fast DDS may call back from more than one receive
     // thread (one per transport).
-    auto on_cloud = [&](const msg::ObstacleCloud& cloud,
-                        const eprosima::fastdds::dds::SampleInfo&) {
+    auto on_cloud = [&](const msg::ObstacleCloud& cloud, const eprosima::fastdds::dds::SampleInfo&) {
       const std::int64_t arrival_ns = monotonic_ns();
       const std::size_t slot = next_slot.fetch_add(1, std::memory_order_relaxed);
       if (slot >= records.size()) return;  // counted as dropped below
       const std::uint32_t sequence = cloud.header().sequence_number();
-      const bool valid =
-          sequence < plan.total() && cloud_is_valid(cloud, plan.sizes[plan.size_index(sequence)]);
-      records[slot] = {sequence, valid ? 1u : 0u,
-                       arrival_ns - static_cast<std::int64_t>(cloud.header().stamp_ns())};
+      const bool valid = sequence < plan.total() && cloud_is_valid(cloud, plan.sizes[plan.size_index(sequence)]);
+      records[slot] = {sequence, valid ? 1u : 0u, arrival_ns - static_cast<std::int64_t>(cloud.header().stamp_ns())};
     };
 
     dds::Reader<msg::ObstacleCloud> reader(participant, dds::topics::kObstacles, on_cloud);
     if (!reader.wait_for_writers(1, kMatchTimeout)) {
-      std::fprintf(stderr, "dds_latency receiver: no writer matched on domain %d\n",
-                   options.domain);
+      std::fprintf(stderr, "dds_latency receiver: no writer matched on domain %d\n", options.domain);
       return kExitNoMatch;
     }
     if (!write_all(kReportFd, &kReadyByte, sizeof kReadyByte)) return dds::kExitOk;  // sender gone
@@ -326,8 +320,7 @@ int run_receiver(const ReceiverOptions& options) {
   }  // reader, then participant deleted: no callback runs any more
 
   const std::size_t arrived = next_slot.load();
-  const ReportHeader header{std::min(arrived, records.size()),
-                            arrived > records.size() ? arrived - records.size() : 0};
+  const ReportHeader header{std::min(arrived, records.size()), arrived > records.size() ? arrived - records.size() : 0};
   // A closed pipe here means the sender was interrupted and no longer waits
   // for the report: still a clean exit.
   if (write_all(kReportFd, &header, sizeof header)) {
@@ -389,8 +382,7 @@ class ReceiverProcess {
     if (pid_ > 0) {
       kill(pid_, SIGTERM);
       if (!reap(kChildExitTimeout)) {
-        std::fprintf(stderr,
-                     "dds_latency: receiver %d ignored SIGTERM, killing it (check /dev/shm)\n",
+        std::fprintf(stderr, "dds_latency: receiver %d ignored SIGTERM, killing it (check /dev/shm)\n",
                      static_cast<int>(pid_));
         kill(pid_, SIGKILL);
         waitpid(pid_, nullptr, 0);
@@ -415,8 +407,7 @@ class ReceiverProcess {
     const auto until = std::chrono::steady_clock::now() + kReportTimeout;
     char buffer[1 << 16];
     for (;;) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-          until - std::chrono::steady_clock::now());
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - std::chrono::steady_clock::now());
       pollfd p{read_fd_, POLLIN, 0};
       if (left.count() <= 0 || poll(&p, 1, static_cast<int>(left.count())) != 1) {
         throw BenchError("the receiver's report did not arrive in time");
@@ -470,13 +461,12 @@ std::string join(const std::vector<std::string>& words, const char* separator) {
   return out;
 }
 
-std::vector<Row> run_profile(const std::string& profile, const Plan& plan, int domain,
-                             double rate_hz) {
+std::vector<Row> run_profile(const std::string& profile, const Plan& plan, int domain, double rate_hz) {
   std::vector<std::string> sizes_text;
   for (const auto s : plan.sizes) sizes_text.push_back(std::to_string(s));
-  ReceiverProcess receiver({"dds_latency", "--role", "receiver", "--domain", std::to_string(domain),
-                            "--profile", profile, "--sizes", join(sizes_text, ","), "--samples",
-                            std::to_string(plan.samples), "--rate-hz", std::to_string(rate_hz)});
+  ReceiverProcess receiver({"dds_latency", "--role", "receiver", "--domain", std::to_string(domain), "--profile",
+                            profile, "--sizes", join(sizes_text, ","), "--samples", std::to_string(plan.samples),
+                            "--rate-hz", std::to_string(rate_hz)});
 
   std::vector<Row> rows(plan.sizes.size());
   {
@@ -541,26 +531,22 @@ std::vector<Row> run_profile(const std::string& profile, const Plan& plan, int d
 
 // Nearest-rank percentile of sorted values.
 double percentile(const std::vector<double>& sorted, double p) {
-  const auto rank =
-      static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(sorted.size())));
+  const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(sorted.size())));
   return sorted[std::max<std::size_t>(rank, 1) - 1];
 }
 
-void print_table(std::vector<Row>& rows, const std::string& command, int domain, bool domain_locked,
-                 double rate_hz) {
+void print_table(std::vector<Row>& rows, const std::string& command, int domain, bool domain_locked, double rate_hz) {
   std::printf(
       "\nOne-way DDS latency, %s (ObstacleCloud, QoS class %s), %.3g Hz, "
       "%d warm-up samples per size discarded, latencies in microseconds\n",
-      dds::topics::kObstacles.name, dds::to_string(dds::topics::kObstacles.qos), rate_hz,
-      kWarmupSamples);
-  std::printf("%-13s %7s %10s %11s %5s %10s %10s %10s %10s\n", "profile", "points", "payload_B",
-              "recv/sent", "bad", "p50_us", "p90_us", "p99_us", "max_us");
+      dds::topics::kObstacles.name, dds::to_string(dds::topics::kObstacles.qos), rate_hz, kWarmupSamples);
+  std::printf("%-13s %7s %10s %11s %5s %10s %10s %10s %10s\n", "profile", "points", "payload_B", "recv/sent", "bad",
+              "p50_us", "p90_us", "p99_us", "max_us");
   for (auto& row : rows) {
     std::sort(row.latencies_us.begin(), row.latencies_us.end());
     char counts[32];
     std::snprintf(counts, sizeof counts, "%d/%d", row.received, row.sent);
-    std::printf("%-13s %7u %10zu %11s %5d", row.profile.c_str(), row.points, row.payload_bytes,
-                counts, row.mismatches);
+    std::printf("%-13s %7u %10zu %11s %5d", row.profile.c_str(), row.points, row.payload_bytes, counts, row.mismatches);
     if (row.latencies_us.empty()) {
       std::printf(" %10s %10s %10s %10s\n", "-", "-", "-", "-");
     } else {
@@ -571,9 +557,8 @@ void print_table(std::vector<Row>& rows, const std::string& command, int domain,
       std::printf("  (%d writes refused by the middleware)\n", row.write_failures);
     }
   }
-  std::printf("command: %s  [domain %d%s, shared-memory segment %.0f MiB]\n", command.c_str(),
-              domain, domain_locked ? " (locked)" : " (given)",
-              dds::DdsConfig{}.shm_segment_bytes / kBytesPerMiB);
+  std::printf("command: %s  [domain %d%s, shared-memory segment %.0f MiB]\n", command.c_str(), domain,
+              domain_locked ? " (locked)" : " (given)", dds::DdsConfig{}.shm_segment_bytes / kBytesPerMiB);
 }
 
 // ---------------------------------------------------------------- main
@@ -587,8 +572,7 @@ int main_impl(int argc, char** argv) {
   double rate_hz = kDefaultRateHz;
   std::vector<std::string> profiles = {"loopback"};
 
-  app.add_option("--domain", domain,
-                 "DDS domain id (default: the first free one of 200..232, locked)")
+  app.add_option("--domain", domain, "DDS domain id (default: the first free one of 200..232, locked)")
       ->check(CLI::Range(0, kMaxDomainId));
   app.add_option("--samples", plan.samples, "measured samples per size")
       ->check(CLI::PositiveNumber)
@@ -600,8 +584,7 @@ int main_impl(int argc, char** argv) {
   app.add_option("--rate-hz", rate_hz, "samples per second")
       ->check(CLI::Range(kMinRateHz, kMaxRateHz))
       ->capture_default_str();
-  app.add_option("--profile", profiles,
-                 "loopback (UDP 127.0.0.1 + shared memory) and/or udp_loopback, comma-separated")
+  app.add_option("--profile", profiles, "loopback (UDP 127.0.0.1 + shared memory) and/or udp_loopback, comma-separated")
       ->delimiter(',')
       ->check(CLI::IsMember(kProfiles))
       ->capture_default_str();
@@ -611,8 +594,7 @@ int main_impl(int argc, char** argv) {
 
   if (role == "receiver") {
     return dds::run_guarded("dds_latency receiver", [&]() -> int {
-      if (domain < 0 || profiles.size() != 1)
-        throw BenchError("the receiver needs --domain and one --profile");
+      if (domain < 0 || profiles.size() != 1) throw BenchError("the receiver needs --domain and one --profile");
       return run_receiver({domain, profiles.front(), plan, rate_hz});
     });
   }
@@ -628,10 +610,9 @@ int main_impl(int argc, char** argv) {
     std::vector<Row> rows;
     try {
       for (const auto& profile : profiles) {
-        std::fprintf(stderr, "dds_latency: %s, domain %d, %u samples per size...\n",
-                     profile.c_str(), domain, plan.per_size());
-        for (auto& row : run_profile(profile, plan, domain, rate_hz))
-          rows.push_back(std::move(row));
+        std::fprintf(stderr, "dds_latency: %s, domain %d, %u samples per size...\n", profile.c_str(), domain,
+                     plan.per_size());
+        for (auto& row : run_profile(profile, plan, domain, rate_hz)) rows.push_back(std::move(row));
       }
     } catch (const Interrupted& e) {
       std::fprintf(stderr, "dds_latency: %s\n", e.what());

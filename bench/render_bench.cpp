@@ -53,8 +53,7 @@ std::vector<Eigen::Isometry3d> poses(const World& world) {
   for (int i = 0; i < 8; ++i) {
     const double fx = (i + 0.5) / 8.0, fy = (i % 2 == 0) ? 0.3 : 0.7;
     const Eigen::Vector3d p(world.area.x_min_m + fx * (world.area.x_max_m - world.area.x_min_m),
-                            world.area.y_min_m + fy * (world.area.y_max_m - world.area.y_min_m),
-                            -kAltitude_m);
+                            world.area.y_min_m + fy * (world.area.y_max_m - world.area.y_min_m), -kAltitude_m);
     out.push_back(tandem::sim::nadir_camera_pose(p, 0.7 * i));
   }
   return out;
@@ -92,8 +91,7 @@ void BM_DirectRaycast640x480(benchmark::State& state) {
     int obstacle_px = 0;
     for (int v = 0; v < k.height_px; ++v)
       for (int u = 0; u < k.width_px; ++u) {
-        const auto hit =
-            snapshot.raycast(T.translation(), tandem::sim::pixel_ray_world(k, T, u, v), 500.0);
+        const auto hit = snapshot.raycast(T.translation(), tandem::sim::pixel_ray_world(k, T, u, v), 500.0);
         obstacle_px += hit && hit->obstacle >= 0;
       }
     benchmark::DoNotOptimize(obstacle_px);

@@ -18,8 +18,9 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   # configuration, command line, logging, json
   libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
-  # tests and benchmarks; clang for the libFuzzer targets
-  libgtest-dev libgmock-dev libbenchmark-dev clang
+  # tests and benchmarks; clang for the libFuzzer targets; clang-format for
+  # the layout check (.clang-format)
+  libgtest-dev libgmock-dev libbenchmark-dev clang clang-format
   # tools the tests use: ss (socket check), unshare and ip (network
   # namespaces), openssl (the DDS Security test PKI)
   iproute2 util-linux procps openssl

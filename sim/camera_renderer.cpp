@@ -14,8 +14,7 @@ namespace tandem::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kGravity_mps2 =
-    9.80665;  // deep-water waves: phase speed sqrt(g * wavelength / 2 pi)
+constexpr double kGravity_mps2 = 9.80665;  // deep-water waves: phase speed sqrt(g * wavelength / 2 pi)
 
 // The detail texture: fractal value noise over a tile of kDetailSize^2
 // texels, octaves from kDetailBaseCells lattice cells across the tile (one
@@ -62,14 +61,12 @@ enum Use : int {
   kUseCount,
 };
 
-constexpr double kGlareNegligible =
-    1e-3;                               // glints weaker than this (relative to the sun) are skipped
-constexpr double kShadowBias_m = 1e-6;  // shadow rays start this far off the lit surface
-constexpr int kCullMargin_px = 1;       // projected rectangles grow by this, against rounding
-constexpr double kEdgeTieTolerance =
-    1e-9;  // edges within this (relative) of the longest tie; the first wins
-constexpr float kFullScale = 255.0f;     // 8-bit output
-constexpr float kNeutralTexture = 0.5f;  // the detail texture's mean: no modulation
+constexpr double kGlareNegligible = 1e-3;   // glints weaker than this (relative to the sun) are skipped
+constexpr double kShadowBias_m = 1e-6;      // shadow rays start this far off the lit surface
+constexpr int kCullMargin_px = 1;           // projected rectangles grow by this, against rounding
+constexpr double kEdgeTieTolerance = 1e-9;  // edges within this (relative) of the longest tie; the first wins
+constexpr float kFullScale = 255.0f;        // 8-bit output
+constexpr float kNeutralTexture = 0.5f;     // the detail texture's mean: no modulation
 // Sensor noise: each pixel's hash picks its three channels' values from a
 // table of kNoiseTableSize standard normal draws (kNoiseIndexBits bits each).
 constexpr int kNoiseIndexBits = 12;
@@ -84,9 +81,7 @@ std::uint64_t mix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 std::uint64_t hash(std::uint64_t a, std::uint64_t b) { return mix64(a ^ mix64(b)); }
-std::uint64_t hash(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
-  return hash(hash(a, b), c);
-}
+std::uint64_t hash(std::uint64_t a, std::uint64_t b, std::uint64_t c) { return hash(hash(a, b), c); }
 std::uint64_t hash(std::uint64_t a, std::uint64_t b, std::uint64_t c, std::uint64_t d) {
   return hash(hash(a, b, c), d);
 }
@@ -98,8 +93,7 @@ float gaussian_from(std::uint64_t h) {
   constexpr float kMean = 2.0f;             // of the sum of 4 uniforms on [0, 1)
   constexpr float kInvStddev = 1.7320508f;  // sqrt(12 / 4)
   float sum = 0.0f;
-  for (int i = 0; i < 4; ++i)
-    sum += (static_cast<float>((h >> (16 * i)) & 0xffffu) + 0.5f) * kInv16;
+  for (int i = 0; i < 4; ++i) sum += (static_cast<float>((h >> (16 * i)) & 0xffffu) + 0.5f) * kInv16;
   return (sum - kMean) * kInvStddev;
 }
 
@@ -111,8 +105,7 @@ inline float smoothstep(float edge0, float edge1, float x) {
   return t * t * (3.0f - 2.0f * t);
 }
 Eigen::Array3f to_array(const ColourRgb& c) {
-  return Eigen::Array3f(static_cast<float>(c[0]), static_cast<float>(c[1]),
-                        static_cast<float>(c[2]));
+  return Eigen::Array3f(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
 }
 // The camera-frame unit ray through image point (u, v).
 double distance_to_edges(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {
@@ -133,10 +126,10 @@ double distance_to_edges(const std::vector<Eigen::Vector2d>& polygon, const Eige
 namespace detail {
 
 struct RendererTextures {
-  std::vector<float> detail;  // kDetailSize^2, row = y, column = x; uniform on [0, 1]
-  std::vector<float> wave;    // kWaveSize^2 * 2: slope (d/dx, d/dy) of the height, unit RMS
+  std::vector<float> detail;                          // kDetailSize^2, row = y, column = x; uniform on [0, 1]
+  std::vector<float> wave;                            // kWaveSize^2 * 2: slope (d/dx, d/dy) of the height, unit RMS
   std::array<Eigen::Vector2f, kUseCount> use_offset;  // in features
-  std::vector<float> gaussian;  // kNoiseTableSize standard normal draws, for the sensor noise
+  std::vector<float> gaussian;                        // kNoiseTableSize standard normal draws, for the sensor noise
 
   // Bilinear, wrapping; x, y in features.
   float sample(float x_feat, float y_feat, int use) const {
@@ -164,8 +157,7 @@ struct RendererTextures {
     const int x1 = (x0 + 1) & kMask, y1 = (y0 + 1) & kMask;
     const float* r0 = wave.data() + 2 * y0 * kWaveSize;
     const float* r1 = wave.data() + 2 * y1 * kWaveSize;
-    const float w00 = (1.0f - wx) * (1.0f - wy), w10 = wx * (1.0f - wy), w01 = (1.0f - wx) * wy,
-                w11 = wx * wy;
+    const float w00 = (1.0f - wx) * (1.0f - wy), w10 = wx * (1.0f - wy), w01 = (1.0f - wx) * wy, w11 = wx * wy;
     sx = w00 * r0[2 * x0] + w10 * r0[2 * x1] + w01 * r1[2 * x0] + w11 * r1[2 * x1];
     sy = w00 * r0[2 * x0 + 1] + w10 * r0[2 * x1 + 1] + w01 * r1[2 * x0 + 1] + w11 * r1[2 * x1 + 1];
   }
@@ -193,10 +185,8 @@ std::vector<float> build_detail_texture(std::uint64_t seed) {
         const double cx = x * cells_per_texel;
         const int x0 = static_cast<int>(cx), x1 = (x0 + 1) % cells;
         const double tx = cx - x0, sx = tx * tx * (3.0 - 2.0 * tx);
-        const double top =
-            lattice[y0 * cells + x0] + sx * (lattice[y0 * cells + x1] - lattice[y0 * cells + x0]);
-        const double bot =
-            lattice[y1 * cells + x0] + sx * (lattice[y1 * cells + x1] - lattice[y1 * cells + x0]);
+        const double top = lattice[y0 * cells + x0] + sx * (lattice[y0 * cells + x1] - lattice[y0 * cells + x0]);
+        const double bot = lattice[y1 * cells + x0] + sx * (lattice[y1 * cells + x1] - lattice[y1 * cells + x0]);
         acc[static_cast<std::size_t>(y) * kDetailSize + x] += amplitude * (top + sy * (bot - top));
       }
     }
@@ -205,13 +195,11 @@ std::vector<float> build_detail_texture(std::uint64_t seed) {
   // Equalise: each texel's value becomes its rank, so the values are uniform on [0, 1].
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&acc](std::uint32_t a, std::uint32_t b) {
-    return acc[a] < acc[b] || (acc[a] == acc[b] && a < b);
-  });
+  std::sort(order.begin(), order.end(),
+            [&acc](std::uint32_t a, std::uint32_t b) { return acc[a] < acc[b] || (acc[a] == acc[b] && a < b); });
   std::vector<float> texels(n);
   for (std::size_t rank = 0; rank < n; ++rank)
-    texels[order[rank]] =
-        static_cast<float>((static_cast<double>(rank) + 0.5) / static_cast<double>(n));
+    texels[order[rank]] = static_cast<float>((static_cast<double>(rank) + 0.5) / static_cast<double>(n));
   return texels;
 }
 
@@ -221,13 +209,10 @@ std::vector<float> build_wave_texture(std::uint64_t seed, const Appearance& a) {
   };
   std::vector<Component> components;
   for (int m = 0; m < kWaveComponents; ++m) {
-    const auto u = [&](std::uint64_t j) {
-      return unit_from(hash(seed, kTagWave, static_cast<std::uint64_t>(m), j));
-    };
+    const auto u = [&](std::uint64_t j) { return unit_from(hash(seed, kTagWave, static_cast<std::uint64_t>(m), j)); };
     const double angle = a.wave_direction_rad + a.wave_spread_rad * (2.0 * u(0) - 1.0);
     const double cycles = kWaveCyclesPerTile * std::exp2(kWaveBandOctaves * (u(1) - 0.5));
-    const double kx = std::round(cycles * std::cos(angle)),
-                 ky = std::round(cycles * std::sin(angle));
+    const double kx = std::round(cycles * std::cos(angle)), ky = std::round(cycles * std::sin(angle));
     const double k = std::hypot(kx, ky);
     if (k == 0.0) continue;
     components.push_back({kx, ky, 1.0 / k, 2.0 * kPi * u(2)});  // amplitude ~ 1/k: equal slope each
@@ -239,8 +224,7 @@ std::vector<float> build_wave_texture(std::uint64_t seed, const Appearance& a) {
     for (int x = 0; x < kWaveSize; ++x) {
       double sx = 0.0, sy = 0.0;
       for (const auto& c : components) {
-        const double s =
-            std::sin(w * (c.kx * x + c.ky * y) + c.phase);  // height: amplitude * cos(...)
+        const double s = std::sin(w * (c.kx * x + c.ky * y) + c.phase);  // height: amplitude * cos(...)
         sx -= c.amplitude * w * c.kx * s;
         sy -= c.amplitude * w * c.ky * s;
       }
@@ -262,17 +246,16 @@ std::vector<float> build_wave_texture(std::uint64_t seed, const Appearance& a) {
 struct PrismLook {
   const Prism* prism = nullptr;
   ObstacleKind kind = ObstacleKind::kBlock;
-  Eigen::Vector2d anchor_m = Eigen::Vector2d::Zero();  // texture frame: start of the longest edge,
-  Eigen::Vector2d axis = Eigen::Vector2d::UnitX();     // along it,
-  Eigen::Vector2d across = Eigen::Vector2d::UnitY();   // and across it (moves with a boat)
-  Eigen::Array3f base = Eigen::Array3f::Zero();        // albedo from colour_rgb, jittered
+  Eigen::Vector2d anchor_m = Eigen::Vector2d::Zero();     // texture frame: start of the longest edge,
+  Eigen::Vector2d axis = Eigen::Vector2d::UnitX();        // along it,
+  Eigen::Vector2d across = Eigen::Vector2d::UnitY();      // and across it (moves with a boat)
+  Eigen::Array3f base = Eigen::Array3f::Zero();           // albedo from colour_rgb, jittered
   Eigen::Vector2f offset_feat = Eigen::Vector2f::Zero();  // into the detail texture
   std::uint64_t key = 0;                                  // per-obstacle hash (planks)
 };
 
 struct WaveLayer {
-  Eigen::Matrix2f rotation =
-      Eigen::Matrix2f::Identity();  // texture coordinates = rotation * p * scale - offset
+  Eigen::Matrix2f rotation = Eigen::Matrix2f::Identity();  // texture coordinates = rotation * p * scale - offset
   float texels_per_m = 0.0f;
   Eigen::Vector2f offset_texels = Eigen::Vector2f::Zero();
   float weight = 0.0f;  // slope scale
@@ -289,8 +272,7 @@ GlareLobe make_lobe(double strength, double shininess) {
   if (!(strength > 0.0) || !(shininess > 0.0)) return lobe;
   lobe.strength = static_cast<float>(strength);
   lobe.shininess = static_cast<float>(shininess);
-  lobe.cutoff =
-      static_cast<float>(1.0 + std::log(std::min(1.0, kGlareNegligible / strength)) / shininess);
+  lobe.cutoff = static_cast<float>(1.0 + std::log(std::min(1.0, kGlareNegligible / strength)) / shininess);
   return lobe;
 }
 
@@ -313,9 +295,8 @@ struct FrameContext {
   std::uint64_t noise_key = 0;
 };
 
-FrameContext make_frame(const CameraRendererConfig& config,
-                        const detail::RendererTextures& textures, std::uint64_t seed,
-                        const World& world, const WorldSnapshot& snapshot, double t_s,
+FrameContext make_frame(const CameraRendererConfig& config, const detail::RendererTextures& textures,
+                        std::uint64_t seed, const World& world, const WorldSnapshot& snapshot, double t_s,
                         std::uint64_t frame_index) {
   const Appearance& a = config.appearance;
   const ObstacleStyle& style = a.obstacles;
@@ -324,9 +305,9 @@ FrameContext make_frame(const CameraRendererConfig& config,
   f.snapshot = &snapshot;
   f.textures = &textures;
 
-  f.sun_dir = Eigen::Vector3d(std::cos(a.sun_elevation_rad) * std::cos(a.sun_azimuth_rad),
-                              std::cos(a.sun_elevation_rad) * std::sin(a.sun_azimuth_rad),
-                              -std::sin(a.sun_elevation_rad));
+  f.sun_dir =
+      Eigen::Vector3d(std::cos(a.sun_elevation_rad) * std::cos(a.sun_azimuth_rad),
+                      std::cos(a.sun_elevation_rad) * std::sin(a.sun_azimuth_rad), -std::sin(a.sun_elevation_rad));
   for (int i = 0; i < 3; ++i) f.sun_dir_f[i] = static_cast<float>(f.sun_dir[i]);
   f.sun_up = a.sun_elevation_rad > 0.0;
   f.shadows = f.sun_up && a.cast_shadows;
@@ -345,9 +326,9 @@ FrameContext make_frame(const CameraRendererConfig& config,
   for (std::size_t i = 0; i < prisms.size(); ++i) {
     const Prism& p = prisms[i];
     if (p.obstacle < 0 || static_cast<std::size_t>(p.obstacle) >= world.obstacles.size())
-      throw std::invalid_argument("CameraRenderer::render: prism " + std::to_string(i) +
-                                  " names obstacle " + std::to_string(p.obstacle) +
-                                  ", the world has " + std::to_string(world.obstacles.size()));
+      throw std::invalid_argument("CameraRenderer::render: prism " + std::to_string(i) + " names obstacle " +
+                                  std::to_string(p.obstacle) + ", the world has " +
+                                  std::to_string(world.obstacles.size()));
     f.prism_of_obstacle[static_cast<std::size_t>(p.obstacle)] = static_cast<int>(i);
     f.max_height_m = std::max(f.max_height_m, p.height_m);
     const Obstacle& o = world.obstacles[static_cast<std::size_t>(p.obstacle)];
@@ -355,19 +336,15 @@ FrameContext make_frame(const CameraRendererConfig& config,
     look.prism = &p;
     look.kind = o.kind;
     look.key = hash(seed, kTagObstacle, static_cast<std::uint64_t>(p.obstacle));
-    const float jitter =
-        static_cast<float>(style.colour_jitter * (2.0 * unit_from(hash(look.key, 0)) - 1.0));
-    look.base =
-        Eigen::Array3f(static_cast<float>(o.colour_rgb[0]), static_cast<float>(o.colour_rgb[1]),
-                       static_cast<float>(o.colour_rgb[2])) /
-        kFullScale * (1.0f + jitter);
-    look.offset_feat =
-        Eigen::Vector2f(static_cast<float>(unit_from(hash(look.key, 1)) * kDetailBaseCells),
-                        static_cast<float>(unit_from(hash(look.key, 2)) * kDetailBaseCells));
+    const float jitter = static_cast<float>(style.colour_jitter * (2.0 * unit_from(hash(look.key, 0)) - 1.0));
+    look.base = Eigen::Array3f(static_cast<float>(o.colour_rgb[0]), static_cast<float>(o.colour_rgb[1]),
+                               static_cast<float>(o.colour_rgb[2])) /
+                kFullScale * (1.0f + jitter);
+    look.offset_feat = Eigen::Vector2f(static_cast<float>(unit_from(hash(look.key, 1)) * kDetailBaseCells),
+                                       static_cast<float>(unit_from(hash(look.key, 2)) * kDetailBaseCells));
     const auto& v = p.vertices_m;
     double longest = 0.0;
-    for (std::size_t e = 0; e < v.size(); ++e)
-      longest = std::max(longest, (v[(e + 1) % v.size()] - v[e]).norm());
+    for (std::size_t e = 0; e < v.size(); ++e) longest = std::max(longest, (v[(e + 1) % v.size()] - v[e]).norm());
     for (std::size_t e = 0; e < v.size() && longest > 0.0; ++e) {
       const Eigen::Vector2d edge = v[(e + 1) % v.size()] - v[e];
       if (edge.norm() >= longest * (1.0 - kEdgeTieTolerance)) {
@@ -401,16 +378,13 @@ FrameContext make_frame(const CameraRendererConfig& config,
   }
   if (a.cloud_feature_m > 0.0) {
     const Eigen::Vector2d offset = a.cloud_velocity_mps * t_s / a.cloud_feature_m;
-    f.cloud_offset_feat =
-        Eigen::Vector2f(static_cast<float>(std::fmod(offset.x(), kDetailBaseCells)),
-                        static_cast<float>(std::fmod(offset.y(), kDetailBaseCells)));
+    f.cloud_offset_feat = Eigen::Vector2f(static_cast<float>(std::fmod(offset.x(), kDetailBaseCells)),
+                                          static_cast<float>(std::fmod(offset.y(), kDetailBaseCells)));
   }
 
-  const float jitter =
-      static_cast<float>(a.exposure_jitter) * gaussian_from(hash(seed, kTagExposure, frame_index));
+  const float jitter = static_cast<float>(a.exposure_jitter) * gaussian_from(hash(seed, kTagExposure, frame_index));
   f.exposure = static_cast<float>(a.brightness) * std::max(0.0f, 1.0f + jitter);
-  f.glare = {make_lobe(a.glare_strength, a.glare_shininess),
-             make_lobe(a.glare_halo_strength, a.glare_halo_shininess)};
+  f.glare = {make_lobe(a.glare_strength, a.glare_shininess), make_lobe(a.glare_halo_strength, a.glare_halo_shininess)};
   f.noise_key = hash(seed, kTagNoise, frame_index);
   return f;
 }
@@ -433,9 +407,8 @@ struct PixelRect {
 // Which pixel centres the image of the convex hull of `points` may cover.
 // All points in front of the camera: the hull's image is the convex hull of
 // their projections, inside their bounding rectangle. Some behind: anywhere.
-Cover image_cover(const std::vector<Eigen::Vector3d>& points_world,
-                  const Eigen::Isometry3d& T_camera_world, const PinholeIntrinsics& k,
-                  PixelRect& rect) {
+Cover image_cover(const std::vector<Eigen::Vector3d>& points_world, const Eigen::Isometry3d& T_camera_world,
+                  const PinholeIntrinsics& k, PixelRect& rect) {
   bool front = false, behind = false;
   double u_min = std::numeric_limits<double>::infinity(), v_min = u_min;
   double u_max = -u_min, v_max = -u_min;
@@ -453,12 +426,8 @@ Cover image_cover(const std::vector<Eigen::Vector3d>& points_world,
   if (!front) return Cover::kNone;
   if (behind) return Cover::kAll;
   // Clamp before converting (points just in front of the camera project far out).
-  const auto clamp_u = [&k](double x) {
-    return std::clamp(x, -1.0, static_cast<double>(k.width_px));
-  };
-  const auto clamp_v = [&k](double x) {
-    return std::clamp(x, -1.0, static_cast<double>(k.height_px));
-  };
+  const auto clamp_u = [&k](double x) { return std::clamp(x, -1.0, static_cast<double>(k.width_px)); };
+  const auto clamp_v = [&k](double x) { return std::clamp(x, -1.0, static_cast<double>(k.height_px)); };
   rect.u0 = std::max(0, static_cast<int>(std::floor(clamp_u(u_min))) - kCullMargin_px);
   rect.u1 = std::min(k.width_px - 1, static_cast<int>(std::ceil(clamp_u(u_max))) + kCullMargin_px);
   rect.v0 = std::max(0, static_cast<int>(std::floor(clamp_v(v_min))) - kCullMargin_px);
@@ -475,8 +444,7 @@ void add_to_tiles(Cover cover, const PixelRect& rect, int prism, const TileBins&
     r0 = rect.v0 / bins.tile_px, r1 = rect.v1 / bins.tile_px;
   }
   for (int r = r0; r <= r1; ++r)
-    for (int c = c0; c <= c1; ++c)
-      lists[static_cast<std::size_t>(r * bins.cols + c)].push_back(prism);
+    for (int c = c0; c <= c1; ++c) lists[static_cast<std::size_t>(r * bins.cols + c)].push_back(prism);
 }
 
 double distance_to_prism_box(const Prism& p, const Eigen::Vector3d& q) {
@@ -509,15 +477,12 @@ TileBins bin_prisms(const FrameContext& f, const CameraRendererConfig& config,
     }
     PixelRect rect;
     if (distance_to_prism_box(p, origin) <= config.max_range_m)
-      add_to_tiles(image_cover(points, T_camera_world, k, rect), rect, static_cast<int>(i), bins,
-                   hit_lists);
+      add_to_tiles(image_cover(points, T_camera_world, k, rect), rect, static_cast<int>(i), bins, hit_lists);
     if (f.shadows) {
       // Everything the prism shadows lies between it and its shadow on the water.
       const Eigen::Vector2d shift = f.sun_dir.head<2>() / f.sun_dir.z() * p.height_m;
-      for (const auto& v : p.vertices_m)
-        points.emplace_back(v.x() + shift.x(), v.y() + shift.y(), 0.0);
-      add_to_tiles(image_cover(points, T_camera_world, k, rect), rect, static_cast<int>(i), bins,
-                   shadow_lists);
+      for (const auto& v : p.vertices_m) points.emplace_back(v.x() + shift.x(), v.y() + shift.y(), 0.0);
+      add_to_tiles(image_cover(points, T_camera_world, k, rect), rect, static_cast<int>(i), bins, shadow_lists);
     }
   }
   const auto build = [&prisms](const std::vector<int>& list) {
@@ -539,20 +504,17 @@ TileBins bin_prisms(const FrameContext& f, const CameraRendererConfig& config,
 
 // Share of the direct sun reaching point p (clouds, cast shadows), not
 // counting the cosine; 0 when the sun is down or behind the surface.
-float sun_visibility(const FrameContext& f, const Eigen::Vector3d& p, const Eigen::Vector3d& normal,
-                     double cos_sun, const WorldSnapshot& casters) {
+float sun_visibility(const FrameContext& f, const Eigen::Vector3d& p, const Eigen::Vector3d& normal, double cos_sun,
+                     const WorldSnapshot& casters) {
   if (!f.sun_up || cos_sun <= 0.0) return 0.0f;
   const Appearance& a = *f.look;
   float visibility = 1.0f;
   if (a.cloud_feature_m > 0.0 && a.cloud_shadow_strength > 0.0) {
     const float inv = static_cast<float>(1.0 / a.cloud_feature_m);
-    const float n =
-        f.textures->sample(static_cast<float>(p.x()) * inv - f.cloud_offset_feat.x(),
-                           static_cast<float>(p.y()) * inv - f.cloud_offset_feat.y(), kUseCloud);
-    const float threshold = static_cast<float>(1.0 - a.cloud_cover),
-                edge = static_cast<float>(a.cloud_edge);
-    visibility -= static_cast<float>(a.cloud_shadow_strength) *
-                  smoothstep(threshold - edge, threshold + edge, n);
+    const float n = f.textures->sample(static_cast<float>(p.x()) * inv - f.cloud_offset_feat.x(),
+                                       static_cast<float>(p.y()) * inv - f.cloud_offset_feat.y(), kUseCloud);
+    const float threshold = static_cast<float>(1.0 - a.cloud_cover), edge = static_cast<float>(a.cloud_edge);
+    visibility -= static_cast<float>(a.cloud_shadow_strength) * smoothstep(threshold - edge, threshold + edge, n);
   }
   if (f.shadows && !casters.prisms().empty()) {
     const Eigen::Vector3d origin = p + kShadowBias_m * normal;
@@ -588,47 +550,40 @@ Eigen::Array3f shade_water(const FrameContext& f, const RayHit& hit, const Eigen
   const float inv_norm = 1.0f / std::sqrt(1.0f + sx * sx + sy * sy);
   const float nx = -sx * inv_norm, ny = -sy * inv_norm, nz = -inv_norm;
   // Body colour: two world-fixed patterns, brightness and hue.
-  const float inv_feature =
-      a.water_feature_m > 0.0 ? static_cast<float>(1.0 / a.water_feature_m) : 0.0f;
+  const float inv_feature = a.water_feature_m > 0.0 ? static_cast<float>(1.0 / a.water_feature_m) : 0.0f;
   const float bright = tex.sample(x * inv_feature, y * inv_feature, kUseWaterBrightness);
   const float hue = tex.sample(x * inv_feature, y * inv_feature, kUseWaterHue);
   const float alt = static_cast<float>(a.water_alt_mix) * hue;
-  const Eigen::Array3f body_albedo =
-      (f.water + alt * (f.water_alt - f.water)) *
-      (1.0f + static_cast<float>(a.water_texture_strength) * (2.0f * bright - 1.0f));
+  const Eigen::Array3f body_albedo = (f.water + alt * (f.water_alt - f.water)) *
+                                     (1.0f + static_cast<float>(a.water_texture_strength) * (2.0f * bright - 1.0f));
   // Lit through the wave-tilted surface; shadowed and clouded as the mean (flat) one.
   const float visible = sun_visibility(f, hit.point_m, hit.normal, -f.sun_dir.z(), casters);
-  const float cos_sun =
-      std::max(0.0f, nx * f.sun_dir_f[0] + ny * f.sun_dir_f[1] + nz * f.sun_dir_f[2]);
+  const float cos_sun = std::max(0.0f, nx * f.sun_dir_f[0] + ny * f.sun_dir_f[1] + nz * f.sun_dir_f[2]);
   const Eigen::Array3f body = body_albedo * (f.ambient + cos_sun * visible * f.sun);
 
-  const float dx = static_cast<float>(dir.x()), dy = static_cast<float>(dir.y()),
-              dz = static_cast<float>(dir.z());
+  const float dx = static_cast<float>(dir.x()), dy = static_cast<float>(dir.y()), dz = static_cast<float>(dir.z());
   const float d_dot_n = dx * nx + dy * ny + dz * nz;
   const float cos_view = std::clamp(-d_dot_n, 0.0f, 1.0f);
   const float f0 = static_cast<float>(a.water_fresnel_f0);
   const float grazing = 1.0f - cos_view, grazing2 = grazing * grazing;
   const float fresnel = f0 + (1.0f - f0) * grazing2 * grazing2 * grazing;
-  const float rx = dx - 2.0f * d_dot_n * nx, ry = dy - 2.0f * d_dot_n * ny,
-              rz = dz - 2.0f * d_dot_n * nz;
+  const float rx = dx - 2.0f * d_dot_n * nx, ry = dy - 2.0f * d_dot_n * ny, rz = dz - 2.0f * d_dot_n * nz;
   Eigen::Array3f colour = (1.0f - fresnel) * body + fresnel * sky(f, -rz);
   const float cos_glint = rx * f.sun_dir_f[0] + ry * f.sun_dir_f[1] + rz * f.sun_dir_f[2];
   if (visible > 0.0f) {
     float glare = 0.0f;
     for (const GlareLobe& lobe : f.glare)
-      if (cos_glint > lobe.cutoff)
-        glare += lobe.strength * std::exp(lobe.shininess * (cos_glint - 1.0f));
+      if (cos_glint > lobe.cutoff) glare += lobe.strength * std::exp(lobe.shininess * (cos_glint - 1.0f));
     colour += glare * visible * f.sun;
   }
   return colour;
 }
 
-Eigen::Array3f shade_obstacle(const FrameContext& f, const RayHit& hit,
-                              const WorldSnapshot& casters) {
+Eigen::Array3f shade_obstacle(const FrameContext& f, const RayHit& hit, const WorldSnapshot& casters) {
   const ObstacleStyle& s = f.look->obstacles;
   const detail::RendererTextures& tex = *f.textures;
-  const PrismLook& look = f.prisms[static_cast<std::size_t>(
-      f.prism_of_obstacle[static_cast<std::size_t>(hit.obstacle)])];
+  const PrismLook& look =
+      f.prisms[static_cast<std::size_t>(f.prism_of_obstacle[static_cast<std::size_t>(hit.obstacle)])];
 
   // Texture coordinates: on the top along and across the longest edge; on a
   // wall along the wall and up from the water.
@@ -646,8 +601,7 @@ Eigen::Array3f shade_obstacle(const FrameContext& f, const RayHit& hit,
     return tex.sample(static_cast<float>(a_m / feature_m) + look.offset_feat.x(),
                       static_cast<float>(b_m / feature_m) + look.offset_feat.y(), use);
   };
-  const float coarse = static_cast<float>(s.texture_strength),
-              fine = static_cast<float>(s.fine_texture_strength);
+  const float coarse = static_cast<float>(s.texture_strength), fine = static_cast<float>(s.fine_texture_strength);
 
   Eigen::Array3f albedo = look.base;
   switch (look.kind) {
@@ -663,14 +617,11 @@ Eigen::Array3f shade_obstacle(const FrameContext& f, const RayHit& hit,
       const double plank = std::floor(q);
       const float tint = static_cast<float>(
           1.0 + s.plank_tint_variation *
-                    (2.0 * unit_from(hash(look.key, static_cast<std::uint64_t>(
-                                                        static_cast<long long>(plank)))) -
-                     1.0));
+                    (2.0 * unit_from(hash(look.key, static_cast<std::uint64_t>(static_cast<long long>(plank)))) - 1.0));
       float grain = kNeutralTexture;
       if (s.grain_length_m > 0.0 && s.grain_width_m > 0.0)
-        grain =
-            tex.sample(static_cast<float>(b_m / s.grain_length_m) + look.offset_feat.x(),
-                       static_cast<float>(a_m / s.grain_width_m) + look.offset_feat.y(), kUseGrain);
+        grain = tex.sample(static_cast<float>(b_m / s.grain_length_m) + look.offset_feat.x(),
+                           static_cast<float>(a_m / s.grain_width_m) + look.offset_feat.y(), kUseGrain);
       albedo *= tint * (1.0f + coarse * (2.0f * grain - 1.0f));
       if (q - plank < s.plank_gap_fraction) albedo *= static_cast<float>(s.plank_gap_darkening);
       break;
@@ -679,8 +630,8 @@ Eigen::Array3f shade_obstacle(const FrameContext& f, const RayHit& hit,
       if (hit.top) {
         const float threshold = static_cast<float>(1.0 - s.vegetation_cover),
                     edge = static_cast<float>(s.vegetation_edge);
-        const float vegetation = smoothstep(threshold - edge, threshold + edge,
-                                            sample(s.vegetation_feature_m, kUseVegetation));
+        const float vegetation =
+            smoothstep(threshold - edge, threshold + edge, sample(s.vegetation_feature_m, kUseVegetation));
         albedo *= 1.0f + vegetation * (f.vegetation_tint - 1.0f);
       } else {
         albedo *= static_cast<float>(s.bank_darkening);
@@ -712,16 +663,14 @@ Eigen::Array3f shade_obstacle(const FrameContext& f, const RayHit& hit,
 
 // --- one view ----------------------------------------------------------------
 
-void render_view(const FrameContext& f, const CameraRendererConfig& config,
-                 const Eigen::Isometry3d& T_world_camera, std::uint64_t noise_key, cv::Mat& rgb,
-                 cv::Mat* depth_m, cv::Mat* label) {
+void render_view(const FrameContext& f, const CameraRendererConfig& config, const Eigen::Isometry3d& T_world_camera,
+                 std::uint64_t noise_key, cv::Mat& rgb, cv::Mat* depth_m, cv::Mat* label) {
   const PinholeIntrinsics& k = config.intrinsics;
   const Appearance& a = config.appearance;
   const TileBins bins = bin_prisms(f, config, T_world_camera);
   const Eigen::Matrix3d R = T_world_camera.linear();
   const Eigen::Vector3d origin = T_world_camera.translation();
-  const float inv_haze =
-      a.haze_distance_m > 0.0 ? static_cast<float>(1.0 / a.haze_distance_m) : 0.0f;
+  const float inv_haze = a.haze_distance_m > 0.0 ? static_cast<float>(1.0 / a.haze_distance_m) : 0.0f;
   const float noise = static_cast<float>(a.noise_stddev);
   const float* gaussian = f.textures->gaussian.data();
   // Vignetting falls off with the squared distance from the principal point,
@@ -766,16 +715,13 @@ void render_view(const FrameContext& f, const CameraRendererConfig& config,
       if (label_row) label_row[u] = klass;
 
       const double du = u - k.cx_px;
-      const float gain =
-          kFullScale * f.exposure * (1.0f - vignetting * static_cast<float>(du * du + dv * dv));
+      const float gain = kFullScale * f.exposure * (1.0f - vignetting * static_cast<float>(du * du + dv * dv));
       const std::uint64_t pixel =
-          static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(k.width_px) +
-          static_cast<std::uint64_t>(u);
+          static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(k.width_px) + static_cast<std::uint64_t>(u);
       const std::uint64_t draw = noise > 0.0f ? mix64(noise_key + pixel) : 0;
       for (int c = 0; c < 3; ++c) {
         float value = colour[c] * gain;
-        if (noise > 0.0f)
-          value += noise * gaussian[(draw >> (kNoiseIndexBits * c)) & (kNoiseTableSize - 1)];
+        if (noise > 0.0f) value += noise * gaussian[(draw >> (kNoiseIndexBits * c)) & (kNoiseTableSize - 1)];
         rgb_row[3 * u + c] = static_cast<std::uint8_t>(std::clamp(value, 0.0f, kFullScale) + 0.5f);
       }
     }
@@ -789,14 +735,12 @@ void render_view(const FrameContext& f, const CameraRendererConfig& config,
 CameraRenderer::CameraRenderer(CameraRendererConfig config, std::uint64_t seed)
     : config_(std::move(config)), seed_(seed) {
   const PinholeIntrinsics& k = config_.intrinsics;
-  if (k.width_px <= 0 || k.height_px <= 0)
-    throw std::invalid_argument("CameraRenderer: image size must be positive");
+  if (k.width_px <= 0 || k.height_px <= 0) throw std::invalid_argument("CameraRenderer: image size must be positive");
   if (!(k.fx_px > 0.0) || !(k.fy_px > 0.0) || !std::isfinite(k.fx_px) || !std::isfinite(k.fy_px))
     throw std::invalid_argument("CameraRenderer: focal lengths must be positive and finite");
   if (!std::isfinite(k.cx_px) || !std::isfinite(k.cy_px))
     throw std::invalid_argument("CameraRenderer: principal point must be finite");
-  if (!(config_.max_range_m > 0.0))
-    throw std::invalid_argument("CameraRenderer: max_range_m must be positive");
+  if (!(config_.max_range_m > 0.0)) throw std::invalid_argument("CameraRenderer: max_range_m must be positive");
   if (config_.tile_px <= 0) throw std::invalid_argument("CameraRenderer: tile_px must be positive");
   if (!(config_.stereo_baseline_m >= 0.0) || !std::isfinite(config_.stereo_baseline_m))
     throw std::invalid_argument("CameraRenderer: stereo_baseline_m must be finite and >= 0");
@@ -805,13 +749,12 @@ CameraRenderer::CameraRenderer(CameraRendererConfig config, std::uint64_t seed)
   textures->wave = build_wave_texture(seed_, config_.appearance);
   for (int use = 0; use < kUseCount; ++use) {
     const auto u = static_cast<std::uint64_t>(use);
-    textures->use_offset[use] = Eigen::Vector2f(
-        static_cast<float>(unit_from(hash(seed_, kTagUseOffset, u, 0)) * kDetailBaseCells),
-        static_cast<float>(unit_from(hash(seed_, kTagUseOffset, u, 1)) * kDetailBaseCells));
+    textures->use_offset[use] =
+        Eigen::Vector2f(static_cast<float>(unit_from(hash(seed_, kTagUseOffset, u, 0)) * kDetailBaseCells),
+                        static_cast<float>(unit_from(hash(seed_, kTagUseOffset, u, 1)) * kDetailBaseCells));
   }
   textures->gaussian.resize(kNoiseTableSize);
-  for (std::size_t i = 0; i < kNoiseTableSize; ++i)
-    textures->gaussian[i] = gaussian_from(hash(seed_, kTagGaussian, i));
+  for (std::size_t i = 0; i < kNoiseTableSize; ++i) textures->gaussian[i] = gaussian_from(hash(seed_, kTagGaussian, i));
   textures_ = std::move(textures);
 }
 
@@ -822,8 +765,8 @@ RenderedFrame CameraRenderer::render(const World& world, const WorldSnapshot& sn
   RenderedFrame out;
   render_view(f, config_, T_world_camera, hash(f.noise_key, 0), out.rgb, &out.depth_m, &out.label);
   if (config_.stereo_baseline_m > 0.0)
-    render_view(f, config_, stereo_right_pose(T_world_camera, config_.stereo_baseline_m),
-                hash(f.noise_key, 1), out.rgb_right, nullptr, nullptr);
+    render_view(f, config_, stereo_right_pose(T_world_camera, config_.stereo_baseline_m), hash(f.noise_key, 1),
+                out.rgb_right, nullptr, nullptr);
   return out;
 }
 

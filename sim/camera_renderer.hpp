@@ -92,19 +92,18 @@ struct Appearance {
   bool cast_shadows = true;                    // obstacles shadow the water and each other
   // Water.
   ColourRgb water_rgb{0.08, 0.22, 0.26};
-  ColourRgb water_alt_rgb{0.14, 0.22,
-                          0.12};  // second colour (silt, algae) mixed in by a world-fixed pattern
-  double water_alt_mix = 0.45;    // at most this share of water_alt_rgb
-  double water_feature_m = 10.0;  // size of the world-fixed water texture
-  double water_texture_strength = 0.25;  // relative brightness variation it makes
-  double water_fresnel_f0 = 0.02;        // water's reflectance at normal incidence
-  double wave_length_m = 2.5;            // dominant wavelength
-  double wave_slope = 0.12;              // RMS surface slope
-  double wave_direction_rad = 0.5;       // where the waves travel, from north toward east
-  double wave_spread_rad = 0.7;          // half-width of the directions around it
-  double chop_scale = 0.45;              // second, shorter wave layer: wavelength ratio ...
-  double chop_turn_rad = 0.9;            // ... its direction relative to the first ...
-  double chop_weight = 0.6;              // ... and its slope relative to the first
+  ColourRgb water_alt_rgb{0.14, 0.22, 0.12};  // second colour (silt, algae) mixed in by a world-fixed pattern
+  double water_alt_mix = 0.45;                // at most this share of water_alt_rgb
+  double water_feature_m = 10.0;              // size of the world-fixed water texture
+  double water_texture_strength = 0.25;       // relative brightness variation it makes
+  double water_fresnel_f0 = 0.02;             // water's reflectance at normal incidence
+  double wave_length_m = 2.5;                 // dominant wavelength
+  double wave_slope = 0.12;                   // RMS surface slope
+  double wave_direction_rad = 0.5;            // where the waves travel, from north toward east
+  double wave_spread_rad = 0.7;               // half-width of the directions around it
+  double chop_scale = 0.45;                   // second, shorter wave layer: wavelength ratio ...
+  double chop_turn_rad = 0.9;                 // ... its direction relative to the first ...
+  double chop_weight = 0.6;                   // ... and its slope relative to the first
   // Sun glint: lobes strength * exp(shininess * (cos - 1)) round the mirror
   // direction of the sun (cos: between the reflected ray and the sun), a
   // sharp one (the glints) and a broad, weak one (the glitter's halo).
@@ -113,25 +112,24 @@ struct Appearance {
   double glare_halo_strength = 0.12;
   double glare_halo_shininess = 12.0;
   // Light and sensor.
-  double brightness = 1.0;              // exposure multiplier
-  double exposure_jitter = 0.03;        // stddev of the per-frame relative exposure change
-  double cloud_shadow_strength = 0.35;  // share of the direct sun a cloud takes away
-  double cloud_cover = 0.4;             // roughly the share of the ground in cloud shadow
-  double cloud_edge = 0.08;             // softness of the cloud shadows' edge (texture units)
-  double cloud_feature_m = 60.0;        // size of the clouds' shadows
+  double brightness = 1.0;                       // exposure multiplier
+  double exposure_jitter = 0.03;                 // stddev of the per-frame relative exposure change
+  double cloud_shadow_strength = 0.35;           // share of the direct sun a cloud takes away
+  double cloud_cover = 0.4;                      // roughly the share of the ground in cloud shadow
+  double cloud_edge = 0.08;                      // softness of the cloud shadows' edge (texture units)
+  double cloud_feature_m = 60.0;                 // size of the clouds' shadows
   Eigen::Vector2d cloud_velocity_mps{2.0, 1.0};  // drift of the cloud shadows (north, east)
-  double haze_distance_m = 2000.0;  // distance at which haze has covered 63 % of a colour
-  double vignetting = 0.25;         // relative darkening at the image corners
-  double noise_stddev = 2.5;        // sensor noise per pixel and channel, 8-bit counts
+  double haze_distance_m = 2000.0;               // distance at which haze has covered 63 % of a colour
+  double vignetting = 0.25;                      // relative darkening at the image corners
+  double noise_stddev = 2.5;                     // sensor noise per pixel and channel, 8-bit counts
   ObstacleStyle obstacles;
 };
 
 struct CameraRendererConfig {
   PinholeIntrinsics intrinsics;
-  double stereo_baseline_m =
-      0.0;                     // > 0: also the right image, camera moved this far along camera x
-  double max_range_m = 500.0;  // rays see nothing farther (depth +inf, label water, haze colour)
-  int tile_px = 16;            // side of the image tiles the prisms are binned into
+  double stereo_baseline_m = 0.0;  // > 0: also the right image, camera moved this far along camera x
+  double max_range_m = 500.0;      // rays see nothing farther (depth +inf, label water, haze colour)
+  int tile_px = 16;                // side of the image tiles the prisms are binned into
   Appearance appearance;
 };
 
@@ -139,11 +137,10 @@ constexpr std::uint8_t kLabelWater = 0;
 constexpr std::uint8_t kLabelObstacle = 1;
 
 struct RenderedFrame {
-  cv::Mat rgb;      // CV_8UC3, R, G, B order
-  cv::Mat depth_m;  // CV_32FC1, along the optical axis; +inf where the ray meets nothing in range
-  cv::Mat label;  // CV_8UC1: kLabelObstacle where the centre ray hits an obstacle, else kLabelWater
-  cv::Mat
-      rgb_right;  // CV_8UC3, right image of the rectified pair; empty unless stereo_baseline_m > 0
+  cv::Mat rgb;        // CV_8UC3, R, G, B order
+  cv::Mat depth_m;    // CV_32FC1, along the optical axis; +inf where the ray meets nothing in range
+  cv::Mat label;      // CV_8UC1: kLabelObstacle where the centre ray hits an obstacle, else kLabelWater
+  cv::Mat rgb_right;  // CV_8UC3, right image of the rectified pair; empty unless stereo_baseline_m > 0
 };
 
 namespace detail {
@@ -161,9 +158,8 @@ class CameraRenderer {
   // `world` gives each prism's kind and colour (Prism::obstacle indexes
   // world.obstacles; throws std::invalid_argument if one does not); t_s moves
   // the waves and the clouds; frame_index seeds the noise and exposure jitter.
-  RenderedFrame render(const World& world, const WorldSnapshot& snapshot,
-                       const Eigen::Isometry3d& T_world_camera, double t_s,
-                       std::uint64_t frame_index) const;
+  RenderedFrame render(const World& world, const WorldSnapshot& snapshot, const Eigen::Isometry3d& T_world_camera,
+                       double t_s, std::uint64_t frame_index) const;
 
   const CameraRendererConfig& config() const { return config_; }
 

@@ -13,8 +13,7 @@ constexpr double kWaveBandLow = 0.7;
 constexpr double kWaveBandHigh = 2.5;
 }  // namespace
 
-Disturbances::Disturbances(const DisturbanceConfig& config, std::uint64_t seed)
-    : config_(config), rng_(seed) {
+Disturbances::Disturbances(const DisturbanceConfig& config, std::uint64_t seed) : config_(config), rng_(seed) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   current_phase_rad_ = 2.0 * M_PI * unit(rng_);
   const WaveConfig& w = config_.waves;
@@ -26,8 +25,8 @@ Disturbances::Disturbances(const DisturbanceConfig& config, std::uint64_t seed)
     const double dw = (w_hi - w_lo) / w.components;
     for (int i = 0; i < w.components; ++i) {
       const double om = w_lo + (i + unit(rng_)) * dw;
-      const double s = 5.0 / 16.0 * w.significant_height_m * w.significant_height_m *
-                       std::pow(wp, 4) / std::pow(om, 5) * std::exp(-1.25 * std::pow(wp / om, 4));
+      const double s = 5.0 / 16.0 * w.significant_height_m * w.significant_height_m * std::pow(wp, 4) /
+                       std::pow(om, 5) * std::exp(-1.25 * std::pow(wp / om, 4));
       WaveComponent c;
       c.amplitude_m = std::sqrt(2.0 * s * dw);
       c.omega_radps = om;
@@ -81,14 +80,12 @@ Eigen::Vector3d Disturbances::force_body(double t_s, const core::HullState& x) c
   const WaveConfig& wv = config_.waves;
   for (const auto& comp : waves_) {
     const Eigen::Vector2d k(std::cos(comp.direction_rad), std::sin(comp.direction_rad));
-    const double phase = comp.wavenumber_radpm * k.dot(x.head<2>()) - comp.omega_radps * t_s +
-                         comp.phase_rad;
+    const double phase = comp.wavenumber_radpm * k.dot(x.head<2>()) - comp.omega_radps * t_s + comp.phase_rad;
     const double f = wv.force_per_amplitude_npm * comp.amplitude_m * std::cos(phase);
     const double rel_dir = comp.direction_rad - x(2);
     force.x() += f * std::cos(rel_dir);
     force.y() += f * std::sin(rel_dir);
-    force.z() += wv.yaw_moment_per_amplitude_nmpm * comp.amplitude_m * std::sin(phase) *
-                 std::sin(2.0 * rel_dir);
+    force.z() += wv.yaw_moment_per_amplitude_nmpm * comp.amplitude_m * std::sin(phase) * std::sin(2.0 * rel_dir);
   }
   return force;
 }

@@ -20,27 +20,27 @@ namespace tandem::sim {
 
 struct CurrentConfig {
   Eigen::Vector2d mean_world_mps = Eigen::Vector2d::Zero();  // (north, east)
-  double variation_mps = 0.0;     // amplitude of a slow rotation-free oscillation of the current
+  double variation_mps = 0.0;  // amplitude of a slow rotation-free oscillation of the current
   double variation_period_s = 300.0;
 };
 
 struct WindConfig {
   double mean_speed_mps = 0.0;
-  double towards_rad = 0.0;       // the direction the wind blows towards, from north to east
-  double gust_stddev_mps = 0.0;   // standard deviation of the gust speed
+  double towards_rad = 0.0;      // the direction the wind blows towards, from north to east
+  double gust_stddev_mps = 0.0;  // standard deviation of the gust speed
   double gust_time_constant_s = 5.0;
   // Drag on the above-water Otter (assumed: hull and payload box ~0.4 m high).
   double air_density_kgpm3 = 1.225;
   double frontal_area_m2 = 0.45;
   double lateral_area_m2 = 0.8;
   double drag_coefficient = 1.0;
-  double yaw_arm_m = 0.1;         // centre of lateral pressure ahead of the CO
+  double yaw_arm_m = 0.1;  // centre of lateral pressure ahead of the CO
 };
 
 struct WaveConfig {
   double significant_height_m = 0.0;  // Hs; 0: no waves
   double peak_period_s = 3.0;
-  double towards_rad = 0.0;           // mean direction of travel
+  double towards_rad = 0.0;  // mean direction of travel
   int components = 12;
   // First-order wave force per metre of wave amplitude (Froude-Krylov scale
   // for a 2 m catamaran: rho g * waterplane area ~ 1025*9.81*0.5 m^2, reduced

@@ -5,8 +5,7 @@
 
 namespace tandem::sim {
 
-double propulsion_power_w(const PropulsionConfig& config, double thrust_n,
-                          double u_through_water_mps) {
+double propulsion_power_w(const PropulsionConfig& config, double thrust_n, double u_through_water_mps) {
   const double t = std::abs(thrust_n);
   if (t == 0.0) return 0.0;
   const double disc_area_m2 = M_PI * 0.25 * config.propeller_diameter_m * config.propeller_diameter_m;
@@ -19,8 +18,7 @@ double propulsion_power_w(const PropulsionConfig& config, double thrust_n,
 
 HullPlant::HullPlant(const core::OtterModel& model, const HullPlantConfig& config,
                      const DisturbanceConfig& disturbances, std::uint64_t seed)
-    : model_(model), config_(config), disturbances_(disturbances, seed),
-      state_(config.initial_state) {}
+    : model_(model), config_(config), disturbances_(disturbances, seed), state_(config.initial_state) {}
 
 void HullPlant::command(const core::HullControl& tau, double valid_until_s) {
   commanded_ = tau;
@@ -46,8 +44,7 @@ void HullPlant::advance(double duration_s) {
     was_valid_ = valid;
 
     // 1-2: propeller speed commands, limits, first-order response.
-    const core::PropellerThrusts wanted =
-        model_.thrusts_from_tau(valid ? commanded_ : core::HullControl::Zero());
+    const core::PropellerThrusts wanted = model_.thrusts_from_tau(valid ? commanded_ : core::HullControl::Zero());
     const auto n_command = [&](double thrust) {
       const double clamped = std::clamp(thrust, model_.min_thrust_n(), model_.max_thrust_n());
       return std::clamp(model_.propeller_speed_from_thrust(clamped), p.n_min_radps, p.n_max_radps);

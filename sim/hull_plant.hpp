@@ -28,7 +28,7 @@ struct PropulsionConfig {
   // divided by the overall efficiency from battery to water beyond the ideal.
   double propeller_diameter_m = 0.2;  // assumed (the Otter's propeller size is not public)
   double water_density_kgpm3 = 1025.0;
-  double drive_efficiency = 0.5;      // propeller figure of merit x motor x electronics
+  double drive_efficiency = 0.5;  // propeller figure of merit x motor x electronics
 };
 
 struct HullPlantConfig {
@@ -39,8 +39,7 @@ struct HullPlantConfig {
 
 // Electrical power (W) drawn by one propeller giving `thrust_n` while the hull
 // moves at surge speed `u_through_water_mps` relative to the water.
-double propulsion_power_w(const PropulsionConfig& config, double thrust_n,
-                          double u_through_water_mps);
+double propulsion_power_w(const PropulsionConfig& config, double thrust_n, double u_through_water_mps);
 
 class HullPlant {
  public:

@@ -5,8 +5,7 @@
 
 namespace tandem::sim {
 
-OracleCloud oracle_cloud(const WorldSnapshot& world, const std::vector<Eigen::Vector2d>& region,
-                         double spacing_m) {
+OracleCloud oracle_cloud(const WorldSnapshot& world, const std::vector<Eigen::Vector2d>& region, double spacing_m) {
   OracleCloud cloud;
   cloud.observed_region_m = region;
   if (region.size() < 3) return cloud;
@@ -22,8 +21,7 @@ OracleCloud oracle_cloud(const WorldSnapshot& world, const std::vector<Eigen::Ve
       for (double y = y0; y <= box.max().y(); y += spacing_m) {
         const Eigen::Vector2d p(x, y);
         if (!point_in_polygon(prism.vertices_m, p) || !point_in_polygon(region, p)) continue;
-        cloud.points_m.emplace_back(static_cast<float>(x), static_cast<float>(y),
-                                    static_cast<float>(-prism.height_m));
+        cloud.points_m.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(-prism.height_m));
         cloud.cluster_ids.push_back(static_cast<std::uint32_t>(prism.obstacle));
       }
     }

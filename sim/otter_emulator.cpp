@@ -25,7 +25,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kRadToDeg = 180.0 / kPi;
 constexpr double kFullTurnDeg = 360.0;
 constexpr double kSecondsPerMinute = 60.0;
-constexpr double kPropellers = 2.0;  // the Otter's two fixed propellers
+constexpr double kPropellers = 2.0;               // the Otter's two fixed propellers
 constexpr double kKnotsPerMps = 3600.0 / 1852.0;  // 1 kn = 1852 m/h
 // Below this speed over ground the course over ground is meaningless (a
 // GNSS reports noise); the emulator reports the heading instead.
@@ -66,8 +66,7 @@ const OtterEmulatorConfig& validated(const OtterEmulatorConfig& c) {
     throw std::invalid_argument("OtterEmulator: telemetry_rate_hz must be in (0, 1000]");
   }
   if (!positive(c.max_surge_force_n) || !positive(c.max_yaw_moment_nm)) {
-    throw std::invalid_argument(
-        "OtterEmulator: max_surge_force_n and max_yaw_moment_nm must be positive");
+    throw std::invalid_argument("OtterEmulator: max_surge_force_n and max_yaw_moment_nm must be positive");
   }
   if (!positive(c.command_timeout_s)) {
     throw std::invalid_argument("OtterEmulator: command_timeout_s must be positive");
@@ -92,8 +91,7 @@ const OtterEmulatorConfig& validated(const OtterEmulatorConfig& c) {
 ManualCommandLimits manual_command_limits(const core::OtterModel& model) {
   const double lever_arm_m = model.params().lever_arm_m;
   const double pure_yaw_thrust_n = std::min(model.max_thrust_n(), -model.min_thrust_n());
-  return ManualCommandLimits{kPropellers * model.max_thrust_n(),
-                             kPropellers * pure_yaw_thrust_n * lever_arm_m};
+  return ManualCommandLimits{kPropellers * model.max_thrust_n(), kPropellers * pure_yaw_thrust_n * lever_arm_m};
 }
 
 PropellerRpm propeller_rpm_from_tau(const core::OtterModel& model, const core::HullControl& tau) {
@@ -104,11 +102,15 @@ PropellerRpm propeller_rpm_from_tau(const core::OtterModel& model, const core::H
 
 const char* to_mode_name(OtterCommandMode mode, bool timed_out) {
   switch (mode) {
-    case OtterCommandMode::kManual: return timed_out ? "DRIFT" : "MAN";
-    case OtterCommandMode::kCourse: return "CRS";
-    case OtterCommandMode::kStation: return "STA";
+    case OtterCommandMode::kManual:
+      return timed_out ? "DRIFT" : "MAN";
+    case OtterCommandMode::kCourse:
+      return "CRS";
+    case OtterCommandMode::kStation:
+      return "STA";
     case OtterCommandMode::kNone:
-    case OtterCommandMode::kAbort: return "DRIFT";
+    case OtterCommandMode::kAbort:
+      return "DRIFT";
   }
   return "DRIFT";
 }
@@ -118,9 +120,7 @@ std::uint64_t OtterEmulatorStats::rejected_total() const {
 }
 
 OtterEmulator::OtterEmulator(const OtterEmulatorConfig& config, const core::Clock& clock)
-    : config_(validated(config)),
-      clock_(clock),
-      frame_(config.origin_lat_deg, config.origin_lon_deg) {
+    : config_(validated(config)), clock_(clock), frame_(config.origin_lat_deg, config.origin_lon_deg) {
   try {
     listen_fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
     if (listen_fd_ < 0) throw socket_error("socket()");
@@ -195,8 +195,7 @@ OtterCommand OtterEmulator::latest_command() const {
   const double now_s = clock_.now_s();
   std::lock_guard<std::mutex> lock(mutex_);
   OtterCommand command = command_;
-  if (command.mode == OtterCommandMode::kManual &&
-      now_s - command.received_s > config_.command_timeout_s) {
+  if (command.mode == OtterCommandMode::kManual && now_s - command.received_s > config_.command_timeout_s) {
     command.timed_out = true;
     command.tau_u_n = 0.0;
     command.tau_r_nm = 0.0;
@@ -217,9 +216,7 @@ OtterEmulatorStats OtterEmulator::stats() const {
   return stats_;
 }
 
-void OtterEmulator::count_locked(core::NmeaError reason) {
-  ++stats_.rejected[static_cast<std::size_t>(reason)];
-}
+void OtterEmulator::count_locked(core::NmeaError reason) { ++stats_.rejected[static_cast<std::size_t>(reason)]; }
 
 void OtterEmulator::accept_command(const OtterCommand& command) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -234,8 +231,8 @@ void OtterEmulator::accept_command(const OtterCommand& command) {
 
 void OtterEmulator::run() {
   using SteadyClock = std::chrono::steady_clock;
-  const auto period = std::chrono::duration_cast<SteadyClock::duration>(
-      std::chrono::duration<double>(1.0 / config_.telemetry_rate_hz));
+  const auto period =
+      std::chrono::duration_cast<SteadyClock::duration>(std::chrono::duration<double>(1.0 / config_.telemetry_rate_hz));
   auto next_tick = SteadyClock::now() + period;
 
   while (!stop_.load()) {
@@ -367,8 +364,7 @@ void OtterEmulator::handle_line(const std::string& line) {
     } else if (s.id == core::kPmarSta) {
       error = core::decode(s, command.station);
       command.mode = OtterCommandMode::kStation;
-      command.station_local =
-          frame_.to_local(core::GeodeticPoint{command.station.lat_deg, command.station.lon_deg});
+      command.station_local = frame_.to_local(core::GeodeticPoint{command.station.lat_deg, command.station.lon_deg});
     } else {
       error = core::NmeaError::kUnknownSentence;
     }
@@ -412,9 +408,8 @@ void OtterEmulator::send_telemetry() {
   const double v_east = s.u_mps * sin_psi + s.v_mps * cos_psi;
   const double speed_mps = std::hypot(v_north, v_east);
   const double heading_deg = wrap_deg_360(s.psi_rad * kRadToDeg);
-  const double course_deg = speed_mps >= kMinSpeedForCourseMps
-                                ? wrap_deg_360(std::atan2(v_east, v_north) * kRadToDeg)
-                                : heading_deg;
+  const double course_deg =
+      speed_mps >= kMinSpeedForCourseMps ? wrap_deg_360(std::atan2(v_east, v_north) * kRadToDeg) : heading_deg;
 
   core::OtterGps gps;
   gps.utc_time_s = now_s;

@@ -71,10 +71,10 @@ struct OtterEmulatorConfig {
   // otter will enter drift mode".
   double command_timeout_s = 3.0;
   // Constant telemetry fields the hull simulation does not model.
-  double altitude_m = 0.0;             // PMARGPS alt
-  double motor_temperature_c = 20.0;   // PMAROTR temp_port, temp_stb
-  double fuel_fraction = 1.0;          // PMARMOD, [0, 1]
-  int battery_count = 1;               // PMAROTR
+  double altitude_m = 0.0;            // PMARGPS alt
+  double motor_temperature_c = 20.0;  // PMAROTR temp_port, temp_stb
+  double fuel_fraction = 1.0;         // PMARMOD, [0, 1]
+  int battery_count = 1;              // PMAROTR
   // Bytes of unsent output kept for a client that does not read; beyond
   // that, telemetry sets are dropped (counted) rather than buffered.
   std::size_t max_output_backlog_bytes = 65536;
@@ -96,13 +96,13 @@ PropellerRpm propeller_rpm_from_tau(const core::OtterModel& model, const core::H
 
 // What the simulator knows about the vessel, in the project's local frame.
 struct OtterEmulatorState {
-  double x_m = 0.0;        // north of the origin
-  double y_m = 0.0;        // east of the origin
-  double psi_rad = 0.0;    // heading, any range (wrapped for PMARIMU)
-  double u_mps = 0.0;      // body-frame velocity over ground
+  double x_m = 0.0;      // north of the origin
+  double y_m = 0.0;      // east of the origin
+  double psi_rad = 0.0;  // heading, any range (wrapped for PMARIMU)
+  double u_mps = 0.0;    // body-frame velocity over ground
   double v_mps = 0.0;
   double r_radps = 0.0;
-  double rpm_port = 0.0;   // signed; PMAROTR sends |rpm|
+  double rpm_port = 0.0;  // signed; PMAROTR sends |rpm|
   double rpm_stb = 0.0;
   double power_port_w = 0.0;
   double power_stb_w = 0.0;
@@ -127,7 +127,7 @@ struct OtterCommand {
   // kManual only: older than command_timeout_s, tau is zero.
   bool timed_out = false;
   // The decoded command of the current mode (the others stay default).
-  core::OtterManual manual;     // normalised, as the OBS applies it
+  core::OtterManual manual;  // normalised, as the OBS applies it
   core::OtterCourse course;
   core::OtterStation station;
   core::LocalPoint station_local;  // station in the local frame
@@ -144,13 +144,11 @@ struct OtterEmulatorStats {
   std::uint64_t commands_accepted = 0;
   std::uint64_t aborts_without_checksum = 0;  // "$PMARABT" with no "*hh"
   std::uint64_t clients_accepted = 0;
-  std::uint64_t clients_replaced = 0;  // a new connection closed the previous one
+  std::uint64_t clients_replaced = 0;        // a new connection closed the previous one
   std::uint64_t telemetry_sets_sent = 0;     // handed to the socket (or its backlog)
   std::uint64_t telemetry_sets_dropped = 0;  // the client's backlog was full
 
-  std::uint64_t rejected_by(core::NmeaError reason) const {
-    return rejected[static_cast<std::size_t>(reason)];
-  }
+  std::uint64_t rejected_by(core::NmeaError reason) const { return rejected[static_cast<std::size_t>(reason)]; }
   std::uint64_t rejected_total() const;
 };
 

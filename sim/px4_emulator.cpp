@@ -41,8 +41,7 @@ void Px4ModeLogic::on_setpoint(double, const dds::px4::TrajectorySetpoint_& setp
 
 bool Px4ModeLogic::on_command(double t_s, const dds::px4::VehicleCommand_& command) {
   bool accepted = false;
-  if (command.command() == kCommandSetMode && command.param1() == 1.0f &&
-      command.param2() == kCustomMainModeOffboard) {
+  if (command.command() == kCommandSetMode && command.param1() == 1.0f && command.param2() == kCustomMainModeOffboard) {
     // PX4 refuses offboard without the heartbeat (and something to fly).
     accepted = heartbeat_fresh(t_s) && heartbeat_position_ && setpoint_.has_value();
     if (accepted) {
@@ -84,8 +83,11 @@ UavSetpointCommand Px4ModeLogic::step(double t_s, const Eigen::Vector3d& positio
 }
 
 Px4Emulator::Px4Emulator(dds::Participant& participant, const Px4EmulatorConfig& config)
-    : config_(config), topics_(config.px4_namespace), logic_(config),
-      odometry_writer_(participant, topics_.odometry()), status_writer_(participant, topics_.status()) {
+    : config_(config),
+      topics_(config.px4_namespace),
+      logic_(config),
+      odometry_writer_(participant, topics_.odometry()),
+      status_writer_(participant, topics_.status()) {
   // PX4's own subscriptions are best-effort (the QoS of the fmu/out readers).
   const auto best_effort = [](auto topic) {
     topic.qos = dds::QosClass::kPx4Out;

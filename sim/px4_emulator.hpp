@@ -33,12 +33,12 @@
 namespace tandem::sim {
 
 struct Px4EmulatorConfig {
-  std::string px4_namespace;            // as PX4's uXRCE-DDS client's -n
+  std::string px4_namespace;  // as PX4's uXRCE-DDS client's -n
   // Where PX4's local origin lies in the simulator's world NED.
   Eigen::Vector3d local_origin_in_world_m = Eigen::Vector3d::Zero();
-  double boot_time_s = 37.0;            // PX4's clock at the simulation's start (it booted earlier)
+  double boot_time_s = 37.0;             // PX4's clock at the simulation's start (it booted earlier)
   double offboard_loss_timeout_s = 1.0;  // COM_OF_LOSS_T
-  double status_period_s = 0.2;         // vehicle_status
+  double status_period_s = 0.2;          // vehicle_status
 };
 
 // PX4's mode logic on the simulation's clock (seconds).
@@ -69,7 +69,7 @@ class Px4ModeLogic {
 
   Px4EmulatorConfig config_;
   bool armed_ = true;
-  std::uint8_t nav_state_ = 2;       // position mode
+  std::uint8_t nav_state_ = 2;  // position mode
   std::uint8_t user_intention_ = 2;
   double nav_state_since_s_ = 0.0;
   std::optional<double> last_heartbeat_s_;

@@ -19,8 +19,7 @@ RangeScanData RangeSensor::scan(const WorldSnapshot& world, const core::HullStat
   scan.angle_increment_rad = config_.beams > 1 ? config_.field_of_view_rad / (config_.beams - 1) : 0.0;
   scan.range_min_m = config_.range_min_m;
   scan.range_max_m = config_.range_max_m;
-  scan.ranges_m.assign(static_cast<std::size_t>(config_.beams),
-                       std::numeric_limits<float>::infinity());
+  scan.ranges_m.assign(static_cast<std::size_t>(config_.beams), std::numeric_limits<float>::infinity());
 
   const Eigen::Vector3d origin(scan.origin_x_m, scan.origin_y_m, -config_.height_m);
   for (int i = 0; i < config_.beams; ++i) {

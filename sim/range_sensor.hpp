@@ -14,11 +14,11 @@
 namespace tandem::sim {
 
 struct RangeSensorConfig {
-  double height_m = 1.0;             // above the water
-  double forward_offset_m = 0.5;     // ahead of the hull's origin
+  double height_m = 1.0;          // above the water
+  double forward_offset_m = 0.5;  // ahead of the hull's origin
   double range_min_m = 0.5;
   double range_max_m = 40.0;
-  double field_of_view_rad = M_PI;   // centred on the bow
+  double field_of_view_rad = M_PI;  // centred on the bow
   int beams = 181;
   double range_noise_stddev_m = 0.02;
 };

@@ -167,8 +167,8 @@ Scenario read_scenario(ConfigReader& reader) {
     change.goal = s.goal;
     changes[i].require("at_s", change.at_s, core::non_negative<double>());
     if (i > 0 && change.at_s <= s.goal_changes.back().at_s) {
-      changes[i].fail("at_s", "a time after the previous goal change's (" +
-                                  format_s(s.goal_changes.back().at_s) + " s)");
+      changes[i].fail("at_s",
+                      "a time after the previous goal change's (" + format_s(s.goal_changes.back().at_s) + " s)");
     }
     read_goal(changes[i], change.goal);
     if (!s.world.area.contains(Eigen::Vector2d(change.goal.pose.x_m, change.goal.pose.y_m))) {

@@ -49,14 +49,14 @@ struct RandomBlocks {
   double size_max_m = 10.0;
   double height_min_m = 1.0;
   double height_max_m = 6.0;
-  double keep_clear_m = 8.0;   // around start and goal
-  double margin_m = 2.0;       // from the area's edges
+  double keep_clear_m = 8.0;  // around start and goal
+  double margin_m = 2.0;      // from the area's edges
 };
 
 struct Scenario {
   std::string name;
   std::string description;
-  std::uint64_t seed = 1;      // disturbances, random blocks, and the sensors' noise
+  std::uint64_t seed = 1;  // disturbances, random blocks, and the sensors' noise
   World world;
   Pose2 start;
   ScenarioGoal goal;

@@ -51,8 +51,8 @@ void fill_range_scan(const RangeScanData& scan, msg::RangeScan& out) {
   out.ranges_m(scan.ranges_m);
 }
 
-void fill_oracle_cloud(const OracleCloud& cloud, const Eigen::Vector3d& sensor_ned_m,
-                       double spacing_m, msg::ObstacleCloud& out) {
+void fill_oracle_cloud(const OracleCloud& cloud, const Eigen::Vector3d& sensor_ned_m, double spacing_m,
+                       msg::ObstacleCloud& out) {
   out.source(msg::OBSTACLE_SOURCE_GROUND_TRUTH);
   out.sensor_origin_m({sensor_ned_m.x(), sensor_ned_m.y(), sensor_ned_m.z()});
   out.points_xyz_m().resize(cloud.points_m.size() * 3);
@@ -87,8 +87,7 @@ void copy_pixels(const cv::Mat& image, std::vector<std::uint8_t>& out) {
 }  // namespace
 
 void fill_camera_frame(const RenderedFrame& frame, const CameraRendererConfig& config,
-                       const Eigen::Isometry3d& T_world_camera, bool with_depth,
-                       msg::CameraFrame& out) {
+                       const Eigen::Isometry3d& T_world_camera, bool with_depth, msg::CameraFrame& out) {
   const PinholeIntrinsics& in = config.intrinsics;
   auto& k = out.intrinsics();
   k.width_px(static_cast<std::uint32_t>(in.width_px));

@@ -25,11 +25,10 @@ void fill_range_scan(const RangeScanData& scan, msg::RangeScan& out);
 // A scenario's goal as the operator's MissionGoal (header left to the caller).
 void fill_mission_goal(const ScenarioGoal& goal, std::uint32_t goal_id, msg::MissionGoal& out);
 // The true obstacles in view, as a ground-truth ObstacleCloud seen from `sensor_ned_m`.
-void fill_oracle_cloud(const OracleCloud& cloud, const Eigen::Vector3d& sensor_ned_m,
-                       double spacing_m, msg::ObstacleCloud& out);
+void fill_oracle_cloud(const OracleCloud& cloud, const Eigen::Vector3d& sensor_ned_m, double spacing_m,
+                       msg::ObstacleCloud& out);
 // Fills image, depth (when `with_depth`), the stereo image, intrinsics and pose.
 void fill_camera_frame(const RenderedFrame& frame, const CameraRendererConfig& config,
-                       const Eigen::Isometry3d& T_world_camera, bool with_depth,
-                       msg::CameraFrame& out);
+                       const Eigen::Isometry3d& T_world_camera, bool with_depth, msg::CameraFrame& out);
 
 }  // namespace tandem::sim

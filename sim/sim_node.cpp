@@ -51,14 +51,12 @@ SimNode::SimNode(const SimNodeConfig& config)
       clock_writer_(participant_, dds::topics::kClock),
       goal_writer_(participant_, dds::topics::kGoal),
       truth_writer_(truth_writer_if(config_.ground_truth_obstacles, participant_)),
-      thrust_reader_(participant_, dds::topics::kThrust,
-                     [this](const msg::ThrusterCommand& c, const eprosima::fastdds::dds::SampleInfo&) {
-                       on_thrust_command(c);
-                     }),
-      setpoint_reader_(participant_, dds::topics::kUavSetpoint,
-                       [this](const msg::UavSetpoint& s, const eprosima::fastdds::dds::SampleInfo&) {
-                         on_uav_setpoint(s);
-                       }),
+      thrust_reader_(
+          participant_, dds::topics::kThrust,
+          [this](const msg::ThrusterCommand& c, const eprosima::fastdds::dds::SampleInfo&) { on_thrust_command(c); }),
+      setpoint_reader_(
+          participant_, dds::topics::kUavSetpoint,
+          [this](const msg::UavSetpoint& s, const eprosima::fastdds::dds::SampleInfo&) { on_uav_setpoint(s); }),
       goal_changes_(config_.publish_goal ? config_.scenario.goal_changes : std::vector<ScenarioGoalChange>{}),
       timed_obstacles_(timed_obstacles_of(config_.scenario)),
       camera_due_(config_.camera_period_s),
@@ -116,11 +114,12 @@ void SimNode::start_emulators() {
 
 void SimNode::log_scenario() const {
   const ScenarioGoal& goal = config_.scenario.goal;
-  spdlog::info("scenario '{}' ({} obstacles, {} of them there for a time only), goal ({:.1f}, {:.1f}) m, {} "
-               "goal changes; {} on domain {} ({} profile)",
-               config_.scenario.name, config_.scenario.world.obstacles.size(), timed_obstacles_.size(),
-               goal.pose.x_m, goal.pose.y_m, goal_changes_.remaining(), lockstep_ ? "lockstep" : "real time",
-               participant_.domain_id(), config_.basics.dds.profile);
+  spdlog::info(
+      "scenario '{}' ({} obstacles, {} of them there for a time only), goal ({:.1f}, {:.1f}) m, {} "
+      "goal changes; {} on domain {} ({} profile)",
+      config_.scenario.name, config_.scenario.world.obstacles.size(), timed_obstacles_.size(), goal.pose.x_m,
+      goal.pose.y_m, goal_changes_.remaining(), lockstep_ ? "lockstep" : "real time", participant_.domain_id(),
+      config_.basics.dds.profile);
   if (!config_.scenario.description.empty()) spdlog::info("scenario: {}", config_.scenario.description);
 }
 
@@ -190,11 +189,11 @@ void SimNode::publish_goal_changes(double t_s) {
   while (const auto due = goal_changes_.next_due(t_s)) {
     const ScenarioGoal& g = due->change.goal;
     publish_goal(due->goal_id, g);
-    spdlog::info("goal {} at {:.2f} s (scenario: {:.2f} s): ({:.1f}, {:.1f}) m{}, tolerance {:.1f} m, cruise "
-                 "{:.2f} m/s",
-                 due->goal_id, t_s, due->change.at_s, g.pose.x_m, g.pose.y_m,
-                 g.heading_free ? "" : fmt::format(", heading {:.2f} rad", g.pose.psi_rad), g.tolerance_m,
-                 g.cruise_speed_mps);
+    spdlog::info(
+        "goal {} at {:.2f} s (scenario: {:.2f} s): ({:.1f}, {:.1f}) m{}, tolerance {:.1f} m, cruise "
+        "{:.2f} m/s",
+        due->goal_id, t_s, due->change.at_s, g.pose.x_m, g.pose.y_m,
+        g.heading_free ? "" : fmt::format(", heading {:.2f} rad", g.pose.psi_rad), g.tolerance_m, g.cruise_speed_mps);
     // Lockstep: the USV knows the new goal before it answers this state.
     if (lockstep_ && thrust_reader_.matched() > 0) {
       goal_writer_.native()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(config_.lockstep_timeout_s));
@@ -302,10 +301,9 @@ void SimNode::publish_otter_state() {
 // after this state's stamp.
 void SimNode::wait_for_answer(std::uint64_t stamp_ns) {
   std::unique_lock<std::mutex> lock(inputs_.mutex);
-  const bool answered =
-      inputs_.command_arrived.wait_for(lock, std::chrono::duration<double>(config_.lockstep_timeout_s), [&] {
-        return inputs_.thrust_stamp_ns >= stamp_ns || core::Shutdown::requested();
-      });
+  const bool answered = inputs_.command_arrived.wait_for(
+      lock, std::chrono::duration<double>(config_.lockstep_timeout_s),
+      [&] { return inputs_.thrust_stamp_ns >= stamp_ns || core::Shutdown::requested(); });
   if (!answered) ++lockstep_timeouts_;
 }
 
@@ -375,23 +373,26 @@ void SimNode::publish_heartbeat() {
   next_heartbeat_ = now + core::steady_seconds(config_.basics.heartbeat_period_s);
 }
 
-std::uint64_t SimNode::camera_frames_tx() const {
-  return camera_ ? camera_->published() : camera_writer_.written();
-}
+std::uint64_t SimNode::camera_frames_tx() const { return camera_ ? camera_->published() : camera_writer_.written(); }
 
 void SimNode::log_emulator_summaries() const {
   if (otter_) {
     const auto s = otter_->stats();
-    spdlog::info("Otter interface: {} clients, {} commands accepted, {} sentences rejected, {} "
-                 "telemetry sets sent",
-                 s.clients_accepted, s.commands_accepted, s.rejected_total(), s.telemetry_sets_sent);
+    spdlog::info(
+        "Otter interface: {} clients, {} commands accepted, {} sentences rejected, {} "
+        "telemetry sets sent",
+        s.clients_accepted, s.commands_accepted, s.rejected_total(), s.telemetry_sets_sent);
   }
   if (px4_) {
     const auto s = px4_->stats();
-    spdlog::info("PX4 topics: sent {} VehicleOdometry; received {} offboard heartbeats, {} TrajectorySetpoint, {} "
-                 "VehicleCommand ({} accepted); {} offboard losses; mode at the end {} ({})",
-                 s.odometry_tx, s.heartbeats_rx, s.setpoints_rx, s.commands_rx, s.commands_accepted,
-                 s.offboard_losses, s.nav_state, s.nav_state == 14 ? "offboard" : s.nav_state == 4 ? "hold" : "other");
+    spdlog::info(
+        "PX4 topics: sent {} VehicleOdometry; received {} offboard heartbeats, {} TrajectorySetpoint, {} "
+        "VehicleCommand ({} accepted); {} offboard losses; mode at the end {} ({})",
+        s.odometry_tx, s.heartbeats_rx, s.setpoints_rx, s.commands_rx, s.commands_accepted, s.offboard_losses,
+        s.nav_state,
+        s.nav_state == 14  ? "offboard"
+        : s.nav_state == 4 ? "hold"
+                           : "other");
   }
 }
 

@@ -66,8 +66,7 @@ void read_px4_emulator(core::ConfigReader& r, SimNodeConfig& c) {
   r.read("enabled", c.px4_emulator_enabled);
   Px4EmulatorConfig& p = c.px4_emulator;
   r.read("px4_namespace", p.px4_namespace);
-  std::vector<double> origin{p.local_origin_in_world_m(0), p.local_origin_in_world_m(1),
-                             p.local_origin_in_world_m(2)};
+  std::vector<double> origin{p.local_origin_in_world_m(0), p.local_origin_in_world_m(1), p.local_origin_in_world_m(2)};
   r.read("local_origin_in_world_m", origin, core::has_size(3, "north, east, down"));
   p.local_origin_in_world_m = Eigen::Vector3d(origin[0], origin[1], origin[2]);
   r.read("boot_time_s", p.boot_time_s, core::in_range(0.0, 1e6));
@@ -86,8 +85,7 @@ SimNodeConfig load_sim_node_config(const std::string& path, const std::string& s
   reader.read("uav_id", config.uav_id, core::not_empty());
 
   reader.require("scenario", config.scenario_file, core::not_empty());
-  config.scenario_file =
-      scenario_override.empty() ? reader.resolve_path(config.scenario_file) : scenario_override;
+  config.scenario_file = scenario_override.empty() ? reader.resolve_path(config.scenario_file) : scenario_override;
   config.scenario = load_scenario(config.scenario_file);
 
   auto vessel = reader.section("vessel");

@@ -39,10 +39,8 @@ class SimulationClock final : public core::Clock {
 // flight; a frame due while one renders is skipped and counted).
 class CameraWorker {
  public:
-  CameraWorker(const Simulation& simulation, dds::Writer<msg::CameraFrame>& writer,
-               std::string vehicle_id)
-      : sim_(simulation), writer_(writer), vehicle_id_(std::move(vehicle_id)),
-        thread_([this] { loop(); }) {}
+  CameraWorker(const Simulation& simulation, dds::Writer<msg::CameraFrame>& writer, std::string vehicle_id)
+      : sim_(simulation), writer_(writer), vehicle_id_(std::move(vehicle_id)), thread_([this] { loop(); }) {}
   ~CameraWorker() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -52,8 +50,8 @@ class CameraWorker {
     thread_.join();
   }
   // Returns false (and counts a skip) when the previous frame is still rendering.
-  bool submit(WorldSnapshot snapshot, const Eigen::Isometry3d& pose, double t_s,
-              std::uint64_t stamp_ns, std::uint64_t index) {
+  bool submit(WorldSnapshot snapshot, const Eigen::Isometry3d& pose, double t_s, std::uint64_t stamp_ns,
+              std::uint64_t index) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (job_) {
       ++skipped_;
@@ -84,8 +82,8 @@ class CameraWorker {
         if (stop_) return;
         job = job_;
       }
-      const RenderedFrame image = sim_.renderer().render(
-          sim_.scenario().world, job->snapshot, job->pose, job->t_s, job->index);
+      const RenderedFrame image =
+          sim_.renderer().render(sim_.scenario().world, job->snapshot, job->pose, job->t_s, job->index);
       fill_camera_frame(image, sim_.camera_config(), job->pose, true, frame);
       frame.header().stamp_ns(job->stamp_ns);
       frame.header().frame_id("camera");

@@ -7,11 +7,8 @@ namespace tandem::sim {
 
 namespace {
 // Independent random streams from one scenario seed.
-constexpr std::uint64_t kHullStream = 1, kUavStream = 2, kRangeStream = 3, kNavStream = 4,
-                        kCameraStream = 5;
-std::uint64_t stream(std::uint64_t seed, std::uint64_t which) {
-  return seed * 0x9e3779b97f4a7c15ull + which;
-}
+constexpr std::uint64_t kHullStream = 1, kUavStream = 2, kRangeStream = 3, kNavStream = 4, kCameraStream = 5;
+std::uint64_t stream(std::uint64_t seed, std::uint64_t which) { return seed * 0x9e3779b97f4a7c15ull + which; }
 
 HullPlantConfig at_start(HullPlantConfig config, const Scenario& s) {
   config.initial_state = start_state(s);
@@ -31,14 +28,11 @@ core::HullState start_state(const Scenario& scenario) {
   return x;
 }
 
-Simulation::Simulation(const Scenario& scenario, const core::OtterModel& model,
-                       const SimulationConfig& config)
+Simulation::Simulation(const Scenario& scenario, const core::OtterModel& model, const SimulationConfig& config)
     : scenario_(scenario),
       config_(config),
-      hull_(model, at_start(config.hull, scenario), scenario.disturbances,
-            stream(scenario.seed, kHullStream)),
-      uav_(above_start(config.uav, scenario, config.uav_start_altitude_m),
-           stream(scenario.seed, kUavStream)),
+      hull_(model, at_start(config.hull, scenario), scenario.disturbances, stream(scenario.seed, kHullStream)),
+      uav_(above_start(config.uav, scenario, config.uav_start_altitude_m), stream(scenario.seed, kUavStream)),
       range_sensor_(config.range_sensor, stream(scenario.seed, kRangeStream)),
       renderer_(config.camera.renderer, stream(scenario.seed, kCameraStream)),
       T_uav_camera_(downward_camera_mount(config.camera.offset_body_m)),
@@ -63,9 +57,9 @@ void Simulation::advance(double duration_s) {
       const core::HullState& x = hull_.state();
       const double c = std::cos(x(2)), s = std::sin(x(2));
       UavSetpointCommand follow;
-      follow.position_ned_m = Eigen::Vector3d(x(0) + config_.uav_follow.lead_distance_m * c,
-                                              x(1) + config_.uav_follow.lead_distance_m * s,
-                                              -config_.uav_follow.altitude_m);
+      follow.position_ned_m =
+          Eigen::Vector3d(x(0) + config_.uav_follow.lead_distance_m * c, x(1) + config_.uav_follow.lead_distance_m * s,
+                          -config_.uav_follow.altitude_m);
       follow.velocity_ff_ned_mps = Eigen::Vector3d(x(3) * c - x(4) * s, x(3) * s + x(4) * c, 0.0);
       follow.yaw_rad = x(2);
       uav_.set_setpoint(follow);
@@ -96,8 +90,6 @@ RenderedFrame Simulation::render_camera(std::uint64_t frame_index) const {
   return renderer_.render(scenario_.world, snapshot(), T_world_camera(), time_s(), frame_index);
 }
 
-double Simulation::clearance_m() const {
-  return snapshot().distance_to_obstacles(hull_.state().head<2>());
-}
+double Simulation::clearance_m() const { return snapshot().distance_to_obstacles(hull_.state().head<2>()); }
 
 }  // namespace tandem::sim

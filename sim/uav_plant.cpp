@@ -15,8 +15,7 @@ Eigen::Vector3d limit_norm(const Eigen::Vector3d& v, double max) {
 }  // namespace
 
 UavPlant::UavPlant(const UavPlantConfig& config, std::uint64_t seed)
-    : config_(config), rng_(seed), position_(config.initial_position_ned_m),
-      yaw_(config.initial_yaw_rad) {
+    : config_(config), rng_(seed), position_(config.initial_position_ned_m), yaw_(config.initial_yaw_rad) {
   hold();
 }
 
@@ -35,8 +34,8 @@ void UavPlant::advance(double duration_s) {
   const double sway_b = config_.sway_stddev_rad * std::sqrt(1.0 - sway_a * sway_a);
   while (carry_s_ >= h * (1.0 - 1e-6)) {
     // Position loop -> velocity command (limited horizontally and vertically).
-    Eigen::Vector3d v_cmd = config_.position_gain_per_s * (setpoint_.position_ned_m - position_) +
-                            setpoint_.velocity_ff_ned_mps;
+    Eigen::Vector3d v_cmd =
+        config_.position_gain_per_s * (setpoint_.position_ned_m - position_) + setpoint_.velocity_ff_ned_mps;
     Eigen::Vector2d v_xy = v_cmd.head<2>();
     if (v_xy.norm() > config_.max_horizontal_speed_mps) {
       v_xy *= config_.max_horizontal_speed_mps / v_xy.norm();
@@ -44,15 +43,14 @@ void UavPlant::advance(double duration_s) {
     v_cmd.head<2>() = v_xy;
     v_cmd.z() = std::clamp(v_cmd.z(), -config_.max_vertical_speed_mps, config_.max_vertical_speed_mps);
     // Velocity loop -> acceleration command (limited).
-    acceleration_ = limit_norm(config_.velocity_gain_per_s * (v_cmd - velocity_),
-                               config_.max_acceleration_mps2);
+    acceleration_ = limit_norm(config_.velocity_gain_per_s * (v_cmd - velocity_), config_.max_acceleration_mps2);
     velocity_ += acceleration_ * h;
     position_ += velocity_ * h;
 
     // Yaw towards its setpoint, rate limited.
     const double yaw_error = std::remainder(setpoint_.yaw_rad - yaw_, 2.0 * M_PI);
-    const double yaw_rate = std::clamp(config_.yaw_gain_per_s * yaw_error, -config_.max_yaw_rate_radps,
-                                       config_.max_yaw_rate_radps);
+    const double yaw_rate =
+        std::clamp(config_.yaw_gain_per_s * yaw_error, -config_.max_yaw_rate_radps, config_.max_yaw_rate_radps);
     yaw_ += yaw_rate * h;
 
     // Tilt: the thrust vector must supply the acceleration against gravity;
@@ -79,9 +77,7 @@ Eigen::Quaterniond UavPlant::attitude() const {
                             Eigen::AngleAxisd(roll_rad_, Eigen::Vector3d::UnitX()));
 }
 
-double UavPlant::battery_fraction() const {
-  return std::max(0.0, 1.0 - time_s_ / config_.battery_endurance_s);
-}
+double UavPlant::battery_fraction() const { return std::max(0.0, 1.0 - time_s_ / config_.battery_endurance_s); }
 
 Eigen::Isometry3d UavPlant::T_world_body() const {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();

@@ -17,14 +17,14 @@
 namespace tandem::sim {
 
 struct UavPlantConfig {
-  double position_gain_per_s = 1.0;     // velocity command per metre of position error
-  double velocity_gain_per_s = 2.5;     // acceleration command per m/s of velocity error
+  double position_gain_per_s = 1.0;  // velocity command per metre of position error
+  double velocity_gain_per_s = 2.5;  // acceleration command per m/s of velocity error
   double max_horizontal_speed_mps = 10.0;
   double max_vertical_speed_mps = 3.0;
   double max_acceleration_mps2 = 4.0;
   double max_yaw_rate_radps = 1.0;
   double yaw_gain_per_s = 2.0;
-  double sway_stddev_rad = 0.03;        // roll / pitch disturbance (gusts, vibration)
+  double sway_stddev_rad = 0.03;  // roll / pitch disturbance (gusts, vibration)
   double sway_time_constant_s = 1.5;
   double internal_step_s = 0.01;
   Eigen::Vector3d initial_position_ned_m = Eigen::Vector3d(0.0, 0.0, -30.0);

@@ -9,9 +9,7 @@ namespace tandem::sim {
 namespace {
 constexpr double kEpsilon = 1e-12;
 
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 Eigen::Vector2d centroid(const std::vector<Eigen::Vector2d>& polygon) {
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
@@ -20,8 +18,7 @@ Eigen::Vector2d centroid(const std::vector<Eigen::Vector2d>& polygon) {
 }
 
 // Position and heading along a polyline after travelling `s` metres.
-void along_path(const Obstacle& o, double s, Eigen::Vector2d& position, double& heading,
-                Eigen::Vector2d& velocity) {
+void along_path(const Obstacle& o, double s, Eigen::Vector2d& position, double& heading, Eigen::Vector2d& velocity) {
   std::vector<Eigen::Vector2d> points = o.path_m;
   if (o.loop) points.push_back(o.path_m.front());
   double total = 0.0;
@@ -58,16 +55,20 @@ void along_path(const Obstacle& o, double s, Eigen::Vector2d& position, double& 
 
 const char* to_string(ObstacleKind kind) {
   switch (kind) {
-    case ObstacleKind::kBlock: return "block";
-    case ObstacleKind::kPier: return "pier";
-    case ObstacleKind::kShoreline: return "shoreline";
-    case ObstacleKind::kBoat: return "boat";
+    case ObstacleKind::kBlock:
+      return "block";
+    case ObstacleKind::kPier:
+      return "pier";
+    case ObstacleKind::kShoreline:
+      return "shoreline";
+    case ObstacleKind::kBoat:
+      return "boat";
   }
   return "unknown";
 }
 
-std::vector<Eigen::Vector2d> box_footprint(const Eigen::Vector2d& centre_m, double length_m,
-                                           double width_m, double yaw_rad) {
+std::vector<Eigen::Vector2d> box_footprint(const Eigen::Vector2d& centre_m, double length_m, double width_m,
+                                           double yaw_rad) {
   const Eigen::Rotation2Dd rot(yaw_rad);
   const double hl = 0.5 * length_m, hw = 0.5 * width_m;
   return {centre_m + rot * Eigen::Vector2d(hl, -hw), centre_m + rot * Eigen::Vector2d(hl, hw),
@@ -79,8 +80,7 @@ bool point_in_polygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::
   for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
     const auto& a = polygon[i];
     const auto& b = polygon[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
       inside = !inside;
     }
   }
@@ -106,8 +106,7 @@ WorldSnapshot::WorldSnapshot(std::vector<Prism> prisms) : prisms_(std::move(pris
   }
 }
 
-std::optional<RayHit> WorldSnapshot::raycast_obstacles(const Eigen::Vector3d& origin,
-                                                       const Eigen::Vector3d& direction,
+std::optional<RayHit> WorldSnapshot::raycast_obstacles(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                                                        double max_distance_m) const {
   std::optional<RayHit> best;
   double best_t = max_distance_m;
@@ -153,8 +152,7 @@ std::optional<RayHit> WorldSnapshot::raycast_obstacles(const Eigen::Vector3d& or
   return best;
 }
 
-std::optional<RayHit> WorldSnapshot::raycast(const Eigen::Vector3d& origin,
-                                             const Eigen::Vector3d& direction,
+std::optional<RayHit> WorldSnapshot::raycast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                                              double max_distance_m) const {
   double limit = max_distance_m;
   std::optional<RayHit> water;

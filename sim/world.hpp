@@ -51,9 +51,7 @@ struct Obstacle {
   // Times within kTimeSlackS count as equal: the simulation clock adds up
   // steps, so the step meant to land on 12 s may read 11.99999999999.
   static constexpr double kTimeSlackS = 1e-9;
-  bool present_at(double t_s) const {
-    return t_s + kTimeSlackS >= appears_at_s && t_s + kTimeSlackS < disappears_at_s;
-  }
+  bool present_at(double t_s) const { return t_s + kTimeSlackS >= appears_at_s && t_s + kTimeSlackS < disappears_at_s; }
   // Whether it is in the world at every time (neither appears nor disappears).
   bool always_present() const {
     return appears_at_s == -std::numeric_limits<double>::infinity() &&
@@ -86,7 +84,7 @@ struct RayHit {
   int obstacle = -1;        // index into World::obstacles; -1 for the water surface
   Eigen::Vector3d point_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit, facing the ray (outward for rays from outside)
-  bool top = false;         // hit the obstacle's top face (not a wall)
+  bool top = false;                                  // hit the obstacle's top face (not a wall)
 };
 
 class WorldSnapshot {
@@ -96,8 +94,7 @@ class WorldSnapshot {
 
   // First obstacle the ray from `origin` along unit `direction` (NED) meets
   // within `max_distance_m`; nullopt when none does. Water is not a hit.
-  std::optional<RayHit> raycast_obstacles(const Eigen::Vector3d& origin,
-                                          const Eigen::Vector3d& direction,
+  std::optional<RayHit> raycast_obstacles(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                                           double max_distance_m) const;
   // Like raycast_obstacles, but a downward ray that meets no obstacle hits
   // the water plane z = 0 (obstacle = -1).
@@ -126,8 +123,8 @@ struct World {
 };
 
 // Helpers to build footprints.
-std::vector<Eigen::Vector2d> box_footprint(const Eigen::Vector2d& centre_m, double length_m,
-                                           double width_m, double yaw_rad);
+std::vector<Eigen::Vector2d> box_footprint(const Eigen::Vector2d& centre_m, double length_m, double width_m,
+                                           double yaw_rad);
 bool point_in_polygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
 double distance_to_polygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
 

@@ -5,8 +5,7 @@
 namespace tandem::sim {
 
 core::GridGeometry grid_for_area(const Area& area, double resolution_m) {
-  return core::GridGeometry::covering(area.x_min_m, area.x_max_m, area.y_min_m, area.y_max_m,
-                                      resolution_m);
+  return core::GridGeometry::covering(area.x_min_m, area.x_max_m, area.y_min_m, area.y_max_m, resolution_m);
 }
 
 core::OccupancyGrid rasterize_obstacles(const WorldSnapshot& world, const core::GridGeometry& g) {

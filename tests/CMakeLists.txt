@@ -165,3 +165,18 @@ set_tests_properties(Dependencies.IncludesFollowTheWrittenDirection Dependencies
 # rule, followed by the failure's count of all six problems.
 set_tests_properties(Dependencies.TheCheckFailsOnABrokenRule PROPERTIES PASS_REGULAR_EXPRESSION
   "shared/core/wrong_way[.]hpp:5: #include \"shared/dds/participant[.]hpp\": includes dds [^\n]*; rule 'core' [^\n]* may include only: core\n.*check_dependencies: 6 problems in 11 files")
+
+# The layout of every C++ source (.clang-format at the top), and the check
+# failing, as it must, on a file laid out otherwise (written here, in the
+# build tree, with the project's .clang-format beside it).
+set(check_format ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_format.cmake)
+set(format_fixture ${CMAKE_CURRENT_BINARY_DIR}/format_fixture)
+file(WRITE ${format_fixture}/squeezed.cpp "int   main( ){return 0;}\n")
+configure_file(${PROJECT_SOURCE_DIR}/.clang-format ${format_fixture}/.clang-format COPYONLY)
+add_test(NAME Format.SourcesFollowClangFormat COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${check_format})
+add_test(NAME Format.TheCheckFailsOnAFileLaidOutOtherwise
+  COMMAND ${CMAKE_COMMAND} -DROOT=${format_fixture} -P ${check_format})
+set_tests_properties(Format.SourcesFollowClangFormat Format.TheCheckFailsOnAFileLaidOutOtherwise
+  PROPERTIES LABELS unit TIMEOUT 120)
+set_tests_properties(Format.TheCheckFailsOnAFileLaidOutOtherwise PROPERTIES PASS_REGULAR_EXPRESSION
+  "check_format: 1 of 1 files differ from .clang-format[^\n]*\n *squeezed[.]cpp")

@@ -1,9 +1,9 @@
 #include "tools/dataset_scenes.hpp"
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
-#include <array>
 #include <string>
 #include <vector>
 
@@ -12,7 +12,6 @@
 namespace tandem::dataset {
 
 namespace {
-
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -26,8 +25,10 @@ std::array<std::uint8_t, 3> colour(Rng& rng, int r, int g, int b, int spread) {
 
 // A boat-shaped footprint: a rectangle with a pointed bow, along yaw.
 std::vector<Eigen::Vector2d> boat_footprint(const Eigen::Vector2d& c, double length, double beam, double yaw) {
-  const std::vector<Eigen::Vector2d> local = {{-0.5 * length, -0.5 * beam}, {0.25 * length, -0.5 * beam},
-                                              {0.5 * length, 0.0},          {0.25 * length, 0.5 * beam},
+  const std::vector<Eigen::Vector2d> local = {{-0.5 * length, -0.5 * beam},
+                                              {0.25 * length, -0.5 * beam},
+                                              {0.5 * length, 0.0},
+                                              {0.25 * length, 0.5 * beam},
                                               {-0.5 * length, 0.5 * beam}};
   std::vector<Eigen::Vector2d> out;
   const Eigen::Rotation2Dd rot(yaw);
@@ -55,10 +56,18 @@ sim::World make_terrain(Rng& rng) {
     for (auto& p : poly) {
       const Eigen::Vector2d q = p;
       switch (side) {
-        case 0: p = q; break;                                  // along y = 0
-        case 1: p = {q.x(), 200.0 - q.y()}; break;             // along y = 200
-        case 2: p = {q.y(), q.x()}; break;                     // along x = 0
-        default: p = {200.0 - q.y(), q.x()}; break;            // along x = 200
+        case 0:
+          p = q;
+          break;  // along y = 0
+        case 1:
+          p = {q.x(), 200.0 - q.y()};
+          break;  // along y = 200
+        case 2:
+          p = {q.y(), q.x()};
+          break;  // along x = 0
+        default:
+          p = {200.0 - q.y(), q.x()};
+          break;  // along x = 200
       }
     }
     sim::Obstacle o;
@@ -93,8 +102,8 @@ sim::World make_terrain(Rng& rng) {
     w.obstacles.push_back(o);
   }
   const int boats = uniform_int(rng, 0, 8);
-  const std::array<std::array<int, 3>, 6> hulls = {{{230, 230, 225}, {180, 40, 35}, {40, 60, 140},
-                                                    {240, 200, 60}, {60, 120, 70}, {30, 30, 35}}};
+  const std::array<std::array<int, 3>, 6> hulls = {
+      {{230, 230, 225}, {180, 40, 35}, {40, 60, 140}, {240, 200, 60}, {60, 120, 70}, {30, 30, 35}}};
   for (int i = 0; i < boats; ++i) {
     sim::Obstacle o;
     o.name = "boat" + std::to_string(i);
@@ -189,8 +198,8 @@ void render_split(const SplitSpec& spec, const std::function<void(const Labelled
       LabelledFrame out;
       out.camera = random_camera(rng, world.area, 15.0, 60.0, 6.0 * kPi / 180.0);
       out.time_s = time_s + 0.1 * f;
-      const sim::RenderedFrame r = renderer.render(world, snapshot, out.camera.T_world_camera, out.time_s,
-                                                   static_cast<std::uint64_t>(f));
+      const sim::RenderedFrame r =
+          renderer.render(world, snapshot, out.camera.T_world_camera, out.time_s, static_cast<std::uint64_t>(f));
       cv::resize(r.rgb, out.rgb, cv::Size(spec.width_px, spec.height_px), 0, 0, cv::INTER_AREA);
       cv::resize(r.label, out.label, cv::Size(spec.width_px, spec.height_px), 0, 0, cv::INTER_NEAREST);
       out.intrinsics = cfg.intrinsics;

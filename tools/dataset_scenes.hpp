@@ -58,8 +58,8 @@ struct SplitSpec {
 };
 
 struct LabelledFrame {
-  cv::Mat rgb;    // CV_8UC3 RGB at the split's size
-  cv::Mat label;  // CV_8UC1, 1 obstacle, 0 water, at the split's size
+  cv::Mat rgb;                        // CV_8UC3 RGB at the split's size
+  cv::Mat label;                      // CV_8UC1, 1 obstacle, 0 water, at the split's size
   sim::PinholeIntrinsics intrinsics;  // of the 640 x 480 render
   CameraDraw camera;
   const sim::World* world = nullptr;  // valid during the callback

@@ -79,8 +79,8 @@ void unwrap(std::vector<cv::Point2d>& series) {
 
 }  // namespace
 
-void draw_method_comparison(const sim::Scenario& scenario, const std::vector<MethodRun>& runs,
-                            const std::string& title, const std::string& png_path) {
+void draw_method_comparison(const sim::Scenario& scenario, const std::vector<MethodRun>& runs, const std::string& title,
+                            const std::string& png_path) {
   const sim::Area& area = scenario.world.area;
   const sim::ScenarioGoal& goal = final_goal(scenario);
   const double sx = scenario.start.x_m, sy = scenario.start.y_m;
@@ -191,9 +191,8 @@ void draw_method_comparison(const sim::Scenario& scenario, const std::vector<Met
 void draw_tracker_comparison(const std::vector<MethodRun>& runs, const std::string& title,
                              const std::string& png_path) {
   constexpr int kPanels = 6;
-  const char* const names[kPanels] = {"surge speed u (m/s)",         "yaw rate r (rad/s)",
-                                      "heading psi (rad, unwrapped)", "tracking error (m)",
-                                      "thrust tau_u (N)",            "yaw moment tau_r (N m)"};
+  const char* const names[kPanels] = {"surge speed u (m/s)", "yaw rate r (rad/s)", "heading psi (rad, unwrapped)",
+                                      "tracking error (m)",  "thrust tau_u (N)",   "yaw moment tau_r (N m)"};
   // series[run][panel]; the first run's reference of u, r and psi.
   std::vector<std::vector<std::vector<cv::Point2d>>> series(runs.size(),
                                                             std::vector<std::vector<cv::Point2d>>(kPanels));

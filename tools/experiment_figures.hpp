@@ -26,8 +26,8 @@ struct MethodRun {
 // start and goal cover plus a margin, equal scale on both axes, east (y) to
 // the right and north (x) up as draw_map does. Throws std::runtime_error when
 // the PNG cannot be written.
-void draw_method_comparison(const sim::Scenario& scenario, const std::vector<MethodRun>& runs,
-                            const std::string& title, const std::string& png_path);
+void draw_method_comparison(const sim::Scenario& scenario, const std::vector<MethodRun>& runs, const std::string& title,
+                            const std::string& png_path);
 
 // The paper's tracker comparison (execution states and controls of PID against
 // NMPC): six panels against mission time from each run's first plan until
@@ -37,7 +37,6 @@ void draw_method_comparison(const sim::Scenario& scenario, const std::vector<Met
 // moment tau_r (the commands); one colour per run, the first run's reference
 // thin in grey under u, r and psi. Throws std::runtime_error when the PNG
 // cannot be written.
-void draw_tracker_comparison(const std::vector<MethodRun>& runs, const std::string& title,
-                             const std::string& png_path);
+void draw_tracker_comparison(const std::vector<MethodRun>& runs, const std::string& title, const std::string& png_path);
 
 }  // namespace tandem::report

@@ -122,8 +122,7 @@ std::vector<RunSpec> plan_runs(const ExperimentConfig& experiment) {
 }
 
 RunRow run_one(const std::string& config_dir, const RunSpec& spec) {
-  const std::string file =
-      (std::filesystem::path(config_dir) / "scenarios" / (spec.scenario + ".yaml")).string();
+  const std::string file = (std::filesystem::path(config_dir) / "scenarios" / (spec.scenario + ".yaml")).string();
   runner::RunnerConfig config = runner::load_runner_config(config_dir, std::filesystem::absolute(file).string());
   config.sim.scenario.seed = spec.seed;
   if (spec.disturbances) config.sim.scenario.disturbances = *spec.disturbances;
@@ -295,8 +294,8 @@ const char* kTableHead =
 std::string table_line(const std::string& label, const MethodStats& m) {
   std::ostringstream o;
   o << "| " << label << " | " << m.runs << " | " << m.arrived << "/" << m.runs << " | " << m.collided << " | "
-    << cell(m.length, 2) << " | " << cell(m.rmse, 3) << " | " << cell(m.max, 3) << " | " << cell(m.speed, 3)
-    << " | " << cell(m.control_ms, 3) << " | " << cell(m.energy_kj, 1) << " | " << cell(m.clearance, 2) << " | "
+    << cell(m.length, 2) << " | " << cell(m.rmse, 3) << " | " << cell(m.max, 3) << " | " << cell(m.speed, 3) << " | "
+    << cell(m.control_ms, 3) << " | " << cell(m.energy_kj, 1) << " | " << cell(m.clearance, 2) << " | "
     << cell(m.time, 1) << " |\n";
   return o.str();
 }
@@ -326,8 +325,8 @@ std::string group_setting(const RunGroup& g) {
     text += "; current (north, east) " + fixed(d.current.mean_world_mps.x(), 2) + ", " +
             fixed(d.current.mean_world_mps.y(), 2) + " m/s";
     if (d.waves.significant_height_m > 0.0) {
-      text += ", waves Hs " + fixed(d.waves.significant_height_m, 2) + " m, Tp " + fixed(d.waves.peak_period_s, 1) +
-              " s";
+      text +=
+          ", waves Hs " + fixed(d.waves.significant_height_m, 2) + " m, Tp " + fixed(d.waves.peak_period_s, 1) + " s";
     }
     if (d.wind.mean_speed_mps > 0.0) text += ", wind " + fixed(d.wind.mean_speed_mps, 1) + " m/s";
   }
@@ -400,11 +399,10 @@ std::string doc_tables(const ExperimentConfig& experiment, const std::vector<Run
   }
   for (const PaperRow& s : paper_rows()) {
     o << "| paper, " << s.method << " | " << opt(s.length_m, 2) << " | " << opt(s.tracking_rmse_m, 3) << " | "
-      << opt(s.tracking_max_m, 4) << " | " << opt(s.mean_speed_mps, 3) << " | "
-      << opt(1e3 * s.control_time_s, 1) << " | |\n";
+      << opt(s.tracking_max_m, 4) << " | " << opt(s.mean_speed_mps, 3) << " | " << opt(1e3 * s.control_time_s, 1)
+      << " | |\n";
   }
-  o << "\nOver all " << select(rows, c.name).size() << " runs of the comparison (" << joined(c.scenarios)
-    << "):\n\n";
+  o << "\nOver all " << select(rows, c.name).size() << " runs of the comparison (" << joined(c.scenarios) << "):\n\n";
   table(o, c.methods, select(rows, c.name));
   if (!experiment.variants.empty()) {
     o << "\nBeyond the paper (each variant over its scenarios and seeds):\n\n"
@@ -417,8 +415,8 @@ std::string doc_tables(const ExperimentConfig& experiment, const std::vector<Run
         if (st.runs == 0) continue;
         o << "| " << v.name << " | " << m << " | " << st.runs << " | " << st.arrived << "/" << st.runs << " | "
           << st.collided << " | " << cell(st.length, 2) << " | " << cell(st.rmse, 3) << " | " << cell(st.max, 3)
-          << " | " << cell(st.speed, 3) << " | " << cell(st.energy_kj, 1) << " | " << cell(st.clearance, 2)
-          << " | " << cell(st.time, 1) << " |\n";
+          << " | " << cell(st.speed, 3) << " | " << cell(st.energy_kj, 1) << " | " << cell(st.clearance, 2) << " | "
+          << cell(st.time, 1) << " |\n";
       }
     }
     o << "\n";
@@ -489,8 +487,7 @@ std::string goals_markdown(const ExperimentConfig& experiment, const std::vector
   if (calm.runs > 0) {
     line(scenario + ", calm water: tracking RMSE <= 0.05 m", fixed(calm.rmse.mean(), 3) + " m",
          calm.rmse.mean() <= 0.05);
-    line(scenario + ", calm water: maximum error <= 0.12 m", fixed(calm.max.mean(), 3) + " m",
-         calm.max.mean() <= 0.12);
+    line(scenario + ", calm water: maximum error <= 0.12 m", fixed(calm.max.mean(), 3) + " m", calm.max.mean() <= 0.12);
     line(scenario + ", calm water: mean speed >= 1.675 m/s", fixed(calm.speed.mean(), 3) + " m/s",
          calm.speed.mean() >= 1.675);
   }
@@ -505,7 +502,8 @@ std::string goals_markdown(const ExperimentConfig& experiment, const std::vector
   for (const auto& v : experiment.variants) {
     if (v.name != "current") continue;
     const MethodStats c = stats_of(select(rows, v.name), "GOP+LOP");
-    if (c.runs > 0) line("0.3 m/s current: tracking RMSE <= 0.15 m", fixed(c.rmse.mean(), 3) + " m", c.rmse.mean() <= 0.15);
+    if (c.runs > 0)
+      line("0.3 m/s current: tracking RMSE <= 0.15 m", fixed(c.rmse.mean(), 3) + " m", c.rmse.mean() <= 0.15);
   }
   line("the whole batch within 120 s", fixed(batch_s, 0) + " s for " + std::to_string(rows.size()) + " runs",
        batch_s <= 120.0);
@@ -525,7 +523,8 @@ std::vector<std::string> write_figures(const ExperimentConfig& experiment, const
       if (!r.group.empty() || r.method != m || !r.log) continue;
       if (r.scenario != experiment.figure_scenario || r.seed != experiment.figure_seed) continue;
       methods.push_back({m, *r.log});
-      if (m == "GOP+LOP" || m == "GOP+LP") trackers.push_back({m == "GOP+LOP" ? "NMPC (GOP+LOP)" : "PID (GOP+LP)", *r.log});
+      if (m == "GOP+LOP" || m == "GOP+LP")
+        trackers.push_back({m == "GOP+LOP" ? "NMPC (GOP+LOP)" : "PID (GOP+LP)", *r.log});
     }
   }
   const std::string where = " on " + experiment.figure_scenario + ", seed " + std::to_string(experiment.figure_seed);

@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
   if (out.empty()) out = record;
   try {
     const sim::Scenario sc = sim::load_scenario(scenario_file);
-    const report::MissionFigures f = report::write_report(report::report_inputs(report::read_mission_log(record), sc), out);
+    const report::MissionFigures f =
+        report::write_report(report::report_inputs(report::read_mission_log(record), sc), out);
     const std::string table = report::figures_markdown(f);
     std::printf("%s", table.c_str());
   } catch (const std::exception& e) {

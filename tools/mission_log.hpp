@@ -46,7 +46,7 @@ struct PlanRecord {
   bool optimised = false;  // kind: initial (false) or optimised
   double start_s = 0.0;    // stamp: the mission time of the first point
   std::vector<PlanPoint> points;
-  std::string trigger;     // why it was planned ("new goal", "obstacle on path", ...)
+  std::string trigger;       // why it was planned ("new goal", "obstacle on path", ...)
   double map_stamp_s = 0.0;  // the newest obstacle cloud in its map (a camera frame's stamp; 0: none)
 };
 

@@ -143,8 +143,9 @@ MissionFigures compute_figures(const ReportInputs& in) {
       s.tau_r_nm = in.log.commands[ci].tau_r_nm;
     }
     s.power_w = prev != nullptr && v.t_s > prev->t_s ? (v.energy_j - prev->energy_j) / (v.t_s - prev->t_s) : 0.0;
-    s.clearance_m = in.world != nullptr ? in.world->at(v.t_s - in.log.world_time_offset_s).distance_to_obstacles({v.x_m, v.y_m})
-                                        : std::numeric_limits<double>::infinity();
+    s.clearance_m = in.world != nullptr
+                        ? in.world->at(v.t_s - in.log.world_time_offset_s).distance_to_obstacles({v.x_m, v.y_m})
+                        : std::numeric_limits<double>::infinity();
     run.push_back(s);
     ref.push_back({v.t_s, r.x_m, r.y_m});
     prev = &v;
@@ -196,7 +197,8 @@ MissionFigures write_report(const ReportInputs& in, const std::string& dir) {
   draw_map(in, (std::filesystem::path(dir) / "map.png").string());
   draw_states(in, (std::filesystem::path(dir) / "states.png").string());
   std::ofstream(std::filesystem::path(dir) / "metrics.md")
-      << "# " << in.title << "\n\n" << figures_markdown(f)
+      << "# " << in.title << "\n\n"
+      << figures_markdown(f)
       << "\nTracking error: distance to the tracked reference (the optimised trajectory of the plan in force) at "
       << "the same time; cross-track error: distance to that reference's path. Camera frame to thrust: for each "
       << "replan made because an obstacle appeared on the path, from the stamp of the newest camera frame in the "
@@ -329,10 +331,9 @@ void draw_map(const ReportInputs& in, const std::string& png_path) {
     const char* text;
     cv::Scalar colour;
   };
-  std::vector<LegendEntry> legend = {{"true obstacles", plot::kObstacleFill}, {"mapped by the UAV", kRed},
-                                     {"initial path", kBlue},                   {"optimised trajectory", kGreen},
-                                     {"sailed", kBlack},
-                                     {"UAV", kOrange}};
+  std::vector<LegendEntry> legend = {
+      {"true obstacles", plot::kObstacleFill}, {"mapped by the UAV", kRed}, {"initial path", kBlue},
+      {"optimised trajectory", kGreen},        {"sailed", kBlack},          {"UAV", kOrange}};
   if (appeared_later) legend.insert(legend.begin() + 1, {"appeared later", kLaterFill});
   int lx = 80;
   for (const auto& l : legend) {
@@ -354,8 +355,8 @@ void draw_states(const ReportInputs& in, const std::string& png_path) {
     const char* name;
     std::vector<cv::Point2d> sailed, ref;
   };
-  Series s[8] = {{"x (m)", {}, {}},      {"y (m)", {}, {}},       {"psi (rad)", {}, {}},  {"u (m/s)", {}, {}},
-                 {"v (m/s)", {}, {}},    {"r (rad/s)", {}, {}},   {"tau_u (N)", {}, {}}, {"tau_r (N m)", {}, {}}};
+  Series s[8] = {{"x (m)", {}, {}},   {"y (m)", {}, {}},     {"psi (rad)", {}, {}}, {"u (m/s)", {}, {}},
+                 {"v (m/s)", {}, {}}, {"r (rad/s)", {}, {}}, {"tau_u (N)", {}, {}}, {"tau_r (N m)", {}, {}}};
   const auto plans = tracked_plans(in.log);
   for (const VesselSample& v : in.log.vessel) {
     if (v.t_s < win.begin || v.t_s > win.end) continue;

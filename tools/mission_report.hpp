@@ -24,12 +24,12 @@ struct ReportInputs {
 };
 
 struct MissionFigures {
-  core::RunMetrics metrics;   // over the mission: first plan to arrival (or the end)
+  core::RunMetrics metrics;  // over the mission: first plan to arrival (or the end)
   bool arrived = false;
   double mission_time_s = 0.0;
-  int plans = 0;              // distinct plan ids
-  int replans = 0;            // plans after the first
-  int optimised_plans = 0;    // plans tracked on an optimised trajectory
+  int plans = 0;                 // distinct plan ids
+  int replans = 0;               // plans after the first
+  int optimised_plans = 0;       // plans tracked on an optimised trajectory
   double min_clearance_m = 0.0;  // hull centre to the nearest true obstacle
   std::size_t mapped_points = 0;
   // Camera frame to thrust: for each replan made because an obstacle

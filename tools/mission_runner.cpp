@@ -8,9 +8,9 @@
 #include <memory>
 #include <stdexcept>
 
+#include "shared/core/schedule.hpp"
 #include "sim/obstacle_oracle.hpp"
 #include "sim/sim_messages.hpp"
-#include "shared/core/schedule.hpp"
 #include "sim/simulation.hpp"
 #include "tools/plan_record.hpp"
 #include "uav_node/camera_frame_source.hpp"
@@ -142,8 +142,8 @@ RunResult run_mission(const RunnerConfig& config,
     }
     if (truth_due.due(t)) {
       const Eigen::Isometry3d pose = simulation.T_world_camera();
-      const auto region = sim::camera_footprint(simulation.camera_config().intrinsics, pose,
-                                                simulation.camera_config().max_range_m);
+      const auto region =
+          sim::camera_footprint(simulation.camera_config().intrinsics, pose, simulation.camera_config().max_range_m);
       const auto truth = sim::oracle_cloud(simulation.snapshot(), region, config.sim.ground_truth_spacing_m);
       sim::fill_oracle_cloud(truth, pose.translation(), config.sim.ground_truth_spacing_m, cloud_msg);
       add_cloud();

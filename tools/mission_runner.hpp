@@ -54,8 +54,8 @@ struct RunResult {
 // Runs until the USV arrives at the last goal, or timeout_s. `progress`
 // (optional) is called once per simulated second with the time and the
 // mission's state.
-RunResult run_mission(const RunnerConfig& config,
-                      const std::function<void(double t_s, const std::string& state, double distance_to_go_m)>&
-                          progress = {});
+RunResult run_mission(
+    const RunnerConfig& config,
+    const std::function<void(double t_s, const std::string& state, double distance_to_go_m)>& progress = {});
 
 }  // namespace tandem::runner

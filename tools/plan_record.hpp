@@ -18,8 +18,8 @@ inline PlanRecord plan_record_of(const msg::Trajectory& t, double start_s) {
   p.map_stamp_s = 1e-9 * static_cast<double>(t.map_stamp_ns());
   p.points.reserve(t.points().size());
   for (const auto& q : t.points()) {
-    p.points.push_back({q.t_s(), q.x_m(), q.y_m(), q.psi_rad(), q.u_mps(), q.v_mps(), q.r_radps(), q.tau_u_n(),
-                        q.tau_r_nm()});
+    p.points.push_back(
+        {q.t_s(), q.x_m(), q.y_m(), q.psi_rad(), q.u_mps(), q.v_mps(), q.r_radps(), q.tau_u_n(), q.tau_r_nm()});
   }
   return p;
 }

@@ -8,8 +8,8 @@ namespace tandem::report::plot {
 
 cv::Scalar run_colour(std::size_t i) {
   // Okabe and Ito's colour-blind-safe palette (BGR).
-  static const cv::Scalar kRuns[] = {cv::Scalar(178, 114, 0),  cv::Scalar(0, 159, 230),  cv::Scalar(115, 158, 0),
-                                     cv::Scalar(0, 94, 213),   cv::Scalar(167, 121, 204), cv::Scalar(233, 180, 86)};
+  static const cv::Scalar kRuns[] = {cv::Scalar(178, 114, 0), cv::Scalar(0, 159, 230),   cv::Scalar(115, 158, 0),
+                                     cv::Scalar(0, 94, 213),  cv::Scalar(167, 121, 204), cv::Scalar(233, 180, 86)};
   return kRuns[i % (sizeof(kRuns) / sizeof(kRuns[0]))];
 }
 

@@ -18,7 +18,7 @@ inline const cv::Scalar kWhite(255, 255, 255);
 inline const cv::Scalar kBlack(20, 20, 20), kGrey(150, 150, 150), kLight(225, 225, 225);
 inline const cv::Scalar kBlue(200, 90, 30), kGreen(60, 160, 40), kRed(40, 40, 220), kOrange(0, 140, 255);
 inline const cv::Scalar kObstacleFill(190, 190, 190), kObstacleEdge(110, 110, 110);  // true obstacles
-inline const cv::Scalar kLaterFill(150, 200, 230), kLaterEdge(60, 110, 160);        // obstacles that appeared later
+inline const cv::Scalar kLaterFill(150, 200, 230), kLaterEdge(60, 110, 160);         // obstacles that appeared later
 
 // The colour of the i-th of several runs drawn together (cycles after 6):
 // blue, orange, green, vermilion, purple, sky blue, distinct from the greys

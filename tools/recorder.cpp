@@ -33,8 +33,8 @@ double ns_to_s(std::uint64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
 // The command line.
 struct RecorderOptions {
-  std::string out_dir;    // the record's folder
-  int domain_id = -1;     // -1: TANDEM_DOMAIN_ID, else 0
+  std::string out_dir;  // the record's folder
+  int domain_id = -1;   // -1: TANDEM_DOMAIN_ID, else 0
   std::string usv_id = "usv1";
   std::string uav_id = "uav1";
   double run_for_s = 0.0;  // 0: until SIGINT / SIGTERM

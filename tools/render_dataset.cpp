@@ -92,8 +92,8 @@ int main(int argc, char** argv) {
     cv::imwrite((fs::path(o.out) / "labels" / name).string(), f.label);
     const double share = cv::mean(f.label)[0];
     csv << frame << ',' << o.split << ',' << f.terrain << ',' << f.camera.altitude_m << ','
-        << f.camera.roll_rad * 180 / kPi << ',' << f.camera.pitch_rad * 180 / kPi << ','
-        << f.camera.yaw_rad * 180 / kPi << ',' << f.sun_elevation_rad * 180 / kPi << ',' << share << '\n';
+        << f.camera.roll_rad * 180 / kPi << ',' << f.camera.pitch_rad * 180 / kPi << ',' << f.camera.yaw_rad * 180 / kPi
+        << ',' << f.sun_elevation_rad * 180 / kPi << ',' << share << '\n';
     ++frame;
     if (f.last_of_terrain && ((f.terrain_index + 1) % 20 == 0 || f.terrain_index + 1 == f.terrain_count)) {
       std::printf("%s: %zu / %zu terrains, %d frames\n", o.split.c_str(), f.terrain_index + 1, f.terrain_count, frame);

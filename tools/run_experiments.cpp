@@ -29,8 +29,7 @@ int main(int argc, char** argv) {
   app.add_option("--experiment", experiment_file, "the experiment file")->check(CLI::ExistingFile);
   app.add_option("--config", config_dir, "the nodes' configuration folder")->check(CLI::ExistingDirectory);
   app.add_option("--out", out_dir, "where the results go (default: report/experiments/<name>)");
-  app.add_option("--jobs", jobs, "runs at the same time (default: the number of cores)")
-      ->check(CLI::Range(1u, 64u));
+  app.add_option("--jobs", jobs, "runs at the same time (default: the number of cores)")->check(CLI::Range(1u, 64u));
   app.add_flag("--records", records, "also write every run's record to <out>/records/");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -49,8 +48,11 @@ int main(int argc, char** argv) {
           std::printf("[%3zu/%zu] %-18s %-16s %-8s seed %-3llu %s  %6.2f m  RMSE %.3f m  %.1f s in %.1f s\n", i, n,
                       r.group.empty() ? "comparison" : r.group.c_str(), r.scenario.c_str(), r.method.c_str(),
                       static_cast<unsigned long long>(r.seed),
-                      r.collided ? "COLLIDED" : r.arrived ? "arrived " : "stopped ", r.figures.metrics.length_m,
-                      r.figures.metrics.tracking_rmse_m, r.figures.mission_time_s, r.wall_time_s);
+                      r.collided  ? "COLLIDED"
+                      : r.arrived ? "arrived "
+                                  : "stopped ",
+                      r.figures.metrics.length_m, r.figures.metrics.tracking_rmse_m, r.figures.mission_time_s,
+                      r.wall_time_s);
           std::fflush(stdout);
         },
         options);
@@ -62,14 +64,14 @@ int main(int argc, char** argv) {
         experiment.figure_scenario.empty() ? experiment.comparison.scenarios.front() : experiment.figure_scenario;
     std::ofstream(out / "tables.md") << experiments::doc_tables(experiment, rows, figure_scenario) << "\n"
                                      << experiments::ordering_markdown(experiment, rows) << "\n"
-                                     << experiments::goals_markdown(experiment, rows, figure_scenario, total_s)
-                                     << "\n(" << rows.size() << " runs in " << static_cast<int>(total_s + 0.5)
-                                     << " s with " << jobs << " jobs.)\n";
+                                     << experiments::goals_markdown(experiment, rows, figure_scenario, total_s) << "\n("
+                                     << rows.size() << " runs in " << static_cast<int>(total_s + 0.5) << " s with "
+                                     << jobs << " jobs.)\n";
     for (const auto& png : experiments::write_figures(experiment, rows, config_dir, out_dir)) {
       std::printf("figure: %s\n", png.c_str());
     }
-    std::printf("\n%s\n%zu runs in %.1f s with %u jobs; written to %s/\n", summary.c_str(), rows.size(), total_s,
-                jobs, out_dir.c_str());
+    std::printf("\n%s\n%zu runs in %.1f s with %u jobs; written to %s/\n", summary.c_str(), rows.size(), total_s, jobs,
+                out_dir.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "run_experiments: %s\n", e.what());
     return 1;

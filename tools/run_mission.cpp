@@ -40,7 +40,8 @@ int main(int argc, char** argv) {
     config.timeout_s = timeout_s;
     if (quiet) spdlog::set_level(spdlog::level::warn);
     const runner::RunResult r = runner::run_mission(config, [&](double t, const std::string& state, double to_go) {
-      if (!quiet) std::printf("\r  t %6.1f s  %-18s %6.1f m to go", t, state.c_str(), std::isfinite(to_go) ? to_go : 0.0);
+      if (!quiet)
+        std::printf("\r  t %6.1f s  %-18s %6.1f m to go", t, state.c_str(), std::isfinite(to_go) ? to_go : 0.0);
       std::fflush(stdout);
     });
     if (!quiet) std::printf("\n");

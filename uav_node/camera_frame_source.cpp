@@ -14,8 +14,9 @@ std::optional<std::string> decode(const std::vector<std::uint8_t>& bytes, const 
                                   cv::Mat& rgb) {
   const std::size_t pixels = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   if (encoding == "rgb8" || encoding == "bgr8") {
-    if (bytes.size() != 3 * pixels) return "image of " + std::to_string(bytes.size()) + " bytes for " + encoding +
-                                           " " + std::to_string(w) + " x " + std::to_string(h);
+    if (bytes.size() != 3 * pixels)
+      return "image of " + std::to_string(bytes.size()) + " bytes for " + encoding + " " + std::to_string(w) + " x " +
+             std::to_string(h);
     const cv::Mat view(h, w, CV_8UC3, const_cast<std::uint8_t*>(bytes.data()));
     if (encoding == "rgb8") {
       rgb = view.clone();
@@ -32,9 +33,8 @@ std::optional<std::string> decode(const std::vector<std::uint8_t>& bytes, const 
   }
   if (encoding == "jpeg" || encoding == "png") {
     if (bytes.empty()) return "empty " + encoding + " image";
-    const cv::Mat bgr = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8UC1,
-                                             const_cast<std::uint8_t*>(bytes.data())),
-                                     cv::IMREAD_COLOR);
+    const cv::Mat bgr = cv::imdecode(
+        cv::Mat(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<std::uint8_t*>(bytes.data())), cv::IMREAD_COLOR);
     if (bgr.empty()) return "the " + encoding + " image does not decode";
     if (bgr.cols != w || bgr.rows != h) return "decoded image size does not match the intrinsics";
     cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
@@ -61,7 +61,6 @@ void fill_cloud(const PerceptionResult& r, double voxel_m, msg::ObstacleCloud& o
     out.observed_region_xy_m().push_back(static_cast<float>(p.y()));
   }
 }
-
 
 std::optional<std::string> frame_from_message(const msg::CameraFrame& m, Frame& out) {
   const auto& k = m.intrinsics();

@@ -17,12 +17,12 @@
 namespace tandem::uav {
 
 struct OverheadGuidanceConfig {
-  double altitude_m = 30.0;     // above the water
+  double altitude_m = 30.0;       // above the water
   double lead_distance_m = 10.0;  // ahead of the USV along its heading
 };
 
 struct UavTarget {
-  Eigen::Vector3d position_ned_m;   // z = -altitude (NED, down positive)
+  Eigen::Vector3d position_ned_m;  // z = -altitude (NED, down positive)
   Eigen::Vector3d velocity_ff_ned_mps;
   double yaw_rad;
 };

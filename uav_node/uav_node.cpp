@@ -28,8 +28,7 @@ UavNode::UavNode(const UavNodeConfig& config)
                      [this](const msg::VesselState& s, const SampleInfo&) { on_vessel_state(s); }),
       uav_reader_(participant_, dds::topics::kUavState,
                   [this](const msg::UavState& s, const SampleInfo&) { on_uav_state(s); }),
-      pipeline_(config.perception.enabled ? std::make_unique<PerceptionPipeline>(config.perception.pipeline)
-                                          : nullptr),
+      pipeline_(config.perception.enabled ? std::make_unique<PerceptionPipeline>(config.perception.pipeline) : nullptr),
       source_(make_camera_source()),
       dds_source_(dynamic_cast<DdsCameraSource*>(source_.get())),
       cloud_writer_(participant_, dds::topics::kObstacles),
@@ -81,11 +80,10 @@ std::unique_ptr<CameraSource> UavNode::make_camera_source() {
   if (pc.source == "dds") {
     source = std::make_unique<DdsCameraSource>(participant_, config_.basics.vehicle_id);
   } else if (pc.source == "video") {
-    source = std::make_unique<VideoSource>(
-        pc.video_uri, load_camera_calibration(pc.calibration),
-        [this](std::int64_t) -> std::optional<Eigen::Isometry3d> {
-          return uav_pose_.take_newest(std::chrono::seconds(1)).value;
-        });
+    source = std::make_unique<VideoSource>(pc.video_uri, load_camera_calibration(pc.calibration),
+                                           [this](std::int64_t) -> std::optional<Eigen::Isometry3d> {
+                                             return uav_pose_.take_newest(std::chrono::seconds(1)).value;
+                                           });
   } else {
     source = std::make_unique<FolderSource>(pc.folder, load_camera_calibration(pc.calibration));
   }
@@ -187,8 +185,7 @@ void UavNode::set_state(const std::string& state) {
 // the USV's heading.
 UavTarget UavNode::guidance_target(const msg::VesselState& vessel) const {
   const double c = std::cos(vessel.psi_rad()), s = std::sin(vessel.psi_rad());
-  const Eigen::Vector2d velocity_mps(vessel.u_mps() * c - vessel.v_mps() * s,
-                                     vessel.u_mps() * s + vessel.v_mps() * c);
+  const Eigen::Vector2d velocity_mps(vessel.u_mps() * c - vessel.v_mps() * s, vessel.u_mps() * s + vessel.v_mps() * c);
   const Eigen::Vector2d position_m(vessel.x_m(), vessel.y_m());
   std::vector<Eigen::Vector2d> corridor_xy_m;
   if (config_.follow_plan) {
@@ -258,11 +255,11 @@ std::string UavNode::perception_summary() {
 }
 
 void UavNode::log_summary() {
-  spdlog::info("summary: final state {}; received {} VesselState, sent {} UavSetpoint "
-               "(last at ({:.1f}, {:.1f}, {:.1f}) m NED); {}; peers: {}",
-               last_state_, vessel_.count(), setpoint_writer_.written(), target_.position_ned_m.x(),
-               target_.position_ned_m.y(), target_.position_ned_m.z(), perception_summary(),
-               peers_.alive_summary());
+  spdlog::info(
+      "summary: final state {}; received {} VesselState, sent {} UavSetpoint "
+      "(last at ({:.1f}, {:.1f}, {:.1f}) m NED); {}; peers: {}",
+      last_state_, vessel_.count(), setpoint_writer_.written(), target_.position_ned_m.x(), target_.position_ned_m.y(),
+      target_.position_ned_m.z(), perception_summary(), peers_.alive_summary());
 }
 
 }  // namespace tandem::uav

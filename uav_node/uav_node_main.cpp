@@ -9,10 +9,9 @@ int main(int argc, char** argv) {
   using tandem::uav::UavNodeConfig;
   const tandem::dds::NodeMainSpec spec{"uav_node", "uav_node: the UAV as the USV's flying sensor, over DDS",
                                        "config/uav_node.yaml"};
-  return tandem::dds::node_main<UavNodeConfig>(
-      argc, argv, spec, {}, tandem::uav::load_uav_node_config,
-      [](const UavNodeConfig& config, const tandem::dds::CommandLine& cli) {
-        tandem::uav::UavNode node(config);
-        return node.run(cli.run_for_s);
-      });
+  return tandem::dds::node_main<UavNodeConfig>(argc, argv, spec, {}, tandem::uav::load_uav_node_config,
+                                               [](const UavNodeConfig& config, const tandem::dds::CommandLine& cli) {
+                                                 tandem::uav::UavNode node(config);
+                                                 return node.run(cli.run_for_s);
+                                               });
 }

@@ -5,16 +5,14 @@
 
 namespace tandem::usv {
 
-GoalSeekingController::GoalSeekingController(const core::OtterModel& model,
-                                             const GoalSeekingConfig& config)
+GoalSeekingController::GoalSeekingController(const core::OtterModel& model, const GoalSeekingConfig& config)
     : model_(model), config_(config) {}
 
 bool GoalSeekingController::arrived(const core::HullState& x, const GoalSeekingTarget& target) {
   return std::hypot(target.x_m - x[0], target.y_m - x[1]) < target.tolerance_m;
 }
 
-core::HullControl GoalSeekingController::command(const core::HullState& x,
-                                                 const GoalSeekingTarget& target) const {
+core::HullControl GoalSeekingController::command(const core::HullState& x, const GoalSeekingTarget& target) const {
   if (arrived(x, target)) return core::HullControl::Zero();
   const double dx = target.x_m - x[0];
   const double dy = target.y_m - x[1];
@@ -31,8 +29,7 @@ core::HullControl GoalSeekingController::command(const core::HullState& x,
   // Surge: the linear damping's steady-state force plus a proportional term.
   const double d_u = model_.params().linear_damping[0];
   const double tau_u = d_u * u_ref + config_.speed_gain_ns_per_m * (u_ref - x[3]);
-  const double tau_r =
-      config_.heading_gain_nm_per_rad * heading_error - config_.yaw_rate_damping_nms * x[5];
+  const double tau_r = config_.heading_gain_nm_per_rad * heading_error - config_.yaw_rate_damping_nms * x[5];
   return model_.saturate(core::HullControl(tau_u, tau_r));
 }
 

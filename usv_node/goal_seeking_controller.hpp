@@ -9,10 +9,10 @@
 namespace tandem::usv {
 
 struct GoalSeekingConfig {
-  double heading_gain_nm_per_rad = 60.0;   // yaw moment per rad of heading error
-  double yaw_rate_damping_nms = 40.0;      // yaw moment per rad/s of yaw rate
-  double speed_gain_ns_per_m = 80.0;       // surge force per m/s of speed error
-  double slowdown_distance_m = 10.0;       // speed ramps down linearly inside this
+  double heading_gain_nm_per_rad = 60.0;         // yaw moment per rad of heading error
+  double yaw_rate_damping_nms = 40.0;            // yaw moment per rad/s of yaw rate
+  double speed_gain_ns_per_m = 80.0;             // surge force per m/s of speed error
+  double slowdown_distance_m = 10.0;             // speed ramps down linearly inside this
   double max_heading_error_for_speed_rad = 1.2;  // beyond this, turn first (speed -> 0)
 };
 

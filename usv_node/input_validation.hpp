@@ -27,8 +27,8 @@ struct InputLimits {
 struct CloudView {
   const std::string& frame_id;
   std::uint64_t stamp_ns;
-  const float* xyz;           // x, y, z per point
-  std::size_t xyz_count;      // floats (3 per point)
+  const float* xyz;       // x, y, z per point
+  std::size_t xyz_count;  // floats (3 per point)
 };
 
 // nullptr when the cloud may be fused, else why not: "wrong_frame",

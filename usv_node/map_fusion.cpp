@@ -5,11 +5,9 @@
 
 namespace tandem::usv {
 
-ObstacleMap::ObstacleMap(double x_min_m, double x_max_m, double y_min_m, double y_max_m,
-                         const MapConfig& config)
+ObstacleMap::ObstacleMap(double x_min_m, double x_max_m, double y_min_m, double y_max_m, const MapConfig& config)
     : grid_(core::GridGeometry::covering(x_min_m - config.margin_m, x_max_m + config.margin_m,
-                                         y_min_m - config.margin_m, y_max_m + config.margin_m,
-                                         config.resolution_m),
+                                         y_min_m - config.margin_m, y_max_m + config.margin_m, config.resolution_m),
             config.log_odds),
       field_(grid_.geometry(), config.max_distance_m, true),
       cloud_stamp_(grid_.geometry().cells(), 0) {
@@ -50,7 +48,8 @@ void ObstacleMap::add_cloud(const CloudInput& cloud) {
     std::sort(crossings.begin(), crossings.end());
     for (std::size_t k = 0; k + 1 < crossings.size(); k += 2) {
       const int ix0 = std::max(0, static_cast<int>(std::ceil((crossings[k] - g.origin_x_m) / g.resolution_m - 0.5)));
-      const int ix1 = std::min(g.size_x - 1, static_cast<int>(std::floor((crossings[k + 1] - g.origin_x_m) / g.resolution_m - 0.5)));
+      const int ix1 = std::min(g.size_x - 1,
+                               static_cast<int>(std::floor((crossings[k + 1] - g.origin_x_m) / g.resolution_m - 0.5)));
       for (int ix = ix0; ix <= ix1; ++ix) {
         if (cloud_stamp_[g.index(ix, iy)] != cloud_counter_) grid_.miss(ix, iy);
       }
@@ -68,8 +67,14 @@ void ObstacleMap::trace_ray(const Eigen::Vector2d& from, const Eigen::Vector2d& 
   while (x != x1 || y != y1) {
     grid_.miss(x, y);
     const int e2 = 2 * err;
-    if (e2 >= dy) { err += dy; x += sx; }
-    if (e2 <= dx) { err += dx; y += sy; }
+    if (e2 >= dy) {
+      err += dy;
+      x += sx;
+    }
+    if (e2 <= dx) {
+      err += dx;
+      y += sy;
+    }
   }
   if (hit_at_end) {
     grid_.hit(x1, y1);

@@ -26,16 +26,16 @@ namespace tandem::usv {
 
 struct MapConfig {
   double resolution_m = 0.25;
-  double margin_m = 5.0;             // the grid extends this far beyond the operating area
-  double max_distance_m = 30.0;      // distance field cap
-  double min_point_height_m = 0.0;   // cloud points lower than this above the water are ignored
+  double margin_m = 5.0;            // the grid extends this far beyond the operating area
+  double max_distance_m = 30.0;     // distance field cap
+  double min_point_height_m = 0.0;  // cloud points lower than this above the water are ignored
   core::LogOddsParams log_odds;
 };
 
 struct CloudInput {
-  std::vector<Eigen::Vector2d> points_m;       // world x, y of obstacle points
+  std::vector<Eigen::Vector2d> points_m;           // world x, y of obstacle points
   std::vector<Eigen::Vector2d> observed_region_m;  // polygon; empty: unknown (no misses)
-  std::uint64_t stamp_ns = 0;  // when it was observed (the camera frame's stamp)
+  std::uint64_t stamp_ns = 0;                      // when it was observed (the camera frame's stamp)
 };
 
 struct ScanInput {

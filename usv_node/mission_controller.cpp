@@ -162,8 +162,7 @@ ControlStep MissionController::step(const core::HullState& x, double state_time_
   // Hand a new goal (or a cancel) to the worker; a goal waits for the UAV's
   // first map unless one is there already or the wait is over.
   bool forwarded_now = false;
-  const bool goal_is_new =
-      g && (!forwarded_ || forwarded_->goal_id != g->goal_id || forwarded_->cancel != g->cancel);
+  const bool goal_is_new = g && (!forwarded_ || forwarded_->goal_id != g->goal_id || forwarded_->cancel != g->cancel);
   if (goal_is_new) {
     if (g->cancel) {
       planning_.cancel_goal();
@@ -300,7 +299,8 @@ core::HullControl MissionController::track(const core::HullState& x_now, double 
     tau = o.tau;
     ++tracker_calls_;
     tracker_time_s_ += o.solve_time_s;
-    if (o.status == NmpcStatus::kFallback || o.status == NmpcStatus::kStopped) out.state = MissionState::kTrackingFallback;
+    if (o.status == NmpcStatus::kFallback || o.status == NmpcStatus::kStopped)
+      out.state = MissionState::kTrackingFallback;
   } else if (config_.tracker == TrackerKind::kPid) {
     tau = pid_.step(x_now, t_ref, ref).tau;
   } else {

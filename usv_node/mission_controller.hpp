@@ -119,9 +119,9 @@ struct GoalRequest {
 struct ControlStep {
   MissionState state = MissionState::kIdle;
   core::HullControl tau = core::HullControl::Zero();
-  std::uint32_t plan_id = 0;           // the plan in force (0: none)
-  bool plan_took_over = false;         // this is the first step of plan_id
-  double control_time_s = 0.0;         // wall time the tracker took
+  std::uint32_t plan_id = 0;    // the plan in force (0: none)
+  bool plan_took_over = false;  // this is the first step of plan_id
+  double control_time_s = 0.0;  // wall time the tracker took
   double distance_to_go_m = std::numeric_limits<double>::quiet_NaN();
   double tracking_error_m = std::numeric_limits<double>::quiet_NaN();
 };
@@ -179,11 +179,11 @@ class MissionController {
   std::optional<std::chrono::milliseconds> first_plan_wait_;
 
   mutable std::mutex goal_mutex_;
-  std::optional<GoalRequest> goal_;        // the latest goal asked for
-  std::optional<GoalRequest> forwarded_;   // the goal the worker plans for
+  std::optional<GoalRequest> goal_;                                // the latest goal asked for
+  std::optional<GoalRequest> forwarded_;                           // the goal the worker plans for
   double goal_seen_s_ = std::numeric_limits<double>::quiet_NaN();  // when the waiting goal was first seen
-  std::optional<PlanUpdate> plan_;         // the plan in force
-  std::optional<PlanUpdate> pending_;      // a plan waiting for its start time
+  std::optional<PlanUpdate> plan_;                                 // the plan in force
+  std::optional<PlanUpdate> pending_;                              // a plan waiting for its start time
   core::HullControl last_tau_ = core::HullControl::Zero();
   double last_error_replan_s_ = -std::numeric_limits<double>::infinity();
   std::uint64_t tracker_calls_ = 0;

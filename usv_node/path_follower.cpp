@@ -15,12 +15,9 @@ void PathFollower::set_path(std::vector<Eigen::Vector2d> path) {
   progress_ = 0;
 }
 
-double PathFollower::remaining_m() const {
-  return path_.empty() ? 0.0 : arc_m_.back() - arc_m_[progress_];
-}
+double PathFollower::remaining_m() const { return path_.empty() ? 0.0 : arc_m_.back() - arc_m_[progress_]; }
 
-core::HullControl PathFollower::command(const core::HullState& x, double cruise_speed_mps,
-                                        double tolerance_m) {
+core::HullControl PathFollower::command(const core::HullState& x, double cruise_speed_mps, double tolerance_m) {
   if (path_.empty()) return core::HullControl::Zero();
   const Eigen::Vector2d p = x.head<2>();
   // Progress: the closest point within a window ahead of the last progress.

@@ -15,8 +15,8 @@
 namespace tandem::usv {
 
 struct PathFollowerConfig {
-  double lookahead_m = 6.0;         // carrot distance along the path
-  double search_window_m = 15.0;    // progress is searched this far ahead of the last
+  double lookahead_m = 6.0;       // carrot distance along the path
+  double search_window_m = 15.0;  // progress is searched this far ahead of the last
 };
 
 class PathFollower {

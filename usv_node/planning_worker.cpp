@@ -9,8 +9,7 @@ namespace tandem::usv {
 PlanningWorker::PlanningWorker(const PlanningWorkerConfig& config, const core::OtterModel& model)
     : PlanningWorker(config, model, true) {}
 
-PlanningWorker::PlanningWorker(const PlanningWorkerConfig& config, const core::OtterModel& model,
-                               bool start_thread)
+PlanningWorker::PlanningWorker(const PlanningWorkerConfig& config, const core::OtterModel& model, bool start_thread)
     : config_(config),
       model_(model),
       map_(config.area.x_min_m, config.area.x_max_m, config.area.y_min_m, config.area.y_max_m, config.map),
@@ -286,7 +285,8 @@ void PlanningWorker::optimise(PlanUpdate& update, const core::DistanceField& fie
   core::HullState x0;
   x0 << p.x_m, p.y_m, p.psi_rad, p.u_mps, p.v_mps, p.r_radps;
   TrajectoryOptimiser optimiser(model_, config_.optimiser);
-  update.optimised = optimiser.optimise(update.result.trajectory, x0, &field, config_.planner.footprint.inflation_radius_m());
+  update.optimised =
+      optimiser.optimise(update.result.trajectory, x0, &field, config_.planner.footprint.inflation_radius_m());
   update.optimisation_pending = false;
 }
 

@@ -28,10 +28,10 @@
 
 #include <atomic>
 #include <chrono>
-#include <limits>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -49,15 +49,15 @@ struct PlanningWorkerConfig {
   OperatingArea area;
   MapConfig map;
   PlannerConfig planner;
-  bool optimise = true;                 // run the trajectory optimiser after each plan
+  bool optimise = true;  // run the trajectory optimiser after each plan
   OptimiserConfig optimiser;
   // On the worker's own threads: hand out the initial trajectory at once and
   // optimise on a second thread (else each plan goes out optimised). Off on
   // simulated time, where the optimiser's wall time would let the
   // simulation run past most results.
   bool initial_first = true;
-  std::size_t max_queued_inputs = 16;   // older clouds / scans are dropped beyond this
-  double path_check_spacing_m = 0.25;   // sampling of the remaining path for the replan check
+  std::size_t max_queued_inputs = 16;  // older clouds / scans are dropped beyond this
+  double path_check_spacing_m = 0.25;  // sampling of the remaining path for the replan check
 };
 
 // Where and when a new plan should begin while one is being tracked: the
@@ -74,7 +74,7 @@ struct PlanStart {
 enum class WorkerPhase { kIdle, kPlanning, kOptimising };
 
 struct PlanUpdate {
-  std::uint32_t plan_id = 0;   // +1 per plan
+  std::uint32_t plan_id = 0;  // +1 per plan
   // The mission time the trajectories' t = 0 stands for (from the PlanStart
   // it was planned from); NaN: from the vessel's pose when asked, at once.
   double start_time_s = std::numeric_limits<double>::quiet_NaN();
@@ -159,8 +159,7 @@ class PlanningWorker {
   double planning_speed_mps() const { return config_.planner.planning_speed_mps; }
   // Runs mapping and planning once on the caller's thread (tests, the
   // in-process runner); the worker thread is not started then.
-  static std::unique_ptr<PlanningWorker> synchronous(const PlanningWorkerConfig& config,
-                                                     const core::OtterModel& model);
+  static std::unique_ptr<PlanningWorker> synchronous(const PlanningWorkerConfig& config, const core::OtterModel& model);
   void step();
 
  private:
@@ -177,7 +176,7 @@ class PlanningWorker {
 
   PlanningWorkerConfig config_;
   const core::OtterModel& model_;
-  ObstacleMap map_;            // touched by the worker only
+  ObstacleMap map_;  // touched by the worker only
   PathPlanner planner_;
   mutable std::mutex mutex_;
   std::condition_variable wake_;
@@ -209,8 +208,8 @@ class PlanningWorker {
     PlanUpdate update;
     std::shared_ptr<const core::DistanceField> field;
   };
-  std::optional<OptimiserJob> job_;      // guarded by mutex_
-  std::uint32_t latest_plan_id_ = 0;     // guarded by mutex_: the newest plan handed out
+  std::optional<OptimiserJob> job_;   // guarded by mutex_
+  std::uint32_t latest_plan_id_ = 0;  // guarded by mutex_: the newest plan handed out
   std::condition_variable job_ready_;
   std::thread thread_;
   std::thread optimiser_thread_;

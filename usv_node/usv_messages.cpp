@@ -17,7 +17,8 @@ CloudInput cloud_input_of(const msg::ObstacleCloud& cloud, double min_height_m) 
   }
   const auto& region = cloud.observed_region_xy_m();
   for (std::size_t i = 0; i + 1 < region.size(); i += 2) {
-    if (std::isfinite(region[i]) && std::isfinite(region[i + 1])) in.observed_region_m.emplace_back(region[i], region[i + 1]);
+    if (std::isfinite(region[i]) && std::isfinite(region[i + 1]))
+      in.observed_region_m.emplace_back(region[i], region[i + 1]);
   }
   return in;
 }

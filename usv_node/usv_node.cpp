@@ -89,8 +89,7 @@ void UsvNode::on_goal(const msg::MissionGoal& g) {
 }
 
 void UsvNode::on_cloud(const msg::ObstacleCloud& c) {
-  const CloudView view{c.header().frame_id(), c.header().stamp_ns(), c.points_xyz_m().data(),
-                       c.points_xyz_m().size()};
+  const CloudView view{c.header().frame_id(), c.header().stamp_ns(), c.points_xyz_m().data(), c.points_xyz_m().size()};
   if (const char* why = check_cloud(view, config_.inputs, config_.planning.area, clock_.now_ns())) {
     refuse(clouds_refused_, "ObstacleCloud", why);
     return;
@@ -100,8 +99,7 @@ void UsvNode::on_cloud(const msg::ObstacleCloud& c) {
   const std::uint64_t accepted = ++clouds_accepted_;
   // The UAV's data can be back before its status: reported once a loss.
   if (uav_marked_lost_ && !cloud_while_lost_logged_.exchange(true)) {
-    spdlog::info("an ObstacleCloud arrived while the UAV is marked lost ({} ObstacleCloud accepted so far)",
-                 accepted);
+    spdlog::info("an ObstacleCloud arrived while the UAV is marked lost ({} ObstacleCloud accepted so far)", accepted);
   }
   std::lock_guard<std::mutex> lock(cloud_age_mutex_);
   cloud_age_sum_s_ += age_s;
@@ -205,10 +203,10 @@ void UsvNode::publish_command(const TakenState& taken) {
   thrust_writer_.write(command_);
   const auto& plan = mission_.plan();
   if (out_.plan_took_over && plan && plan->map_stamp_ns > 0) {
-    frame_to_command_s_ = 1e-9 * (static_cast<double>(command_.header().stamp_ns()) -
-                                  static_cast<double>(plan->map_stamp_ns));
-    spdlog::info("plan {} in force: first command {:.0f} ms after the newest camera frame in its map",
-                 plan->plan_id, 1e3 * frame_to_command_s_);
+    frame_to_command_s_ =
+        1e-9 * (static_cast<double>(command_.header().stamp_ns()) - static_cast<double>(plan->map_stamp_ns));
+    spdlog::info("plan {} in force: first command {:.0f} ms after the newest camera frame in its map", plan->plan_id,
+                 1e3 * frame_to_command_s_);
   }
 }
 
@@ -285,8 +283,8 @@ void UsvNode::log_summary() const {
       "summary: final state {}; received {} VesselState, fused {} ObstacleCloud and {} RangeScan, made {} plans ({} "
       "failed), {} optimisations ({} infeasible), tracked with {}{} (the reference waited for the hull {} times), "
       "sent {} ThrusterCommand; distance to go {:.1f} m; refused ObstacleCloud: {}; refused MissionGoal: {}; peers: {}",
-      state_ ? to_string(*state_) : "none", vessel_.count(), stats.clouds, stats.scans, stats.plans,
-      stats.failed_plans, stats.optimisations, stats.failed_optimisations, to_string(config_.mission.tracker), solve,
+      state_ ? to_string(*state_) : "none", vessel_.count(), stats.clouds, stats.scans, stats.plans, stats.failed_plans,
+      stats.optimisations, stats.failed_optimisations, to_string(config_.mission.tracker), solve,
       mission_.reference_waits(), thrust_writer_.written(), distance_to_go_m_, clouds_refused_.summary(),
       goals_refused_.summary(), peers_.alive_summary());
 }

@@ -28,8 +28,7 @@ UsvNodeConfig load_usv_node_config(const std::string& path) {
   control.read("wait_for_map_s", mission.wait_for_map_s, core::in_range(0.0, 600.0));
   control.read("speed_without_uav_mps", mission.speed_without_uav_mps, core::in_range(0.0, 3.0));
   control.read("uav_node_name", config.uav_node_name);
-  control.read("default_cruise_speed_mps", mission.default_cruise_speed_mps,
-               core::in_range(0.1, 3.0));
+  control.read("default_cruise_speed_mps", mission.default_cruise_speed_mps, core::in_range(0.1, 3.0));
   if (config.command_valid_for_s <= config.control_period_s) {
     control.fail("command_valid_for_s", "a time longer than control.period_s");
   }
@@ -39,8 +38,7 @@ UsvNodeConfig load_usv_node_config(const std::string& path) {
   seek.read("yaw_rate_damping_nms", g.yaw_rate_damping_nms, core::non_negative<double>());
   seek.read("speed_gain_ns_per_m", g.speed_gain_ns_per_m, core::non_negative<double>());
   seek.read("slowdown_distance_m", g.slowdown_distance_m, core::positive<double>());
-  seek.read("max_heading_error_for_speed_rad", g.max_heading_error_for_speed_rad,
-            core::in_range(0.1, 3.2));
+  seek.read("max_heading_error_for_speed_rad", g.max_heading_error_for_speed_rad, core::in_range(0.1, 3.2));
   std::string tracker = to_string(mission.tracker);
   control.read("tracker", tracker, core::one_of({"nmpc", "pid", "path_follower"}));
   mission.tracker = tracker_from_string(tracker);

@@ -15,14 +15,14 @@ struct UsvNodeConfig {
   dds::NodeBasics basics;  // node_name defaults to "usv_node", vehicle_id to "usv1"
   std::string vessel_params_file;
   core::OtterParams vessel;
-  double control_period_s = 0.1;       // thruster commands at this period
-  double command_valid_for_s = 0.5;    // the vessel side zeroes thrust after this without news
-  double state_timeout_s = 1.0;        // no VesselState for this long: stop commanding thrust
-  double progress_log_period_s = 2.0;  // a progress line in the log this often (0: never)
+  double control_period_s = 0.1;           // thruster commands at this period
+  double command_valid_for_s = 0.5;        // the vessel side zeroes thrust after this without news
+  double state_timeout_s = 1.0;            // no VesselState for this long: stop commanding thrust
+  double progress_log_period_s = 2.0;      // a progress line in the log this often (0: never)
   std::string uav_node_name = "uav_node";  // the UAV's node, whose loss slows the vessel down
-  InputLimits inputs;                  // what ObstacleClouds and MissionGoals must satisfy
-  MissionConfig mission;               // the state machine, replan triggers and the tracker
-  PlanningWorkerConfig planning;  // the map (area, resolution, margins) and the planner
+  InputLimits inputs;                      // what ObstacleClouds and MissionGoals must satisfy
+  MissionConfig mission;                   // the state machine, replan triggers and the tracker
+  PlanningWorkerConfig planning;           // the map (area, resolution, margins) and the planner
 };
 
 UsvNodeConfig load_usv_node_config(const std::string& path);

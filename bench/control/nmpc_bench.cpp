@@ -72,8 +72,8 @@ int main() {
   shape.speed_mps = 1.2;
   shape.duration_s = 60.0;
   const Trajectory ref = make_figure_eight_reference(model, shape, 10.0, 3.0);
-  std::printf("%-34s %8s %8s %8s %9s %9s   %s\n", "configuration", "med ms", "p99 ms", "max ms", "rmse m",
-              "max m", "conv/iter/time/fail/fallback/stop");
+  std::printf("%-34s %8s %8s %8s %9s %9s   %s\n", "configuration", "med ms", "p99 ms", "max ms", "rmse m", "max m",
+              "conv/iter/time/fail/fallback/stop");
   for (const char* alg : {"lbfgs", "slsqp", "mma"}) {
     for (bool converged : {false, true}) {
       NmpcConfig cfg;

@@ -54,9 +54,10 @@ Scored score(const core::OtterModel& model, const std::vector<Trajectory>& refs,
   s.config = config;
   for (const Trajectory& ref : refs) {
     PidLosTracker pid(model, config);
-    add(s, test::run_closed_loop(
-               model, ref, [&](const core::HullState& x, double t) { return pid.step(x, t, ref).tau; }, {}, 0.1, 3.0,
-               noise),
+    add(s,
+        test::run_closed_loop(
+            model, ref, [&](const core::HullState& x, double t) { return pid.step(x, t, ref).tau; }, {}, 0.1, 3.0,
+            noise),
         refs.size());
   }
   return s;
@@ -69,8 +70,8 @@ Scored score_nmpc(const core::OtterModel& model, const std::vector<Trajectory>& 
     NmpcTracker nmpc(model, NmpcConfig{});
     CurrentEstimator current(model, estimator);
     add(s,
-        test::run_closed_loop(model, ref, test::nmpc_with_current_estimate(nmpc, current, ref), disturbances, 0.1,
-                              3.0, noise),
+        test::run_closed_loop(model, ref, test::nmpc_with_current_estimate(nmpc, current, ref), disturbances, 0.1, 3.0,
+                              noise),
         refs.size());
   }
   return s;
@@ -148,8 +149,10 @@ int main(int argc, char** argv) {
     ec.gain = g;
     const Scored calm = score_nmpc(model, refs, ec);
     const Scored drift = score_nmpc(model, refs, ec, current);
-    std::printf("NMPC, current estimator gain %.2f: calm mean RMSE %.4f m (worst max %.4f m); 0.3 m/s current %.4f m (%.4f m)\n",
-                g, calm.mean_rmse_m, calm.worst_max_m, drift.mean_rmse_m, drift.worst_max_m);
+    std::printf(
+        "NMPC, current estimator gain %.2f: calm mean RMSE %.4f m (worst max %.4f m); 0.3 m/s current %.4f m (%.4f "
+        "m)\n",
+        g, calm.mean_rmse_m, calm.worst_max_m, drift.mean_rmse_m, drift.worst_max_m);
   }
   const double budget = nmpc.thrust_rate_sq_n2ps;
   std::sort(results.begin(), results.end(), [budget](const Scored& a, const Scored& b) {
@@ -158,14 +161,16 @@ int main(int argc, char** argv) {
     if (a_in != b_in) return a_in;
     return a.mean_rmse_m < b.mean_rmse_m;
   });
-  std::printf("| wn rad/s | heading kp | heading kd | surge kp | look-ahead m | along gain 1/s | mean RMSE m | worst max m | thrust rate^2 N^2/s |\n");
+  std::printf(
+      "| wn rad/s | heading kp | heading kd | surge kp | look-ahead m | along gain 1/s | mean RMSE m | worst max m | "
+      "thrust rate^2 N^2/s |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (std::size_t i = 0; i < std::min<std::size_t>(10, results.size()); ++i) {
     const Scored& s = results[i];
     std::printf("| %.1f | %.1f | %.1f | %.0f | %.1f | %.1f | %.4f | %.4f | %.3g |\n", s.wn,
                 s.config.heading_kp_nm_per_rad, s.config.heading_kd_nms_per_rad, s.config.surge_kp_n_per_mps,
-                s.config.lookahead_m, s.config.along_track_gain_1ps,
-                s.mean_rmse_m, s.worst_max_m, s.thrust_rate_sq_n2ps);
+                s.config.lookahead_m, s.config.along_track_gain_1ps, s.mean_rmse_m, s.worst_max_m,
+                s.thrust_rate_sq_n2ps);
   }
   const Scored d = score(model, refs, PidConfig{});
   std::printf("\nBest PID per actuator-activity cap (multiples of the NMPC's):\n");
@@ -177,15 +182,18 @@ int main(int argc, char** argv) {
     if (best == nullptr) {
       std::printf("  cap %gx: none\n", cap);
     } else {
-      std::printf("  cap %gx: wn %.1f surge kp %.0f look-ahead %.1f along %.1f: mean RMSE %.4f m, worst max %.4f m, activity %.2fx\n",
-                  cap, best->wn, best->config.surge_kp_n_per_mps, best->config.lookahead_m,
-                  best->config.along_track_gain_1ps, best->mean_rmse_m, best->worst_max_m,
-                  best->thrust_rate_sq_n2ps / budget);
+      std::printf(
+          "  cap %gx: wn %.1f surge kp %.0f look-ahead %.1f along %.1f: mean RMSE %.4f m, worst max %.4f m, activity "
+          "%.2fx\n",
+          cap, best->wn, best->config.surge_kp_n_per_mps, best->config.lookahead_m, best->config.along_track_gain_1ps,
+          best->mean_rmse_m, best->worst_max_m, best->thrust_rate_sq_n2ps / budget);
     }
   }
   std::printf("\nNMPC (default): mean RMSE %.4f m, worst max %.4f m, thrust rate^2 %.3g N^2/s (the budget)\n",
               nmpc.mean_rmse_m, nmpc.worst_max_m, nmpc.thrust_rate_sq_n2ps);
-  std::printf("PID (default PidConfig): mean RMSE %.4f m, worst max %.4f m, thrust rate^2 %.3g N^2/s (%zu gain sets searched)\n",
-              d.mean_rmse_m, d.worst_max_m, d.thrust_rate_sq_n2ps, results.size());
+  std::printf(
+      "PID (default PidConfig): mean RMSE %.4f m, worst max %.4f m, thrust rate^2 %.3g N^2/s (%zu gain sets "
+      "searched)\n",
+      d.mean_rmse_m, d.worst_max_m, d.thrust_rate_sq_n2ps, results.size());
   return 0;
 }

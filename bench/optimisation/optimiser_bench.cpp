@@ -24,13 +24,15 @@ int main(int argc, char** argv) {
   std::vector<std::string> names;
   for (int i = 2; i < argc; ++i) names.emplace_back(argv[i]);
   if (names.empty()) {
-    names = {"paper", "paper_long", "sparse_blocks", "dense_blocks", "narrow_channel", "harbour", "crossing_vessels",
-             "random"};
+    names = {"paper",          "paper_long", "sparse_blocks",    "dense_blocks",
+             "narrow_channel", "harbour",    "crossing_vessels", "random"};
   }
   const usv::OptimiserAlgorithm algorithms[] = {usv::OptimiserAlgorithm::kLbfgs,
                                                 usv::OptimiserAlgorithm::kLbfgsFiniteDifference,
                                                 usv::OptimiserAlgorithm::kSubplex};
-  std::printf("| scenario | samples | algorithm | status | time ms | evaluations | cost warm start | cost result | min clearance m |\n");
+  std::printf(
+      "| scenario | samples | algorithm | status | time ms | evaluations | cost warm start | cost result | min "
+      "clearance m |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& name : names) {
     const sim::Scenario sc = sim::load_scenario(std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml");

@@ -19,9 +19,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <opencv2/imgproc.hpp>
 #include <random>
 #include <string>
-#include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "shared/dds/participant.hpp"
@@ -151,8 +151,11 @@ int main(int argc, char** argv) {
   });
   std::printf("Segmentation, held-out set (%d frames at %d x %d; %d of them the scenario files)\n\n", frames,
               input.width, input.height, 8 * spec.frames_per_scene);
-  std::printf("| segmenter | mIoU | IoU water | IoU obstacle | obstacle F1 | mIoU, scenario files |\n|---|---|---|---|---|---|\n");
-  std::printf("| network | %.4f | %.4f | %.4f | %.4f | %.4f |\n", cn.miou(), cn.iou(0), cn.iou(1), cn.f1(), cn_scen.miou());
+  std::printf(
+      "| segmenter | mIoU | IoU water | IoU obstacle | obstacle F1 | mIoU, scenario files "
+      "|\n|---|---|---|---|---|---|\n");
+  std::printf("| network | %.4f | %.4f | %.4f | %.4f | %.4f |\n", cn.miou(), cn.iou(0), cn.iou(1), cn.f1(),
+              cn_scen.miou());
   std::printf("| classical baseline | %.4f | %.4f | %.4f | %.4f | %.4f |\n\n", cc.miou(), cc.iou(0), cc.iou(1), cc.f1(),
               cc_scen.miou());
   std::fflush(stdout);
@@ -167,8 +170,8 @@ int main(int argc, char** argv) {
       const char* depth;
       ErrorStats err;
     };
-    Variant variants[] = {{"network", "depth map", {}}, {"truth", "depth map", {}},
-                          {"network", "stereo", {}},    {"truth", "stereo", {}}};
+    Variant variants[] = {
+        {"network", "depth map", {}}, {"truth", "depth map", {}}, {"network", "stereo", {}}, {"truth", "stereo", {}}};
     std::mt19937_64 rng(static_cast<std::uint64_t>(altitude) * 77);
     for (const char* name : worlds) {
       const sim::Scenario sc = sim::load_scenario(kSource + "/config/scenarios/" + name + ".yaml");
@@ -183,8 +186,7 @@ int main(int argc, char** argv) {
         Eigen::Vector2d c = Eigen::Vector2d::Zero();
         for (const auto& v : ob.footprint_m) c += v;
         c /= static_cast<double>(ob.footprint_m.size());
-        std::uniform_real_distribution<double> off(-8.0, 8.0), sway(-5.0 * kPi / 180, 5.0 * kPi / 180),
-            yaw(-kPi, kPi);
+        std::uniform_real_distribution<double> off(-8.0, 8.0), sway(-5.0 * kPi / 180, 5.0 * kPi / 180), yaw(-kPi, kPi);
         const Eigen::Isometry3d T = dataset::swayed_nadir_pose(
             Eigen::Vector3d(c.x() + off(rng), c.y() + off(rng), -altitude), yaw(rng), sway(rng), sway(rng));
         const sim::RenderedFrame r = renderer.render(sc.world, snap, T, 0.0, static_cast<std::uint64_t>(i));
@@ -221,7 +223,9 @@ int main(int argc, char** argv) {
 
   // --- 3. speed ------------------------------------------------------------------
   std::printf("\nEnd to end, CameraFrame in -> ObstacleCloud written (640 x 480 RGB + depth, 2 threads)\n\n");
-  std::printf("| segmenter | frames | mean ms | p99 ms | FPS | segment ms | post ms | project ms |\n|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| segmenter | frames | mean ms | p99 ms | FPS | segment ms | post ms | project ms "
+      "|\n|---|---|---|---|---|---|---|---|\n");
   std::vector<msg::CameraFrame> messages;
   {
     const sim::Scenario sc = sim::load_scenario(kSource + "/config/scenarios/paper.yaml");
@@ -229,8 +233,8 @@ int main(int argc, char** argv) {
     sim::CameraRendererConfig rc;
     const sim::CameraRenderer renderer(rc, 5);
     for (int i = 0; i < 10; ++i) {
-      const Eigen::Isometry3d T = dataset::swayed_nadir_pose(Eigen::Vector3d(20.0 + 5.0 * i, 45.0, -30.0), 0.3 * i,
-                                                              0.02, -0.03);
+      const Eigen::Isometry3d T =
+          dataset::swayed_nadir_pose(Eigen::Vector3d(20.0 + 5.0 * i, 45.0, -30.0), 0.3 * i, 0.02, -0.03);
       const sim::RenderedFrame r = renderer.render(sc.world, snap, T, 0.1 * i, static_cast<std::uint64_t>(i));
       msg::CameraFrame m;
       sim::fill_camera_frame(r, rc, T, true, m);

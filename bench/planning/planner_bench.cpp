@@ -53,11 +53,11 @@ using tandem::usv::PlanResult;
 using Clock = std::chrono::steady_clock;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-constexpr double kWithin = 1.02;              // "a path within 2 % of the lattice planner's length"
+constexpr double kWithin = 1.02;  // "a path within 2 % of the lattice planner's length"
 constexpr double kMapResolutionM = 0.25;
 constexpr std::uint32_t kSeed = 1;
-constexpr const char* kScenarios[] = {"paper",        "paper_long",     "sparse_blocks",    "dense_blocks",
-                                      "narrow_channel", "harbour", "crossing_vessels", "random"};
+constexpr const char* kScenarios[] = {"paper",          "paper_long", "sparse_blocks",    "dense_blocks",
+                                      "narrow_channel", "harbour",    "crossing_vessels", "random"};
 
 double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 double median(std::vector<double> v) {
@@ -105,8 +105,9 @@ OmplResult run_anytime(const std::string& name, const ob::PlannerPtr& planner, c
       });
   planner->setProblemDefinition(pdef);
   planner->setup();
-  const ob::PlannerTerminationCondition ptc = ob::plannerOrTerminationCondition(
-      ob::timedPlannerTerminationCondition(budget_s), ob::PlannerTerminationCondition([&] { return best <= target_m; }));
+  const ob::PlannerTerminationCondition ptc =
+      ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(budget_s),
+                                        ob::PlannerTerminationCondition([&] { return best <= target_m; }));
   planner->solve(ptc);
   if (pdef->hasExactSolution()) {
     const double length = pdef->getSolutionPath()->length();
@@ -181,11 +182,12 @@ int main(int argc, char** argv) {
   const tandem::core::OtterModel model;
   const PlannerConfig config;
 
-  std::printf("Lattice planner vs OMPL planners: same Dubins space (R from the Otter model), grid validity checker,\n"
-              "goal region and path-length objective; t = 0 snapshot of each scenario; map 0.25 m.\n"
-              "Lattice: median of %d calls, heuristic recomputed each call. OMPL: budget %.1f s per planner, seed %u.\n"
-              "'to 2%%' = time to a path no longer than 1.02 x the lattice length L (- : not within the budget).\n\n",
-              repeats, budget_s, kSeed);
+  std::printf(
+      "Lattice planner vs OMPL planners: same Dubins space (R from the Otter model), grid validity checker,\n"
+      "goal region and path-length objective; t = 0 snapshot of each scenario; map 0.25 m.\n"
+      "Lattice: median of %d calls, heuristic recomputed each call. OMPL: budget %.1f s per planner, seed %u.\n"
+      "'to 2%%' = time to a path no longer than 1.02 x the lattice length L (- : not within the budget).\n\n",
+      repeats, budget_s, kSeed);
   std::printf("%-17s %-20s %10s %9s %10s %9s %10s\n", "scenario", "planner", "first ms", "first m", "to 2% ms",
               "best m", "speed-up");
   std::vector<double> lattice_medians;
@@ -236,7 +238,8 @@ int main(int argc, char** argv) {
     const double target = kWithin * length;
     std::vector<OmplResult> runs;
     runs.push_back(run_anytime("RRT*", std::make_shared<og::RRTstar>(si), si, request, target, budget_s));
-    runs.push_back(run_anytime("InformedRRT*", std::make_shared<og::InformedRRTstar>(si), si, request, target, budget_s));
+    runs.push_back(
+        run_anytime("InformedRRT*", std::make_shared<og::InformedRRTstar>(si), si, request, target, budget_s));
     runs.push_back(run_anytime("BIT*", std::make_shared<og::BITstar>(si), si, request, target, budget_s));
     runs.push_back(run_connect(si, request, target, budget_s));
     double best_within = kInfinity;

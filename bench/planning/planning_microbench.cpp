@@ -8,9 +8,9 @@
 #include "shared/core/distance_field.hpp"
 #include "sim/scenario.hpp"
 #include "sim/world_raster.hpp"
+#include "tests/usv_node/planning/planning_test_support.hpp"
 #include "usv_node/planning/obstacle_heuristic.hpp"
 #include "usv_node/planning/path_planner.hpp"
-#include "tests/usv_node/planning/planning_test_support.hpp"
 
 namespace tandem::usv {
 namespace {

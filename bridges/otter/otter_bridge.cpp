@@ -23,8 +23,8 @@ OtterBridge::OtterBridge(const OtterBridgeConfig& config)
       heartbeat_due_(config_.basics.heartbeat_period_s),
       thrust_reader_(participant_, dds::topics::kThrust,
                      [this](const msg::ThrusterCommand& command, const auto&) { on_thrust_command(command); }) {
-  spdlog::info("otter_bridge: OBS at {}:{}, local origin ({:.6f}, {:.6f}) deg", config_.link.host,
-               config_.link.port, config_.link.origin_lat_deg, config_.link.origin_lon_deg);
+  spdlog::info("otter_bridge: OBS at {}:{}, local origin ({:.6f}, {:.6f}) deg", config_.link.host, config_.link.port,
+               config_.link.origin_lat_deg, config_.link.origin_lon_deg);
 }
 
 int OtterBridge::run(double run_for_s) {
@@ -99,7 +99,10 @@ void OtterBridge::publish_heartbeat(double now_s) {
   const bool aborting = link_.aborting(now_s);
   const std::string node_state = !connected ? "disconnected" : aborting ? "aborting" : "connected";
   if (node_state != heartbeat_.state()) spdlog::info("status: {} ({})", node_state, link_.status(now_s));
-  heartbeat_.set_state(node_state, !connected ? msg::HEALTH_ERROR : aborting ? msg::HEALTH_WARN : msg::HEALTH_OK,
+  heartbeat_.set_state(node_state,
+                       !connected ? msg::HEALTH_ERROR
+                       : aborting ? msg::HEALTH_WARN
+                                  : msg::HEALTH_OK,
                        link_.status(now_s));
   heartbeat_.set_value("obs_connects", static_cast<double>(stats.connects));
   heartbeat_.set_value("obs_connect_attempts", static_cast<double>(stats.connect_attempts));
@@ -120,10 +123,11 @@ void OtterBridge::log_summary() {
     std::lock_guard<std::mutex> lock(inbox_mutex_);
     commands_received = thrust_commands_received_;
   }
-  spdlog::info("summary: {} connects, {} drops, {} sentences accepted, {} rejected; received {} "
-               "ThrusterCommand, sent {} manual and {} abort commands; published {} VesselState",
-               stats.connects, stats.drops, stats.sentences_accepted, stats.rejected_total(), commands_received,
-               stats.manual_sent, stats.aborts_sent, states_published_);
+  spdlog::info(
+      "summary: {} connects, {} drops, {} sentences accepted, {} rejected; received {} "
+      "ThrusterCommand, sent {} manual and {} abort commands; published {} VesselState",
+      stats.connects, stats.drops, stats.sentences_accepted, stats.rejected_total(), commands_received,
+      stats.manual_sent, stats.aborts_sent, states_published_);
 }
 
 }  // namespace tandem::bridge

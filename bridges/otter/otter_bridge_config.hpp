@@ -12,7 +12,7 @@ namespace tandem::bridge {
 
 struct OtterBridgeConfig {
   dds::NodeBasics basics;
-  OtterLinkConfig link;         // the "link" section
+  OtterLinkConfig link;          // the "link" section
   double max_state_age_s = 1.0;  // telemetry older than this is not published as the vessel's state
   double loop_period_s = 0.01;   // the bridge's loop: the link is stepped at least this often
 };

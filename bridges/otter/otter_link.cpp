@@ -51,9 +51,12 @@ std::string format_s(double s) {
 
 const char* to_string(OtterLinkState state) {
   switch (state) {
-    case OtterLinkState::kDisconnected: return "disconnected";
-    case OtterLinkState::kConnecting: return "connecting";
-    case OtterLinkState::kConnected: return "connected";
+    case OtterLinkState::kDisconnected:
+      return "disconnected";
+    case OtterLinkState::kConnecting:
+      return "connecting";
+    case OtterLinkState::kConnected:
+      return "connected";
   }
   return "unknown";
 }
@@ -74,12 +77,10 @@ void validate(const OtterLinkConfig& c) {
   if (!std::isfinite(c.origin_lat_deg) ||
       std::abs(c.origin_lat_deg) > core::LocalGeodeticFrame::kMaxOriginAbsLatitudeDeg ||
       !std::isfinite(c.origin_lon_deg) || std::abs(c.origin_lon_deg) > 180.0) {
-    throw std::invalid_argument(
-        "OtterLink: origin_lat_deg must be in [-89, 89] and origin_lon_deg in [-180, 180]");
+    throw std::invalid_argument("OtterLink: origin_lat_deg must be in [-89, 89] and origin_lon_deg in [-180, 180]");
   }
   if (!finite_positive(c.max_surge_force_n) || !finite_positive(c.max_yaw_moment_nm)) {
-    throw std::invalid_argument(
-        "OtterLink: max_surge_force_n and max_yaw_moment_nm must be positive");
+    throw std::invalid_argument("OtterLink: max_surge_force_n and max_yaw_moment_nm must be positive");
   }
   if (!finite_positive(c.command_rate_hz) || c.command_rate_hz > 100.0) {
     throw std::invalid_argument("OtterLink: command_rate_hz must be in (0, 100]");
@@ -123,8 +124,7 @@ void read_otter_link_config(core::ConfigReader& r, OtterLinkConfig& c) {
   r.read("max_output_backlog_bytes", backlog, core::in_range(64, 1 << 20));
   c.max_output_backlog_bytes = static_cast<std::size_t>(backlog);
   if (c.reconnect_max_s < c.reconnect_initial_s) {
-    r.fail("reconnect_max_s", "a number >= reconnect_initial_s (" +
-                                  std::to_string(c.reconnect_initial_s) + ")");
+    r.fail("reconnect_max_s", "a number >= reconnect_initial_s (" + std::to_string(c.reconnect_initial_s) + ")");
   }
   {
     in_addr address{};
@@ -143,9 +143,7 @@ OtterLink::OtterLink(const OtterLinkConfig& config)
 
 OtterLink::~OtterLink() { close_fd(fd_); }
 
-void OtterLink::count(core::NmeaError reason) {
-  ++stats_.rejected[static_cast<std::size_t>(reason)];
-}
+void OtterLink::count(core::NmeaError reason) { ++stats_.rejected[static_cast<std::size_t>(reason)]; }
 
 // --- connection -------------------------------------------------------------
 
@@ -196,8 +194,8 @@ void OtterLink::on_connected(double now_s) {
   socklen_t local_length = sizeof local;
   socklen_t peer_length = sizeof peer;
   if (::getsockname(fd_, reinterpret_cast<sockaddr*>(&local), &local_length) == 0 &&
-      ::getpeername(fd_, reinterpret_cast<sockaddr*>(&peer), &peer_length) == 0 &&
-      local.sin_port == peer.sin_port && local.sin_addr.s_addr == peer.sin_addr.s_addr) {
+      ::getpeername(fd_, reinterpret_cast<sockaddr*>(&peer), &peer_length) == 0 && local.sin_port == peer.sin_port &&
+      local.sin_addr.s_addr == peer.sin_addr.s_addr) {
     disconnect(now_s, false, "connect(): connected to itself");
     return;
   }
@@ -244,8 +242,7 @@ void OtterLink::step(double now_s) {
 
   read_available(now_s);
   if (state_ != OtterLinkState::kConnected) return;
-  if (config_.telemetry_timeout_s > 0.0 &&
-      now_s - last_valid_rx_s_ > config_.telemetry_timeout_s) {
+  if (config_.telemetry_timeout_s > 0.0 && now_s - last_valid_rx_s_ > config_.telemetry_timeout_s) {
     ++stats_.telemetry_timeouts;
     disconnect(now_s, true, "no valid sentence for " + format_s(now_s - last_valid_rx_s_));
     return;
@@ -360,8 +357,7 @@ core::OtterManual OtterLink::manual_command() const {
 }
 
 bool OtterLink::aborting(double now_s) const {
-  return !has_command_ || !command_since_connect_ ||
-         now_s - command_set_s_ > config_.command_timeout_s;
+  return !has_command_ || !command_since_connect_ || now_s - command_set_s_ > config_.command_timeout_s;
 }
 
 void OtterLink::send_command_if_due(double now_s) {
@@ -371,8 +367,7 @@ void OtterLink::send_command_if_due(double now_s) {
   if (next_command_s_ <= now_s) next_command_s_ = now_s + command_period_s_;
 
   const bool abort = aborting(now_s);
-  const std::string sentence =
-      abort ? core::encode(core::OtterAbort{}) : core::encode(manual_command());
+  const std::string sentence = abort ? core::encode(core::OtterAbort{}) : core::encode(manual_command());
   if (output_.size() + sentence.size() > config_.max_output_backlog_bytes) {
     ++stats_.commands_dropped;
     return;
@@ -420,8 +415,7 @@ VesselState OtterLink::vessel_state(double now_s) const {
   }
   if (!gps_ || !imu_) return s;
   s.valid = true;
-  const core::LocalPoint p =
-      frame_.to_local(core::GeodeticPoint{gps_->value.lat_deg, gps_->value.lon_deg});
+  const core::LocalPoint p = frame_.to_local(core::GeodeticPoint{gps_->value.lat_deg, gps_->value.lon_deg});
   s.x_m = p.north_m;
   s.y_m = p.east_m;
   s.psi_rad = wrap_pi(imu_->value.yaw_deg * kDegToRad);
@@ -461,8 +455,7 @@ std::string OtterLink::status(double now_s) const {
     }
     if (mode_) out << ", mode " << mode_->value.mode;
   }
-  out << "; connects " << stats_.connects << ", drops " << stats_.drops << ", rejected "
-      << stats_.rejected_total();
+  out << "; connects " << stats_.connects << ", drops " << stats_.drops << ", rejected " << stats_.rejected_total();
   if (!last_failure_.empty()) out << "; last failure: " << last_failure_;
   if (error_) out << "; OBS error: " << error_->value.description;
   return out.str();

@@ -89,13 +89,13 @@ struct Received {
 
 // The vessel as the link sees it, in the project's local frame.
 struct VesselState {
-  bool valid = false;  // a GPS and an IMU sentence have been received
-  double x_m = 0.0;    // north of the origin
-  double y_m = 0.0;    // east of the origin
+  bool valid = false;    // a GPS and an IMU sentence have been received
+  double x_m = 0.0;      // north of the origin
+  double y_m = 0.0;      // east of the origin
   double psi_rad = 0.0;  // heading, IMU yaw, wrapped into (-pi, pi]
   double u_mps = 0.0;    // body-frame velocity over ground (from SOG/COG)
   double v_mps = 0.0;
-  double r_radps = 0.0;  // IMU yaw rate
+  double r_radps = 0.0;   // IMU yaw rate
   double rpm_port = 0.0;  // >= 0: the Otter does not send the sign
   double rpm_stb = 0.0;
   double power_port_w = 0.0;
@@ -115,9 +115,9 @@ enum class OtterSentCommand { kNone, kManual, kAbort };
 
 struct OtterLinkStats {
   std::uint64_t connect_attempts = 0;
-  std::uint64_t connects = 0;          // connections established
-  std::uint64_t connect_failures = 0;  // refused, timed out, ...
-  std::uint64_t drops = 0;             // established connections lost
+  std::uint64_t connects = 0;            // connections established
+  std::uint64_t connect_failures = 0;    // refused, timed out, ...
+  std::uint64_t drops = 0;               // established connections lost
   std::uint64_t telemetry_timeouts = 0;  // drops for silence (in drops too)
   std::uint64_t bytes_received = 0;
   std::uint64_t sentences_accepted = 0;
@@ -130,9 +130,7 @@ struct OtterLinkStats {
   std::uint64_t aborts_sent = 0;
   std::uint64_t commands_dropped = 0;  // output backlog full
 
-  std::uint64_t rejected_by(core::NmeaError reason) const {
-    return rejected[static_cast<std::size_t>(reason)];
-  }
+  std::uint64_t rejected_by(core::NmeaError reason) const { return rejected[static_cast<std::size_t>(reason)]; }
   std::uint64_t rejected_total() const;
 };
 

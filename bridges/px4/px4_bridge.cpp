@@ -51,11 +51,11 @@ Px4Bridge::Px4Bridge(const Px4BridgeConfig& config)
       setpoint_reader_(participant_, dds::topics::kUavSetpoint,
                        [this](const msg::UavSetpoint& setpoint, const auto&) { on_setpoint(setpoint); }) {
   const Eigen::Vector3d& origin_m = config_.px4_origin_in_world_m;
-  spdlog::info("px4_bridge: PX4 topics {} .. {}, PX4's local origin at ({:.2f}, {:.2f}, {:.2f}) m in the world; "
-               "offboard requested: {}, arming requested: {}",
-               px4_topics_.odometry().name, px4_topics_.vehicle_command().name, origin_m(0), origin_m(1),
-               origin_m(2), config_.offboard.request_offboard ? "yes" : "no",
-               config_.offboard.request_arm ? "yes" : "no");
+  spdlog::info(
+      "px4_bridge: PX4 topics {} .. {}, PX4's local origin at ({:.2f}, {:.2f}, {:.2f}) m in the world; "
+      "offboard requested: {}, arming requested: {}",
+      px4_topics_.odometry().name, px4_topics_.vehicle_command().name, origin_m(0), origin_m(1), origin_m(2),
+      config_.offboard.request_offboard ? "yes" : "no", config_.offboard.request_arm ? "yes" : "no");
 }
 
 int Px4Bridge::run(double run_for_s) {
@@ -204,12 +204,13 @@ void Px4Bridge::wait_for_next_period(core::SteadyClock::time_point tick_started)
 void Px4Bridge::log_summary() {
   std::lock_guard<std::mutex> lock(mutex_);
   const std::string reasons = by_reason(odometry_rejected_);
-  spdlog::info("summary: received {} VehicleOdometry ({} rejected{}{}), {} VehicleStatus, {} UavSetpoint; "
-               "published {} UavState; sent {} TrajectorySetpoint, {} offboard mode and {} arm requests; "
-               "entered offboard {} times; PX4 clock restarts {}",
-               odometry_rx_, total(odometry_rejected_), reasons.empty() ? "" : ": ", reasons, status_rx_,
-               setpoints_rx_, states_published_, setpoints_sent_, supervisor_.mode_requests(),
-               supervisor_.arm_requests(), supervisor_.offboard_entries(), time_map_.restarts());
+  spdlog::info(
+      "summary: received {} VehicleOdometry ({} rejected{}{}), {} VehicleStatus, {} UavSetpoint; "
+      "published {} UavState; sent {} TrajectorySetpoint, {} offboard mode and {} arm requests; "
+      "entered offboard {} times; PX4 clock restarts {}",
+      odometry_rx_, total(odometry_rejected_), reasons.empty() ? "" : ": ", reasons, status_rx_, setpoints_rx_,
+      states_published_, setpoints_sent_, supervisor_.mode_requests(), supervisor_.arm_requests(),
+      supervisor_.offboard_entries(), time_map_.restarts());
 }
 
 }  // namespace tandem::bridge

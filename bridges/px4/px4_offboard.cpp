@@ -66,8 +66,8 @@ const char* odometry_to_world(const px4::VehicleOdometry_& odometry, const Eigen
   out.position_m = px4_origin_in_world_m + Eigen::Vector3d(p[0], p[1], p[2]);
   const auto& v = odometry.velocity();
   const Eigen::Vector3d velocity(v[0], v[1], v[2]);
-  out.velocity_mps = velocity_frame == kPx4VelocityFrameBodyFrd ? Eigen::Vector3d(out.q_world_body * velocity)
-                                                                 : velocity;
+  out.velocity_mps =
+      velocity_frame == kPx4VelocityFrameBodyFrd ? Eigen::Vector3d(out.q_world_body * velocity) : velocity;
   const auto& w = odometry.angular_velocity();
   out.angular_rate_radps = Eigen::Vector3d(w[0], w[1], w[2]);
   return nullptr;
@@ -125,12 +125,18 @@ px4::VehicleCommand_ vehicle_command(std::uint32_t command, float param1, float 
 
 const char* to_string(OffboardState state) {
   switch (state) {
-    case OffboardState::kNoPx4: return "no_px4";
-    case OffboardState::kWaitingForSetpoints: return "waiting_for_setpoints";
-    case OffboardState::kStreaming: return "streaming";
-    case OffboardState::kOffboard: return "offboard";
-    case OffboardState::kSetpointsStale: return "setpoints_stale";
-    case OffboardState::kOverridden: return "overridden";
+    case OffboardState::kNoPx4:
+      return "no_px4";
+    case OffboardState::kWaitingForSetpoints:
+      return "waiting_for_setpoints";
+    case OffboardState::kStreaming:
+      return "streaming";
+    case OffboardState::kOffboard:
+      return "offboard";
+    case OffboardState::kSetpointsStale:
+      return "setpoints_stale";
+    case OffboardState::kOverridden:
+      return "overridden";
   }
   return "unknown";
 }

@@ -42,7 +42,7 @@ inline constexpr std::uint8_t kPx4ArmingStateArmed = 2;
 inline constexpr std::uint8_t kPx4NavStatePosition = 2;
 inline constexpr std::uint8_t kPx4NavStateLoiter = 4;
 inline constexpr std::uint8_t kPx4NavStateOffboard = 14;
-inline constexpr std::uint32_t kPx4CommandSetMode = 176;   // param1 1 (custom), param2 main mode
+inline constexpr std::uint32_t kPx4CommandSetMode = 176;    // param1 1 (custom), param2 main mode
 inline constexpr std::uint32_t kPx4CommandArmDisarm = 400;  // param1 1 arm, 0 disarm
 inline constexpr float kPx4CustomMainModeOffboard = 6.0f;
 
@@ -75,8 +75,8 @@ class Px4TimeMap {
 
 // An odometry sample in Tandem's world.
 struct UavOdometry {
-  std::uint64_t sample_us = 0;  // PX4's timestamp_sample
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();   // world NED
+  std::uint64_t sample_us = 0;                             // PX4's timestamp_sample
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();    // world NED
   Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();  // world NED
   Eigen::Quaterniond q_world_body = Eigen::Quaterniond::Identity();
   Eigen::Vector3d angular_rate_radps = Eigen::Vector3d::Zero();  // body FRD
@@ -117,12 +117,12 @@ struct Px4Status {
 };
 
 struct OffboardConfig {
-  double setpoint_timeout_s = 0.5;   // Tandem's setpoint older than this: the stream stops
-  double odometry_timeout_s = 1.0;   // PX4 silent this long: no PX4
-  double status_timeout_s = 2.0;     // its status older than this is not believed
+  double setpoint_timeout_s = 0.5;     // Tandem's setpoint older than this: the stream stops
+  double odometry_timeout_s = 1.0;     // PX4 silent this long: no PX4
+  double status_timeout_s = 2.0;       // its status older than this is not believed
   int heartbeats_before_request = 10;  // PX4 accepts offboard only once the stream runs
-  bool request_offboard = false;     // ask PX4 for offboard mode (else the pilot switches)
-  bool request_arm = false;          // and to arm (the simulator; a real drone is armed by its pilot)
+  bool request_offboard = false;       // ask PX4 for offboard mode (else the pilot switches)
+  bool request_arm = false;            // and to arm (the simulator; a real drone is armed by its pilot)
   double request_retry_s = 1.0;
 };
 
@@ -164,8 +164,8 @@ class OffboardSupervisor {
  private:
   OffboardConfig config_;
   OffboardState state_ = OffboardState::kNoPx4;
-  bool overridden_ = false;            // PX4 left offboard under a running stream
-  int stream_run_ = 0;                 // heartbeats since the stream last started
+  bool overridden_ = false;  // PX4 left offboard under a running stream
+  int stream_run_ = 0;       // heartbeats since the stream last started
   std::int64_t next_request_ns_ = 0;
   std::uint64_t mode_requests_ = 0, arm_requests_ = 0, offboard_entries_ = 0;
 };

@@ -21,8 +21,7 @@ class Clock {
 class SystemClock final : public Clock {
  public:
   std::int64_t now_ns() const override {
-    return std::chrono::duration_cast<std::chrono::nanoseconds>(
-               std::chrono::system_clock::now().time_since_epoch())
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
         .count();
   }
 };
@@ -38,8 +37,6 @@ class ManualClock final : public Clock {
   std::atomic<std::int64_t> now_ns_;
 };
 
-inline std::int64_t seconds_to_ns(double seconds) {
-  return static_cast<std::int64_t>(seconds * 1e9);
-}
+inline std::int64_t seconds_to_ns(double seconds) { return static_cast<std::int64_t>(seconds * 1e9); }
 
 }  // namespace tandem::core

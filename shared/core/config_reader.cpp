@@ -26,32 +26,49 @@ Check<std::string> not_empty() {
 }
 
 template <>
-std::string type_words<double>() { return "a number"; }
+std::string type_words<double>() {
+  return "a number";
+}
 template <>
-std::string type_words<float>() { return "a number"; }
+std::string type_words<float>() {
+  return "a number";
+}
 template <>
-std::string type_words<int>() { return "an integer"; }
+std::string type_words<int>() {
+  return "an integer";
+}
 template <>
-std::string type_words<unsigned>() { return "a non-negative integer"; }
+std::string type_words<unsigned>() {
+  return "a non-negative integer";
+}
 template <>
-std::string type_words<std::uint64_t>() { return "a non-negative integer"; }
+std::string type_words<std::uint64_t>() {
+  return "a non-negative integer";
+}
 template <>
-std::string type_words<bool>() { return "true or false"; }
+std::string type_words<bool>() {
+  return "true or false";
+}
 template <>
-std::string type_words<std::string>() { return "a string"; }
+std::string type_words<std::string>() {
+  return "a string";
+}
 template <>
-std::string type_words<std::vector<double>>() { return "a list of numbers"; }
+std::string type_words<std::vector<double>>() {
+  return "a list of numbers";
+}
 template <>
-std::string type_words<std::vector<std::string>>() { return "a list of strings"; }
+std::string type_words<std::vector<std::string>>() {
+  return "a list of strings";
+}
 template <>
-std::string type_words<std::vector<std::vector<double>>>() { return "a list of lists of numbers"; }
+std::string type_words<std::vector<std::vector<double>>>() {
+  return "a list of lists of numbers";
+}
 
 ConfigReader::ConfigReader(YAML::Node node, std::string file, std::string prefix,
                            std::shared_ptr<std::set<std::string>> consumed)
-    : node_(std::move(node)),
-      file_(std::move(file)),
-      prefix_(std::move(prefix)),
-      consumed_(std::move(consumed)) {}
+    : node_(std::move(node)), file_(std::move(file)), prefix_(std::move(prefix)), consumed_(std::move(consumed)) {}
 
 ConfigReader ConfigReader::from_string(const std::string& text, const std::string& origin) {
   YAML::Node root;
@@ -86,9 +103,7 @@ std::string ConfigReader::resolve_path(const std::string& path) const {
   return file_.substr(0, slash + 1) + path;
 }
 
-std::string ConfigReader::path_of(const std::string& key) const {
-  return prefix_.empty() ? key : prefix_ + "." + key;
-}
+std::string ConfigReader::path_of(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
 
 std::string ConfigReader::where(const YAML::Node& node) const {
   const auto mark = node.Mark();
@@ -106,8 +121,7 @@ void ConfigReader::fail(const std::string& key, const std::string& expected) con
   } else if (value && value.IsMap()) {
     got = ", got a mapping";
   }
-  throw ConfigError((value ? where(value) : file_) + ": key '" + path_of(key) + "': expected " +
-                    expected + got);
+  throw ConfigError((value ? where(value) : file_) + ": key '" + path_of(key) + "': expected " + expected + got);
 }
 
 bool ConfigReader::has(const std::string& key) const { return node_.IsMap() && node_[key]; }
@@ -163,8 +177,7 @@ bool finite_if_number(const std::vector<std::vector<double>>& v) {
 }  // namespace
 
 template <class T>
-void ConfigReader::read_impl(const std::string& key, T& value, const Check<T>* check,
-                             bool mandatory) {
+void ConfigReader::read_impl(const std::string& key, T& value, const Check<T>* check, bool mandatory) {
   consumed_->insert(path_of(key));
   const YAML::Node child = node_.IsMap() ? node_[key] : YAML::Node();
   if (!child || child.IsNull()) {
@@ -221,8 +234,7 @@ void ConfigReader::finish() const {
   }
 }
 
-#define TANDEM_CONFIG_TYPE(T)                                                              \
-  template void ConfigReader::read_impl<T>(const std::string&, T&, const Check<T>*, bool);
+#define TANDEM_CONFIG_TYPE(T) template void ConfigReader::read_impl<T>(const std::string&, T&, const Check<T>*, bool);
 
 TANDEM_CONFIG_TYPE(double)
 TANDEM_CONFIG_TYPE(float)

@@ -47,8 +47,7 @@ Check<T> in_range(T lo, T hi) {
 Check<std::string> one_of(std::vector<std::string> choices);
 // A list of exactly `n` numbers; `expected` says what they are ("north, east, down").
 inline Check<std::vector<double>> has_size(std::size_t n, const std::string& expected) {
-  return {[n](const std::vector<double>& v) { return v.size() == n; },
-          std::to_string(n) + " numbers: " + expected};
+  return {[n](const std::vector<double>& v) { return v.size() == n; }, std::to_string(n) + " numbers: " + expected};
 }
 Check<std::string> not_empty();
 
@@ -101,8 +100,7 @@ class ConfigReader {
   std::string path_of(const std::string& key) const;
 
  private:
-  ConfigReader(YAML::Node node, std::string file, std::string prefix,
-               std::shared_ptr<std::set<std::string>> consumed);
+  ConfigReader(YAML::Node node, std::string file, std::string prefix, std::shared_ptr<std::set<std::string>> consumed);
 
   template <class T>
   void read_impl(const std::string& key, T& value, const Check<T>* check, bool mandatory);

@@ -56,8 +56,7 @@ void transform_1d(const float* f, int n, float* d, int* v, float* z) {
 }
 }  // namespace
 
-DistanceField::DistanceField(const GridGeometry& geometry, double max_distance_m,
-                             bool outside_is_occupied)
+DistanceField::DistanceField(const GridGeometry& geometry, double max_distance_m, bool outside_is_occupied)
     : geometry_(geometry),
       max_distance_m_(max_distance_m),
       outside_is_occupied_(outside_is_occupied),

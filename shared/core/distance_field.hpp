@@ -19,8 +19,7 @@ namespace tandem::core {
 
 class DistanceField {
  public:
-  explicit DistanceField(const GridGeometry& geometry, double max_distance_m = 50.0,
-                         bool outside_is_occupied = true);
+  explicit DistanceField(const GridGeometry& geometry, double max_distance_m = 50.0, bool outside_is_occupied = true);
 
   // Recomputes from the grid's occupied cells (O(cells)).
   void compute(const OccupancyGrid& grid);

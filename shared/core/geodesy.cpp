@@ -41,14 +41,11 @@ double wrap_longitude_deg(double lon_deg) {
 LocalGeodeticFrame::LocalGeodeticFrame(double origin_lat_deg, double origin_lon_deg)
     : origin_{origin_lat_deg, origin_lon_deg} {
   if (!std::isfinite(origin_lat_deg) || !std::isfinite(origin_lon_deg) ||
-      std::abs(origin_lat_deg) > kMaxOriginAbsLatitudeDeg ||
-      std::abs(origin_lon_deg) > kMaxAbsLongitudeDeg) {
-    throw std::invalid_argument(
-        "LocalGeodeticFrame: the origin must be finite, |lat| <= 89 deg, |lon| <= 180 deg");
+      std::abs(origin_lat_deg) > kMaxOriginAbsLatitudeDeg || std::abs(origin_lon_deg) > kMaxAbsLongitudeDeg) {
+    throw std::invalid_argument("LocalGeodeticFrame: the origin must be finite, |lat| <= 89 deg, |lon| <= 180 deg");
   }
   const GeographicLib::Geocentric wgs84(kWgs84SemiMajorAxisM, kWgs84Flattening);
-  enu_ = std::make_shared<const GeographicLib::LocalCartesian>(origin_lat_deg, origin_lon_deg,
-                                                               0.0, wgs84);
+  enu_ = std::make_shared<const GeographicLib::LocalCartesian>(origin_lat_deg, origin_lon_deg, 0.0, wgs84);
 }
 
 LocalPoint LocalGeodeticFrame::to_local(const GeodeticPoint& p) const {

@@ -10,8 +10,8 @@ Eigen::Vector2d reference_at(const std::vector<ReferenceSample>& ref, double t_s
   if (ref.empty()) return Eigen::Vector2d::Zero();
   if (t_s <= ref.front().t_s) return {ref.front().x_m, ref.front().y_m};
   if (t_s >= ref.back().t_s) return {ref.back().x_m, ref.back().y_m};
-  const auto it = std::upper_bound(ref.begin(), ref.end(), t_s,
-                                   [](double t, const ReferenceSample& s) { return t < s.t_s; });
+  const auto it =
+      std::upper_bound(ref.begin(), ref.end(), t_s, [](double t, const ReferenceSample& s) { return t < s.t_s; });
   const ReferenceSample& b = *it;
   const ReferenceSample& a = *(it - 1);
   const double f = b.t_s > a.t_s ? (t_s - a.t_s) / (b.t_s - a.t_s) : 0.0;

@@ -32,16 +32,16 @@ constexpr const char* kHexDigits = "0123456789ABCDEF";
 // largest double has 309 integer digits).
 constexpr std::size_t kNumberBufferBytes = 400;
 // Decimals per field on the wire.
-constexpr int kAngleDecimals = 3;        // IMU roll/pitch/yaw, deg
-constexpr int kRateDecimals = 3;         // IMU p/q/r, deg/s
-constexpr int kAltitudeDecimals = 2;     // m
-constexpr int kSpeedDecimals = 3;        // knots or m/s
-constexpr int kCourseDecimals = 2;       // deg
+constexpr int kAngleDecimals = 3;     // IMU roll/pitch/yaw, deg
+constexpr int kRateDecimals = 3;      // IMU p/q/r, deg/s
+constexpr int kAltitudeDecimals = 2;  // m
+constexpr int kSpeedDecimals = 3;     // knots or m/s
+constexpr int kCourseDecimals = 2;    // deg
 constexpr int kRpmDecimals = 1;
 constexpr int kTemperatureDecimals = 1;  // deg C
 constexpr int kPowerDecimals = 1;        // W
 constexpr int kFuelDecimals = 3;
-constexpr int kManualDecimals = 4;       // as the public driver writes PMARMAN
+constexpr int kManualDecimals = 4;  // as the public driver writes PMARMAN
 
 // --- lat/lon on the wire: (d)ddmm.mmmmmm -------------------------------------
 constexpr int kLatitudeDegreeDigits = 2;
@@ -86,9 +86,7 @@ bool printable(char c) {
   return u >= kFirstPrintable && u <= kLastPrintable;
 }
 
-bool alphanumeric(char c) {
-  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9');
-}
+bool alphanumeric(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9'); }
 
 bool digit(char c) { return c >= '0' && c <= '9'; }
 
@@ -117,8 +115,7 @@ void append_sanitised(std::string& out, std::string_view text) {
 std::string format_fixed(double value, int decimals) {
   if (!std::isfinite(value)) return {};
   char buffer[kNumberBufferBytes];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value,
-                                    std::chars_format::fixed, decimals);
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
   if (result.ec != std::errc()) return {};
   std::string text(buffer, result.ptr);
   if (!text.empty() && text.front() == '-' &&
@@ -140,8 +137,8 @@ double wrap_course_deg(double deg, int decimals) {
 
 // (d)ddmm.mmmmmm and the hemisphere letter; both empty for a non-finite
 // angle or one beyond +-max_deg.
-void append_angle(std::vector<std::string>& fields, double deg, double max_deg,
-                  int degree_digits, char positive, char negative) {
+void append_angle(std::vector<std::string>& fields, double deg, double max_deg, int degree_digits, char positive,
+                  char negative) {
   if (!std::isfinite(deg) || std::abs(deg) > max_deg) {
     fields.emplace_back();
     fields.emplace_back();
@@ -152,8 +149,7 @@ void append_angle(std::vector<std::string>& fields, double deg, double max_deg,
   const long long minute_units = units % kMinuteUnitsPerDegree;
   char buffer[kAngleBufferBytes];
   std::snprintf(buffer, sizeof buffer, "%0*lld%02lld.%0*lld", degree_digits, whole_degrees,
-                minute_units / kMinuteUnitsPerMinute, kMinuteDecimals,
-                minute_units % kMinuteUnitsPerMinute);
+                minute_units / kMinuteUnitsPerMinute, kMinuteDecimals, minute_units % kMinuteUnitsPerMinute);
   fields.emplace_back(buffer);
   fields.emplace_back(1, deg < 0.0 ? negative : positive);
 }
@@ -167,8 +163,7 @@ std::string format_time(double utc_time_s) {
   const long long s = cs / kCentisecondsPerSecond;
   char buffer[kTimeBufferBytes];
   std::snprintf(buffer, sizeof buffer, "%02lld%02lld%02lld.%02lld", s / kSecondsPerHour,
-                (s / kSecondsPerMinute) % kMinutesPerHour, s % kSecondsPerMinute,
-                cs % kCentisecondsPerSecond);
+                (s / kSecondsPerMinute) % kMinutesPerHour, s % kSecondsPerMinute, cs % kCentisecondsPerSecond);
   return buffer;
 }
 
@@ -256,8 +251,7 @@ class FieldReader {
       return;
     }
     const bool shape_ok =
-        text.size() >= kTimeDigits &&
-        std::all_of(text.begin(), text.begin() + kTimeDigits, digit) &&
+        text.size() >= kTimeDigits && std::all_of(text.begin(), text.begin() + kTimeDigits, digit) &&
         (text.size() == kTimeDigits ||
          (text[kTimeDigits] == '.' && std::all_of(text.begin() + kTimeDigits + 1, text.end(), digit)));
     if (!shape_ok) {
@@ -271,8 +265,8 @@ class FieldReader {
     const long long minutes = two_digits(kMinutesAt);
     double seconds = 0.0;
     const std::string_view seconds_text = std::string_view(text).substr(kSecondsAt);
-    if (parse_number(seconds_text, seconds) != NmeaError::kOk || hours >= kHoursPerDay ||
-        minutes >= kMinutesPerHour || seconds >= static_cast<double>(kSecondsPerMinute)) {
+    if (parse_number(seconds_text, seconds) != NmeaError::kOk || hours >= kHoursPerDay || minutes >= kMinutesPerHour ||
+        seconds >= static_cast<double>(kSecondsPerMinute)) {
       error_ = NmeaError::kBadTime;
       return;
     }
@@ -306,24 +300,42 @@ constexpr std::size_t kStaFields = 5;
 
 const char* to_string(NmeaError error) {
   switch (error) {
-    case NmeaError::kOk: return "ok";
-    case NmeaError::kEmpty: return "empty";
-    case NmeaError::kTooLong: return "too_long";
-    case NmeaError::kNoStart: return "no_start";
-    case NmeaError::kBadCharacter: return "bad_character";
-    case NmeaError::kNoChecksum: return "no_checksum";
-    case NmeaError::kBadChecksumHex: return "bad_checksum_hex";
-    case NmeaError::kChecksumMismatch: return "checksum_mismatch";
-    case NmeaError::kBadId: return "bad_id";
-    case NmeaError::kUnknownSentence: return "unknown_sentence";
-    case NmeaError::kWrongSentence: return "wrong_sentence";
-    case NmeaError::kFieldCount: return "field_count";
-    case NmeaError::kEmptyField: return "empty_field";
-    case NmeaError::kBadNumber: return "bad_number";
-    case NmeaError::kNotFinite: return "not_finite";
-    case NmeaError::kOutOfRange: return "out_of_range";
-    case NmeaError::kBadHemisphere: return "bad_hemisphere";
-    case NmeaError::kBadTime: return "bad_time";
+    case NmeaError::kOk:
+      return "ok";
+    case NmeaError::kEmpty:
+      return "empty";
+    case NmeaError::kTooLong:
+      return "too_long";
+    case NmeaError::kNoStart:
+      return "no_start";
+    case NmeaError::kBadCharacter:
+      return "bad_character";
+    case NmeaError::kNoChecksum:
+      return "no_checksum";
+    case NmeaError::kBadChecksumHex:
+      return "bad_checksum_hex";
+    case NmeaError::kChecksumMismatch:
+      return "checksum_mismatch";
+    case NmeaError::kBadId:
+      return "bad_id";
+    case NmeaError::kUnknownSentence:
+      return "unknown_sentence";
+    case NmeaError::kWrongSentence:
+      return "wrong_sentence";
+    case NmeaError::kFieldCount:
+      return "field_count";
+    case NmeaError::kEmptyField:
+      return "empty_field";
+    case NmeaError::kBadNumber:
+      return "bad_number";
+    case NmeaError::kNotFinite:
+      return "not_finite";
+    case NmeaError::kOutOfRange:
+      return "out_of_range";
+    case NmeaError::kBadHemisphere:
+      return "bad_hemisphere";
+    case NmeaError::kBadTime:
+      return "bad_time";
   }
   return "unknown_error";
 }
@@ -333,8 +345,7 @@ std::string nmea_checksum_hex(std::string_view body) {
   return std::string{kHexDigits[sum / kHexBase], kHexDigits[sum % kHexBase]};
 }
 
-std::string encode_sentence(std::string_view talker_and_id,
-                            const std::vector<std::string>& fields) {
+std::string encode_sentence(std::string_view talker_and_id, const std::vector<std::string>& fields) {
   std::string body;
   append_sanitised(body, talker_and_id);
   for (const std::string& field : fields) {
@@ -353,8 +364,7 @@ std::string encode_sentence(std::string_view talker_and_id,
 
 NmeaParseResult parse_sentence(std::string_view line) {
   NmeaParseResult result;
-  if (line.size() >= kTerminator.size() &&
-      line.substr(line.size() - kTerminator.size()) == kTerminator) {
+  if (line.size() >= kTerminator.size() && line.substr(line.size() - kTerminator.size()) == kTerminator) {
     line.remove_suffix(kTerminator.size());
   } else if (!line.empty() && (line.back() == '\n' || line.back() == '\r')) {
     line.remove_suffix(1);
@@ -398,8 +408,7 @@ NmeaParseResult parse_sentence(std::string_view line) {
   std::size_t begin = 0;
   while (true) {
     const std::size_t comma = body.find(kSeparator, begin);
-    tokens.emplace_back(body.substr(begin, comma == std::string_view::npos ? body.size() - begin
-                                                                          : comma - begin));
+    tokens.emplace_back(body.substr(begin, comma == std::string_view::npos ? body.size() - begin : comma - begin));
     if (comma == std::string_view::npos) break;
     begin = comma + 1;
   }
@@ -409,16 +418,14 @@ NmeaParseResult parse_sentence(std::string_view line) {
     return result;
   }
   result.sentence.id = id;
-  result.sentence.fields.assign(std::make_move_iterator(tokens.begin() + 1),
-                                std::make_move_iterator(tokens.end()));
+  result.sentence.fields.assign(std::make_move_iterator(tokens.begin() + 1), std::make_move_iterator(tokens.end()));
   result.error = NmeaError::kOk;
   return result;
 }
 
 // --- NmeaStreamSplitter ----------------------------------------------------------
 
-NmeaStreamSplitter::NmeaStreamSplitter(std::size_t max_line_bytes)
-    : max_line_bytes_(max_line_bytes) {
+NmeaStreamSplitter::NmeaStreamSplitter(std::size_t max_line_bytes) : max_line_bytes_(max_line_bytes) {
   line_.reserve(max_line_bytes_ + kTerminator.size());
 }
 
@@ -484,14 +491,12 @@ std::vector<std::string> NmeaStreamSplitter::feed(std::string_view chunk) {
 // --- typed sentences -------------------------------------------------------------
 
 OtterManual normalise_manual(const OtterManual& command) {
-  if (!std::isfinite(command.force_x) || !std::isfinite(command.force_y) ||
-      !std::isfinite(command.torque_z)) {
+  if (!std::isfinite(command.force_x) || !std::isfinite(command.force_y) || !std::isfinite(command.torque_z)) {
     return OtterManual{};
   }
   OtterManual m{std::clamp(command.force_x, -1.0, 1.0), std::clamp(command.force_y, -1.0, 1.0),
                 std::clamp(command.torque_z, -1.0, 1.0)};
-  const double norm = std::sqrt(m.force_x * m.force_x + m.force_y * m.force_y +
-                                m.torque_z * m.torque_z);
+  const double norm = std::sqrt(m.force_x * m.force_x + m.force_y * m.force_y + m.torque_z * m.torque_z);
   if (norm > 1.0) {
     m.force_x /= norm;
     m.force_y /= norm;
@@ -513,44 +518,35 @@ std::string encode(const OtterGps& gps) {
 }
 
 std::string encode(const OtterImu& imu) {
-  return encode_sentence(kPmarImu, {format_fixed(imu.roll_deg, kAngleDecimals),
-                                    format_fixed(imu.pitch_deg, kAngleDecimals),
-                                    format_fixed(imu.yaw_deg, kAngleDecimals),
-                                    format_fixed(imu.roll_rate_dps, kRateDecimals),
-                                    format_fixed(imu.pitch_rate_dps, kRateDecimals),
-                                    format_fixed(imu.yaw_rate_dps, kRateDecimals)});
+  return encode_sentence(
+      kPmarImu, {format_fixed(imu.roll_deg, kAngleDecimals), format_fixed(imu.pitch_deg, kAngleDecimals),
+                 format_fixed(imu.yaw_deg, kAngleDecimals), format_fixed(imu.roll_rate_dps, kRateDecimals),
+                 format_fixed(imu.pitch_rate_dps, kRateDecimals), format_fixed(imu.yaw_rate_dps, kRateDecimals)});
 }
 
 std::string encode(const OtterMotors& m) {
-  return encode_sentence(kPmarOtr, {format_fixed(m.rpm_port, kRpmDecimals),
-                                    format_fixed(m.rpm_stb, kRpmDecimals),
-                                    format_fixed(m.temp_port_c, kTemperatureDecimals),
-                                    format_fixed(m.temp_stb_c, kTemperatureDecimals),
-                                    format_fixed(m.power_port_w, kPowerDecimals),
-                                    format_fixed(m.power_stb_w, kPowerDecimals),
-                                    format_fixed(m.power_total_w, kPowerDecimals),
-                                    std::to_string(m.battery_count)});
+  return encode_sentence(
+      kPmarOtr, {format_fixed(m.rpm_port, kRpmDecimals), format_fixed(m.rpm_stb, kRpmDecimals),
+                 format_fixed(m.temp_port_c, kTemperatureDecimals), format_fixed(m.temp_stb_c, kTemperatureDecimals),
+                 format_fixed(m.power_port_w, kPowerDecimals), format_fixed(m.power_stb_w, kPowerDecimals),
+                 format_fixed(m.power_total_w, kPowerDecimals), std::to_string(m.battery_count)});
 }
 
 std::string encode(const OtterMode& mode) {
   return encode_sentence(kPmarMod, {mode.mode, format_fixed(mode.fuel_fraction, kFuelDecimals)});
 }
 
-std::string encode(const OtterError& error) {
-  return encode_sentence(kPmarErr, {error.description});
-}
+std::string encode(const OtterError& error) { return encode_sentence(kPmarErr, {error.description}); }
 
 std::string encode(const OtterManual& manual) {
   const OtterManual m = normalise_manual(manual);
-  return encode_sentence(kPmarMan, {format_fixed(m.force_x, kManualDecimals),
-                                    format_fixed(m.force_y, kManualDecimals),
+  return encode_sentence(kPmarMan, {format_fixed(m.force_x, kManualDecimals), format_fixed(m.force_y, kManualDecimals),
                                     format_fixed(m.torque_z, kManualDecimals)});
 }
 
 std::string encode(const OtterCourse& course) {
-  return encode_sentence(
-      kPmarCrs, {format_fixed(wrap_course_deg(course.course_deg, kCourseDecimals), kCourseDecimals),
-                 format_fixed(course.speed_mps, kSpeedDecimals)});
+  return encode_sentence(kPmarCrs, {format_fixed(wrap_course_deg(course.course_deg, kCourseDecimals), kCourseDecimals),
+                                    format_fixed(course.speed_mps, kSpeedDecimals)});
 }
 
 std::string encode(const OtterStation& station) {
@@ -668,8 +664,7 @@ NmeaError decode(const NmeaSentence& s, OtterStation& out) {
 
 NmeaError decode(const NmeaSentence& s, OtterAbort& out) {
   if (s.id != kPmarAbt) return NmeaError::kWrongSentence;
-  if (!std::all_of(s.fields.begin(), s.fields.end(),
-                   [](const std::string& f) { return f.empty(); })) {
+  if (!std::all_of(s.fields.begin(), s.fields.end(), [](const std::string& f) { return f.empty(); })) {
     return NmeaError::kFieldCount;
   }
   out = OtterAbort{};

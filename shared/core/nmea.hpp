@@ -78,15 +78,15 @@ enum class NmeaError : std::uint8_t {
   kChecksumMismatch,  // the two hex digits are not the XOR of the body
   kBadId,             // empty id, or not letters/digits
   // Content (typed decoders; kUnknownSentence for dispatchers)
-  kUnknownSentence,   // an id the receiver does not handle
-  kWrongSentence,     // decoding a sentence as another type (id mismatch)
-  kFieldCount,        // wrong number of fields
-  kEmptyField,        // a required field is empty
-  kBadNumber,         // not a number (or trailing characters)
-  kNotFinite,         // NaN or infinity
-  kOutOfRange,        // a number outside the field's range
-  kBadHemisphere,     // not N/S (latitude) or E/W (longitude)
-  kBadTime,           // not hhmmss[.ss] with hh < 24, mm < 60, ss < 60 (a leap second is refused)
+  kUnknownSentence,  // an id the receiver does not handle
+  kWrongSentence,    // decoding a sentence as another type (id mismatch)
+  kFieldCount,       // wrong number of fields
+  kEmptyField,       // a required field is empty
+  kBadNumber,        // not a number (or trailing characters)
+  kNotFinite,        // NaN or infinity
+  kOutOfRange,       // a number outside the field's range
+  kBadHemisphere,    // not N/S (latitude) or E/W (longitude)
+  kBadTime,          // not hhmmss[.ss] with hh < 24, mm < 60, ss < 60 (a leap second is refused)
 };
 inline constexpr std::size_t kNmeaErrorCount = static_cast<std::size_t>(NmeaError::kBadTime) + 1;
 using NmeaErrorCounts = std::array<std::uint64_t, kNmeaErrorCount>;
@@ -102,8 +102,7 @@ std::string nmea_checksum_hex(std::string_view body);
 // field that would break the framing (',', '*', '$', and anything outside
 // printable ASCII 0x20..0x7E, CR/LF included) are replaced by '_'. No fields:
 // "$PMARABT*59\r\n".
-std::string encode_sentence(std::string_view talker_and_id,
-                            const std::vector<std::string>& fields);
+std::string encode_sentence(std::string_view talker_and_id, const std::vector<std::string>& fields);
 
 struct NmeaSentence {
   std::string id;                   // talker + sentence id, e.g. "PMARGPS"
@@ -155,8 +154,8 @@ class NmeaStreamSplitter {
 // ---------------------------------------------------------------------------
 // Typed sentences. encode() returns the full line ("$...*hh\r\n"); a
 // non-finite number, or a latitude/longitude beyond +-90/+-180 deg, is
-// written as an empty field (NMEA's "no data"), which the decoder rejects. decode() checks the id (kWrongSentence), the field
-// count (exact), then each field; `out` is written only on kOk.
+// written as an empty field (NMEA's "no data"), which the decoder rejects. decode() checks the id (kWrongSentence), the
+// field count (exact), then each field; `out` is written only on kOk.
 
 // From the Otter.
 struct OtterGps {
@@ -164,8 +163,8 @@ struct OtterGps {
   double lat_deg = 0.0;     // signed, north positive
   double lon_deg = 0.0;     // signed, east positive
   double alt_m = 0.0;
-  double sog_knots = 0.0;   // >= 0
-  double cog_deg = 0.0;     // [0, 360]; encode() wraps into [0, 360)
+  double sog_knots = 0.0;  // >= 0
+  double cog_deg = 0.0;    // [0, 360]; encode() wraps into [0, 360)
 };
 
 struct OtterImu {
@@ -177,7 +176,7 @@ struct OtterImu {
   double yaw_rate_dps = 0.0;    // r
 };
 
-struct OtterMotors {  // PMAROTR
+struct OtterMotors {      // PMAROTR
   double rpm_port = 0.0;  // >= 0
   double rpm_stb = 0.0;   // >= 0
   double temp_port_c = 0.0;

@@ -5,13 +5,9 @@
 
 namespace tandem::core {
 
-int GridGeometry::cell_x(double x_m) const {
-  return static_cast<int>(std::floor((x_m - origin_x_m) / resolution_m));
-}
+int GridGeometry::cell_x(double x_m) const { return static_cast<int>(std::floor((x_m - origin_x_m) / resolution_m)); }
 
-int GridGeometry::cell_y(double y_m) const {
-  return static_cast<int>(std::floor((y_m - origin_y_m) / resolution_m));
-}
+int GridGeometry::cell_y(double y_m) const { return static_cast<int>(std::floor((y_m - origin_y_m) / resolution_m)); }
 
 Eigen::Vector2d GridGeometry::centre(int ix, int iy) const {
   return Eigen::Vector2d(origin_x_m + (ix + 0.5) * resolution_m, origin_y_m + (iy + 0.5) * resolution_m);

@@ -18,8 +18,8 @@ struct GridGeometry {
   double origin_x_m = 0.0;  // lower corner
   double origin_y_m = 0.0;
   double resolution_m = 0.25;
-  int size_x = 800;         // cells along x (north)
-  int size_y = 400;         // cells along y (east)
+  int size_x = 800;  // cells along x (north)
+  int size_y = 400;  // cells along y (east)
 
   bool contains(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < size_x && iy < size_y; }
   int cell_x(double x_m) const;  // may be outside [0, size_x)
@@ -28,14 +28,13 @@ struct GridGeometry {
   std::size_t index(int ix, int iy) const { return static_cast<std::size_t>(iy) * size_x + ix; }
   std::size_t cells() const { return static_cast<std::size_t>(size_x) * size_y; }
   // The grid covering an area of these bounds at `resolution_m`.
-  static GridGeometry covering(double x_min_m, double x_max_m, double y_min_m, double y_max_m,
-                               double resolution_m);
+  static GridGeometry covering(double x_min_m, double x_max_m, double y_min_m, double y_max_m, double resolution_m);
 };
 
 struct LogOddsParams {
-  float hit = 0.85f;     // log(p/(1-p)) added per hit (p ~ 0.7)
-  float miss = -0.4f;    // added per miss (p ~ 0.4)
-  float min = -2.0f;     // clamps: bounded memory of the past, so changes show quickly
+  float hit = 0.85f;   // log(p/(1-p)) added per hit (p ~ 0.7)
+  float miss = -0.4f;  // added per miss (p ~ 0.4)
+  float min = -2.0f;   // clamps: bounded memory of the past, so changes show quickly
   float max = 3.5f;
   float occupied_threshold = 0.5f;
 };

@@ -33,8 +33,7 @@ Check<double> any_number() {
 }
 
 Check<std::vector<double>> list_of(std::size_t size, std::string expected) {
-  return {[size](const std::vector<double>& v) { return v.size() == size; },
-          std::move(expected)};
+  return {[size](const std::vector<double>& v) { return v.size() == size; }, std::move(expected)};
 }
 
 void read_mass(ConfigReader& mass, OtterParams& p) {
@@ -45,8 +44,7 @@ void read_mass(ConfigReader& mass, OtterParams& p) {
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) rows.push_back(p.mass_matrix(i, j));
   }
-  mass.read("matrix", rows,
-            list_of(n * n, "a list of 9 numbers (the 3x3 mass matrix, row-major)"));
+  mass.read("matrix", rows, list_of(n * n, "a list of 9 numbers (the 3x3 mass matrix, row-major)"));
   Eigen::Matrix3d m;
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) m(i, j) = rows[static_cast<std::size_t>(i * n + j)];
@@ -78,11 +76,10 @@ void read_damping(ConfigReader& damping, OtterParams& p) {
   damping.read("yaw_quadratic_nms2", p.yaw_damping_quadratic_nms2, non_negative<double>());
 
   ConfigReader crossflow = damping.section("crossflow");
-  std::string model = p.crossflow_model == OtterParams::CrossFlowModel::kStrip ? kStripName
-                                                                               : kSeparableName;
+  std::string model = p.crossflow_model == OtterParams::CrossFlowModel::kStrip ? kStripName : kSeparableName;
   crossflow.read("model", model, one_of({kStripName, kSeparableName}));
-  p.crossflow_model = model == kStripName ? OtterParams::CrossFlowModel::kStrip
-                                          : OtterParams::CrossFlowModel::kSeparable;
+  p.crossflow_model =
+      model == kStripName ? OtterParams::CrossFlowModel::kStrip : OtterParams::CrossFlowModel::kSeparable;
   crossflow.read("sway_ns2pm2", p.crossflow_sway_ns2pm2, non_negative<double>());
   crossflow.read("yaw_nms2", p.crossflow_yaw_nms2, non_negative<double>());
   crossflow.read("length_m", p.crossflow_length_m, positive<double>());
@@ -123,9 +120,8 @@ OtterModel::OtterModel(const OtterParams& params) : params_(params) {
   if (!positive_definite(params_.mass_matrix)) {
     throw std::invalid_argument("OtterModel: the mass matrix is not positive definite");
   }
-  if (!(params_.lever_arm_m > 0.0) || !(params_.k_pos_n_per_radps2 > 0.0) ||
-      !(params_.k_neg_n_per_radps2 > 0.0) || !(params_.crossflow_length_m > 0.0) ||
-      params_.crossflow_intervals < 1) {
+  if (!(params_.lever_arm_m > 0.0) || !(params_.k_pos_n_per_radps2 > 0.0) || !(params_.k_neg_n_per_radps2 > 0.0) ||
+      !(params_.crossflow_length_m > 0.0) || params_.crossflow_intervals < 1) {
     throw std::invalid_argument(
         "OtterModel: lever arm, propeller thrust coefficients, cross-flow length and "
         "interval count must be positive");
@@ -133,9 +129,8 @@ OtterModel::OtterModel(const OtterParams& params) : params_(params) {
   mass_inverse_ = params_.mass_matrix.inverse();
 }
 
-HullState OtterModel::evaluate(const HullState& x, const HullControl& tau,
-                               const Eigen::Vector2d& current_world_mps, HullStateJacobian* A,
-                               HullControlJacobian* B,
+HullState OtterModel::evaluate(const HullState& x, const HullControl& tau, const Eigen::Vector2d& current_world_mps,
+                               HullStateJacobian* A, HullControlJacobian* B,
                                const Eigen::Vector3d& external_force_body) const {
   const OtterParams& p = params_;
   const double psi = x(2);
@@ -194,10 +189,9 @@ HullState OtterModel::evaluate(const HullState& x, const HullControl& tau,
   //   C_RB nu_r = [-m (v_r + x_g r) r, m u_r r, m x_g u_r r]   (reference)
   //   C_A  nu_r = [-Y_a v_r r, X_a u_r r, (Y_a - X_a) u_r v_r]  (reference, Munk kept)
   //   d_nl      = [0, -Y_cf, k_r |r| r - N_cf]                  (otter.py)
-  const Eigen::Vector3d force(
-      tau(0) + m * (v_r + x_g * r) * r + y_a * v_r * r - d_u * u_r,
-      -(m + x_a) * u_r * r - d_v * v_r + y_cf,
-      tau(1) - m * x_g * u_r * r - munk * u_r * v_r - d_r * r - k_r * std::abs(r) * r + n_cf);
+  const Eigen::Vector3d force(tau(0) + m * (v_r + x_g * r) * r + y_a * v_r * r - d_u * u_r,
+                              -(m + x_a) * u_r * r - d_v * v_r + y_cf,
+                              tau(1) - m * x_g * u_r * r - munk * u_r * v_r - d_r * r - k_r * std::abs(r) * r + n_cf);
   const Eigen::Vector3d total_force = force + external_force_body;
 
   // d(nu_c)/dt for a current constant in the earth frame (otter.py Dnu_c).
@@ -238,8 +232,7 @@ HullState OtterModel::evaluate(const HullState& x, const HullControl& tau,
     (*A)(4, 5) -= u_c;
     // psi enters through nu_c: d(u_r, v_r)/dpsi = (-v_c, u_c),
     // d(nu_c_dot)/dpsi = (-r u_c, -r v_c, 0).
-    A->block<3, 1>(3, 2) =
-        -v_c * mj.col(0) + u_c * mj.col(1) + Eigen::Vector3d(-r * u_c, -r * v_c, 0.0);
+    A->block<3, 1>(3, 2) = -v_c * mj.col(0) + u_c * mj.col(1) + Eigen::Vector3d(-r * u_c, -r * v_c, 0.0);
 
     B->setZero();
     B->block<3, 1>(3, 0) = mass_inverse_.col(0);  // tau_u acts on the surge row
@@ -254,8 +247,8 @@ HullState OtterModel::derivative(const HullState& x, const HullControl& tau,
 }
 
 void OtterModel::derivative_jacobians(const HullState& x, const HullControl& tau,
-                                      const Eigen::Vector2d& current_world_mps,
-                                      HullStateJacobian& A, HullControlJacobian& B) const {
+                                      const Eigen::Vector2d& current_world_mps, HullStateJacobian& A,
+                                      HullControlJacobian& B) const {
   evaluate(x, tau, current_world_mps, &A, &B);
 }
 
@@ -270,8 +263,7 @@ HullState OtterModel::step(const HullState& x, const HullControl& tau, double dt
 }
 
 HullState OtterModel::step(const HullState& x, const HullControl& tau, double dt_s,
-                           const Eigen::Vector2d& current_world_mps,
-                           const Eigen::Vector3d& external_force_body) const {
+                           const Eigen::Vector2d& current_world_mps, const Eigen::Vector3d& external_force_body) const {
   const double h = dt_s;
   const auto f = [&](const HullState& s) {
     return evaluate(s, tau, current_world_mps, nullptr, nullptr, external_force_body);
@@ -283,9 +275,8 @@ HullState OtterModel::step(const HullState& x, const HullControl& tau, double dt
   return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
 
-HullState OtterModel::step_with_jacobians(const HullState& x, const HullControl& tau,
-                                          double dt_s, const Eigen::Vector2d& current_world_mps,
-                                          HullStateJacobian& A_d,
+HullState OtterModel::step_with_jacobians(const HullState& x, const HullControl& tau, double dt_s,
+                                          const Eigen::Vector2d& current_world_mps, HullStateJacobian& A_d,
                                           HullControlJacobian& B_d) const {
   const double h = dt_s;
   const HullStateJacobian identity = HullStateJacobian::Identity();
@@ -316,8 +307,7 @@ HullState OtterModel::step_with_jacobians(const HullState& x, const HullControl&
 }
 
 HullControl OtterModel::tau_from_thrusts(const PropellerThrusts& t) const {
-  return HullControl(t.port_n + t.starboard_n,
-                     (t.port_n - t.starboard_n) * params_.lever_arm_m);
+  return HullControl(t.port_n + t.starboard_n, (t.port_n - t.starboard_n) * params_.lever_arm_m);
 }
 
 PropellerThrusts OtterModel::thrusts_from_tau(const HullControl& tau) const {
@@ -335,20 +325,15 @@ double OtterModel::propeller_speed_from_thrust(double thrust_n) const {
   return -std::sqrt(-thrust_n / params_.k_neg_n_per_radps2);
 }
 
-double OtterModel::max_thrust_n() const {
-  return thrust_from_propeller_speed(params_.n_max_radps);
-}
+double OtterModel::max_thrust_n() const { return thrust_from_propeller_speed(params_.n_max_radps); }
 
-double OtterModel::min_thrust_n() const {
-  return thrust_from_propeller_speed(params_.n_min_radps);
-}
+double OtterModel::min_thrust_n() const { return thrust_from_propeller_speed(params_.n_min_radps); }
 
 HullControl OtterModel::saturate(const HullControl& tau) const {
   const PropellerThrusts t = thrusts_from_tau(tau);
   const double lo = min_thrust_n();
   const double hi = max_thrust_n();
-  return tau_from_thrusts(
-      PropellerThrusts{std::clamp(t.port_n, lo, hi), std::clamp(t.starboard_n, lo, hi)});
+  return tau_from_thrusts(PropellerThrusts{std::clamp(t.port_n, lo, hi), std::clamp(t.starboard_n, lo, hi)});
 }
 
 }  // namespace tandem::core

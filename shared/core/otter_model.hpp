@@ -42,11 +42,10 @@ struct OtterParams {
   // [kg, kg, kg m; kg, kg, kg m; kg m, kg m, kg m^2]. Reference "3-DOF
   // matrices at mp = 25 kg": M11 = m_total + X_udot, M22 = m_total + Y_vdot,
   // M23 = M32 = m_total * x_g (= 12.25), M33 = I_z + N_rdot.
-  Eigen::Matrix3d mass_matrix =
-      (Eigen::Matrix3d() << 85.5, 0.0, 0.0,   //
-       0.0, 162.5, 12.25,                     //
-       0.0, 12.25, 42.651)
-          .finished();
+  Eigen::Matrix3d mass_matrix = (Eigen::Matrix3d() << 85.5, 0.0, 0.0,  //
+                                 0.0, 162.5, 12.25,                    //
+                                 0.0, 12.25, 42.651)
+                                    .finished();
   // Hull 55 kg + payload mp 25 kg (reference "Physical parameters").
   double m_total_kg = 80.0;
   // CG ahead of the CO: (55 * 0.2 + 25 * 0.05) / 80 (reference, otter.py rg).
@@ -131,9 +130,8 @@ class OtterModel {
                        const Eigen::Vector2d& current_world_mps = Eigen::Vector2d::Zero()) const;
 
   // Analytic Jacobians of derivative(): A = df/dX (6x6), B = df/dtau (6x2).
-  void derivative_jacobians(const HullState& x, const HullControl& tau,
-                            const Eigen::Vector2d& current_world_mps, HullStateJacobian& A,
-                            HullControlJacobian& B) const;
+  void derivative_jacobians(const HullState& x, const HullControl& tau, const Eigen::Vector2d& current_world_mps,
+                            HullStateJacobian& A, HullControlJacobian& B) const;
 
   // One classical RK4 step of length dt_s, tau held constant.
   HullState step(const HullState& x, const HullControl& tau, double dt_s,
@@ -141,15 +139,14 @@ class OtterModel {
 
   // The simulator's step: step() plus an external generalised force in the
   // body frame (surge N, sway N, yaw N m), e.g. wind and waves, held over dt.
-  HullState step(const HullState& x, const HullControl& tau, double dt_s,
-                 const Eigen::Vector2d& current_world_mps,
+  HullState step(const HullState& x, const HullControl& tau, double dt_s, const Eigen::Vector2d& current_world_mps,
                  const Eigen::Vector3d& external_force_body) const;
 
   // The same step, plus the exact Jacobians of the discrete RK4 map
   // (chain rule through the four stages).
   HullState step_with_jacobians(const HullState& x, const HullControl& tau, double dt_s,
-                                const Eigen::Vector2d& current_world_mps,
-                                HullStateJacobian& A_d, HullControlJacobian& B_d) const;
+                                const Eigen::Vector2d& current_world_mps, HullStateJacobian& A_d,
+                                HullControlJacobian& B_d) const;
 
   // Thrust allocation: tau_u = T_port + T_stbd, tau_r = (T_port - T_stbd) * l.
   // T_port > T_stbd turns the bow to starboard (psi increasing).
@@ -173,9 +170,8 @@ class OtterModel {
 
  private:
   // f(X, tau, current, external force); fills A, B when both are non-null.
-  HullState evaluate(const HullState& x, const HullControl& tau,
-                     const Eigen::Vector2d& current_world_mps, HullStateJacobian* A,
-                     HullControlJacobian* B,
+  HullState evaluate(const HullState& x, const HullControl& tau, const Eigen::Vector2d& current_world_mps,
+                     HullStateJacobian* A, HullControlJacobian* B,
                      const Eigen::Vector3d& external_force_body = Eigen::Vector3d::Zero()) const;
 
   OtterParams params_;

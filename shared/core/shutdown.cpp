@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <atomic>
-#include <csignal>
 #include <cerrno>
+#include <csignal>
 
 namespace tandem::core {
 
@@ -52,8 +52,7 @@ bool Shutdown::wait_for(std::chrono::nanoseconds timeout) {
   if (requested()) return true;
   const auto until = std::chrono::steady_clock::now() + timeout;
   while (!requested()) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        until - std::chrono::steady_clock::now());
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - std::chrono::steady_clock::now());
     if (left.count() <= 0) {
       // Sub-millisecond remainder: sleep it off rather than spin.
       const auto rest = until - std::chrono::steady_clock::now();

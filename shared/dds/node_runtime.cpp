@@ -29,10 +29,8 @@ void read_node_basics(core::ConfigReader& reader, NodeBasics& basics) {
 
 void add_common_options(CLI::App& app, CommandLine& cli, const std::string& default_config) {
   cli.config_path = default_config;
-  app.add_option("-c,--config", cli.config_path, "YAML configuration file")
-      ->capture_default_str();
-  app.add_option("-d,--domain", cli.domain_id,
-                 "DDS domain id 0..232 (default: TANDEM_DOMAIN_ID, else the config)")
+  app.add_option("-c,--config", cli.config_path, "YAML configuration file")->capture_default_str();
+  app.add_option("-d,--domain", cli.domain_id, "DDS domain id 0..232 (default: TANDEM_DOMAIN_ID, else the config)")
       ->check(CLI::Range(0, 232));
   app.add_option("--run-for", cli.run_for_s, "stop after this many seconds (0: run until SIGINT)")
       ->check(CLI::NonNegativeNumber);

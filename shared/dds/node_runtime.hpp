@@ -22,11 +22,11 @@ const char* to_string(TimeSource source);
 
 // Keys every node's YAML has at its top level.
 struct NodeBasics {
-  std::string node_name;            // DDS participant and NodeStatus name
-  std::string vehicle_id;           // written into every header
-  double heartbeat_period_s = 0.5;  // NodeStatus period
+  std::string node_name;                       // DDS participant and NodeStatus name
+  std::string vehicle_id;                      // written into every header
+  double heartbeat_period_s = 0.5;             // NodeStatus period
   TimeSource time_source = TimeSource::kWall;  // read by usv_node and uav_node
-  DdsConfig dds;                    // the "dds" section
+  DdsConfig dds;                               // the "dds" section
 };
 void read_node_basics(core::ConfigReader& reader, NodeBasics& basics);
 
@@ -68,8 +68,7 @@ struct NodeMainSpec {
 // exit code; failures map to exit codes as in run_guarded. `Config` has a
 // NodeBasics member `basics`.
 template <class Config>
-int node_main(int argc, char** argv, const NodeMainSpec& spec,
-              const std::function<void(CLI::App&)>& add_options,
+int node_main(int argc, char** argv, const NodeMainSpec& spec, const std::function<void(CLI::App&)>& add_options,
               const std::function<Config(const std::string& config_path)>& load,
               const std::function<int(const Config&, const CommandLine&)>& run) {
   CLI::App app{spec.description};

@@ -6,9 +6,11 @@ namespace tandem::dds {
 
 namespace fdds = eprosima::fastdds::dds;
 
-Heartbeat::Heartbeat(Participant& participant, const std::string& node_name,
-                     const std::string& vehicle_id, const core::Clock& clock)
-    : clock_(clock), writer_(participant, topics::kStatus), start_ns_(clock.now_ns()),
+Heartbeat::Heartbeat(Participant& participant, const std::string& node_name, const std::string& vehicle_id,
+                     const core::Clock& clock)
+    : clock_(clock),
+      writer_(participant, topics::kStatus),
+      start_ns_(clock.now_ns()),
       assert_period_(std::chrono::duration<double>(participant.config().qos.liveliness_lease_s / 4.0)) {
   status_.node_name(node_name);
   status_.header().vehicle_id(vehicle_id);
@@ -72,10 +74,11 @@ void Heartbeat::publish() {
 PeerMonitor::PeerMonitor(Participant& participant, std::string self_name, Callback callback)
     : self_name_(std::move(self_name)),
       callback_(std::move(callback)),
-      reader_(participant, topics::kStatus,
-              [this](const msg::NodeStatus& s, const fdds::SampleInfo& i) { on_status(s, i); },
-              ReaderEvents{[this](const fdds::LivelinessChangedStatus& s) { on_liveliness(s); },
-                           [this](const fdds::SampleInfo& i) { on_instance_state(i); }}) {}
+      reader_(
+          participant, topics::kStatus,
+          [this](const msg::NodeStatus& s, const fdds::SampleInfo& i) { on_status(s, i); },
+          ReaderEvents{[this](const fdds::LivelinessChangedStatus& s) { on_liveliness(s); },
+                       [this](const fdds::SampleInfo& i) { on_instance_state(i); }}) {}
 
 void PeerMonitor::on_status(const msg::NodeStatus& status, const fdds::SampleInfo& info) {
   if (status.node_name() == self_name_) return;

@@ -26,8 +26,7 @@ namespace tandem::dds {
 
 // Fills the common header of any message.
 template <class Msg>
-void stamp(Msg& message, const core::Clock& clock, const std::string& frame_id,
-           const std::string& vehicle_id) {
+void stamp(Msg& message, const core::Clock& clock, const std::string& frame_id, const std::string& vehicle_id) {
   message.header().stamp_ns(static_cast<std::uint64_t>(clock.now_ns()));
   message.header().frame_id(frame_id);
   message.header().vehicle_id(vehicle_id);
@@ -40,8 +39,7 @@ class Heartbeat {
   // Disposes of the node's instance, so peers learn of a clean exit at once.
   ~Heartbeat();
 
-  void set_state(const std::string& state, msg::Health health = msg::HEALTH_OK,
-                 const std::string& detail = "");
+  void set_state(const std::string& state, msg::Health health = msg::HEALTH_OK, const std::string& detail = "");
   // Sets (or adds) one named counter or gauge.
   void set_value(const std::string& key, double value);
   void publish();

@@ -7,11 +7,11 @@
 #include <memory>
 #include <random>
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include <cstdlib>
 #include <memory>
@@ -63,8 +63,9 @@ bool only_loopback_in_this_network_namespace() {
 // namespace that has nothing but loopback (the tests make one).
 std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> lossy_udp_transport(const DdsConfig& config) {
   if (!only_loopback_in_this_network_namespace()) {
-    throw DdsError("the lossy_udp profile runs only in a network namespace with nothing but loopback "
-                   "(unshare -n), never on a real network");
+    throw DdsError(
+        "the lossy_udp profile runs only in a network namespace with nothing but loopback "
+        "(unshare -n), never on a real network");
   }
   auto udp = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
   udp->maxInitialPeersRange = kInitialPeersRange;
@@ -81,8 +82,7 @@ std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> lossy_udp
   return udp;
 }
 
-fdds::DomainParticipantQos loopback_qos(const std::string& name, const DdsConfig& config,
-                                        bool with_shm) {
+fdds::DomainParticipantQos loopback_qos(const std::string& name, const DdsConfig& config, bool with_shm) {
   fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
   qos.name(name);
   qos.transport().use_builtin_transports = false;
@@ -196,23 +196,20 @@ fdds::DomainParticipantQos participant_qos(const std::string& name, const DdsCon
     throw DdsError("cannot load the DDS field profile file '" + config.field_profile_file + "'");
   }
   fdds::DomainParticipantQos qos;
-  if (factory->get_participant_qos_from_profile(config.field_profile_name, qos) !=
-      ReturnCode_t::RETCODE_OK) {
-    throw DdsError("no participant profile '" + config.field_profile_name + "' in '" +
-                   config.field_profile_file + "'");
+  if (factory->get_participant_qos_from_profile(config.field_profile_name, qos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("no participant profile '" + config.field_profile_name + "' in '" + config.field_profile_file + "'");
   }
   qos.name(name);
   add_security(qos, name, config);
   return qos;
 }
 
-Participant::Participant(const std::string& name, const DdsConfig& config)
-    : config_(config) {
+Participant::Participant(const std::string& name, const DdsConfig& config) : config_(config) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   participant_ = factory->create_participant(config.domain_id, participant_qos(name, config));
   if (participant_ == nullptr) {
-    throw DdsError("cannot create the DDS participant '" + name + "' on domain " +
-                   std::to_string(config.domain_id) + " with profile '" + config.profile + "'");
+    throw DdsError("cannot create the DDS participant '" + name + "' on domain " + std::to_string(config.domain_id) +
+                   " with profile '" + config.profile + "'");
   }
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
@@ -238,8 +235,7 @@ fdds::Topic* Participant::find_or_create_topic(const char* topic_name, fdds::Typ
   if (participant_->register_type(type) != ReturnCode_t::RETCODE_OK) {
     throw DdsError(std::string("cannot register type ") + type.get_type_name());
   }
-  fdds::Topic* topic = participant_->create_topic(topic_name, type.get_type_name(),
-                                                  fdds::TOPIC_QOS_DEFAULT);
+  fdds::Topic* topic = participant_->create_topic(topic_name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
   if (topic == nullptr) {
     throw DdsError(std::string("cannot create topic ") + topic_name);
   }

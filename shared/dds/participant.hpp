@@ -31,7 +31,7 @@ class DdsError : public std::runtime_error {
 };
 
 struct DdsConfig {
-  int domain_id = 0;                  // nodes: overridden by TANDEM_DOMAIN_ID, then by --domain
+  int domain_id = 0;  // nodes: overridden by TANDEM_DOMAIN_ID, then by --domain
   // loopback:     UDP on 127.0.0.1 + shared memory (default)
   // udp_loopback: UDP on 127.0.0.1 only (tests that partition the network:
   //               shared memory ignores network namespaces)
@@ -48,9 +48,9 @@ struct DdsConfig {
   // <identity>.permissions.p7s. Authentication PKI-DH, access control by
   // the signed governance and permissions, AES-GCM encryption.
   std::string security_dir;
-  std::string security_identity;     // empty: the participant's name
-  double test_loss_fraction = 0.0;   // lossy_udp: each datagram sent is dropped with this probability
-  std::string test_partition_file;   // lossy_udp: while this file exists, every datagram is dropped
+  std::string security_identity;    // empty: the participant's name
+  double test_loss_fraction = 0.0;  // lossy_udp: each datagram sent is dropped with this probability
+  std::string test_partition_file;  // lossy_udp: while this file exists, every datagram is dropped
   std::string field_profile_file = "config/dds/field_profile.xml";  // in YAML: relative to that file
   std::string field_profile_name = "tandem_field_participant";
   // Shared-memory segment per participant: room for several camera frames
@@ -73,8 +73,7 @@ int domain_id_from_environment(int fallback);
 
 // The participant QoS of `config.profile` (the field profile read from its
 // XML file). Throws DdsError when the XML or the profile cannot be loaded.
-eprosima::fastdds::dds::DomainParticipantQos participant_qos(const std::string& name,
-                                                             const DdsConfig& config);
+eprosima::fastdds::dds::DomainParticipantQos participant_qos(const std::string& name, const DdsConfig& config);
 
 class Participant {
  public:
@@ -86,8 +85,7 @@ class Participant {
   // The topic for `t`, created (and its type registered) on first use.
   template <class Msg>
   eprosima::fastdds::dds::Topic* topic(const Topic<Msg>& t) {
-    return find_or_create_topic(
-        t.name, eprosima::fastdds::dds::TypeSupport(new typename PubSubTypeOf<Msg>::type()));
+    return find_or_create_topic(t.name, eprosima::fastdds::dds::TypeSupport(new typename PubSubTypeOf<Msg>::type()));
   }
 
   eprosima::fastdds::dds::DomainParticipant* native() { return participant_; }
@@ -97,8 +95,7 @@ class Participant {
   int domain_id() const { return config_.domain_id; }
 
  private:
-  eprosima::fastdds::dds::Topic* find_or_create_topic(const char* topic_name,
-                                                       eprosima::fastdds::dds::TypeSupport type);
+  eprosima::fastdds::dds::Topic* find_or_create_topic(const char* topic_name, eprosima::fastdds::dds::TypeSupport type);
 
   DdsConfig config_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;

@@ -18,10 +18,10 @@ namespace tandem::dds {
 
 namespace px4 = px4_msgs::msg::dds_;
 
-#define TANDEM_PX4_PUBSUB_TYPE(Msg)          \
-  template <>                                \
-  struct PubSubTypeOf<px4::Msg> {            \
-    using type = px4::Msg##PubSubType;       \
+#define TANDEM_PX4_PUBSUB_TYPE(Msg)    \
+  template <>                          \
+  struct PubSubTypeOf<px4::Msg> {      \
+    using type = px4::Msg##PubSubType; \
   };
 TANDEM_PX4_PUBSUB_TYPE(VehicleOdometry_)
 TANDEM_PX4_PUBSUB_TYPE(VehicleStatus_)

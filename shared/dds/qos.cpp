@@ -8,23 +8,31 @@ namespace fdds = eprosima::fastdds::dds;
 
 const char* to_string(QosClass qos_class) {
   switch (qos_class) {
-    case QosClass::kState: return "state";
-    case QosClass::kSensor: return "sensor";
-    case QosClass::kObstacles: return "obstacles";
-    case QosClass::kLatched: return "latched";
-    case QosClass::kCommand: return "command";
-    case QosClass::kSetpoint: return "setpoint";
-    case QosClass::kStatus: return "status";
-    case QosClass::kPx4Out: return "px4_out";
-    case QosClass::kPx4In: return "px4_in";
+    case QosClass::kState:
+      return "state";
+    case QosClass::kSensor:
+      return "sensor";
+    case QosClass::kObstacles:
+      return "obstacles";
+    case QosClass::kLatched:
+      return "latched";
+    case QosClass::kCommand:
+      return "command";
+    case QosClass::kSetpoint:
+      return "setpoint";
+    case QosClass::kStatus:
+      return "status";
+    case QosClass::kPx4Out:
+      return "px4_out";
+    case QosClass::kPx4In:
+      return "px4_in";
   }
   return "unknown";
 }
 
 eprosima::fastrtps::Duration_t to_duration(double seconds) {
   const double whole = std::floor(seconds);
-  return eprosima::fastrtps::Duration_t(static_cast<int32_t>(whole),
-                                        static_cast<uint32_t>((seconds - whole) * 1e9));
+  return eprosima::fastrtps::Duration_t(static_cast<int32_t>(whole), static_cast<uint32_t>((seconds - whole) * 1e9));
 }
 
 namespace {
@@ -94,16 +102,14 @@ fdds::DataWriterQos writer_qos(QosClass qos_class, const QosSettings& settings) 
   if (qos_class == QosClass::kPx4Out) qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
   // Samples of a few MiB (camera frames, large point sets) are written from
   // the caller's thread; the memory policy grows the pools when needed.
-  qos.endpoint().history_memory_policy =
-      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   return qos;
 }
 
 fdds::DataReaderQos reader_qos(QosClass qos_class, const QosSettings& settings) {
   fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
   apply_common(qos_class, settings, qos);
-  qos.endpoint().history_memory_policy =
-      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   return qos;
 }
 

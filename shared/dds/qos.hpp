@@ -11,10 +11,10 @@ namespace tandem::dds {
 
 // The few QoS numbers a deployment may want to tune; the rest is fixed by class.
 struct QosSettings {
-  double liveliness_lease_s = 1.0;   // kStatus: a node silent this long is reported lost
-  double command_deadline_s = 0.3;   // kCommand: expected period of thruster commands, at most
-  int obstacles_depth = 4;           // kObstacles: point sets kept for a slow reader
-  int latched_depth = 2;             // kLatched: samples a late joiner receives (initial + optimised plan)
+  double liveliness_lease_s = 1.0;  // kStatus: a node silent this long is reported lost
+  double command_deadline_s = 0.3;  // kCommand: expected period of thruster commands, at most
+  int obstacles_depth = 4;          // kObstacles: point sets kept for a slow reader
+  int latched_depth = 2;            // kLatched: samples a late joiner receives (initial + optimised plan)
 };
 
 // Seconds as a DDS duration (whole seconds and nanoseconds).

@@ -34,16 +34,13 @@ class Reader {
  public:
   using Callback = std::function<void(const Msg&, const eprosima::fastdds::dds::SampleInfo&)>;
 
-  Reader(Participant& participant, const Topic<Msg>& topic, Callback on_sample = {},
-         ReaderEvents events = {})
-      : participant_(participant), listener_(*this), on_sample_(std::move(on_sample)),
-        events_(std::move(events)) {
+  Reader(Participant& participant, const Topic<Msg>& topic, Callback on_sample = {}, ReaderEvents events = {})
+      : participant_(participant), listener_(*this), on_sample_(std::move(on_sample)), events_(std::move(events)) {
     using eprosima::fastdds::dds::StatusMask;
     StatusMask mask = StatusMask::liveliness_changed();
     if (on_sample_) mask << StatusMask::data_available();
     reader_ = participant.subscriber()->create_datareader(
-        participant.topic(topic), reader_qos(topic.qos, participant.config().qos), &listener_,
-        mask);
+        participant.topic(topic), reader_qos(topic.qos, participant.config().qos), &listener_, mask);
     if (reader_ == nullptr) {
       throw DdsError(std::string("cannot create a reader for ") + topic.name);
     }

@@ -22,10 +22,9 @@ struct HasHeader<Msg, std::void_t<decltype(std::declval<Msg&>().header())>> : st
 template <class Msg>
 class Writer {
  public:
-  Writer(Participant& participant, const Topic<Msg>& topic)
-      : participant_(participant) {
-    writer_ = participant.publisher()->create_datawriter(
-        participant.topic(topic), writer_qos(topic.qos, participant.config().qos));
+  Writer(Participant& participant, const Topic<Msg>& topic) : participant_(participant) {
+    writer_ = participant.publisher()->create_datawriter(participant.topic(topic),
+                                                         writer_qos(topic.qos, participant.config().qos));
     if (writer_ == nullptr) {
       throw DdsError(std::string("cannot create a writer for ") + topic.name);
     }

@@ -31,10 +31,7 @@ using sim::OtterCommandMode;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kWaitS = 3.0;  // upper bound of every wait; normally a few ms
 
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
+double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 // Steps the link (and calls `each` first, e.g. to refresh the command) until
 // `done` holds or `timeout_s` passes.
@@ -53,7 +50,8 @@ bool pump_until(OtterLink& link, const std::function<bool()>& done, double timeo
 
 // Steps the link for `duration_s` (for "nothing must happen" checks).
 void pump_for(OtterLink& link, double duration_s, const std::function<void(double)>& each = {}) {
-  pump_until(link, [] { return false; }, duration_s, each);
+  pump_until(
+      link, [] { return false; }, duration_s, each);
 }
 
 OtterLinkConfig link_config(std::uint16_t port) {
@@ -93,9 +91,7 @@ TEST(OtterLink, TelemetryBecomesTheVesselState) {
   emulator.publish_state(truth);
   OtterLink link(link_config(emulator.port()));
 
-  ASSERT_TRUE(pump_until(link, [&] {
-    return link.vessel_state(now_s()).valid && link.motors() && link.mode();
-  }));
+  ASSERT_TRUE(pump_until(link, [&] { return link.vessel_state(now_s()).valid && link.motors() && link.mode(); }));
   EXPECT_TRUE(link.connected());
   const VesselState s = link.vessel_state(now_s());
   EXPECT_NEAR(s.x_m, truth.x_m, 0.03);
@@ -126,10 +122,13 @@ TEST(OtterLink, CommandsArriveAsTheSameTauAndAreNormLimited) {
   double tau_u = 100.0;
   double tau_r = -10.0;
   const auto refresh = [&](double t) { link.set_command(tau_u, tau_r, t); };
-  ASSERT_TRUE(pump_until(link, [&] {
-    const sim::OtterCommand c = emulator.latest_command();
-    return c.mode == OtterCommandMode::kManual && std::abs(c.tau_u_n - tau_u) < tolerance_u;
-  }, kWaitS, refresh));
+  ASSERT_TRUE(pump_until(
+      link,
+      [&] {
+        const sim::OtterCommand c = emulator.latest_command();
+        return c.mode == OtterCommandMode::kManual && std::abs(c.tau_u_n - tau_u) < tolerance_u;
+      },
+      kWaitS, refresh));
   sim::OtterCommand c = emulator.latest_command();
   EXPECT_NEAR(c.tau_u_n, 100.0, tolerance_u);
   EXPECT_NEAR(c.tau_r_nm, -10.0, tolerance_r);
@@ -138,13 +137,16 @@ TEST(OtterLink, CommandsArriveAsTheSameTauAndAreNormLimited) {
   // Far beyond the limits: clamped, then scaled to norm 1 (normalise_manual).
   tau_u = 1000.0;
   tau_r = 200.0;
-  const core::OtterManual expected = core::normalise_manual(
-      {tau_u / link.config().max_surge_force_n, 0.0, tau_r / link.config().max_yaw_moment_nm});
-  ASSERT_TRUE(pump_until(link, [&] {
-    const sim::OtterCommand k = emulator.latest_command();
-    return k.mode == OtterCommandMode::kManual &&
-           std::abs(k.tau_u_n - expected.force_x * link.config().max_surge_force_n) < tolerance_u;
-  }, kWaitS, refresh));
+  const core::OtterManual expected =
+      core::normalise_manual({tau_u / link.config().max_surge_force_n, 0.0, tau_r / link.config().max_yaw_moment_nm});
+  ASSERT_TRUE(pump_until(
+      link,
+      [&] {
+        const sim::OtterCommand k = emulator.latest_command();
+        return k.mode == OtterCommandMode::kManual &&
+               std::abs(k.tau_u_n - expected.force_x * link.config().max_surge_force_n) < tolerance_u;
+      },
+      kWaitS, refresh));
   c = emulator.latest_command();
   EXPECT_NEAR(c.manual.force_x, expected.force_x, 1e-4);
   EXPECT_NEAR(c.manual.torque_z, expected.torque_z, 1e-4);
@@ -161,17 +163,15 @@ TEST(OtterLink, StaleCommandBecomesAnAbort) {
   config.command_rate_hz = 10.0;
   OtterLink link(config);
 
-  ASSERT_TRUE(pump_until(link, [&] {
-    return emulator.latest_command().mode == OtterCommandMode::kManual;
-  }, kWaitS, [&](double t) { link.set_command(50.0, 5.0, t); }));
+  ASSERT_TRUE(pump_until(
+      link, [&] { return emulator.latest_command().mode == OtterCommandMode::kManual; }, kWaitS,
+      [&](double t) { link.set_command(50.0, 5.0, t); }));
   const double last_command_s = now_s();
   link.set_command(50.0, 5.0, last_command_s);
   const std::uint64_t aborts_before = link.stats().aborts_sent;
 
   // No more set_command: an abort within the timeout plus one period.
-  ASSERT_TRUE(pump_until(link, [&] {
-    return emulator.latest_command().mode == OtterCommandMode::kAbort;
-  }));
+  ASSERT_TRUE(pump_until(link, [&] { return emulator.latest_command().mode == OtterCommandMode::kAbort; }));
   const double elapsed_s = now_s() - last_command_s;
   EXPECT_LE(elapsed_s, config.command_timeout_s + 1.0 / config.command_rate_hz + 0.1);
   EXPECT_GE(elapsed_s, config.command_timeout_s);
@@ -199,10 +199,9 @@ TEST(OtterLink, ReconnectsWithBackOffAndAbortsUntilAFreshCommand) {
   config.command_timeout_s = 10.0;  // the abort below is the reconnect's, not the timeout's
   OtterLink link(config);
 
-  ASSERT_TRUE(pump_until(link, [&] {
-    return link.gps().has_value() &&
-           emulator->latest_command().mode == OtterCommandMode::kManual;
-  }, kWaitS, [&](double t) { link.set_command(80.0, 0.0, t); }));
+  ASSERT_TRUE(pump_until(
+      link, [&] { return link.gps().has_value() && emulator->latest_command().mode == OtterCommandMode::kManual; },
+      kWaitS, [&](double t) { link.set_command(80.0, 0.0, t); }));
   link.set_command(80.0, 0.0, now_s());  // the last command before the drop
 
   emulator.reset();  // the OBS goes away
@@ -216,25 +215,21 @@ TEST(OtterLink, ReconnectsWithBackOffAndAbortsUntilAFreshCommand) {
   const double restart_s = now_s();
   emulator = std::make_unique<sim::OtterEmulator>(emulator_config(port), clock);
   emulator->publish_state(moving_state());
-  ASSERT_TRUE(pump_until(link, [&] {
-    return link.connected() && link.gps() && link.gps()->received_s > restart_s;
-  }));
+  ASSERT_TRUE(pump_until(link, [&] { return link.connected() && link.gps() && link.gps()->received_s > restart_s; }));
   EXPECT_LE(now_s() - restart_s, config.reconnect_max_s + 1.0);
   EXPECT_EQ(link.stats().connects, 2u);
   EXPECT_EQ(link.stats().drops, 1u);
   EXPECT_DOUBLE_EQ(link.reconnect_delay_s(), config.reconnect_initial_s);  // telemetry flowed
 
   // The old command is not fresh: the new connection gets aborts only.
-  ASSERT_TRUE(pump_until(link, [&] {
-    return emulator->latest_command().mode == OtterCommandMode::kAbort;
-  }));
+  ASSERT_TRUE(pump_until(link, [&] { return emulator->latest_command().mode == OtterCommandMode::kAbort; }));
   pump_for(link, 0.25);
   EXPECT_EQ(emulator->latest_command().mode, OtterCommandMode::kAbort);
   EXPECT_TRUE(link.aborting(now_s()));
 
-  ASSERT_TRUE(pump_until(link, [&] {
-    return emulator->latest_command().mode == OtterCommandMode::kManual;
-  }, kWaitS, [&](double t) { link.set_command(80.0, 0.0, t); }));
+  ASSERT_TRUE(pump_until(
+      link, [&] { return emulator->latest_command().mode == OtterCommandMode::kManual; }, kWaitS,
+      [&](double t) { link.set_command(80.0, 0.0, t); }));
 }
 
 // A raw TCP peer on 127.0.0.1 that the test writes to directly.
@@ -289,8 +284,7 @@ TEST(OtterLink, GarbageIsCountedByReasonAndGoodSentencesStillCount) {
   OtterLink link(link_config(peer.port()));
   ASSERT_TRUE(pump_until(link, [&] { return peer.accept_client() && link.connected(); }));
 
-  const core::LocalGeodeticFrame frame(link.config().origin_lat_deg,
-                                       link.config().origin_lon_deg);
+  const core::LocalGeodeticFrame frame(link.config().origin_lat_deg, link.config().origin_lon_deg);
   const core::GeodeticPoint where = frame.to_geodetic({100.0, -20.0});
   core::OtterGps gps;
   gps.utc_time_s = 3600.0;
@@ -311,9 +305,8 @@ TEST(OtterLink, GarbageIsCountedByReasonAndGoodSentencesStillCount) {
   const std::string overlong = "$PMARERR," + std::string(600, 'x') + "*00\r\n";
   const std::string binary = std::string("\x01\x02\xff noise", 10) + "\r\n";
 
-  peer.send_text(binary + core::encode(gps) + bad_checksum + unknown + wrong_fields +
-                 not_a_number + a_command + no_checksum + overlong + core::encode(imu) +
-                 core::encode(core::OtterError{"battery low"}) +
+  peer.send_text(binary + core::encode(gps) + bad_checksum + unknown + wrong_fields + not_a_number + a_command +
+                 no_checksum + overlong + core::encode(imu) + core::encode(core::OtterError{"battery low"}) +
                  core::encode(core::OtterMode{"MAN", 0.5}));
 
   ASSERT_TRUE(pump_until(link, [&] { return link.mode().has_value(); }));

@@ -75,9 +75,8 @@ TEST(Px4Odometry, RefusesWhatCannotBePlacedInTheWorld) {
 
 TEST(Px4Setpoint, IsInPx4sLocalFrameWithWhatPx4ShouldNotControlLeftNaN) {
   const Eigen::Vector3d origin(100.0, -50.0, 0.5);
-  const px4::TrajectorySetpoint_ s =
-      trajectory_setpoint(Eigen::Vector3d(110.0, -40.0, -25.0), Eigen::Vector3d(1.5, 0.0, -0.2), 3.5 * M_PI, origin,
-                          123'456);
+  const px4::TrajectorySetpoint_ s = trajectory_setpoint(Eigen::Vector3d(110.0, -40.0, -25.0),
+                                                         Eigen::Vector3d(1.5, 0.0, -0.2), 3.5 * M_PI, origin, 123'456);
   EXPECT_EQ(s.timestamp(), 123'456u);
   EXPECT_FLOAT_EQ(s.position()[0], 10.0f);
   EXPECT_FLOAT_EQ(s.position()[1], 10.0f);

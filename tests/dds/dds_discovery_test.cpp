@@ -19,10 +19,8 @@ namespace {
 using namespace std::chrono_literals;
 constexpr int kProbeOk = 0, kProbeTimeout = 2;
 
-std::vector<std::string> probe(const std::string& mode, int domain,
-                               std::vector<std::string> extra = {}) {
-  std::vector<std::string> argv{built_executable("tests/dds_probe"), mode, "--domain",
-                                std::to_string(domain)};
+std::vector<std::string> probe(const std::string& mode, int domain, std::vector<std::string> extra = {}) {
+  std::vector<std::string> argv{built_executable("tests/dds_probe"), mode, "--domain", std::to_string(domain)};
   argv.insert(argv.end(), extra.begin(), extra.end());
   return argv;
 }
@@ -41,8 +39,7 @@ TEST(DdsDiscovery, LargeObstacleCloudArrivesIntactBetweenProcesses) {
   EXPECT_EQ(*reader_rc, kProbeOk) << reader.output();
   ASSERT_TRUE(writer_rc.has_value()) << writer.output();
   EXPECT_EQ(*writer_rc, kProbeOk) << writer.output();
-  EXPECT_NE(reader.output().find("received a cloud of 20000 points: intact"), std::string::npos)
-      << reader.output();
+  EXPECT_NE(reader.output().find("received a cloud of 20000 points: intact"), std::string::npos) << reader.output();
   EXPECT_TRUE(shm_port_files(domain.id()).empty());
 }
 
@@ -50,12 +47,10 @@ TEST(DdsDiscovery, LargeObstacleCloudArrivesIntactBetweenProcesses) {
 // (reliable, transient-local).
 TEST(DdsDiscovery, LateJoinerReceivesLastTransientLocalTrajectory) {
   DomainLease domain;
-  ChildProcess writer(probe("publish-plan", domain.id(), {"--plan-id", "42"}),
-                      temp_path("plan_writer.log"));
+  ChildProcess writer(probe("publish-plan", domain.id(), {"--plan-id", "42"}), temp_path("plan_writer.log"));
   // Let the writer publish with nobody listening.
   const auto deadline = std::chrono::steady_clock::now() + 10s;
-  while (writer.output().find("plan 42 written") == std::string::npos &&
-         std::chrono::steady_clock::now() < deadline) {
+  while (writer.output().find("plan 42 written") == std::string::npos && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(20ms);
   }
   ASSERT_NE(writer.output().find("plan 42 written"), std::string::npos) << writer.output();
@@ -78,8 +73,7 @@ TEST(DdsDiscovery, DifferentDomainsNeverSeeEachOther) {
   DomainLease domain_b;
   ASSERT_NE(domain_a.id(), domain_b.id());
   ChildProcess writer(probe("publish-cloud", domain_a.id(),
-                            {"--points", "100", "--wait-reader-s", "0", "--period-s", "0.05",
-                             "--for-s", "6"}),
+                            {"--points", "100", "--wait-reader-s", "0", "--period-s", "0.05", "--for-s", "6"}),
                       temp_path("domain_writer.log"));
   ChildProcess other_domain(probe("receive-cloud", domain_b.id(), {"--points", "100", "--timeout-s", "4"}),
                             temp_path("domain_other.log"));
@@ -90,8 +84,7 @@ TEST(DdsDiscovery, DifferentDomainsNeverSeeEachOther) {
   ASSERT_TRUE(other_rc.has_value());
   ASSERT_TRUE(same_rc.has_value());
   EXPECT_EQ(*other_rc, kProbeTimeout) << other_domain.output();
-  EXPECT_NE(other_domain.output().find("(0 writers matched)"), std::string::npos)
-      << other_domain.output();
+  EXPECT_NE(other_domain.output().find("(0 writers matched)"), std::string::npos) << other_domain.output();
   EXPECT_EQ(*same_rc, kProbeOk) << same_domain.output();
   EXPECT_EQ(writer.wait(15s), std::optional<int>(0)) << writer.output();
 }
@@ -106,9 +99,9 @@ TEST(DdsDiscovery, KilledWriterLosesLivelinessWithinTheLease) {
   constexpr double kSlackS = 0.3;
   DomainLease domain;
   // The writer runs UDP-only, so SIGKILL leaves no shared-memory files behind.
-  ChildProcess writer(probe("heartbeat", domain.id(),
-                            {"--profile", "udp_loopback", "--lease-s", std::to_string(kLeaseS)}),
-                      temp_path("liveliness_writer.log"));
+  ChildProcess writer(
+      probe("heartbeat", domain.id(), {"--profile", "udp_loopback", "--lease-s", std::to_string(kLeaseS)}),
+      temp_path("liveliness_writer.log"));
 
   auto config = test_dds_config(domain.id());
   config.qos.liveliness_lease_s = kLeaseS;

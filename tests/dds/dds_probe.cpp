@@ -5,16 +5,16 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
-#include <optional>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
-#include <atomic>
 
 #include "shared/core/clock.hpp"
 #include "shared/core/shutdown.hpp"
@@ -49,7 +49,8 @@ struct Options {
   double max_state_age_ms = 0.0;
   std::string security_dir;  // DDS Security: the PKI folder (empty: none)
   std::string identity;      // ... and whose certificate and permissions
-  std::string out;           // write-cloud-corpus: the folder  // sim-topics: the median age of a VesselState on arrival must be below (0: no check)
+  std::string out;  // write-cloud-corpus: the folder  // sim-topics: the median age of a VesselState on arrival must be
+                    // below (0: no check)
 };
 
 dds::DdsConfig config_of(const Options& o) {
@@ -68,8 +69,7 @@ std::chrono::duration<double> secs(double s) { return std::chrono::duration<doub
 int publish_cloud(const Options& o) {
   dds::Participant participant("probe_cloud_writer", config_of(o));
   dds::Writer<msg::ObstacleCloud> writer(participant, dds::topics::kObstacles);
-  if (o.wait_reader_s > 0 &&
-      !writer.wait_for_readers(1, std::chrono::milliseconds(int(o.wait_reader_s * 1000)))) {
+  if (o.wait_reader_s > 0 && !writer.wait_for_readers(1, std::chrono::milliseconds(int(o.wait_reader_s * 1000)))) {
     std::printf("no reader matched within %.1f s\n", o.wait_reader_s);
     return kTimeout;
   }
@@ -80,8 +80,7 @@ int publish_cloud(const Options& o) {
     core::Shutdown::wait_for(std::chrono::duration_cast<std::chrono::nanoseconds>(secs(o.period_s)));
   } while (!core::Shutdown::requested() && Steady::now() - start < secs(o.for_s));
   writer.native()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
-  std::printf("wrote %u clouds of %d points, %d readers matched\n", writer.written(), o.points,
-              writer.matched());
+  std::printf("wrote %u clouds of %d points, %d readers matched\n", writer.written(), o.points, writer.matched());
   return kOk;
 }
 
@@ -165,8 +164,7 @@ int receive_plan(const Options& o) {
   while (Steady::now() < until && !core::Shutdown::requested()) {
     if (reader.wait_for_data(std::chrono::milliseconds(100)) && reader.take(plan)) {
       const std::string problem = check_plan(plan, o.plan_id);
-      std::printf("received plan %u: %s\n", plan.plan_id(),
-                  problem.empty() ? "intact" : problem.c_str());
+      std::printf("received plan %u: %s\n", plan.plan_id(), problem.empty() ? "intact" : problem.c_str());
       return problem.empty() ? kOk : kWrongContent;
     }
   }
@@ -208,9 +206,9 @@ int publish_camera(const Options& o) {
   std::uint64_t seq = 0;
   auto send = [&](msg::CameraFrame m) {
     m.header().sequence_number(++seq);
-    m.header().stamp_ns(static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                                       std::chrono::system_clock::now().time_since_epoch())
-                                                       .count()));
+    m.header().stamp_ns(static_cast<std::uint64_t>(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+            .count()));
     writer.write(m);
     std::this_thread::sleep_for(secs(o.period_s));
   };
@@ -273,22 +271,19 @@ int sim_topics(const Options& o) {
   const core::SystemClock wall;
   std::mutex age_mutex;
   std::vector<double> ages_ms;
-  dds::Reader<msg::VesselState> r1(participant, dds::topics::kVesselState,
-                                   [&](const msg::VesselState& s, const auto&) {
-                                     ++states;
-                                     std::lock_guard<std::mutex> lock(age_mutex);
-                                     ages_ms.push_back(1e-6 * static_cast<double>(wall.now_ns() -
-                                                                                  static_cast<std::int64_t>(s.header().stamp_ns())));
-                                   });
+  dds::Reader<msg::VesselState> r1(participant, dds::topics::kVesselState, [&](const msg::VesselState& s, const auto&) {
+    ++states;
+    std::lock_guard<std::mutex> lock(age_mutex);
+    ages_ms.push_back(1e-6 * static_cast<double>(wall.now_ns() - static_cast<std::int64_t>(s.header().stamp_ns())));
+  });
   dds::Reader<msg::VesselState> r2(participant, dds::topics::kVesselStateTrue, count(true_states));
   dds::Reader<msg::UavState> r3(participant, dds::topics::kUavState, count(uav));
-  dds::Reader<msg::CameraFrame> r4(
-      participant, dds::topics::kCamera, [&](const msg::CameraFrame& f, const auto&) {
-        const std::size_t pixels = std::size_t(f.intrinsics().width_px()) * f.intrinsics().height_px();
-        const bool ok = f.encoding() == "rgb8" && f.image().size() == 3 * pixels &&
-                        f.depth_m().size() == pixels && f.T_world_camera()[15] == 1.0;
-        ok ? ++frames : ++bad_frames;
-      });
+  dds::Reader<msg::CameraFrame> r4(participant, dds::topics::kCamera, [&](const msg::CameraFrame& f, const auto&) {
+    const std::size_t pixels = std::size_t(f.intrinsics().width_px()) * f.intrinsics().height_px();
+    const bool ok = f.encoding() == "rgb8" && f.image().size() == 3 * pixels && f.depth_m().size() == pixels &&
+                    f.T_world_camera()[15] == 1.0;
+    ok ? ++frames : ++bad_frames;
+  });
   dds::Reader<msg::RangeScan> r5(participant, dds::topics::kRangeScan, count(scans));
   dds::Reader<msg::Clock> r6(participant, dds::topics::kClock, count(clocks));
   dds::Reader<msg::MissionGoal> r7(participant, dds::topics::kGoal, count(goals));
@@ -302,10 +297,11 @@ int sim_topics(const Options& o) {
   while (!all() && Steady::now() < until && !core::Shutdown::requested()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  std::printf("state %d, true state %d, uav %d, camera %d (bad %d), scan %d, clock %d, goal %d, "
-              "obstacle clouds %d\n",
-              states.load(), true_states.load(), uav.load(), frames.load(), bad_frames.load(),
-              scans.load(), clocks.load(), goals.load(), clouds.load());
+  std::printf(
+      "state %d, true state %d, uav %d, camera %d (bad %d), scan %d, clock %d, goal %d, "
+      "obstacle clouds %d\n",
+      states.load(), true_states.load(), uav.load(), frames.load(), bad_frames.load(), scans.load(), clocks.load(),
+      goals.load(), clouds.load());
   if (bad_frames > 0) return kWrongContent;
   if (o.max_state_age_ms > 0) {
     std::lock_guard<std::mutex> lock(age_mutex);
@@ -399,10 +395,10 @@ int fly_uav(const Options& o) {
   std::sort(ages_ms.begin(), ages_ms.end());
   const double median_age_ms = ages_ms[ages_ms.size() / 2];
   const double miss_m = (*last - target).norm();
-  std::printf("uav states %zu, from (%.2f, %.2f, %.2f) to (%.2f, %.2f, %.2f) m, %.2f m from the target; "
-              "median age on arrival %.1f ms\n",
-              ages_ms.size(), (*first)(0), (*first)(1), (*first)(2), (*last)(0), (*last)(1), (*last)(2), miss_m,
-              median_age_ms);
+  std::printf(
+      "uav states %zu, from (%.2f, %.2f, %.2f) to (%.2f, %.2f, %.2f) m, %.2f m from the target; "
+      "median age on arrival %.1f ms\n",
+      ages_ms.size(), (*first)(0), (*first)(1), (*first)(2), (*last)(0), (*last)(1), (*last)(2), miss_m, median_age_ms);
   return miss_m <= o.within_m && std::abs(median_age_ms) < 100.0 ? kOk : kWrongContent;
 }
 
@@ -444,17 +440,17 @@ int send_bad_input(const Options& o) {
   };
   const std::int64_t now = clock.now_ns();
   const std::vector<float> point{30.0f, 50.0f, -1.0f};
-  send_cloud("world", now, {30.0f, 50.0f, std::nanf("")});                       // non_finite
-  send_cloud("world", now, {30.0f, 50.0f, -1.0f, 9000.0f, 50.0f, -1.0f});      // outside_area
-  send_cloud("world", now, std::vector<float>(3 * 1'000'000, 1.0f));           // too_many_points
-  send_cloud("world", now - 60'000'000'000, point);                             // stale
-  send_cloud("world", now + 60'000'000'000, point);                             // future
-  send_cloud("camera", now, point);                                             // wrong_frame
+  send_cloud("world", now, {30.0f, 50.0f, std::nanf("")});                 // non_finite
+  send_cloud("world", now, {30.0f, 50.0f, -1.0f, 9000.0f, 50.0f, -1.0f});  // outside_area
+  send_cloud("world", now, std::vector<float>(3 * 1'000'000, 1.0f));       // too_many_points
+  send_cloud("world", now - 60'000'000'000, point);                        // stale
+  send_cloud("world", now + 60'000'000'000, point);                        // future
+  send_cloud("camera", now, point);                                        // wrong_frame
   std::vector<float> block;
   for (float dx = -2.0f; dx <= 2.0f; dx += 0.25f) {
     for (float dy = -2.0f; dy <= 2.0f; dy += 0.25f) block.insert(block.end(), {60.0f + dx, 50.0f + dy, -1.0f});
   }
-  send_cloud("world", clock.now_ns(), block);                                   // good
+  send_cloud("world", clock.now_ns(), block);  // good
   const auto send_goal = [&](std::uint32_t id, double x, double y) {
     msg::MissionGoal g;
     dds::stamp(g, clock, "world", "usv1");
@@ -587,7 +583,10 @@ int main(int argc, char** argv) {
   using namespace tandem::testing;
   Options o;
   CLI::App app{"dds_probe: one end of a multi-process DDS test"};
-  app.add_option("mode", o.mode, "publish-cloud, receive-cloud, publish-plan, receive-plan, receive-plan-pair, publish-camera, check-camera-clouds, heartbeat, sim-topics, drive-vessel, fly-uav, send-bad-input, outsider, forbidden-writer, write-cloud-corpus")
+  app.add_option("mode", o.mode,
+                 "publish-cloud, receive-cloud, publish-plan, receive-plan, receive-plan-pair, publish-camera, "
+                 "check-camera-clouds, heartbeat, sim-topics, drive-vessel, fly-uav, send-bad-input, outsider, "
+                 "forbidden-writer, write-cloud-corpus")
       ->required();
   app.add_option("--domain", o.domain)->required();
   app.add_option("--profile", o.profile);

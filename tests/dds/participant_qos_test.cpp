@@ -22,12 +22,10 @@ TEST(ParticipantQos, LoopbackProfileIsUdpOn127001PlusSharedMemoryWithoutMulticas
   const auto qos = participant_qos("p", config);
   EXPECT_FALSE(qos.transport().use_builtin_transports);
   ASSERT_EQ(qos.transport().user_transports.size(), 2u);
-  const auto* shm =
-      dynamic_cast<const SharedMemTransportDescriptor*>(qos.transport().user_transports[0].get());
+  const auto* shm = dynamic_cast<const SharedMemTransportDescriptor*>(qos.transport().user_transports[0].get());
   ASSERT_NE(shm, nullptr);
   EXPECT_GE(shm->segment_size(), 16u << 20);  // room for a 100k-point cloud and camera frames
-  const auto* udp =
-      dynamic_cast<const UDPv4TransportDescriptor*>(qos.transport().user_transports[1].get());
+  const auto* udp = dynamic_cast<const UDPv4TransportDescriptor*>(qos.transport().user_transports[1].get());
   ASSERT_NE(udp, nullptr);
   ASSERT_EQ(udp->interfaceWhiteList.size(), 1u);
   EXPECT_EQ(udp->interfaceWhiteList[0], "127.0.0.1");
@@ -65,8 +63,7 @@ TEST(ParticipantQos, UdpLoopbackProfileHasNoSharedMemory) {
   config.profile = "udp_loopback";
   const auto qos = participant_qos("p", config);
   ASSERT_EQ(qos.transport().user_transports.size(), 1u);
-  EXPECT_NE(dynamic_cast<const UDPv4TransportDescriptor*>(qos.transport().user_transports[0].get()),
-            nullptr);
+  EXPECT_NE(dynamic_cast<const UDPv4TransportDescriptor*>(qos.transport().user_transports[0].get()), nullptr);
 }
 
 TEST(ParticipantQos, FieldProfileComesFromTheShippedXml) {
@@ -108,7 +105,8 @@ TEST(ParticipantQos, TheLossyTestProfileRefusesARealNetwork) {
   std::string line;
   bool other_than_lo = false;
   for (int n = 0; std::getline(dev, line); ++n) {
-    if (n >= 2 && line.find(':') != std::string::npos && line.substr(0, line.find(':')).find("lo") == std::string::npos) {
+    if (n >= 2 && line.find(':') != std::string::npos &&
+        line.substr(0, line.find(':')).find("lo") == std::string::npos) {
       other_than_lo = true;
     }
   }

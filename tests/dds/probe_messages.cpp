@@ -9,8 +9,7 @@ constexpr int kPlanPoints = 600;
 
 float coordinate(int i, int axis, unsigned seed) {
   // Irregular but exactly reproducible values (float arithmetic on small ints).
-  return static_cast<float>((i * 37 + axis * 101 + static_cast<int>(seed) * 7) % 20011) * 0.01f -
-         100.0f;
+  return static_cast<float>((i * 37 + axis * 101 + static_cast<int>(seed) * 7) % 20011) * 0.01f - 100.0f;
 }
 }  // namespace
 
@@ -34,13 +33,11 @@ msg::ObstacleCloud make_cloud(int points, unsigned seed) {
 std::string check_cloud(const msg::ObstacleCloud& cloud, int points, unsigned seed) {
   const msg::ObstacleCloud expected = make_cloud(points, seed);
   if (cloud.points_xyz_m().size() != expected.points_xyz_m().size()) {
-    return "has " + std::to_string(cloud.points_xyz_m().size() / 3) + " points, expected " +
-           std::to_string(points);
+    return "has " + std::to_string(cloud.points_xyz_m().size() / 3) + " points, expected " + std::to_string(points);
   }
   if (cloud.points_xyz_m() != expected.points_xyz_m()) return "point coordinates differ";
   if (cloud.cluster_ids() != expected.cluster_ids()) return "cluster ids differ";
-  if (cloud.cluster_count() != expected.cluster_count() ||
-      cloud.sensor_origin_m() != expected.sensor_origin_m() ||
+  if (cloud.cluster_count() != expected.cluster_count() || cloud.sensor_origin_m() != expected.sensor_origin_m() ||
       cloud.source() != expected.source() || cloud.voxel_size_m() != expected.voxel_size_m() ||
       cloud.header().vehicle_id() != expected.header().vehicle_id()) {
     return "metadata differs";

@@ -33,8 +33,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const tandem::usv::InputLimits limits;
   const tandem::usv::OperatingArea area;
-  const tandem::usv::CloudView view{cloud.header().frame_id(), cloud.header().stamp_ns(),
-                                    cloud.points_xyz_m().data(), cloud.points_xyz_m().size()};
+  const tandem::usv::CloudView view{cloud.header().frame_id(), cloud.header().stamp_ns(), cloud.points_xyz_m().data(),
+                                    cloud.points_xyz_m().size()};
   const char* why = tandem::usv::check_cloud(view, limits, area, 1'700'000'000'000'000'000);
   // What passes the check is fit for the map: every point finite and near the area.
   if (why == nullptr) {

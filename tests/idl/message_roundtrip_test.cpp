@@ -31,25 +31,39 @@ void fill_header(msg::Header& h) {
 TEST(MessageRoundTrip, VesselState) {
   msg::VesselState m;
   fill_header(m.header());
-  m.x_m(12.5); m.y_m(-3.25); m.psi_rad(-3.1); m.u_mps(1.6); m.v_mps(-0.02); m.r_radps(0.3);
-  m.n_port_radps(103.9); m.n_starboard_radps(-101.7); m.energy_j(12345.0);
+  m.x_m(12.5);
+  m.y_m(-3.25);
+  m.psi_rad(-3.1);
+  m.u_mps(1.6);
+  m.v_mps(-0.02);
+  m.r_radps(0.3);
+  m.n_port_radps(103.9);
+  m.n_starboard_radps(-101.7);
+  m.energy_j(12345.0);
   EXPECT_EQ(round_trip(m), m);
 }
 
 TEST(MessageRoundTrip, UavState) {
   msg::UavState m;
   fill_header(m.header());
-  m.position_m({1, 2, -30}); m.velocity_mps({0.5, -0.5, 0.1});
-  m.q_world_body({0.9, 0.1, -0.1, 0.4}); m.angular_rate_radps({0.01, 0.02, -0.03});
-  m.battery_fraction(0.8); m.airborne(true);
+  m.position_m({1, 2, -30});
+  m.velocity_mps({0.5, -0.5, 0.1});
+  m.q_world_body({0.9, 0.1, -0.1, 0.4});
+  m.angular_rate_radps({0.01, 0.02, -0.03});
+  m.battery_fraction(0.8);
+  m.airborne(true);
   EXPECT_EQ(round_trip(m), m);
 }
 
 TEST(MessageRoundTrip, CameraFrameWithDepthAndStereo) {
   msg::CameraFrame m;
   fill_header(m.header());
-  m.intrinsics().width_px(64); m.intrinsics().height_px(48);
-  m.intrinsics().fx_px(50); m.intrinsics().fy_px(51); m.intrinsics().cx_px(32); m.intrinsics().cy_px(24);
+  m.intrinsics().width_px(64);
+  m.intrinsics().height_px(48);
+  m.intrinsics().fx_px(50);
+  m.intrinsics().fy_px(51);
+  m.intrinsics().cx_px(32);
+  m.intrinsics().cy_px(24);
   m.intrinsics().distortion({0.1, -0.01, 0, 0, 0.001});
   m.encoding("rgb8");
   m.image().resize(64 * 48 * 3);
@@ -80,15 +94,22 @@ TEST(MessageRoundTrip, ObstacleCloud) {
     m.points_xyz_m().push_back(i * 0.1f);
     if (i % 3 == 0) m.cluster_ids().push_back(static_cast<std::uint32_t>(i / 30));
   }
-  m.cluster_count(100); m.voxel_size_m(0.25);
+  m.cluster_count(100);
+  m.voxel_size_m(0.25);
   EXPECT_EQ(round_trip(m), m);
 }
 
 TEST(MessageRoundTrip, RangeScan) {
   msg::RangeScan m;
   fill_header(m.header());
-  m.origin_x_m(1); m.origin_y_m(2); m.height_m(1.0); m.heading_rad(0.5);
-  m.angle_min_rad(-1.5); m.angle_increment_rad(0.01); m.range_min_m(0.5); m.range_max_m(40);
+  m.origin_x_m(1);
+  m.origin_y_m(2);
+  m.height_m(1.0);
+  m.heading_rad(0.5);
+  m.angle_min_rad(-1.5);
+  m.angle_increment_rad(0.01);
+  m.range_min_m(0.5);
+  m.range_max_m(40);
   m.ranges_m({1.0f, 2.0f, INFINITY, 39.0f});
   EXPECT_EQ(round_trip(m), m);
 }
@@ -96,22 +117,40 @@ TEST(MessageRoundTrip, RangeScan) {
 TEST(MessageRoundTrip, MissionGoal) {
   msg::MissionGoal m;
   fill_header(m.header());
-  m.goal_id(3); m.x_m(50); m.y_m(20); m.psi_rad(1.0); m.heading_free(false);
-  m.position_tolerance_m(1.5); m.heading_tolerance_rad(0.2); m.cruise_speed_mps(1.7); m.cancel(true);
+  m.goal_id(3);
+  m.x_m(50);
+  m.y_m(20);
+  m.psi_rad(1.0);
+  m.heading_free(false);
+  m.position_tolerance_m(1.5);
+  m.heading_tolerance_rad(0.2);
+  m.cruise_speed_mps(1.7);
+  m.cancel(true);
   EXPECT_EQ(round_trip(m), m);
 }
 
 TEST(MessageRoundTrip, Trajectory) {
   msg::Trajectory m;
   fill_header(m.header());
-  m.plan_id(9); m.goal_id(3); m.kind(msg::TRAJECTORY_KIND_OPTIMISED);
+  m.plan_id(9);
+  m.goal_id(3);
+  m.kind(msg::TRAJECTORY_KIND_OPTIMISED);
   for (int i = 0; i < 1000; ++i) {
     msg::TrajectoryPoint p;
-    p.t_s(0.05 * i); p.x_m(i); p.y_m(-i); p.psi_rad(0.1); p.u_mps(1.6); p.v_mps(0.01);
-    p.r_radps(0.02); p.tau_u_n(120); p.tau_r_nm(-5);
+    p.t_s(0.05 * i);
+    p.x_m(i);
+    p.y_m(-i);
+    p.psi_rad(0.1);
+    p.u_mps(1.6);
+    p.v_mps(0.01);
+    p.r_radps(0.02);
+    p.tau_u_n(120);
+    p.tau_r_nm(-5);
     m.points().push_back(p);
   }
-  m.clearance_min_m(2.5); m.solver_status("optimised"); m.trigger("obstacle on path");
+  m.clearance_min_m(2.5);
+  m.solver_status("optimised");
+  m.trigger("obstacle on path");
   m.map_stamp_ns(1700000000123456789ULL);
   EXPECT_EQ(round_trip(m), m);
 }
@@ -119,24 +158,34 @@ TEST(MessageRoundTrip, Trajectory) {
 TEST(MessageRoundTrip, ThrusterCommand) {
   msg::ThrusterCommand m;
   fill_header(m.header());
-  m.tau_u_n(130); m.tau_r_nm(-20); m.valid_for_s(0.5); m.plan_id(4);
+  m.tau_u_n(130);
+  m.tau_r_nm(-20);
+  m.valid_for_s(0.5);
+  m.plan_id(4);
   EXPECT_EQ(round_trip(m), m);
 }
 
 TEST(MessageRoundTrip, UavSetpoint) {
   msg::UavSetpoint m;
   fill_header(m.header());
-  m.position_m({10, 5, -30}); m.velocity_ff_mps({1.6, 0, 0}); m.yaw_rad(0.7);
+  m.position_m({10, 5, -30});
+  m.velocity_ff_mps({1.6, 0, 0});
+  m.yaw_rad(0.7);
   EXPECT_EQ(round_trip(m), m);
 }
 
 TEST(MessageRoundTrip, NodeStatusWithKey) {
   msg::NodeStatus m;
   fill_header(m.header());
-  m.node_name("usv_node"); m.state("tracking"); m.health(msg::HEALTH_WARN);
-  m.detail("uav lost"); m.uptime_s(12.5); m.pid(4242);
+  m.node_name("usv_node");
+  m.state("tracking");
+  m.health(msg::HEALTH_WARN);
+  m.detail("uav lost");
+  m.uptime_s(12.5);
+  m.pid(4242);
   msg::StatusValue v;
-  v.key("clouds_rejected_nan"); v.value(3);
+  v.key("clouds_rejected_nan");
+  v.value(3);
   m.values().push_back(v);
   EXPECT_EQ(round_trip(m), m);
 
@@ -158,7 +207,9 @@ TEST(MessageRoundTrip, NodeStatusWithKey) {
 TEST(MessageRoundTrip, Clock) {
   msg::Clock m;
   fill_header(m.header());
-  m.sim_time_ns(123'456'789'000ull); m.real_time_factor(10.0); m.paused(false);
+  m.sim_time_ns(123'456'789'000ull);
+  m.real_time_factor(10.0);
+  m.paused(false);
   EXPECT_EQ(round_trip(m), m);
 }
 

@@ -46,15 +46,15 @@ TEST(Px4Messages, VehicleOdometryHasPx4sLayout) {
   ASSERT_GE(b.size(), 114u);
   EXPECT_EQ(at<std::uint64_t>(b, 0), 111u);
   EXPECT_EQ(at<std::uint64_t>(b, 8), 222u);
-  EXPECT_EQ(b[16], 1);                     // pose_frame
-  EXPECT_EQ(at<float>(b, 20), 1.5f);       // position, aligned to 4
+  EXPECT_EQ(b[16], 1);                // pose_frame
+  EXPECT_EQ(at<float>(b, 20), 1.5f);  // position, aligned to 4
   EXPECT_EQ(at<float>(b, 28), -3.5f);
-  EXPECT_EQ(at<float>(b, 44), 0.25f);      // q[3]
-  EXPECT_EQ(b[48], 3);                     // velocity_frame
-  EXPECT_EQ(at<float>(b, 52), 4.0f);       // velocity
-  EXPECT_EQ(at<float>(b, 64), 0.1f);       // angular_velocity
-  EXPECT_EQ(at<float>(b, 108), 9.0f);      // velocity_variance[2]
-  EXPECT_EQ(b[112], 5);                    // reset_counter
+  EXPECT_EQ(at<float>(b, 44), 0.25f);               // q[3]
+  EXPECT_EQ(b[48], 3);                              // velocity_frame
+  EXPECT_EQ(at<float>(b, 52), 4.0f);                // velocity
+  EXPECT_EQ(at<float>(b, 64), 0.1f);                // angular_velocity
+  EXPECT_EQ(at<float>(b, 108), 9.0f);               // velocity_variance[2]
+  EXPECT_EQ(b[112], 5);                             // reset_counter
   EXPECT_EQ(static_cast<std::int8_t>(b[113]), -1);  // quality
 }
 
@@ -68,17 +68,17 @@ TEST(Px4Messages, TrajectorySetpointOffboardControlModeAndVehicleCommandHavePx4s
   const auto sb = cdr_body(s);
   EXPECT_EQ(sb.size(), 8u + 12 * 4 + 4 + 4);
   EXPECT_EQ(at<float>(sb, 8), 1.0f);
-  EXPECT_EQ(at<float>(sb, 52), 12.0f);     // jerk[2]
-  EXPECT_EQ(at<float>(sb, 56), 0.5f);      // yaw
-  EXPECT_EQ(at<float>(sb, 60), -0.5f);     // yawspeed
+  EXPECT_EQ(at<float>(sb, 52), 12.0f);  // jerk[2]
+  EXPECT_EQ(at<float>(sb, 56), 0.5f);   // yaw
+  EXPECT_EQ(at<float>(sb, 60), -0.5f);  // yawspeed
 
   px4::OffboardControlMode_ o;
   o.position(true);
   o.actuator(true);
   const auto ob = cdr_body(o);
   EXPECT_EQ(ob.size(), 8u + 6);
-  EXPECT_EQ(ob[8], 1);                      // position
-  EXPECT_EQ(ob[13], 1);                     // actuator, the sixth flag
+  EXPECT_EQ(ob[8], 1);   // position
+  EXPECT_EQ(ob[13], 1);  // actuator, the sixth flag
 
   px4::VehicleCommand_ c;
   c.param1(1.0f);
@@ -91,15 +91,15 @@ TEST(Px4Messages, TrajectorySetpointOffboardControlModeAndVehicleCommandHavePx4s
   c.confirmation(2);
   c.from_external(true);
   const auto cb = cdr_body(c);
-  EXPECT_EQ(at<float>(cb, 8), 1.0f);        // param1
-  EXPECT_EQ(at<float>(cb, 12), 6.0f);       // param2
-  EXPECT_EQ(at<double>(cb, 24), 47.5);      // param5, aligned to 8
-  EXPECT_EQ(at<float>(cb, 40), 3.0f);       // param7
+  EXPECT_EQ(at<float>(cb, 8), 1.0f);           // param1
+  EXPECT_EQ(at<float>(cb, 12), 6.0f);          // param2
+  EXPECT_EQ(at<double>(cb, 24), 47.5);         // param5, aligned to 8
+  EXPECT_EQ(at<float>(cb, 40), 3.0f);          // param7
   EXPECT_EQ(at<std::uint32_t>(cb, 44), 176u);  // command
-  EXPECT_EQ(cb[48], 1);                     // target_system
+  EXPECT_EQ(cb[48], 1);                        // target_system
   EXPECT_EQ(at<std::uint16_t>(cb, 52), 300u);  // source_component, aligned to 2
-  EXPECT_EQ(cb[54], 2);                     // confirmation
-  EXPECT_EQ(cb[55], 1);                     // from_external
+  EXPECT_EQ(cb[54], 2);                        // confirmation
+  EXPECT_EQ(cb[55], 1);                        // from_external
 }
 
 TEST(Px4Messages, ALongerVehicleStatusFromPx4ReadsIntoItsLeadingFields) {

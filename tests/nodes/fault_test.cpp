@@ -40,8 +40,7 @@ long accepted_so_far(const std::string& log, std::size_t from) {
 TEST(Faults, TheUavKilledMidMissionIsReportedAndTheUsvSailsOnThenUsesItsCloudsAgain) {
   MissionHarness mission("paper", /*lockstep=*/true);
   mission.start();
-  ASSERT_NE(mission.wait_for("usv_node", "state: tracking", 90s), std::string::npos)
-      << mission.output("usv_node");
+  ASSERT_NE(mission.wait_for("usv_node", "state: tracking", 90s), std::string::npos) << mission.output("usv_node");
   std::this_thread::sleep_for(2s);
   const double killed_at = time_of_day_now_s();
   mission.kill("uav_node", SIGKILL);
@@ -71,8 +70,7 @@ TEST(Faults, TheUavKilledMidMissionIsReportedAndTheUsvSailsOnThenUsesItsCloudsAg
   // cloud may come before its status does: then it is the next one after
   // the loss, and it arrived after the restart.
   const auto early = final_log.find("an ObstacleCloud arrived while the UAV is marked lost", slowed);
-  std::printf("the restarted UAV's first cloud came %s its status\n",
-              early != std::string::npos ? "before" : "after");
+  std::printf("the restarted UAV's first cloud came %s its status\n", early != std::string::npos ? "before" : "after");
   if (early != std::string::npos) {
     EXPECT_GE(log_time_of_day_s(final_log, early), restarted_at) << final_log.substr(slowed);
     EXPECT_EQ(accepted_so_far(final_log, early), accepted_when_lost + 1) << final_log.substr(slowed);
@@ -91,8 +89,7 @@ TEST(Faults, TheUavKilledMidMissionIsReportedAndTheUsvSailsOnThenUsesItsCloudsAg
 TEST(Faults, TheUsvKilledMidMissionLeavesTheVesselWithoutThrustAndARestartedUsvFinishes) {
   MissionHarness mission("paper", /*lockstep=*/false);
   mission.start();
-  ASSERT_NE(mission.wait_for("usv_node", "state: tracking", 60s), std::string::npos)
-      << mission.output("usv_node");
+  ASSERT_NE(mission.wait_for("usv_node", "state: tracking", 60s), std::string::npos) << mission.output("usv_node");
   std::this_thread::sleep_for(4s);
   const double killed_at = time_of_day_now_s();
   mission.kill("usv_node", SIGKILL);
@@ -128,8 +125,7 @@ TEST(Faults, TheUsvKilledMidMissionLeavesTheVesselWithoutThrustAndARestartedUsvF
 TEST(Faults, ARestartedSimulatorIsFoundAgainAndTheMissionGoesOn) {
   MissionHarness mission("paper", /*lockstep=*/false);
   mission.start();
-  ASSERT_NE(mission.wait_for("usv_node", "state: tracking", 60s), std::string::npos)
-      << mission.output("usv_node");
+  ASSERT_NE(mission.wait_for("usv_node", "state: tracking", 60s), std::string::npos) << mission.output("usv_node");
   std::this_thread::sleep_for(3s);
   mission.kill("sim_node", SIGTERM);
   const auto lost = mission.wait_for("usv_node", "peer sim_node lost", 5s);

@@ -10,8 +10,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <regex>
@@ -43,7 +43,7 @@ struct Mission {
 };
 
 enum class Vessel {
-  kDds,          // sim_node's vessel topics, in lockstep
+  kDds,  // sim_node's vessel topics, in lockstep
   // The hardware's route, in real time: otter_bridge and sim_node's emulation
   // of the Otter's own interface, px4_bridge and its emulation of PX4's topics.
   kHardwareBridges,
@@ -60,8 +60,10 @@ Mission sail(const std::string& scenario, std::chrono::seconds timeout, Vessel v
     config.enable_otter_emulator();
     config.enable_px4_emulator();
     // PX4's origin where a drone's EKF would put it: not at the world's.
-    config.edit("sim_node.yaml", "local_origin_in_world_m: [0.0, 0.0, 0.0]", "local_origin_in_world_m: [20.0, 45.0, 0.3]");
-    config.edit("px4_bridge.yaml", "px4_origin_in_world_m: [0.0, 0.0, 0.0]", "px4_origin_in_world_m: [20.0, 45.0, 0.3]");
+    config.edit("sim_node.yaml", "local_origin_in_world_m: [0.0, 0.0, 0.0]",
+                "local_origin_in_world_m: [20.0, 45.0, 0.3]");
+    config.edit("px4_bridge.yaml", "px4_origin_in_world_m: [0.0, 0.0, 0.0]",
+                "px4_origin_in_world_m: [20.0, 45.0, 0.3]");
   } else {
     config.edit("sim_node.yaml", "  mode: realtime", "  mode: lockstep");
     config.edit("usv_node.yaml", "time_source: wall", "time_source: sim");
@@ -175,9 +177,8 @@ void expect_safe_arrival(const Mission& m) {
 // planning run beside the vessel), so a replan can come a step earlier or
 // later and, now and then, take the other way round a block.
 void expect_the_in_process_runners_figures(const Mission& m) {
-  runner::RunnerConfig config =
-      runner::load_runner_config(std::string(TANDEM_SOURCE_DIR) + "/config",
-                                 std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/paper.yaml");
+  runner::RunnerConfig config = runner::load_runner_config(
+      std::string(TANDEM_SOURCE_DIR) + "/config", std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/paper.yaml");
   config.timeout_s = 120.0;
   const runner::RunResult r = runner::run_mission(config);
   ASSERT_TRUE(r.arrived);
@@ -200,7 +201,8 @@ TEST(Mission, DefaultScenarioOverDdsReachesTheGoalAndMatchesTheInProcessRunner) 
   std::smatch first;
   ASSERT_TRUE(std::regex_search(m.usv_log, first, first_plan)) << m.usv_log;
   EXPECT_NE(m.usv_log.find("plan " + first[1].str() + " in force: first command", first.position(0)), std::string::npos)
-      << "the first plan had no obstacle cloud in its map\n" << m.usv_log;
+      << "the first plan had no obstacle cloud in its map\n"
+      << m.usv_log;
 
   expect_the_in_process_runners_figures(m);
 }

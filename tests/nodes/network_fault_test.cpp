@@ -12,8 +12,8 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "tests/support/mission_harness.hpp"
@@ -48,8 +48,14 @@ void print_closest_approach(const MissionHarness::Result& r) {
   double best = 1e9, at = 0.0, bx = 0.0, by = 0.0;
   const double t0 = r.log.vessel.empty() ? 0.0 : r.log.vessel.front().t_s;
   for (const auto& v : r.log.vessel) {
-    const double d = r.scenario.world.at(v.t_s - r.log.world_time_offset_s).distance_to_obstacles(Eigen::Vector2d(v.x_m, v.y_m));
-    if (d < best) { best = d; at = v.t_s - t0; bx = v.x_m; by = v.y_m; }
+    const double d =
+        r.scenario.world.at(v.t_s - r.log.world_time_offset_s).distance_to_obstacles(Eigen::Vector2d(v.x_m, v.y_m));
+    if (d < best) {
+      best = d;
+      at = v.t_s - t0;
+      bx = v.x_m;
+      by = v.y_m;
+    }
   }
   std::printf("closest approach %.2f m at %.1f s after the first state, at (%.1f, %.1f) m\n", best, at, bx, by);
 }
@@ -74,8 +80,9 @@ TEST_P(NetworkFaults, TheMissionCompletesWhenThisShareOfTheVehiclesDatagramsIsLo
   expect_safe_arrival(r);
 }
 
-INSTANTIATE_TEST_SUITE_P(Loss, NetworkFaults, ::testing::Values(0.2, 0.3),
-                         [](const auto& case_info) { return std::to_string(static_cast<int>(case_info.param * 100)) + "Percent"; });
+INSTANTIATE_TEST_SUITE_P(Loss, NetworkFaults, ::testing::Values(0.2, 0.3), [](const auto& case_info) {
+  return std::to_string(static_cast<int>(case_info.param * 100)) + "Percent";
+});
 
 // Everything the vehicles send is lost for kPartitionS mid-mission: the
 // vessel's watchdog zeroes its thrust after 0.5 s and it drifts; when the
@@ -90,7 +97,8 @@ TEST(NetworkPartition, ATwoSecondPartitionMidMissionDelaysButDoesNotStopTheMissi
   mission.start();
   ASSERT_NE(mission.wait_for("usv_node", "state: tracking", 60s), std::string::npos) << mission.output("usv_node");
   std::this_thread::sleep_for(5s);
-  std::printf("partition from %.1f s after the start\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  std::printf("partition from %.1f s after the start\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   std::ofstream(cut) << "cut\n";
   std::this_thread::sleep_for(std::chrono::duration<double>(kPartitionS));
   std::filesystem::remove(cut);

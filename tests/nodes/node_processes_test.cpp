@@ -1,8 +1,8 @@
 // The three executables as a user runs them: --help, bad configuration,
 // discovery over the default loopback profile, the sockets they open, and a
 // clean stop on SIGTERM.
-#include <gtest/gtest.h>
 #include <dirent.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -62,11 +62,9 @@ TEST(NodeProcesses, UnknownKeyIsAClearErrorNamingFileAndKey) {
 TEST(NodeProcesses, BadValueIsAClearErrorNamingKeyAndExpectation) {
   TempConfigDir config;
   config.edit("usv_node.yaml", "period_s: 0.1", "period_s: fast");
-  ChildProcess p({node_path("usv_node"), "--config", config.path("usv_node.yaml")},
-                 temp_path("usv_bad_value.log"));
+  ChildProcess p({node_path("usv_node"), "--config", config.path("usv_node.yaml")}, temp_path("usv_bad_value.log"));
   EXPECT_EQ(p.wait(10s), std::optional<int>(2)) << p.output();
-  EXPECT_NE(p.output().find("key 'control.period_s': expected a number"), std::string::npos)
-      << p.output();
+  EXPECT_NE(p.output().find("key 'control.period_s': expected a number"), std::string::npos) << p.output();
 
   // A broken scenario stops sim_node the same way, naming the scenario's key.
   config.edit("scenarios/paper.yaml", "height_m: 3.0", "height_m: -3.0");
@@ -75,8 +73,7 @@ TEST(NodeProcesses, BadValueIsAClearErrorNamingKeyAndExpectation) {
   EXPECT_EQ(sim.wait(10s), std::optional<int>(2)) << sim.output();
   EXPECT_NE(sim.output().find("key 'obstacles[0].height_m'"), std::string::npos) << sim.output();
 
-  ChildProcess missing({node_path("sim_node"), "--config", "/nonexistent/sim.yaml"},
-                       temp_path("sim_missing.log"));
+  ChildProcess missing({node_path("sim_node"), "--config", "/nonexistent/sim.yaml"}, temp_path("sim_missing.log"));
   EXPECT_EQ(missing.wait(10s), std::optional<int>(2));
   EXPECT_NE(missing.output().find("/nonexistent/sim.yaml: cannot open"), std::string::npos);
 }
@@ -128,10 +125,10 @@ TEST(NodeProcesses, ThreeNodesDiscoverEachOtherOnLoopbackOnlyAndStopCleanly) {
   DomainLease domain;
   std::vector<std::unique_ptr<ChildProcess>> nodes;
   for (const auto& node : kNodes) {
-    nodes.push_back(std::make_unique<ChildProcess>(
-        std::vector<std::string>{node_path(node), "--config", config_path(node), "--domain",
-                                 std::to_string(domain.id())},
-        temp_path(node + ".log")));
+    nodes.push_back(
+        std::make_unique<ChildProcess>(std::vector<std::string>{node_path(node), "--config", config_path(node),
+                                                                "--domain", std::to_string(domain.id())},
+                                       temp_path(node + ".log")));
   }
   // Each node reports both others up.
   const auto until = std::chrono::steady_clock::now() + 20s;
@@ -186,10 +183,10 @@ TEST(NodeProcesses, UavNodeCloudsFromTheSimulatorsCameraLineUpWithTheObstacles) 
   DomainLease domain;
   TempConfigDir config;
   const std::string d = std::to_string(domain.id());
-  ChildProcess checker({built_executable("tests/dds_probe"), "check-camera-clouds", "--domain", d, "--scenario",
-                        config.path("scenarios/paper.yaml"), "--clouds", "15", "--within-m", "0.6", "--timeout-s",
-                        "40"},
-                       temp_path("cloud_checker.log"));
+  ChildProcess checker(
+      {built_executable("tests/dds_probe"), "check-camera-clouds", "--domain", d, "--scenario",
+       config.path("scenarios/paper.yaml"), "--clouds", "15", "--within-m", "0.6", "--timeout-s", "40"},
+      temp_path("cloud_checker.log"));
   ChildProcess uav({node_path("uav_node"), "--config", config.path("uav_node.yaml"), "--domain", d},
                    temp_path("uav_clouds.log"));
   ChildProcess sim({node_path("sim_node"), "--config", config.path("sim_node.yaml"), "--domain", d},
@@ -223,7 +220,8 @@ TEST(NodeProcesses, UavNodeRefusesMalformedCameraFramesAndGoesOn) {
     EXPECT_TRUE(std::regex_search(out, std::regex(std::string("[12] ") + reason))) << reason << "\n" << out;
   }
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(out, m, std::regex(R"(perception \(network\): ([0-9]+) frames, ([0-9]+) ObstacleCloud)")))
+  ASSERT_TRUE(
+      std::regex_search(out, m, std::regex(R"(perception \(network\): ([0-9]+) frames, ([0-9]+) ObstacleCloud)")))
       << out;
   EXPECT_GE(std::stoi(m[1]), 5) << "good frames after the bad ones are processed";
   EXPECT_EQ(m[1], m[2]);
@@ -239,9 +237,9 @@ namespace {
 TEST(NodeProcesses, RunForStopsEachNodeCleanly) {
   DomainLease domain;
   for (const auto& node : kNodes) {
-    ChildProcess p({node_path(node), "--config", config_path(node), "--domain", std::to_string(domain.id()),
-                    "--run-for", "1.5"},
-                   temp_path(node + "_run_for.log"));
+    ChildProcess p(
+        {node_path(node), "--config", config_path(node), "--domain", std::to_string(domain.id()), "--run-for", "1.5"},
+        temp_path(node + "_run_for.log"));
     EXPECT_EQ(p.wait(20s), std::optional<int>(0)) << node << "\n" << p.output();
   }
 }

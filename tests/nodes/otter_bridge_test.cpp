@@ -7,10 +7,10 @@
 
 #include <chrono>
 #include <memory>
-#include <string>
-#include <vector>
 #include <regex>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "tests/support/child_process.hpp"
 #include "tests/support/dds_test_env.hpp"
@@ -32,8 +32,8 @@ TEST(OtterBridge, CarriesTheVesselsStateAndCommandsBetweenDdsAndTheObs) {
   const auto port = emulated_otter_port(sim, 15s);
   ASSERT_TRUE(port) << sim.output();
 
-  ChildProcess bridge({built_executable("bridges/otter/otter_bridge"), "--config",
-                       config.path("otter_bridge.yaml"), "--domain", d, "--port", *port},
+  ChildProcess bridge({built_executable("bridges/otter/otter_bridge"), "--config", config.path("otter_bridge.yaml"),
+                       "--domain", d, "--port", *port},
                       temp_path("bridge_bridge.log"));
   ChildProcess driver({built_executable("tests/dds_probe"), "drive-vessel", "--domain", d, "--for-s", "6"},
                       temp_path("bridge_driver.log"));
@@ -42,17 +42,18 @@ TEST(OtterBridge, CarriesTheVesselsStateAndCommandsBetweenDdsAndTheObs) {
   std::this_thread::sleep_for(1500ms);
   EXPECT_EQ(bridge.stop(5s), std::optional<int>(0)) << bridge.output();
   EXPECT_EQ(sim.stop(5s), std::optional<int>(0)) << sim.output();
-  const std::regex summary(R"(summary: ([0-9]+) connects, ([0-9]+) drops, ([0-9]+) sentences accepted, ([0-9]+) rejected; received ([0-9]+) ThrusterCommand, sent ([0-9]+) manual and ([0-9]+) abort commands; published ([0-9]+) VesselState)");
+  const std::regex summary(
+      R"(summary: ([0-9]+) connects, ([0-9]+) drops, ([0-9]+) sentences accepted, ([0-9]+) rejected; received ([0-9]+) ThrusterCommand, sent ([0-9]+) manual and ([0-9]+) abort commands; published ([0-9]+) VesselState)");
   const std::string bridge_log = bridge.output();
   std::smatch m;
   ASSERT_TRUE(std::regex_search(bridge_log, m, summary)) << bridge_log;
-  EXPECT_EQ(m[1], "1");                     // one connection
-  EXPECT_EQ(m[2], "0");                     // never dropped
-  EXPECT_EQ(m[4], "0");                     // nothing rejected
-  EXPECT_GE(std::stoi(m[5]), 40);           // the driver's commands arrived
-  EXPECT_GE(std::stoi(m[6]), 40);           // and went out as PMARMAN
-  EXPECT_GE(std::stoi(m[7]), 5);            // aborts: before the first command and after the last
-  EXPECT_GE(std::stoi(m[8]), 50);           // the OBS's telemetry as VesselState (10 Hz)
+  EXPECT_EQ(m[1], "1");            // one connection
+  EXPECT_EQ(m[2], "0");            // never dropped
+  EXPECT_EQ(m[4], "0");            // nothing rejected
+  EXPECT_GE(std::stoi(m[5]), 40);  // the driver's commands arrived
+  EXPECT_GE(std::stoi(m[6]), 40);  // and went out as PMARMAN
+  EXPECT_GE(std::stoi(m[7]), 5);   // aborts: before the first command and after the last
+  EXPECT_GE(std::stoi(m[8]), 50);  // the OBS's telemetry as VesselState (10 Hz)
   // Its NodeStatus went from aborting (no command yet) to connected while
   // the driver commanded, and back to aborting after it stopped.
   const auto connected_at = bridge_log.find("status: connected");
@@ -83,13 +84,13 @@ TEST(OtterBridge, ReportsTheLostObsAndReconnectsWhenItIsBack) {
   TempConfigDir config;
   config.enable_otter_emulator();
   config.edit("sim_node.yaml", "camera_period_s: 0.1", "camera_period_s: 0");
-  const std::vector<std::string> sim_command{built_executable("sim/sim_node"), "--config",
-                                             config.path("sim_node.yaml"), "--domain", d};
+  const std::vector<std::string> sim_command{built_executable("sim/sim_node"), "--config", config.path("sim_node.yaml"),
+                                             "--domain", d};
   auto sim = std::make_unique<ChildProcess>(sim_command, temp_path("reconnect_sim1.log"));
   const auto port = emulated_otter_port(*sim, 15s);
   ASSERT_TRUE(port) << sim->output();
-  ChildProcess bridge({built_executable("bridges/otter/otter_bridge"), "--config",
-                       config.path("otter_bridge.yaml"), "--domain", d, "--port", *port},
+  ChildProcess bridge({built_executable("bridges/otter/otter_bridge"), "--config", config.path("otter_bridge.yaml"),
+                       "--domain", d, "--port", *port},
                       temp_path("reconnect_bridge.log"));
   // Connected (and aborting: no commands yet).
   const auto first = wait_for_text(bridge, "status: aborting", 0, 15s);

@@ -26,16 +26,17 @@ TEST(Px4Bridge, FliesTheSimulatedDroneThroughPx4sTopicsAndLetsPx4HoldWhenSetpoin
   // PX4's local origin away from the world's, on both sides: the bridge's
   // frame conversion is part of what arrives.
   config.enable_px4_emulator();
-  config.edit("sim_node.yaml", "local_origin_in_world_m: [0.0, 0.0, 0.0]", "local_origin_in_world_m: [12.0, -7.0, 0.5]");
+  config.edit("sim_node.yaml", "local_origin_in_world_m: [0.0, 0.0, 0.0]",
+              "local_origin_in_world_m: [12.0, -7.0, 0.5]");
   config.edit("px4_bridge.yaml", "px4_origin_in_world_m: [0.0, 0.0, 0.0]", "px4_origin_in_world_m: [12.0, -7.0, 0.5]");
   config.edit("sim_node.yaml", "camera_period_s: 0.1", "camera_period_s: 0");
   ChildProcess sim({built_executable("sim/sim_node"), "--config", config.path("sim_node.yaml"), "--domain", d},
                    temp_path("px4_sim.log"));
-  ChildProcess bridge({built_executable("bridges/px4/px4_bridge"), "--config", config.path("px4_bridge.yaml"),
-                       "--domain", d},
-                      temp_path("px4_bridge.log"));
-  ChildProcess pilot({built_executable("tests/dds_probe"), "fly-uav", "--domain", d, "--for-s", "9",
-                      "--within-m", "0.5", "--timeout-s", "15"},
+  ChildProcess bridge(
+      {built_executable("bridges/px4/px4_bridge"), "--config", config.path("px4_bridge.yaml"), "--domain", d},
+      temp_path("px4_bridge.log"));
+  ChildProcess pilot({built_executable("tests/dds_probe"), "fly-uav", "--domain", d, "--for-s", "9", "--within-m",
+                      "0.5", "--timeout-s", "15"},
                      temp_path("px4_pilot.log"));
   EXPECT_EQ(pilot.wait(40s), std::optional<int>(0)) << pilot.output() << bridge.output() << sim.output();
   // No more setpoints: the bridge stops streaming, PX4's offboard times out.
@@ -44,7 +45,8 @@ TEST(Px4Bridge, FliesTheSimulatedDroneThroughPx4sTopicsAndLetsPx4HoldWhenSetpoin
   EXPECT_EQ(sim.stop(5s), std::optional<int>(0)) << sim.output();
 
   const std::string bridge_log = bridge.output();
-  const std::regex summary(R"(summary: received ([0-9]+) VehicleOdometry \(([0-9]+) rejected\), ([0-9]+) VehicleStatus, ([0-9]+) UavSetpoint; published ([0-9]+) UavState; sent ([0-9]+) TrajectorySetpoint, ([0-9]+) offboard mode and ([0-9]+) arm requests; entered offboard ([0-9]+) times)");
+  const std::regex summary(
+      R"(summary: received ([0-9]+) VehicleOdometry \(([0-9]+) rejected\), ([0-9]+) VehicleStatus, ([0-9]+) UavSetpoint; published ([0-9]+) UavState; sent ([0-9]+) TrajectorySetpoint, ([0-9]+) offboard mode and ([0-9]+) arm requests; entered offboard ([0-9]+) times)");
   std::smatch m;
   ASSERT_TRUE(std::regex_search(bridge_log, m, summary)) << bridge_log;
   EXPECT_GE(std::stoi(m[1]), 200);  // 20 Hz odometry over 10 s and more

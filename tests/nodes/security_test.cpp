@@ -62,8 +62,8 @@ TEST(Security, TheUavsCertificateCannotPublishThrusterCommands) {
   DomainLease domain;
   const std::string d = std::to_string(domain.id());
   const auto try_writer = [&](const std::string& identity) {
-    ChildProcess p({built_executable("tests/dds_probe"), "forbidden-writer", "--domain", d, "--security-dir",
-                    pki.dir(), "--identity", identity},
+    ChildProcess p({built_executable("tests/dds_probe"), "forbidden-writer", "--domain", d, "--security-dir", pki.dir(),
+                    "--identity", identity},
                    temp_path("forbidden_" + identity + ".log"));
     const auto code = p.wait(30s);
     return std::make_pair(code, p.output());

@@ -15,8 +15,8 @@ namespace {
 
 using namespace std::chrono_literals;
 
-const char* kScenarios[] = {"paper", "paper_long", "sparse_blocks", "dense_blocks",
-                            "narrow_channel", "harbour", "crossing_vessels", "random"};
+const char* kScenarios[] = {"paper",          "paper_long", "sparse_blocks",    "dense_blocks",
+                            "narrow_channel", "harbour",    "crossing_vessels", "random"};
 
 std::string sim_node() { return built_executable("sim/sim_node"); }
 
@@ -32,10 +32,11 @@ TEST(SimNode, ServesEveryScenarioOverDds) {
     SCOPED_TRACE(name);
     DomainLease domain;
     const std::string scenario = std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml";
-    ChildProcess listener({built_executable("tests/dds_probe"), "sim-topics", "--domain",
-                           std::to_string(domain.id()), "--timeout-s", "20"},
+    ChildProcess listener({built_executable("tests/dds_probe"), "sim-topics", "--domain", std::to_string(domain.id()),
+                           "--timeout-s", "20"},
                           temp_path(std::string("sim_listener_") + name + ".log"));
-    ChildProcess sim({sim_node(), "--config", config.path("sim_node.yaml"), "--scenario", scenario, "--domain", std::to_string(domain.id())},
+    ChildProcess sim({sim_node(), "--config", config.path("sim_node.yaml"), "--scenario", scenario, "--domain",
+                      std::to_string(domain.id())},
                      temp_path(std::string("sim_") + name + ".log"));
     const auto rc = listener.wait(30s);
     ASSERT_TRUE(rc.has_value());
@@ -83,8 +84,7 @@ TEST(SimNode, LockstepWithTheUsvRunsFasterThanRealTime) {
   config.edit("sim_node.yaml", "camera_period_s: 0.1", "camera_period_s: 0");
   config.edit("usv_node.yaml", "time_source: wall", "time_source: sim");
   const std::string d = std::to_string(domain.id());
-  ChildProcess usv({built_executable("usv_node/usv_node"), "--config", config.path("usv_node.yaml"),
-                    "--domain", d},
+  ChildProcess usv({built_executable("usv_node/usv_node"), "--config", config.path("usv_node.yaml"), "--domain", d},
                    temp_path("lockstep_usv.log"));
   // Let the USV's reader exist first, so the simulator waits for it from the start.
   std::this_thread::sleep_for(1s);
@@ -177,8 +177,8 @@ TEST(SimNode, ServesTheOttersOwnInterfaceOnLoopback) {
   TempConfigDir config;
   config.enable_otter_emulator();
   config.edit("sim_node.yaml", "camera_period_s: 0.1", "camera_period_s: 0");
-  ChildProcess sim({built_executable("sim/sim_node"), "--config", config.path("sim_node.yaml"),
-                    "--domain", std::to_string(domain.id())},
+  ChildProcess sim({built_executable("sim/sim_node"), "--config", config.path("sim_node.yaml"), "--domain",
+                    std::to_string(domain.id())},
                    temp_path("sim_otter.log"));
   const auto port = emulated_otter_port(sim, 15s);
   ASSERT_TRUE(port) << sim.output();

@@ -89,8 +89,10 @@ TEST(Soak, AMissionLoopHoldsItsMemoryCpuAndReliableSamples) {
     const auto sim = peers->last_status("sim_node");
     const auto usv = peers->last_status("usv_node");
     if (!sim || !usv) continue;
-    Sample s{value_of(*sim, "sim_time_s"), cpu_seconds(mission.node("usv_node").pid()),
-             value_of(*usv, "thrust_commands_tx"), {}};
+    Sample s{value_of(*sim, "sim_time_s"),
+             cpu_seconds(mission.node("usv_node").pid()),
+             value_of(*usv, "thrust_commands_tx"),
+             {}};
     for (int i = 0; i < 3; ++i) s.rss_mib[i] = resident_mib(mission.node(nodes[i]).pid());
     if (s.rss_mib[2] > 0.0) samples.push_back(s);
   }
@@ -102,8 +104,8 @@ TEST(Soak, AMissionLoopHoldsItsMemoryCpuAndReliableSamples) {
   ASSERT_GE(samples.size(), 4u);
 
   // Memory: from the first sample after a fifth of the run to the last.
-  const auto warm = std::find_if(samples.begin(), samples.end(),
-                                 [&](const Sample& s) { return s.sim_s >= 0.2 * sim_s; });
+  const auto warm =
+      std::find_if(samples.begin(), samples.end(), [&](const Sample& s) { return s.sim_s >= 0.2 * sim_s; });
   ASSERT_NE(warm, samples.end());
   std::printf("soak: %.0f simulated s, %zu samples\n", samples.back().sim_s, samples.size());
   for (int i = 0; i < 3; ++i) {

@@ -65,7 +65,9 @@ TEST(ConfigReader, WrongTypeOrRangeNamesKeyAndExpectation) {
   EXPECT_EQ(error_of([&] { r.read("b", b, positive<double>()); }),
             "t.yaml:2: key 'b': expected a positive number, got '-1'");
   EXPECT_EQ(error_of([&] { r.read("c", c); }), "t.yaml:3: key 'c': expected a number, got a list");
-  EXPECT_EQ(error_of([&] { r.read("mode", mode, one_of({"loopback", "field"})); }),
+  EXPECT_EQ(error_of([&] {
+              r.read("mode", mode, one_of({"loopback", "field"}));
+            }),
             "t.yaml:4: key 'mode': expected one of loopback, field, got 'warp'");
   EXPECT_EQ(a, 0);  // a failed read leaves the default
 }
@@ -78,13 +80,11 @@ TEST(ConfigReader, MissingRequiredKeyAndNonFiniteNumbers) {
 }
 
 TEST(ConfigReader, BrokenYamlAndMissingFileAreErrors) {
-  EXPECT_NE(error_of([] { ConfigReader::from_string("a: [1, 2\n", "bad.yaml"); })
-                .find("bad.yaml: not valid YAML"),
+  EXPECT_NE(error_of([] { ConfigReader::from_string("a: [1, 2\n", "bad.yaml"); }).find("bad.yaml: not valid YAML"),
             std::string::npos);
   EXPECT_EQ(error_of([] { ConfigReader::from_string("- 1\n- 2\n", "list.yaml"); }),
             "list.yaml: expected a mapping of keys to values at the top level");
-  EXPECT_EQ(error_of([] { ConfigReader::from_file("/nonexistent.yaml"); }),
-            "/nonexistent.yaml: cannot open the file");
+  EXPECT_EQ(error_of([] { ConfigReader::from_file("/nonexistent.yaml"); }), "/nonexistent.yaml: cannot open the file");
 }
 
 TEST(ConfigReader, NegativeNumberForUnsignedIsRejected) {
@@ -107,8 +107,8 @@ namespace tandem::core {
 namespace {
 
 TEST(ConfigReader, ListsOfMappingsAreReadAndCheckedForUnknownKeys) {
-  auto r = ConfigReader::from_string(
-      "items:\n  - {kind: block, size: [1, 2]}\n  - {kind: pier, hieght: 3}\n", "s.yaml");
+  auto r =
+      ConfigReader::from_string("items:\n  - {kind: block, size: [1, 2]}\n  - {kind: pier, hieght: 3}\n", "s.yaml");
   auto items = r.list("items");
   ASSERT_EQ(items.size(), 2u);
   std::string kind;
@@ -125,11 +125,9 @@ TEST(ConfigReader, ListsOfMappingsAreReadAndCheckedForUnknownKeys) {
   double bad = 0;
   auto r2 = ConfigReader::from_string("items:\n  - {h: x}\n", "s.yaml");
   auto items2 = r2.list("items");
-  EXPECT_EQ(error_of([&] { items2[0].read("h", bad); }),
-            "s.yaml:2: key 'items[0].h': expected a number, got 'x'");
+  EXPECT_EQ(error_of([&] { items2[0].read("h", bad); }), "s.yaml:2: key 'items[0].h': expected a number, got 'x'");
   auto r3 = ConfigReader::from_string("items: 3\n", "s.yaml");
-  EXPECT_EQ(error_of([&] { r3.list("items"); }),
-            "s.yaml:1: key 'items': expected a list of mappings, got '3'");
+  EXPECT_EQ(error_of([&] { r3.list("items"); }), "s.yaml:1: key 'items': expected a list of mappings, got '3'");
 }
 
 }  // namespace

@@ -38,8 +38,7 @@ Ecef geodetic_to_ecef(double lat_deg, double lon_deg) {
   const double lat = lat_deg * kDeg;
   const double lon = lon_deg * kDeg;
   const double n = prime_vertical_radius_m(lat_deg);
-  return Ecef{n * std::cos(lat) * std::cos(lon), n * std::cos(lat) * std::sin(lon),
-              n * (1.0 - kE2) * std::sin(lat)};
+  return Ecef{n * std::cos(lat) * std::cos(lon), n * std::cos(lat) * std::sin(lon), n * (1.0 - kE2) * std::sin(lat)};
 }
 
 // Horizontal (north, east) components of the ENU vector from the origin to p.
@@ -49,8 +48,7 @@ LocalPoint exact_enu(const GeodeticPoint& origin, const GeodeticPoint& p) {
   const double dx = q.x - o.x, dy = q.y - o.y, dz = q.z - o.z;
   const double lat = origin.lat_deg * kDeg, lon = origin.lon_deg * kDeg;
   const double east = -std::sin(lon) * dx + std::cos(lon) * dy;
-  const double north = -std::sin(lat) * std::cos(lon) * dx - std::sin(lat) * std::sin(lon) * dy +
-                       std::cos(lat) * dz;
+  const double north = -std::sin(lat) * std::cos(lon) * dx - std::sin(lat) * std::sin(lon) * dy + std::cos(lat) * dz;
   return LocalPoint{north, east};
 }
 
@@ -58,9 +56,9 @@ LocalPoint exact_enu(const GeodeticPoint& origin, const GeodeticPoint& p) {
 // GeographicLib, kept here only to show what the exact conversion fixes:
 // north = dlat M(lat0), east = dlon N(lat0) cos(lat0).
 LocalPoint former_flat_to_local(const GeodeticPoint& origin, const GeodeticPoint& p) {
-  return LocalPoint{(p.lat_deg - origin.lat_deg) * kDeg * meridian_radius_m(origin.lat_deg),
-                    (p.lon_deg - origin.lon_deg) * kDeg *
-                        prime_vertical_radius_m(origin.lat_deg) * std::cos(origin.lat_deg * kDeg)};
+  return LocalPoint{
+      (p.lat_deg - origin.lat_deg) * kDeg * meridian_radius_m(origin.lat_deg),
+      (p.lon_deg - origin.lon_deg) * kDeg * prime_vertical_radius_m(origin.lat_deg) * std::cos(origin.lat_deg * kDeg)};
 }
 
 struct Errors {
@@ -79,11 +77,9 @@ Errors max_errors(double lat0_deg, double lon0_deg, double half_m, double step_m
       const LocalPoint exact = exact_enu(frame.origin(), g);
       const LocalPoint local = frame.to_local(g);
       const LocalPoint flat = former_flat_to_local(frame.origin(), g);
-      worst.frame_m = std::max(
-          {worst.frame_m, std::hypot(exact.north_m - local.north_m, exact.east_m - local.east_m),
-           std::hypot(exact.north_m - n, exact.east_m - e)});
-      worst.former_m =
-          std::max(worst.former_m, std::hypot(exact.north_m - flat.north_m, exact.east_m - flat.east_m));
+      worst.frame_m = std::max({worst.frame_m, std::hypot(exact.north_m - local.north_m, exact.east_m - local.east_m),
+                                std::hypot(exact.north_m - n, exact.east_m - e)});
+      worst.former_m = std::max(worst.former_m, std::hypot(exact.north_m - flat.north_m, exact.east_m - flat.east_m));
     }
   }
   return worst;
@@ -133,15 +129,15 @@ TEST(Geodesy, FiveKilometresAtTrondheimIsExactWhereTheFlatApproximationWasMetres
   EXPECT_NEAR(p.north_m, 2230.1636377, 1e-6);
   EXPECT_NEAR(p.east_m, 2244.3225354, 1e-6);
   const LocalPoint flat = former_flat_to_local(origin, point);
-  std::printf("(63.46, 10.44) from (63.44, 10.395): frame (%.7f, %.7f) m, former flat (%.4f, %.4f) m\n",
-              p.north_m, p.east_m, flat.north_m, flat.east_m);
+  std::printf("(63.46, 10.44) from (63.44, 10.395): frame (%.7f, %.7f) m, former flat (%.4f, %.4f) m\n", p.north_m,
+              p.east_m, flat.north_m, flat.east_m);
   EXPECT_GT(std::hypot(flat.north_m - 2230.1636377, flat.east_m - 2244.3225354), 1.0);
 
   // The whole 5 km x 5 km square: the flat approximation's error grew with
   // the square of the distance to 2.2 m; the frame stays at rounding level.
   const Errors err = max_errors(origin.lat_deg, origin.lon_deg, 2500.0, 100.0);
-  std::printf("5 km x 5 km at 63.44 deg: frame %.3g m, former flat %.4f m from the exact ENU\n",
-              err.frame_m, err.former_m);
+  std::printf("5 km x 5 km at 63.44 deg: frame %.3g m, former flat %.4f m from the exact ENU\n", err.frame_m,
+              err.former_m);
   EXPECT_LT(err.frame_m, 1e-6);
   EXPECT_GT(err.former_m, 2.0);
 }

@@ -32,9 +32,9 @@ TEST(Metrics, TrackingAndCrossTrackErrorsAreToldApart) {
   EXPECT_NEAR(m.tracking_max_m, std::hypot(0.1, 0.2), 1e-9);
   EXPECT_NEAR(m.length_m, 10.0, 1e-9);
   EXPECT_NEAR(m.mean_speed_mps, 1.0, 1e-9);
-  EXPECT_NEAR(m.energy_j, 1000.0, 1e-6);           // 100 W for 10 s
+  EXPECT_NEAR(m.energy_j, 1000.0, 1e-6);  // 100 W for 10 s
   EXPECT_NEAR(m.min_clearance_m, 4.0, 1e-9);
-  EXPECT_NEAR(m.smoothness, 100.0 * 10.0, 1e-6);   // (10 N/s)^2 for 10 s
+  EXPECT_NEAR(m.smoothness, 100.0 * 10.0, 1e-6);  // (10 N/s)^2 for 10 s
   EXPECT_NEAR(m.control_time_mean_s, 0.002, 1e-12);
   EXPECT_NEAR(m.control_time_p99_s, 0.00298, 1e-9);
 }

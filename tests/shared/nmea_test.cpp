@@ -23,9 +23,7 @@ NmeaSentence parse_ok(const std::string& line) {
 }
 
 // A sentence with a correct checksum around an arbitrary body.
-std::string with_checksum(const std::string& body) {
-  return "$" + body + "*" + nmea_checksum_hex(body) + "\r\n";
-}
+std::string with_checksum(const std::string& body) { return "$" + body + "*" + nmea_checksum_hex(body) + "\r\n"; }
 
 // --- framing -------------------------------------------------------------------
 
@@ -34,16 +32,14 @@ TEST(NmeaChecksum, MatchesKnownSentences) {
   // 0x0E; ^ A 0x41 = 0x4F; ^ B 0x42 = 0x0D; ^ T 0x54 = 0x59.
   EXPECT_EQ(nmea_checksum_hex("PMARABT"), "59");
   // The NMEA 0183 textbook GGA example, published with checksum 47.
-  EXPECT_EQ(nmea_checksum_hex("GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"),
-            "47");
+  EXPECT_EQ(nmea_checksum_hex("GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"), "47");
   EXPECT_EQ(nmea_checksum_hex(""), "00");
   EXPECT_EQ(nmea_checksum_hex("\x0a"), "0A");  // upper case, zero-padded
 }
 
 TEST(NmeaEncode, FramesFieldsAndChecksum) {
   EXPECT_EQ(encode_sentence("PMARMAN", {"0.500", "0.000", "-0.200"}),
-            "$PMARMAN,0.500,0.000,-0.200*" + nmea_checksum_hex("PMARMAN,0.500,0.000,-0.200") +
-                "\r\n");
+            "$PMARMAN,0.500,0.000,-0.200*" + nmea_checksum_hex("PMARMAN,0.500,0.000,-0.200") + "\r\n");
   EXPECT_EQ(encode_sentence("PMARABT", {}), "$PMARABT*59\r\n");
   EXPECT_EQ(encode_sentence("PMARERR", {""}), "$PMARERR,*" + nmea_checksum_hex("PMARERR,") + "\r\n");
   // Bytes that would break the framing are replaced.
@@ -84,8 +80,7 @@ TEST(NmeaParse, NamesEveryRejection) {
   EXPECT_EQ(parse_sentence("$PMARABT*5G").error, NmeaError::kBadChecksumHex);
   EXPECT_EQ(parse_sentence("$PMARABT*591").error, NmeaError::kBadChecksumHex);
   EXPECT_EQ(parse_sentence("$PMARABT*58").error, NmeaError::kChecksumMismatch);
-  EXPECT_EQ(parse_sentence("$PMARMAN,1.0000,0.0000,0.0000*00").error,
-            NmeaError::kChecksumMismatch);
+  EXPECT_EQ(parse_sentence("$PMARMAN,1.0000,0.0000,0.0000*00").error, NmeaError::kChecksumMismatch);
   EXPECT_EQ(parse_sentence(with_checksum(",1,2")).error, NmeaError::kBadId);
   EXPECT_EQ(parse_sentence(with_checksum("PM-AR,1")).error, NmeaError::kBadId);
   EXPECT_EQ(parse_sentence(with_checksum("PMARERR,tab\there")).error, NmeaError::kBadCharacter);
@@ -151,7 +146,7 @@ TEST(NmeaSplitter, DropsGarbageBetweenSentencesAndCountsIt) {
       b,                             // '$' resyncs: b is not lost
       "$PMARMAN,0.1",                // cut short by the next '$': fragment 3
       b,
-      "\r\n\r\n  \n",                // blank lines are not garbage
+      "\r\n\r\n  \n",  // blank lines are not garbage
   };
   for (const std::string& chunk : chunks) {
     for (std::string& l : splitter.feed(chunk)) lines.push_back(std::move(l));
@@ -268,8 +263,7 @@ TEST(NmeaTyped, ModeAndErrorRoundTrip) {
 TEST(NmeaTyped, CommandsRoundTrip) {
   OtterManual manual;
   const std::string man = encode(OtterManual{0.5, 0.0, -0.2});
-  EXPECT_EQ(man, "$PMARMAN,0.5000,0.0000,-0.2000*" +
-                     nmea_checksum_hex("PMARMAN,0.5000,0.0000,-0.2000") + "\r\n");
+  EXPECT_EQ(man, "$PMARMAN,0.5000,0.0000,-0.2000*" + nmea_checksum_hex("PMARMAN,0.5000,0.0000,-0.2000") + "\r\n");
   ASSERT_EQ(decode(parse_ok(man), manual), NmeaError::kOk);
   EXPECT_DOUBLE_EQ(manual.force_x, 0.5);
   EXPECT_DOUBLE_EQ(manual.force_y, 0.0);
@@ -304,8 +298,7 @@ TEST(NmeaTyped, ManualCommandsAreNormalised) {
   const OtterManual nan = normalise_manual(OtterManual{std::nan(""), 0.0, 0.5});
   EXPECT_EQ(nan.force_x, 0.0);
   EXPECT_EQ(nan.torque_z, 0.0);
-  EXPECT_EQ(strip(encode(OtterManual{2.0, 0.0, 2.0})).substr(0, 30),
-            "$PMARMAN,0.7071,0.0000,0.7071*");
+  EXPECT_EQ(strip(encode(OtterManual{2.0, 0.0, 2.0})).substr(0, 30), "$PMARMAN,0.7071,0.0000,0.7071*");
   // The receiver scales a too-long vector down as the OBS does.
   OtterManual out;
   ASSERT_EQ(decode(parse_ok(with_checksum("PMARMAN,0.8,0,0.8")), out), NmeaError::kOk);
@@ -348,8 +341,7 @@ TEST(NmeaTyped, RejectsBadNumbers) {
   EXPECT_EQ(decode(imu_with_yaw("+1.5e2"), imu), NmeaError::kOk);
   EXPECT_DOUBLE_EQ(imu.yaw_deg, 150.0);
   // A NaN that the encoder was given goes out as an empty field.
-  EXPECT_EQ(decode(parse_ok(encode(OtterImu{0, 0, std::nan(""), 0, 0, 0})), imu),
-            NmeaError::kEmptyField);
+  EXPECT_EQ(decode(parse_ok(encode(OtterImu{0, 0, std::nan(""), 0, 0, 0})), imu), NmeaError::kEmptyField);
 }
 
 TEST(NmeaTyped, RejectsOutOfRangeValues) {
@@ -364,18 +356,16 @@ TEST(NmeaTyped, RejectsOutOfRangeValues) {
             NmeaError::kOutOfRange);  // rpm is never negative
   EXPECT_EQ(decode(parse_ok(with_checksum("PMAROTR,10,0,20,20,0,0,0,1.5")), motors),
             NmeaError::kBadNumber);  // battery count is an integer
-  EXPECT_EQ(decode(parse_ok(with_checksum("PMAROTR,10,0,20,20,0,0,0,-1")), motors),
-            NmeaError::kOutOfRange);
+  EXPECT_EQ(decode(parse_ok(with_checksum("PMAROTR,10,0,20,20,0,0,0,-1")), motors), NmeaError::kOutOfRange);
   OtterCourse course;
   EXPECT_EQ(decode(parse_ok(with_checksum("PMARCRS,400,1")), course), NmeaError::kOutOfRange);
   EXPECT_EQ(decode(parse_ok(with_checksum("PMARCRS,90,-1")), course), NmeaError::kOutOfRange);
 }
 
 TEST(NmeaTyped, RejectsBadPositionsAndTimes) {
-  const auto gps = [](const std::string& time, const std::string& lat, const std::string& ns,
-                      const std::string& lon, const std::string& ew) {
-    return parse_ok(
-        with_checksum("PMARGPS," + time + "," + lat + "," + ns + "," + lon + "," + ew + ",0,0,0"));
+  const auto gps = [](const std::string& time, const std::string& lat, const std::string& ns, const std::string& lon,
+                      const std::string& ew) {
+    return parse_ok(with_checksum("PMARGPS," + time + "," + lat + "," + ns + "," + lon + "," + ew + ",0,0,0"));
   };
   OtterGps out;
   EXPECT_EQ(decode(gps("123519.00", "6326.4", "N", "01023.7", "E"), out), NmeaError::kOk);
@@ -448,9 +438,16 @@ TEST(NmeaRobustness, RandomAndMutatedInputNeverCrashes) {
     for (int m = 0; m < mutations; ++m) {
       const std::size_t at = static_cast<std::size_t>(byte(rng)) % line.size();
       switch (byte(rng) % 3) {
-        case 0: line[at] = static_cast<char>(byte(rng)); break;
-        case 1: line.insert(at, 1, alphabet[pick(rng)]); break;
-        default: line.erase(at, 1); if (line.empty()) line = "$"; break;
+        case 0:
+          line[at] = static_cast<char>(byte(rng));
+          break;
+        case 1:
+          line.insert(at, 1, alphabet[pick(rng)]);
+          break;
+        default:
+          line.erase(at, 1);
+          if (line.empty()) line = "$";
+          break;
       }
     }
     // Half of the time, repair the checksum so the content reaches the decoders.

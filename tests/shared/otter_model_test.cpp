@@ -1,9 +1,9 @@
 // Tests of the Otter 3-DOF hull model against the reference table of docs/hull_model.md.
 #include "shared/core/otter_model.hpp"
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
@@ -27,9 +27,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRadToDeg = 180.0 / kPi;
 
-std::string shipped_config_path() {
-  return std::string(TANDEM_SOURCE_DIR) + "/config/vessel/otter.yaml";
-}
+std::string shipped_config_path() { return std::string(TANDEM_SOURCE_DIR) + "/config/vessel/otter.yaml"; }
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path);
@@ -43,8 +41,7 @@ std::string write_temp_yaml(const std::string& text) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   const std::filesystem::path path =
       std::filesystem::temp_directory_path() /
-      ("otter_model_test_" + std::string(info->name()) + "_" + std::to_string(::getpid()) +
-       ".yaml");
+      ("otter_model_test_" + std::string(info->name()) + "_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream out(path);
   out << text;
   return path.string();
@@ -71,15 +68,13 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 }
 
 template <class Derived>
-double relative_error(const Eigen::MatrixBase<Derived>& analytic,
-                      const Eigen::MatrixBase<Derived>& numeric) {
+double relative_error(const Eigen::MatrixBase<Derived>& analytic, const Eigen::MatrixBase<Derived>& numeric) {
   return (analytic - numeric).norm() / numeric.norm();
 }
 
 // Central finite differences of derivative() and step().
-void fd_jacobians(const OtterModel& model, const HullState& x, const HullControl& tau,
-                  const Eigen::Vector2d& current, double dt_s, bool discrete,
-                  HullStateJacobian& A, HullControlJacobian& B) {
+void fd_jacobians(const OtterModel& model, const HullState& x, const HullControl& tau, const Eigen::Vector2d& current,
+                  double dt_s, bool discrete, HullStateJacobian& A, HullControlJacobian& B) {
   auto f = [&](const HullState& xs, const HullControl& us) {
     return discrete ? model.step(xs, us, dt_s, current) : model.derivative(xs, us, current);
   };
@@ -175,18 +170,15 @@ struct SteadyRow {
 
 TEST(OtterModel, SteadyStatesMatchReferenceTable) {
   const SteadyRow rows[] = {
-      {103.9, 103.9, 239.4, 0.0, 3.086, 0.0, 0.0},
-      {75.0, 75.0, 124.7, 0.0, 1.607, 0.0, 0.0},
-      {103.9, 80.0, 190.6, 19.3, 2.34, 15.6, 8.6},
-      {103.9, 0.0, 119.7, 47.3, 1.46, 17.3, 4.9},
+      {103.9, 103.9, 239.4, 0.0, 3.086, 0.0, 0.0},  {75.0, 75.0, 124.7, 0.0, 1.607, 0.0, 0.0},
+      {103.9, 80.0, 190.6, 19.3, 2.34, 15.6, 8.6},  {103.9, 0.0, 119.7, 47.3, 1.46, 17.3, 4.9},
       {103.9, -101.7, 53.0, 73.6, 0.64, 20.0, 1.9},
   };
   const OtterModel model;
   const double dt_s = 0.01;
   const int steps = 12000;  // 120 s
   for (const SteadyRow& row : rows) {
-    SCOPED_TRACE("n = (" + std::to_string(row.n_left_radps) + ", " +
-                 std::to_string(row.n_right_radps) + ")");
+    SCOPED_TRACE("n = (" + std::to_string(row.n_left_radps) + ", " + std::to_string(row.n_right_radps) + ")");
     const PropellerThrusts thrusts{model.thrust_from_propeller_speed(row.n_left_radps),
                                    model.thrust_from_propeller_speed(row.n_right_radps)};
     const HullControl tau = model.tau_from_thrusts(thrusts);
@@ -212,17 +204,19 @@ TEST(OtterModel, SteadyStatesMatchReferenceTable) {
     if (row.radius_m <= 0.0) {
       EXPECT_NEAR(v, 0.0, 1e-12);
       EXPECT_NEAR(r, 0.0, 1e-12);
-      std::printf("[ steady   ] n=(%.1f, %.1f) tau=(%.2f N, %.2f N m) u=%.4f m/s (table %.3f) "
-                  "straight\n",
-                  row.n_left_radps, row.n_right_radps, tau(0), tau(1), u, row.u_mps);
+      std::printf(
+          "[ steady   ] n=(%.1f, %.1f) tau=(%.2f N, %.2f N m) u=%.4f m/s (table %.3f) "
+          "straight\n",
+          row.n_left_radps, row.n_right_radps, tau(0), tau(1), u, row.u_mps);
     } else {
       const double radius_m = speed / r;
       EXPECT_NEAR(radius_m, row.radius_m, 0.05 * row.radius_m);
       EXPECT_NEAR(r * kRadToDeg, row.r_degps, 0.05 * row.r_degps);
-      std::printf("[ steady   ] n=(%.1f, %.1f) tau=(%.2f N, %.2f N m) u=%.4f m/s (table %.3f) "
-                  "v=%.4f m/s r=%.3f deg/s (table %.1f) R=%.3f m (table %.1f)\n",
-                  row.n_left_radps, row.n_right_radps, tau(0), tau(1), u, row.u_mps, v,
-                  r * kRadToDeg, row.r_degps, radius_m, row.radius_m);
+      std::printf(
+          "[ steady   ] n=(%.1f, %.1f) tau=(%.2f N, %.2f N m) u=%.4f m/s (table %.3f) "
+          "v=%.4f m/s r=%.3f deg/s (table %.1f) R=%.3f m (table %.1f)\n",
+          row.n_left_radps, row.n_right_radps, tau(0), tau(1), u, row.u_mps, v, r * kRadToDeg, row.r_degps, radius_m,
+          row.radius_m);
     }
   }
 }
@@ -234,9 +228,9 @@ TEST(OtterModel, PortThrustAboveStarboardTurnsToStarboard) {
   HullState x = HullState::Zero();  // at rest, heading north
   EXPECT_GT(model.derivative(x, tau)(5), 0.0);
   for (int k = 0; k < 1000; ++k) x = model.step(x, tau, 0.01);  // 10 s
-  EXPECT_GT(x(5), 0.0);  // r > 0
-  EXPECT_GT(x(2), 0.0);  // psi increasing: bow from north towards east
-  EXPECT_GT(x(1), 0.0);  // it has moved east, to starboard of its start heading
+  EXPECT_GT(x(5), 0.0);                                         // r > 0
+  EXPECT_GT(x(2), 0.0);                                         // psi increasing: bow from north towards east
+  EXPECT_GT(x(1), 0.0);                                         // it has moved east, to starboard of its start heading
   // Mirror image: starboard above port turns to port.
   const HullControl mirrored = model.tau_from_thrusts(PropellerThrusts{50.0, 100.0});
   HullState y = HullState::Zero();
@@ -261,11 +255,9 @@ TEST(OtterModel, MatchesReferenceEquationsInStillWater) {
     double y_strip = 0.0, n_strip = 0.0;
     otter_py_crossflow(v, r, y_strip, n_strip);
     const Eigen::Vector3d d_nl_strip(0.0, -y_strip, 426.5 * std::abs(r) * r - n_strip);
-    const Eigen::Vector3d d_nl_separable(0.0, 211.0 * std::abs(v) * v,
-                                         (426.5 + 60.8) * std::abs(r) * r);
+    const Eigen::Vector3d d_nl_separable(0.0, 211.0 * std::abs(v) * v, (426.5 + 60.8) * std::abs(r) * r);
     const Eigen::Vector3d nu_dot_strip = m.inverse() * (tau - c_rb - c_a - d - d_nl_strip);
-    const Eigen::Vector3d nu_dot_separable =
-        m.inverse() * (tau - c_rb - c_a - d - d_nl_separable);
+    const Eigen::Vector3d nu_dot_separable = m.inverse() * (tau - c_rb - c_a - d - d_nl_separable);
     for (const OtterModel* model : {&strip_model, &separable_model}) {
       const HullState f = model->derivative(s.x, s.tau);
       EXPECT_NEAR(f(0), u * std::cos(s.x(2)) - v * std::sin(s.x(2)), 1e-12);
@@ -291,18 +283,16 @@ TEST(OtterModel, StripCrossFlowReducesToReferenceCoefficients) {
   for (const double v : {-0.8, 0.3}) {
     HullState x = HullState::Zero();
     x(4) = v;
-    const Eigen::Vector3d force =
-        m * (strip_model.derivative(x, HullControl::Zero()).tail<3>() -
-             no_crossflow.derivative(x, HullControl::Zero()).tail<3>());
+    const Eigen::Vector3d force = m * (strip_model.derivative(x, HullControl::Zero()).tail<3>() -
+                                       no_crossflow.derivative(x, HullControl::Zero()).tail<3>());
     EXPECT_NEAR(force(1), -211.0 * std::abs(v) * v, 1e-9);
     EXPECT_NEAR(force(2), 0.0, 1e-9);
   }
   for (const double r : {-0.5, 0.2}) {
     HullState x = HullState::Zero();
     x(5) = r;
-    const Eigen::Vector3d force =
-        m * (strip_model.derivative(x, HullControl::Zero()).tail<3>() -
-             no_crossflow.derivative(x, HullControl::Zero()).tail<3>());
+    const Eigen::Vector3d force = m * (strip_model.derivative(x, HullControl::Zero()).tail<3>() -
+                                       no_crossflow.derivative(x, HullControl::Zero()).tail<3>());
     EXPECT_NEAR(force(2), -60.8 * std::abs(r) * r, 0.001 * 60.8 * r * r);
   }
 }
@@ -329,8 +319,8 @@ TEST(OtterModel, CurrentSatisfiesTextbookEquationOfMotion) {
     double y_cf = 0.0, n_cf = 0.0;
     otter_py_crossflow(vr, r, y_cf, n_cf);
     const Eigen::Vector3d d_nl(0.0, -y_cf, p.yaw_damping_quadratic_nms2 * std::abs(r) * r - n_cf);
-    const Eigen::Vector3d residual = p.mass_matrix * nu_dot - ma_nu_c_dot + c_rb + c_a + d +
-                                     d_nl - Eigen::Vector3d(s.tau(0), 0.0, s.tau(1));
+    const Eigen::Vector3d residual =
+        p.mass_matrix * nu_dot - ma_nu_c_dot + c_rb + c_a + d + d_nl - Eigen::Vector3d(s.tau(0), 0.0, s.tau(1));
     EXPECT_LT(residual.norm(), 1e-9 * (1.0 + s.tau.norm()));
   }
 }
@@ -356,10 +346,8 @@ TEST(OtterModel, MotionInCurrentIsStillWaterMotionPlusDrift) {
   const double t_s = steps * dt_s;
   const double psi = drifting(2);
   EXPECT_NEAR(drifting(2), still(2), 1e-7);
-  EXPECT_NEAR(drifting(3) - (std::cos(psi) * current(0) + std::sin(psi) * current(1)), still(3),
-              1e-7);
-  EXPECT_NEAR(drifting(4) - (-std::sin(psi) * current(0) + std::cos(psi) * current(1)),
-              still(4), 1e-7);
+  EXPECT_NEAR(drifting(3) - (std::cos(psi) * current(0) + std::sin(psi) * current(1)), still(3), 1e-7);
+  EXPECT_NEAR(drifting(4) - (-std::sin(psi) * current(0) + std::cos(psi) * current(1)), still(4), 1e-7);
   EXPECT_NEAR(drifting(5), still(5), 1e-7);
   EXPECT_NEAR(drifting(0), still(0) + current(0) * t_s, 1e-6);
   EXPECT_NEAR(drifting(1), still(1) + current(1) * t_s, 1e-6);
@@ -367,9 +355,7 @@ TEST(OtterModel, MotionInCurrentIsStillWaterMotionPlusDrift) {
 }
 
 // The default (strip cross-flow) model and the separable-approximation model.
-std::vector<OtterModel> both_crossflow_models() {
-  return {OtterModel{}, OtterModel{separable_params()}};
-}
+std::vector<OtterModel> both_crossflow_models() { return {OtterModel{}, OtterModel{separable_params()}}; }
 
 TEST(OtterModel, ContinuousJacobiansMatchFiniteDifferences) {
   double worst = 0.0;
@@ -428,8 +414,7 @@ TEST(OtterModel, ThrustModelRoundTripsAndLimits) {
   std::uniform_real_distribution<double> in_range(model.min_thrust_n(), model.max_thrust_n());
   for (int i = 0; i < 100; ++i) {
     const PropellerThrusts t{in_range(rng), in_range(rng)};
-    EXPECT_NEAR(model.thrust_from_propeller_speed(model.propeller_speed_from_thrust(t.port_n)),
-                t.port_n, 1e-9);
+    EXPECT_NEAR(model.thrust_from_propeller_speed(model.propeller_speed_from_thrust(t.port_n)), t.port_n, 1e-9);
     const HullControl tau = model.tau_from_thrusts(t);
     const PropellerThrusts back = model.thrusts_from_tau(tau);
     EXPECT_NEAR(back.port_n, t.port_n, 1e-9);
@@ -505,8 +490,7 @@ TEST(OtterModel, ShippedConfigSetsEveryKey) {
   // in the text and see the loaded value change.
   const std::string text = read_text(shipped_config_path());
   const std::string path = write_temp_yaml(
-      replaced(replaced(replaced(text, "total_kg: 80.0", "total_kg: 81.0"),
-                        "lever_arm_m: 0.395", "lever_arm_m: 0.4"),
+      replaced(replaced(replaced(text, "total_kg: 80.0", "total_kg: 81.0"), "lever_arm_m: 0.395", "lever_arm_m: 0.4"),
                "42.651]\n", "42.7]\n"));
   const OtterParams p = load_otter_params(path);
   std::filesystem::remove(path);
@@ -517,8 +501,8 @@ TEST(OtterModel, ShippedConfigSetsEveryKey) {
 }
 
 TEST(OtterModel, PartialConfigKeepsDefaults) {
-  const std::string path = write_temp_yaml(
-      "propellers:\n  n_max_radps: 90.0\ndamping:\n  crossflow:\n    model: separable\n");
+  const std::string path =
+      write_temp_yaml("propellers:\n  n_max_radps: 90.0\ndamping:\n  crossflow:\n    model: separable\n");
   const OtterParams p = load_otter_params(path);
   std::filesystem::remove(path);
   OtterParams expected;
@@ -542,9 +526,9 @@ TEST(OtterModel, BadValuesAreRejectedByName) {
   };
   const Case cases[] = {
       {"total_kg: 80.0", "total_kg: -80.0", "'mass.total_kg'"},
-      {"12.25, 42.651]", "12.0, 42.651]", "'mass.matrix'"},           // not symmetric
-      {"42.651]\n", "-42.651]\n", "'mass.matrix'"},                   // not positive definite
-      {"0.0,  12.25, 42.651]", "0.0,  12.25]", "'mass.matrix'"},      // 8 numbers
+      {"12.25, 42.651]", "12.0, 42.651]", "'mass.matrix'"},       // not symmetric
+      {"42.651]\n", "-42.651]\n", "'mass.matrix'"},               // not positive definite
+      {"0.0,  12.25, 42.651]", "0.0,  12.25]", "'mass.matrix'"},  // 8 numbers
       {"linear: [77.554", "linear: [-77.554", "'damping.linear'"},
       {"yaw_nms2: 60.8", "yaw_nms2: -60.8", "'damping.crossflow.yaw_nms2'"},
       {"model: strip", "model: strips", "'damping.crossflow.model'"},
@@ -559,8 +543,7 @@ TEST(OtterModel, BadValuesAreRejectedByName) {
     const std::string message = load_error(replaced(text, c.from, c.to));
     EXPECT_NE(message.find(c.key), std::string::npos) << c.to << " -> '" << message << "'";
   }
-  EXPECT_THROW(load_otter_params(std::string(TANDEM_SOURCE_DIR) + "/config/vessel/none.yaml"),
-               ConfigError);
+  EXPECT_THROW(load_otter_params(std::string(TANDEM_SOURCE_DIR) + "/config/vessel/none.yaml"), ConfigError);
 }
 
 TEST(OtterModel, RejectsMassMatrixThatIsNotPositiveDefinite) {

@@ -24,12 +24,10 @@ Obstacle make_obstacle(ObstacleKind kind, std::vector<Eigen::Vector2d> footprint
   return o;
 }
 
-World one_block(const Eigen::Vector2d& centre_m, double length_m, double width_m, double height_m,
-                double yaw_rad) {
+World one_block(const Eigen::Vector2d& centre_m, double length_m, double width_m, double height_m, double yaw_rad) {
   World w;
-  w.obstacles.push_back(make_obstacle(ObstacleKind::kBlock,
-                                      box_footprint(centre_m, length_m, width_m, yaw_rad), height_m,
-                                      {130, 120, 110}));
+  w.obstacles.push_back(make_obstacle(ObstacleKind::kBlock, box_footprint(centre_m, length_m, width_m, yaw_rad),
+                                      height_m, {130, 120, 110}));
   return w;
 }
 
@@ -37,19 +35,14 @@ World one_block(const Eigen::Vector2d& centre_m, double length_m, double width_m
 // a low camera.
 World mixed_world() {
   World w;
-  w.obstacles.push_back(
-      make_obstacle(ObstacleKind::kBlock, box_footprint({12, 4}, 6, 4, 0.3), 3.0, {150, 140, 130}));
-  w.obstacles.push_back(make_obstacle(ObstacleKind::kBlock, box_footprint({-8, -10}, 5, 5, -0.7),
-                                      6.0, {90, 80, 140}));
-  w.obstacles.push_back(
-      make_obstacle(ObstacleKind::kBlock, box_footprint({30, -6}, 9, 3, 1.1), 5.0, {160, 90, 60}));
-  w.obstacles.push_back(
-      make_obstacle(ObstacleKind::kPier, box_footprint({-4, 14}, 20, 3, 0.1), 1.0, {140, 105, 70}));
-  w.obstacles.push_back(make_obstacle(
-      ObstacleKind::kShoreline,
-      {{-30, -30}, {40, -32}, {40, -22}, {10, -18}, {-5, -24}, {-30, -20}}, 1.5, {120, 100, 70}));
-  Obstacle boat = make_obstacle(ObstacleKind::kBoat, {{-3, -1}, {2, -1}, {3, 0}, {2, 1}, {-3, 1}},
-                                1.2, {180, 40, 40});
+  w.obstacles.push_back(make_obstacle(ObstacleKind::kBlock, box_footprint({12, 4}, 6, 4, 0.3), 3.0, {150, 140, 130}));
+  w.obstacles.push_back(make_obstacle(ObstacleKind::kBlock, box_footprint({-8, -10}, 5, 5, -0.7), 6.0, {90, 80, 140}));
+  w.obstacles.push_back(make_obstacle(ObstacleKind::kBlock, box_footprint({30, -6}, 9, 3, 1.1), 5.0, {160, 90, 60}));
+  w.obstacles.push_back(make_obstacle(ObstacleKind::kPier, box_footprint({-4, 14}, 20, 3, 0.1), 1.0, {140, 105, 70}));
+  w.obstacles.push_back(make_obstacle(ObstacleKind::kShoreline,
+                                      {{-30, -30}, {40, -32}, {40, -22}, {10, -18}, {-5, -24}, {-30, -20}}, 1.5,
+                                      {120, 100, 70}));
+  Obstacle boat = make_obstacle(ObstacleKind::kBoat, {{-3, -1}, {2, -1}, {3, 0}, {2, 1}, {-3, 1}}, 1.2, {180, 40, 40});
   boat.path_m = {{-15, 5}, {15, 5}, {15, 25}};
   boat.speed_mps = 2.0;
   w.obstacles.push_back(boat);
@@ -69,8 +62,7 @@ Eigen::Isometry3d tilted(const Eigen::Isometry3d& T, double about_x_rad, double 
 }
 
 bool same_bytes(const cv::Mat& a, const cv::Mat& b) {
-  if (a.size() != b.size() || a.type() != b.type() || !a.isContinuous() || !b.isContinuous())
-    return false;
+  if (a.size() != b.size() || a.type() != b.type() || !a.isContinuous() || !b.isContinuous()) return false;
   return std::memcmp(a.data, b.data, a.total() * a.elemSize()) == 0;
 }
 
@@ -107,8 +99,7 @@ TEST(CameraRenderer, LabelMatchesTheProjectedHullOfABox) {
   cv::convexHull(corners, hull);
   constexpr int kShift = 8;  // sub-pixel vertices for fillConvexPoly
   std::vector<cv::Point> fixed;
-  for (const auto& p : hull)
-    fixed.emplace_back(cvRound(p.x * (1 << kShift)), cvRound(p.y * (1 << kShift)));
+  for (const auto& p : hull) fixed.emplace_back(cvRound(p.x * (1 << kShift)), cvRound(p.y * (1 << kShift)));
   cv::Mat expected = cv::Mat::zeros(k.height_px, k.width_px, CV_8UC1);
   cv::fillConvexPoly(expected, fixed, cv::Scalar(1), cv::LINE_8, kShift);
 
@@ -164,8 +155,7 @@ TEST(CameraRenderer, DepthIsExactOnWaterAndOnTheBlockTop) {
       }
     }
   const double range_m = kAltitude_m - kHeight_m;
-  const double expected_px =
-      (10.0 * k.fy_px / range_m) * (7.0 * k.fx_px / range_m);  // north = image up
+  const double expected_px = (10.0 * k.fy_px / range_m) * (7.0 * k.fx_px / range_m);  // north = image up
   EXPECT_NEAR(top, expected_px, 0.02 * expected_px);
   EXPECT_GT(water, top);
 }
@@ -196,12 +186,9 @@ TEST(CameraRenderer, SameSeedSameImagesOtherSeedOtherImagesSameGeometry) {
     EXPECT_TRUE(same_bytes(a.label, f->label));
   }
   // The seed changes the look, not only the noise.
-  const RenderedFrame quiet7 =
-      CameraRenderer(quiet_config(), 7).render(world, snapshot, T, 3.0, 11);
-  const RenderedFrame quiet8 =
-      CameraRenderer(quiet_config(), 8).render(world, snapshot, T, 3.0, 11);
-  EXPECT_GT(cv::norm(quiet7.rgb, quiet8.rgb, cv::NORM_L1) / static_cast<double>(quiet7.rgb.total()),
-            3.0);
+  const RenderedFrame quiet7 = CameraRenderer(quiet_config(), 7).render(world, snapshot, T, 3.0, 11);
+  const RenderedFrame quiet8 = CameraRenderer(quiet_config(), 8).render(world, snapshot, T, 3.0, 11);
+  EXPECT_GT(cv::norm(quiet7.rgb, quiet8.rgb, cv::NORM_L1) / static_cast<double>(quiet7.rgb.total()), 3.0);
 }
 
 // 4. Stereo: the right image comes from the camera moved by the baseline
@@ -259,8 +246,7 @@ TEST(CameraRenderer, ObstacleTopsAreCloserThanTheWater) {
   const CameraRenderer renderer(quiet_config(), 1);
   const PinholeIntrinsics& k = renderer.config().intrinsics;
   {
-    const RenderedFrame f =
-        renderer.render(world, snapshot, nadir_camera_pose({5, 0, -30}, 0.0), 2.0, 0);
+    const RenderedFrame f = renderer.render(world, snapshot, nadir_camera_pose({5, 0, -30}, 0.0), 2.0, 0);
     double obstacle_max = -kInf, water_min = kInf;
     int obstacle_px = 0;
     for (int v = 0; v < k.height_px; ++v)
@@ -318,8 +304,7 @@ TEST(CameraRenderer, CulledRaycastAgreesWithWorldSnapshot) {
         const std::uint8_t label = hit && hit->obstacle >= 0 ? kLabelObstacle : kLabelWater;
         const double depth = hit ? hit->distance_m * d.dot(T.linear().col(2)) : kInf;
         const double got = f.depth_m.at<float>(v, u);
-        const bool depth_ok =
-            std::isinf(depth) ? std::isinf(got) : std::abs(got - depth) <= 1e-5 * depth;
+        const bool depth_ok = std::isinf(depth) ? std::isinf(got) : std::abs(got - depth) <= 1e-5 * depth;
         if (label != f.label.at<std::uint8_t>(v, u) || !depth_ok) ++mismatches;
         obstacle_px += label == kLabelObstacle;
         missing_px += !hit;
@@ -337,10 +322,8 @@ TEST(CameraRenderer, CulledRaycastAgreesWithWorldSnapshot) {
 // caster outside the view whose shadow falls into it.
 TEST(CameraRenderer, ObstaclesShadowTheWaterWhereTheSunIsBlocked) {
   World world = one_block({0, 0}, 6, 4, 5, 0.4);
-  world.obstacles
-      .push_back(  // east of the view (it spans about y = +-19 m); the low sun is in the east
-          make_obstacle(ObstacleKind::kBlock, box_footprint({-5, 24}, 4, 4, 0.0), 6.0,
-                        {100, 100, 100}));
+  world.obstacles.push_back(  // east of the view (it spans about y = +-19 m); the low sun is in the east
+      make_obstacle(ObstacleKind::kBlock, box_footprint({-5, 24}, 4, 4, 0.0), 6.0, {100, 100, 100}));
   CameraRendererConfig config = quiet_config();
   config.appearance.sun_azimuth_rad = 1.4;
   config.appearance.sun_elevation_rad = 0.35;
@@ -422,12 +405,9 @@ TEST(CameraRenderer, WaterTextureIsFixedInTheWorldAndWavesMove) {
   constexpr int kShift_px = 10;
   const double shift_m = kShift_px * kAltitude_m / k.fx_px;
   const WorldSnapshot snapshot = world.at(0);
-  const cv::Mat a =
-      renderer.render(world, snapshot, nadir_camera_pose({3, 4, -kAltitude_m}, 0.0), 1.0, 0).rgb;
+  const cv::Mat a = renderer.render(world, snapshot, nadir_camera_pose({3, 4, -kAltitude_m}, 0.0), 1.0, 0).rgb;
   const cv::Mat b =
-      renderer
-          .render(world, snapshot, nadir_camera_pose({3, 4 + shift_m, -kAltitude_m}, 0.0), 1.0, 0)
-          .rgb;
+      renderer.render(world, snapshot, nadir_camera_pose({3, 4 + shift_m, -kAltitude_m}, 0.0), 1.0, 0).rgb;
   const cv::Rect in_a(kShift_px, 0, k.width_px - kShift_px, k.height_px);
   const cv::Rect in_b(0, 0, k.width_px - kShift_px, k.height_px);
   EXPECT_LE(cv::norm(a(in_a), b(in_b), cv::NORM_INF), 1.0);
@@ -451,8 +431,7 @@ TEST(CameraRenderer, SunGlareIsOnTheSunsSide) {
     config.appearance.sun_elevation_rad = 1.2;
     config.appearance.cloud_shadow_strength = 0.0;
     const CameraRenderer renderer(config, 4);
-    const cv::Mat rgb =
-        renderer.render(world, world.at(0), nadir_camera_pose({0, 0, -30}, 0.0), 0.0, 0).rgb;
+    const cv::Mat rgb = renderer.render(world, world.at(0), nadir_camera_pose({0, 0, -30}, 0.0), 0.0, 0).rgb;
     const int half = rgb.cols / 2;
     const double west = cv::mean(rgb(cv::Rect(0, 0, half, rgb.rows)))[0];
     const double east = cv::mean(rgb(cv::Rect(half, 0, half, rgb.rows)))[0];
@@ -496,19 +475,15 @@ TEST(CameraRenderer, RejectsBadConfigsAndMismatchedWorlds) {
     edit(c);
     return c;
   };
-  EXPECT_THROW(CameraRenderer(with([](auto& c) { c.intrinsics.width_px = 0; }), 1),
-               std::invalid_argument);
-  EXPECT_THROW(CameraRenderer(with([](auto& c) { c.intrinsics.fx_px = 0; }), 1),
-               std::invalid_argument);
+  EXPECT_THROW(CameraRenderer(with([](auto& c) { c.intrinsics.width_px = 0; }), 1), std::invalid_argument);
+  EXPECT_THROW(CameraRenderer(with([](auto& c) { c.intrinsics.fx_px = 0; }), 1), std::invalid_argument);
   EXPECT_THROW(CameraRenderer(with([](auto& c) { c.max_range_m = 0; }), 1), std::invalid_argument);
   EXPECT_THROW(CameraRenderer(with([](auto& c) { c.tile_px = 0; }), 1), std::invalid_argument);
-  EXPECT_THROW(CameraRenderer(with([](auto& c) { c.stereo_baseline_m = -0.1; }), 1),
-               std::invalid_argument);
+  EXPECT_THROW(CameraRenderer(with([](auto& c) { c.stereo_baseline_m = -0.1; }), 1), std::invalid_argument);
   const World world = mixed_world();
   const World empty;
   const CameraRenderer renderer(CameraRendererConfig{}, 1);
-  EXPECT_THROW(renderer.render(empty, world.at(0), nadir_camera_pose({0, 0, -30}, 0), 0, 0),
-               std::invalid_argument);
+  EXPECT_THROW(renderer.render(empty, world.at(0), nadir_camera_pose({0, 0, -30}, 0), 0, 0), std::invalid_argument);
 }
 
 }  // namespace

@@ -85,11 +85,9 @@ TEST(HullPlant, EnergyIsPropellerPowerIntegratedOverTime) {
   EXPECT_NEAR(plant.energy_j() - e0, expected, 0.01 * expected);
 
   // The formula itself: at rest, P = T^1.5 / sqrt(2 rho A) / eta.
-  const double area = M_PI * 0.25 * config.propulsion.propeller_diameter_m *
-                      config.propulsion.propeller_diameter_m;
+  const double area = M_PI * 0.25 * config.propulsion.propeller_diameter_m * config.propulsion.propeller_diameter_m;
   EXPECT_NEAR(propulsion_power_w(config.propulsion, 100.0, 0.0),
-              std::pow(100.0, 1.5) / std::sqrt(2.0 * 1025.0 * area) / config.propulsion.drive_efficiency,
-              1e-9);
+              std::pow(100.0, 1.5) / std::sqrt(2.0 * 1025.0 * area) / config.propulsion.drive_efficiency, 1e-9);
   EXPECT_EQ(propulsion_power_w(config.propulsion, 0.0, 2.0), 0.0);
 
   HullPlant idle(model, HullPlantConfig{});

@@ -73,8 +73,7 @@ class TestClient {
 
   // Reads until a valid sentence with `id` arrives; nullopt on timeout or EOF.
   // Every line received must be a valid sentence (counted in bad_lines()).
-  std::optional<core::NmeaSentence> next(std::string_view id,
-                                         std::chrono::milliseconds timeout = kWait) {
+  std::optional<core::NmeaSentence> next(std::string_view id, std::chrono::milliseconds timeout = kWait) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     while (true) {
       while (!pending_.empty()) {
@@ -105,8 +104,8 @@ class TestClient {
   // One poll + recv; false on timeout or EOF.
   bool read_some(std::chrono::steady_clock::time_point deadline) {
     if (eof_ || fd_ < 0) return false;
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) return false;
     pollfd p{fd_, POLLIN, 0};
     if (::poll(&p, 1, static_cast<int>(left.count())) <= 0) return false;
@@ -131,8 +130,8 @@ class TestClient {
 
 OtterEmulatorConfig test_config() {
   OtterEmulatorConfig c;
-  c.port = 0;                   // ephemeral
-  c.telemetry_rate_hz = 50.0;   // short waits in tests
+  c.port = 0;                  // ephemeral
+  c.telemetry_rate_hz = 50.0;  // short waits in tests
   c.command_timeout_s = 3.0;
   return c;
 }
@@ -201,8 +200,7 @@ TEST(OtterEmulator, DefaultLimitsAreTheDefaultHulls) {
   EXPECT_NEAR(c.max_surge_force_n, limits.max_surge_force_n, 0.01);
   EXPECT_NEAR(c.max_yaw_moment_nm, limits.max_yaw_moment_nm, 0.01);
   // The pure yaw moment is what the reverse thrust allows.
-  EXPECT_NEAR(limits.max_yaw_moment_nm, -2.0 * model.min_thrust_n() * model.params().lever_arm_m,
-              1e-9);
+  EXPECT_NEAR(limits.max_yaw_moment_nm, -2.0 * model.min_thrust_n() * model.params().lever_arm_m, 1e-9);
   // rpm: full forward thrust on both is n_max.
   const PropellerRpm rpm = propeller_rpm_from_tau(model, core::HullControl(limits.max_surge_force_n, 0.0));
   EXPECT_NEAR(rpm.port, model.params().n_max_radps * 60.0 / (2.0 * kPi), 1e-6);
@@ -334,13 +332,13 @@ TEST(OtterEmulator, BadInputIsRejectedAndCountedWhileTheConnectionStaysUsable) {
   TestClient client(emulator.port());
   const OtterEmulatorConfig c = test_config();
 
-  client.send("$PMARMAN,1.0000,0.0000,0.0000*00\r\n");                  // checksum mismatch
-  client.send("\x01\x02 line noise\r\n");                                 // not a sentence
-  client.send(core::encode_sentence("PMARMAN", {"0.5", "0.0"}));          // missing field
-  client.send(core::encode_sentence("PMARMAN", {"nan", "0.0", "0.0"}));   // NaN
-  client.send(core::encode_sentence("PMARMAN", {"1.5", "0.0", "0.0"}));   // out of range
-  client.send(core::encode_sentence("PMARXYZ", {"1"}));                   // unknown id
-  client.send(core::encode(core::OtterGps{}));                            // telemetry, not a command
+  client.send("$PMARMAN,1.0000,0.0000,0.0000*00\r\n");                   // checksum mismatch
+  client.send("\x01\x02 line noise\r\n");                                // not a sentence
+  client.send(core::encode_sentence("PMARMAN", {"0.5", "0.0"}));         // missing field
+  client.send(core::encode_sentence("PMARMAN", {"nan", "0.0", "0.0"}));  // NaN
+  client.send(core::encode_sentence("PMARMAN", {"1.5", "0.0", "0.0"}));  // out of range
+  client.send(core::encode_sentence("PMARXYZ", {"1"}));                  // unknown id
+  client.send(core::encode(core::OtterGps{}));                           // telemetry, not a command
   client.send("$PMARMAN," + std::string(1000, '9') + "\r\n");            // over-long
   // ... and the connection still works: a good command after all of it.
   send_command(emulator, client, core::encode(core::OtterManual{0.3, 0.0, 0.0}));

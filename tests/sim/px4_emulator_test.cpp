@@ -94,8 +94,8 @@ TEST(Px4ModeLogic, AnOffboardSetpointWithoutPositionHolds) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   logic.on_setpoint(0.0, setpoint_at(nan, nan, nan));
   ASSERT_TRUE(logic.on_command(0.0, set_offboard()));
-  EXPECT_TRUE(logic.step(0.1, Eigen::Vector3d(3.0, 4.0, -30.0), 0.0).position_ned_m.isApprox(
-      Eigen::Vector3d(3.0, 4.0, -30.0)));
+  EXPECT_TRUE(
+      logic.step(0.1, Eigen::Vector3d(3.0, 4.0, -30.0), 0.0).position_ned_m.isApprox(Eigen::Vector3d(3.0, 4.0, -30.0)));
 }
 
 }  // namespace

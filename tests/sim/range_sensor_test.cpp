@@ -24,8 +24,8 @@ RangeSensorConfig noiseless() {
 }
 
 int beam_towards(const RangeScanData& scan, double world_angle) {
-  return static_cast<int>(std::lround((world_angle - scan.heading_rad - scan.angle_min_rad) /
-                                      scan.angle_increment_rad));
+  return static_cast<int>(
+      std::lround((world_angle - scan.heading_rad - scan.angle_min_rad) / scan.angle_increment_rad));
 }
 
 TEST(RangeSensor, SeesTheNearObstacleAndNotTheOneBehindIt) {

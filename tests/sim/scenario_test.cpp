@@ -72,8 +72,7 @@ TEST(Scenario, RandomBlocksAreSeededAndKeepClearOfStartAndGoal) {
   generate_random_blocks(c, a.random_blocks, a.seed + 1);
   EXPECT_NE(c.world.obstacles.back().footprint_m, a.world.obstacles.back().footprint_m);
   const auto t0 = a.world.at(0.0);
-  EXPECT_GE(t0.distance_to_obstacles(Eigen::Vector2d(a.start.x_m, a.start.y_m)),
-            a.random_blocks.keep_clear_m - 1e-9);
+  EXPECT_GE(t0.distance_to_obstacles(Eigen::Vector2d(a.start.x_m, a.start.y_m)), a.random_blocks.keep_clear_m - 1e-9);
 }
 
 TEST(Scenario, MovingVesselsHaveTracks) {
@@ -184,11 +183,9 @@ TEST(Scenario, BrokenFilesAreClearErrorsNamingTheKey) {
   EXPECT_NE(load_error(kHead + "obstacles:\n  - {kind: rock, centre_m: [50, 20], size_m: [2, 2]}\n")
                 .find("key 'obstacles[0].kind': expected one of block, pier, shoreline, boat"),
             std::string::npos);
-  EXPECT_NE(load_error(kHead + "obstacles:\n  - {centre_m: [50, 20], size_m: [2]}\n")
-                .find("key 'obstacles[0].size_m'"),
+  EXPECT_NE(load_error(kHead + "obstacles:\n  - {centre_m: [50, 20], size_m: [2]}\n").find("key 'obstacles[0].size_m'"),
             std::string::npos);
-  EXPECT_NE(load_error(kHead + "obstacles:\n  - {polygon_m: [[1, 2], [3, 4]]}\n")
-                .find("at least 3 points"),
+  EXPECT_NE(load_error(kHead + "obstacles:\n  - {polygon_m: [[1, 2], [3, 4]]}\n").find("at least 3 points"),
             std::string::npos);
   EXPECT_NE(load_error(kHead + "obstacles:\n  - {centre_m: [5, 5], size_m: [4, 4]}\n")
                 .find("key 'start.x_m': expected a start on open water"),

@@ -10,9 +10,7 @@
 namespace tandem::sim {
 namespace {
 
-Scenario paper() {
-  return load_scenario(std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/paper.yaml");
-}
+Scenario paper() { return load_scenario(std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/paper.yaml"); }
 
 SimulationConfig small_camera() {
   SimulationConfig c;
@@ -125,8 +123,8 @@ TEST(Simulation, ItsSensorsSeeAnObstacleOnlyOnceItHasAppeared) {
     return frame.label.at<std::uint8_t>(v, u);
   };
   auto truth_has_wall = [&] {  // the ground-truth cloud of the camera's view
-    const auto region = camera_footprint(sim.camera_config().intrinsics, sim.T_world_camera(),
-                                         sim.camera_config().max_range_m);
+    const auto region =
+        camera_footprint(sim.camera_config().intrinsics, sim.T_world_camera(), sim.camera_config().max_range_m);
     const OracleCloud cloud = oracle_cloud(sim.snapshot(), region, 0.25);
     EXPECT_FALSE(cloud.points_m.empty());  // the paper's blocks nearby
     return std::count(cloud.cluster_ids.begin(), cloud.cluster_ids.end(), static_cast<std::uint32_t>(index)) > 0;

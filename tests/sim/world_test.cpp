@@ -70,7 +70,7 @@ TEST(World, BoatsMoveAlongTheirPathAndTurnWithIt) {
   EXPECT_EQ(at7.obstacle_at(Eigen::Vector2d(10, 4)), 0);
   EXPECT_EQ(at7.obstacle_at(Eigen::Vector2d(11.5, 4)), -1);  // now 2 m wide across x
   EXPECT_EQ(at7.obstacle_at(Eigen::Vector2d(10, 5.8)), 0);   // and 4 m long along y
-  const auto end = w.at(100.0);  // stops at the last waypoint
+  const auto end = w.at(100.0);                              // stops at the last waypoint
   EXPECT_EQ(end.obstacle_at(Eigen::Vector2d(10, 10)), 0);
   EXPECT_NEAR(end.prisms()[0].velocity_mps.norm(), 0.0, 1e-12);
 }
@@ -139,7 +139,7 @@ TEST(World, ABoatThatAppearsLaterSetsOffWhenItAppears) {
   w.obstacles.push_back(boat);
   EXPECT_TRUE(w.at(9.0).prisms().empty());
   EXPECT_EQ(w.at(10.0).obstacle_at(Eigen::Vector2d(0, 0)), 0);  // at path_m[0]
-  const auto later = w.at(13.0);                                 // 6 m along
+  const auto later = w.at(13.0);                                // 6 m along
   EXPECT_EQ(later.obstacle_at(Eigen::Vector2d(6, 0)), 0);
   EXPECT_EQ(later.obstacle_at(Eigen::Vector2d(0, 0)), -1);
 }

@@ -9,7 +9,6 @@
 #include <cstring>
 #include <fstream>
 #include <regex>
-#include <thread>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -18,8 +17,7 @@ extern char** environ;
 
 namespace tandem::testing {
 
-ChildProcess::ChildProcess(std::vector<std::string> argv, std::string log_path,
-                           std::vector<std::string> extra_env)
+ChildProcess::ChildProcess(std::vector<std::string> argv, std::string log_path, std::vector<std::string> extra_env)
     : log_path_(std::move(log_path)) {
   std::vector<char*> args;
   for (auto& a : argv) args.push_back(a.data());
@@ -34,8 +32,7 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, std::string log_path,
 
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_path_.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   const int rc = posix_spawn(&pid_, args[0], &actions, nullptr, args.data(), env.data());

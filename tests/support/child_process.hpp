@@ -16,8 +16,7 @@ class ChildProcess {
  public:
   // Starts `argv[0]` (a path) with `argv`; stdout and stderr go to `log_path`.
   // `extra_env` entries ("NAME=value") are added to the environment.
-  ChildProcess(std::vector<std::string> argv, std::string log_path,
-               std::vector<std::string> extra_env = {});
+  ChildProcess(std::vector<std::string> argv, std::string log_path, std::vector<std::string> extra_env = {});
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;

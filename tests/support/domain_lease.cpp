@@ -15,9 +15,7 @@ constexpr const char* kLockSuffix = ".lock";
 
 }  // namespace
 
-std::string DomainLease::lock_path(int domain_id) {
-  return kLockPrefix + std::to_string(domain_id) + kLockSuffix;
-}
+std::string DomainLease::lock_path(int domain_id) { return kLockPrefix + std::to_string(domain_id) + kLockSuffix; }
 
 DomainLease::DomainLease(int first, int last) {
   for (int id = first; id <= last; ++id) {
@@ -30,9 +28,8 @@ DomainLease::DomainLease(int first, int last) {
     }
     ::close(fd);
   }
-  throw std::runtime_error("no free DDS domain id in [" + std::to_string(first) + ", " +
-                           std::to_string(last) + "]: every " + kLockPrefix + "<id>" +
-                           kLockSuffix + " is held");
+  throw std::runtime_error("no free DDS domain id in [" + std::to_string(first) + ", " + std::to_string(last) +
+                           "]: every " + kLockPrefix + "<id>" + kLockSuffix + " is held");
 }
 
 DomainLease::~DomainLease() {

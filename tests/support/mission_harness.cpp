@@ -16,7 +16,9 @@ namespace tandem::testing {
 using namespace std::chrono_literals;
 
 MissionHarness::MissionHarness(std::string scenario, bool lockstep, bool record)
-    : scenario_(std::move(scenario)), lockstep_(lockstep), record_(record),
+    : scenario_(std::move(scenario)),
+      lockstep_(lockstep),
+      record_(record),
       record_dir_(temp_path("record_" + scenario_)) {
   if (lockstep_) {
     config_.edit("sim_node.yaml", "  mode: realtime", "  mode: lockstep");
@@ -34,8 +36,13 @@ std::vector<std::string> MissionHarness::command_of(const std::string& name) con
   const std::string d = std::to_string(domain_.id());
   if (name == "recorder") return {built_executable("tools/recorder"), "--out", record_dir_, "--domain", d};
   if (name == "sim_node") {
-    return {built_executable("sim/sim_node"), "--config", config_.path("sim_node.yaml"), "--domain", d,
-            "--scenario", config_.path("scenarios/" + scenario_ + ".yaml")};
+    return {built_executable("sim/sim_node"),
+            "--config",
+            config_.path("sim_node.yaml"),
+            "--domain",
+            d,
+            "--scenario",
+            config_.path("scenarios/" + scenario_ + ".yaml")};
   }
   return {built_executable(name + "/" + name), "--config", config_.path(name + ".yaml"), "--domain", d};
 }
@@ -146,8 +153,7 @@ double time_of_day_now_s() {
   const std::time_t t = std::chrono::system_clock::to_time_t(now);
   std::tm local{};
   localtime_r(&t, &local);
-  const double fraction =
-      std::chrono::duration<double>(now.time_since_epoch()).count() - static_cast<double>(t);
+  const double fraction = std::chrono::duration<double>(now.time_since_epoch()).count() - static_cast<double>(t);
   return local.tm_hour * 3600.0 + local.tm_min * 60.0 + local.tm_sec + fraction;
 }
 

@@ -25,8 +25,7 @@ TempConfigDir::~TempConfigDir() {
   fs::remove_all(root_, ignored);
 }
 
-void TempConfigDir::edit(const std::string& relative, const std::string& from,
-                         const std::string& to) const {
+void TempConfigDir::edit(const std::string& relative, const std::string& from, const std::string& to) const {
   std::ifstream in(path(relative));
   std::stringstream buffer;
   buffer << in.rdbuf();
@@ -45,7 +44,8 @@ void TempConfigDir::enable_otter_emulator() const {
 }
 
 void TempConfigDir::enable_px4_emulator() const {
-  edit("sim_node.yaml", "px4_emulator:                 # the UAV behind PX4's own DDS topics, for px4_bridge\n  enabled: false",
+  edit("sim_node.yaml",
+       "px4_emulator:                 # the UAV behind PX4's own DDS topics, for px4_bridge\n  enabled: false",
        "px4_emulator:\n  enabled: true");
 }
 

@@ -14,8 +14,8 @@ namespace tandem::testing {
 class TestPki {
  public:
   TestPki() : dir_(temp_path("pki")) {
-    const std::string command = "bash " + std::string(TANDEM_SOURCE_DIR) + "/scripts/make_test_pki.sh " + dir_ +
-                                " > /dev/null";
+    const std::string command =
+        "bash " + std::string(TANDEM_SOURCE_DIR) + "/scripts/make_test_pki.sh " + dir_ + " > /dev/null";
     if (std::system(command.c_str()) != 0) throw std::runtime_error("make_test_pki.sh failed: " + command);
   }
   ~TestPki() { std::filesystem::remove_all(dir_); }

@@ -3,11 +3,11 @@
 // written throws.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
-#include <unistd.h>
 
 #include "sim/scenario.hpp"
 #include "tools/experiment_figures.hpp"

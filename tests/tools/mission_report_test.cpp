@@ -44,7 +44,8 @@ MissionLog straight_run() {
 
 TEST(MissionLog, WrittenAndReadBackIsTheSame) {
   const MissionLog a = straight_run();
-  const std::string dir = (std::filesystem::temp_directory_path() / ("tandem_log_" + std::to_string(::getpid()))).string();
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / ("tandem_log_" + std::to_string(::getpid()))).string();
   write_mission_log(a, dir);
   const MissionLog b = read_mission_log(dir);
   ASSERT_EQ(b.vessel.size(), a.vessel.size());

@@ -11,10 +11,9 @@ TEST(OverheadGuidance, FliesAheadOfTheVesselAtAltitude) {
   OverheadGuidanceConfig config;
   config.altitude_m = 25.0;
   config.lead_distance_m = 8.0;
-  const auto target = overhead_target(config, Eigen::Vector2d(10.0, 5.0), M_PI / 2,
-                                      Eigen::Vector2d(0.0, 1.6));
+  const auto target = overhead_target(config, Eigen::Vector2d(10.0, 5.0), M_PI / 2, Eigen::Vector2d(0.0, 1.6));
   EXPECT_NEAR(target.position_ned_m.x(), 10.0, 1e-12);
-  EXPECT_NEAR(target.position_ned_m.y(), 13.0, 1e-12);  // heading east: 8 m further east
+  EXPECT_NEAR(target.position_ned_m.y(), 13.0, 1e-12);   // heading east: 8 m further east
   EXPECT_NEAR(target.position_ned_m.z(), -25.0, 1e-12);  // NED: up is negative
   EXPECT_NEAR(target.velocity_ff_ned_mps.y(), 1.6, 1e-12);
   EXPECT_NEAR(target.yaw_rad, M_PI / 2, 1e-12);
@@ -32,7 +31,7 @@ TEST(OverheadGuidance, WithAPlanFliesAlongItRoundTheBend) {
   EXPECT_NEAR(t.position_ned_m.x(), 20.0, 1e-9);  // round the corner: 6 m along the east leg
   EXPECT_NEAR(t.position_ned_m.y(), 6.0, 1e-9);
   EXPECT_NEAR(t.position_ned_m.z(), -30.0, 1e-12);
-  EXPECT_NEAR(t.yaw_rad, M_PI / 2, 1e-9);         // looking along the plan there
+  EXPECT_NEAR(t.yaw_rad, M_PI / 2, 1e-9);                // looking along the plan there
   EXPECT_NEAR(t.velocity_ff_ned_mps.norm(), 0.0, 1e-9);  // the vessel's speed along that leg (east): 0
   // Heading guidance would have put it 10 m north of the vessel, off the plan.
   const auto h = overhead_target(config, Eigen::Vector2d(16.0, 0.3), 0.0, Eigen::Vector2d(1.5, 0.0));

@@ -10,8 +10,8 @@
 namespace tandem::usv {
 namespace {
 
-const char* kScenarios[] = {"paper", "paper_long", "sparse_blocks", "dense_blocks",
-                            "narrow_channel", "harbour", "crossing_vessels", "random"};
+const char* kScenarios[] = {"paper",          "paper_long", "sparse_blocks",    "dense_blocks",
+                            "narrow_channel", "harbour",    "crossing_vessels", "random"};
 
 PlanningWorkerConfig config_for(const sim::Scenario& s) {
   PlanningWorkerConfig c;
@@ -22,8 +22,8 @@ PlanningWorkerConfig config_for(const sim::Scenario& s) {
 // A cloud of every true obstacle, seen over the whole area at once.
 CloudInput whole_area_cloud(const sim::Scenario& s, double t_s) {
   const auto& a = s.world.area;
-  const std::vector<Eigen::Vector2d> region{{a.x_min_m, a.y_min_m}, {a.x_max_m, a.y_min_m},
-                                            {a.x_max_m, a.y_max_m}, {a.x_min_m, a.y_max_m}};
+  const std::vector<Eigen::Vector2d> region{
+      {a.x_min_m, a.y_min_m}, {a.x_max_m, a.y_min_m}, {a.x_max_m, a.y_max_m}, {a.x_min_m, a.y_max_m}};
   const sim::OracleCloud oracle = sim::oracle_cloud(s.world.at(t_s), region, 0.2);
   CloudInput c;
   for (const auto& p : oracle.points_m) c.points_m.emplace_back(p.x(), p.y());
@@ -172,7 +172,6 @@ TEST(PlanningWorker, ReplansWhenAnObstacleAppearsOnThePath) {
   EXPECT_FALSE(worker->take_plan().has_value());
 }
 
-
 // On its own thread the worker hands out a plan's initial trajectory before
 // optimising it, then the same plan with the optimised trajectory.
 TEST(PlanningWorker, OnItsThreadTheInitialTrajectoryComesBeforeTheOptimisedOne) {
@@ -193,7 +192,6 @@ TEST(PlanningWorker, OnItsThreadTheInitialTrajectoryComesBeforeTheOptimisedOne) 
   EXPECT_TRUE(second->has_optimised());
   EXPECT_EQ(second->result.trajectory.size(), first->result.trajectory.size());
 }
-
 
 // Without initial_first (simulated time) each plan comes out optimised.
 TEST(PlanningWorker, WithoutInitialFirstEachPlanComesOptimised) {

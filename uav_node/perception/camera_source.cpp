@@ -68,9 +68,8 @@ std::optional<Frame> VideoSource::next(std::chrono::milliseconds) {
     return std::nullopt;
   }
   Frame f;
-  f.stamp_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                   std::chrono::system_clock::now().time_since_epoch())
-                   .count();
+  f.stamp_ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
   f.sequence = sequence_++;
   const core::PinholeIntrinsics& k = calibration_.intrinsics;
   if (bgr.cols != k.width_px || bgr.rows != k.height_px) {
@@ -110,7 +109,8 @@ FolderSource::FolderSource(const std::string& folder, const CameraCalibration& c
     std::vector<std::string> cells;
     while (std::getline(ss, cell, ',')) cells.push_back(cell);
     if (cells.size() != 18) {
-      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": expected 18 fields (file, stamp_ns, 16 pose numbers)");
+      throw std::runtime_error(path + ":" + std::to_string(line_no) +
+                               ": expected 18 fields (file, stamp_ns, 16 pose numbers)");
     }
     Entry e;
     e.file = cells[0];

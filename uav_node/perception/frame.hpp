@@ -15,11 +15,11 @@ namespace tandem::uav {
 struct Frame {
   std::int64_t stamp_ns = 0;  // exposure time
   std::uint64_t sequence = 0;
-  cv::Mat rgb;                // CV_8UC3, R, G, B
-  cv::Mat depth_m;            // CV_32FC1 along the optical axis, NaN / inf where unknown; empty: none
-  cv::Mat rgb_right;          // right image of a rectified stereo pair (CV_8UC3); empty: none
+  cv::Mat rgb;        // CV_8UC3, R, G, B
+  cv::Mat depth_m;    // CV_32FC1 along the optical axis, NaN / inf where unknown; empty: none
+  cv::Mat rgb_right;  // right image of a rectified stereo pair (CV_8UC3); empty: none
   double stereo_baseline_m = 0.0;
-  core::PinholeIntrinsics intrinsics;  // of rgb
+  core::PinholeIntrinsics intrinsics;                                // of rgb
   Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();  // at stamp_ns
 };
 

@@ -89,8 +89,7 @@ PerceptionResult PerceptionPipeline::process(const Frame& frame) {
   }
 
   t = std::chrono::steady_clock::now();
-  const ProjectedPoints all =
-      project_clusters(clusters.labels, frame, depth, config_.min_depth_m, config_.max_range_m);
+  const ProjectedPoints all = project_clusters(clusters.labels, frame, depth, config_.min_depth_m, config_.max_range_m);
   out.cloud = voxel_downsample(all, config_.voxel_m);
   out.project_ms = ms_since(t);
   out.total_ms = ms_since(t0);

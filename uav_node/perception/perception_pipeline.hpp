@@ -38,20 +38,20 @@ struct PerceptionConfig {
   // An obstacle pixel whose depth lies this far behind its obstacle
   // neighbours is a silhouette edge (see expansion_depth).
   double silhouette_jump_m = 1.0;
-  double max_range_m = 300.0;        // farther rays and depths are ignored
+  double max_range_m = 300.0;  // farther rays and depths are ignored
 };
 
 // Reads the keys of a "perception" section (paths relative to `base_dir`).
 void read_perception_config(core::ConfigReader& section, const std::string& base_dir, PerceptionConfig& config);
 
 struct PerceptionResult {
-  ProjectedPoints cloud;                       // after the voxel grid
+  ProjectedPoints cloud;  // after the voxel grid
   std::uint32_t cluster_count = 0;
   std::vector<Eigen::Vector2d> observed_region_m;  // the camera's footprint on the water
   Eigen::Vector3d sensor_origin_m = Eigen::Vector3d::Zero();
-  cv::Mat mask;                                // the segmenter's raw mask (before expansion)
+  cv::Mat mask;  // the segmenter's raw mask (before expansion)
   int expansion_px = 0;
-  std::string depth_used;                      // "depth_map", "stereo" or "water_plane"
+  std::string depth_used;  // "depth_map", "stereo" or "water_plane"
   // Wall time of the stages (ms).
   double segment_ms = 0.0;
   double post_ms = 0.0;

@@ -14,8 +14,7 @@ int expansion_radius_px(double margin_m, double metres_per_pixel) {
 cv::Mat expand_mask(const cv::Mat& mask, int radius_px) {
   if (radius_px <= 0) return mask.clone();
   cv::Mat out;
-  const cv::Mat disc =
-      cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius_px + 1, 2 * radius_px + 1));
+  const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius_px + 1, 2 * radius_px + 1));
   cv::dilate(mask, out, disc);
   return out;
 }

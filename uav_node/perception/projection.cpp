@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
-#include <vector>
 #include <limits>
 #include <opencv2/imgproc.hpp>
 #include <tuple>
+#include <unordered_map>
+#include <vector>
 
 namespace tandem::uav {
 
@@ -25,8 +25,8 @@ cv::Mat depth_at_mask(const cv::Mat& depth_full_m, const cv::Size& mask_size) {
   return out;
 }
 
-cv::Mat expansion_depth(const cv::Mat& raw_mask, const cv::Mat& expanded_mask, const cv::Mat& depth_m,
-                        int radius_px, double jump_m) {
+cv::Mat expansion_depth(const cv::Mat& raw_mask, const cv::Mat& expanded_mask, const cv::Mat& depth_m, int radius_px,
+                        double jump_m) {
   constexpr float kFar = std::numeric_limits<float>::max();
   cv::Mat obstacle(depth_m.size(), CV_32FC1);
   for (int r = 0; r < depth_m.rows; ++r) {
@@ -55,8 +55,8 @@ cv::Mat expansion_depth(const cv::Mat& raw_mask, const cv::Mat& expanded_mask, c
   return out;
 }
 
-ProjectedPoints project_clusters(const cv::Mat& labels, const Frame& frame, const cv::Mat& depth_m,
-                                 double min_depth_m, double max_range_m) {
+ProjectedPoints project_clusters(const cv::Mat& labels, const Frame& frame, const cv::Mat& depth_m, double min_depth_m,
+                                 double max_range_m) {
   ProjectedPoints out;
   const core::PinholeIntrinsics& k = frame.intrinsics;
   const double sx = static_cast<double>(k.width_px) / labels.cols;
@@ -113,8 +113,7 @@ ProjectedPoints voxel_downsample(const ProjectedPoints& in, double voxel_m) {
     Cell& c = cells[key_of(in.points_m[i])];
     c.sum += in.points_m[i].cast<double>();
     ++c.n;
-    auto it = std::find_if(c.votes.begin(), c.votes.end(),
-                           [&](const auto& v) { return v.first == in.cluster_ids[i]; });
+    auto it = std::find_if(c.votes.begin(), c.votes.end(), [&](const auto& v) { return v.first == in.cluster_ids[i]; });
     if (it == c.votes.end()) {
       c.votes.emplace_back(in.cluster_ids[i], 1);
     } else {

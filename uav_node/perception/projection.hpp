@@ -18,9 +18,9 @@ namespace tandem::uav {
 struct ProjectedPoints {
   std::vector<Eigen::Vector3f> points_m;   // world NED
   std::vector<std::uint32_t> cluster_ids;  // one per point
-  int from_depth = 0;        // pixels placed by their depth
-  int from_water_plane = 0;  // pixels placed on the water plane (no depth)
-  int dropped = 0;           // pixels whose ray meets neither (above the horizon, beyond range)
+  int from_depth = 0;                      // pixels placed by their depth
+  int from_water_plane = 0;                // pixels placed on the water plane (no depth)
+  int dropped = 0;                         // pixels whose ray meets neither (above the horizon, beyond range)
 };
 
 // The depth of each mask pixel: the full-size depth of the pixel at its centre.
@@ -41,8 +41,8 @@ cv::Mat expansion_depth(const cv::Mat& raw_mask, const cv::Mat& expanded_mask, c
 // takes the ray of the full-size pixel at its centre). `depth_m` is at the
 // frame's size (sampled at those pixels) or at the labels' size (used as it
 // is); empty: none.
-ProjectedPoints project_clusters(const cv::Mat& labels, const Frame& frame, const cv::Mat& depth_m,
-                                 double min_depth_m, double max_range_m);
+ProjectedPoints project_clusters(const cv::Mat& labels, const Frame& frame, const cv::Mat& depth_m, double min_depth_m,
+                                 double max_range_m);
 
 // One point per occupied voxel of side voxel_m (the mean of its points),
 // with the cluster most of them came from; voxel_m <= 0 keeps every point.

@@ -10,8 +10,8 @@
 #include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/dnn.hpp>
-#include <vector>
 #include <string>
+#include <vector>
 
 namespace tandem::core {
 class ConfigReader;
@@ -68,7 +68,7 @@ class NetworkSegmenter : public Segmenter {
 struct ClassicalModel {
   double scale = 0.5;
   int contrast_window_px = 5;
-  double mean[2][4] = {};       // [class][feature]
+  double mean[2][4] = {};  // [class][feature]
   double inverse_covariance[2][4][4] = {};
   double log_normaliser[2] = {};  // -0.5 log det(cov) + log prior
 };

@@ -18,9 +18,9 @@ cv::Mat stereo_depth(const cv::Mat& left_rgb, const cv::Mat& right_rgb, double f
     cv::resize(right, right, cv::Size(), s, s, cv::INTER_AREA);
   }
   const int block = c.block_size | 1;
-  cv::Ptr<cv::StereoSGBM> sgbm = cv::StereoSGBM::create(0, c.num_disparities, block, 8 * block * block,
-                                                         32 * block * block, 1, 0, c.uniqueness_ratio,
-                                                         c.speckle_window, c.speckle_range, cv::StereoSGBM::MODE_SGBM);
+  cv::Ptr<cv::StereoSGBM> sgbm =
+      cv::StereoSGBM::create(0, c.num_disparities, block, 8 * block * block, 32 * block * block, 1, 0,
+                             c.uniqueness_ratio, c.speckle_window, c.speckle_range, cv::StereoSGBM::MODE_SGBM);
   cv::Mat disparity16;
   sgbm->compute(left, right, disparity16);  // fixed point, 4 fractional bits
   cv::Mat depth(left_rgb.size(), CV_32FC1);
@@ -32,7 +32,8 @@ cv::Mat stereo_depth(const cv::Mat& left_rgb, const cv::Mat& right_rgb, double f
     for (int col = 0; col < depth.cols; ++col) {
       const int cs = std::min(disparity16.cols - 1, static_cast<int>(col * s));
       const double disp = d[cs] / 16.0;
-      out[col] = disp > 0.0 ? static_cast<float>(fx_small * baseline_m / disp) : std::numeric_limits<float>::quiet_NaN();
+      out[col] =
+          disp > 0.0 ? static_cast<float>(fx_small * baseline_m / disp) : std::numeric_limits<float>::quiet_NaN();
     }
   }
   return depth;

@@ -13,7 +13,7 @@ struct StereoConfig {
   int uniqueness_ratio = 10;  // percent
   int speckle_window = 50;
   int speckle_range = 2;
-  double scale = 0.5;         // matched at this share of the image size (speed), depth returned at full size
+  double scale = 0.5;  // matched at this share of the image size (speed), depth returned at full size
 };
 
 // CV_32FC1 depth at the left image's size, NaN where the match failed.

@@ -33,12 +33,12 @@ namespace tandem::usv {
 
 struct CurrentEstimatorConfig {
   bool enabled = true;
-  double window_s = 2.0;        // prediction window
-  double gain = 0.05;           // fraction of the window's correction applied per update
-  double max_current_mps = 1.0; // cap on the estimate's magnitude
-  double step_s = 0.05;         // integration step of the rollouts
-  double max_gap_s = 0.5;       // longer without an update: the history is dropped
-  void validate() const;        // throws std::invalid_argument naming the field
+  double window_s = 2.0;         // prediction window
+  double gain = 0.05;            // fraction of the window's correction applied per update
+  double max_current_mps = 1.0;  // cap on the estimate's magnitude
+  double step_s = 0.05;          // integration step of the rollouts
+  double max_gap_s = 0.5;        // longer without an update: the history is dropped
+  void validate() const;         // throws std::invalid_argument naming the field
 };
 // Reads the keys above from a section; absent keys keep their value.
 void read_current_estimator_config(core::ConfigReader& section, CurrentEstimatorConfig& config);

@@ -13,9 +13,7 @@ namespace tandem::usv {
 
 namespace {
 
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 bool all_non_negative(const std::vector<double>& v) {
   return std::all_of(v.begin(), v.end(), [](double w) { return std::isfinite(w) && w >= 0.0; });
@@ -26,8 +24,7 @@ nlopt_algorithm algorithm_of(const std::string& name) {
   if (name == "lbfgs") return NLOPT_LD_LBFGS;
   if (name == "mma") return NLOPT_LD_MMA;
   if (name == "ccsaq") return NLOPT_LD_CCSAQ;
-  throw std::invalid_argument("NmpcConfig.algorithm: expected one of slsqp, lbfgs, mma, ccsaq, got '" +
-                              name + "'");
+  throw std::invalid_argument("NmpcConfig.algorithm: expected one of slsqp, lbfgs, mma, ccsaq, got '" + name + "'");
 }
 
 }  // namespace
@@ -40,13 +37,10 @@ void NmpcConfig::validate() const {
   if (!(step_s > 0.0)) fail("step_s", "a positive number");
   if (!(control_period_s > 0.0)) fail("control_period_s", "a positive number");
   const double hold = control_period_s / step_s;
-  if (std::abs(hold - std::round(hold)) > 1e-6 || std::round(hold) < 1.0 ||
-      std::round(hold) > horizon_steps)
+  if (std::abs(hold - std::round(hold)) > 1e-6 || std::round(hold) < 1.0 || std::round(hold) > horizon_steps)
     fail("control_period_s", "a whole multiple of step_s, at most horizon_steps * step_s");
-  if (state_weights.size() != 6 || !all_non_negative(state_weights))
-    fail("state_weights", "6 numbers >= 0");
-  if (control_weights.size() != 2 || !all_non_negative(control_weights))
-    fail("control_weights", "2 numbers >= 0");
+  if (state_weights.size() != 6 || !all_non_negative(state_weights)) fail("state_weights", "6 numbers >= 0");
+  if (control_weights.size() != 2 || !all_non_negative(control_weights)) fail("control_weights", "2 numbers >= 0");
   if (control_rate_weights.size() != 2 || !all_non_negative(control_rate_weights))
     fail("control_rate_weights", "2 numbers >= 0");
   algorithm_of(algorithm);
@@ -94,18 +88,23 @@ void read_nmpc_config(core::ConfigReader& r, NmpcConfig& c) {
 
 const char* to_string(NmpcStatus s) {
   switch (s) {
-    case NmpcStatus::kConverged: return "converged";
-    case NmpcStatus::kIterationLimit: return "iteration_limit";
-    case NmpcStatus::kTimeLimit: return "time_limit";
-    case NmpcStatus::kSolverFailure: return "solver_failure";
-    case NmpcStatus::kFallback: return "fallback";
-    case NmpcStatus::kStopped: return "stopped";
+    case NmpcStatus::kConverged:
+      return "converged";
+    case NmpcStatus::kIterationLimit:
+      return "iteration_limit";
+    case NmpcStatus::kTimeLimit:
+      return "time_limit";
+    case NmpcStatus::kSolverFailure:
+      return "solver_failure";
+    case NmpcStatus::kFallback:
+      return "fallback";
+    case NmpcStatus::kStopped:
+      return "stopped";
   }
   return "unknown";
 }
 
-NmpcTracker::NmpcTracker(const core::OtterModel& model, const NmpcConfig& config)
-    : model_(model), config_(config) {
+NmpcTracker::NmpcTracker(const core::OtterModel& model, const NmpcConfig& config) : model_(model), config_(config) {
   config_.validate();
   n_ = config_.horizon_steps;
   hold_ = static_cast<int>(std::lround(config_.control_period_s / config_.step_s));
@@ -116,8 +115,8 @@ NmpcTracker::NmpcTracker(const core::OtterModel& model, const NmpcConfig& config
   wtau_ = Eigen::Vector2d(config_.control_weights[0], config_.control_weights[1]);
   wu_ = Eigen::Vector2d(config_.control_rate_weights[0], config_.control_rate_weights[1]);
   const double su = config_.tau_u_scale_n > 0.0 ? config_.tau_u_scale_n : 2.0 * model_.max_thrust_n();
-  const double sr = config_.tau_r_scale_nm > 0.0 ? config_.tau_r_scale_nm
-                                                 : (model_.max_thrust_n() - model_.min_thrust_n()) * lever_;
+  const double sr =
+      config_.tau_r_scale_nm > 0.0 ? config_.tau_r_scale_nm : (model_.max_thrust_n() - model_.min_thrust_n()) * lever_;
   scale_inv_ = Eigen::Vector2d(1.0 / su, 1.0 / sr);
 
   const auto n = static_cast<std::size_t>(n_);
@@ -317,16 +316,17 @@ NmpcOutput NmpcTracker::step(const core::HullState& x, double t_s, const Traject
       solve_start_s_ = start;
       double f = 0.0;
       res = nlopt_optimize(opt_, vars_.data(), &f);
-      failed = (res < 0 && res != NLOPT_FORCED_STOP && res != NLOPT_ROUNDOFF_LIMITED) ||
-               !std::isfinite(best_cost_);
+      failed = (res < 0 && res != NLOPT_FORCED_STOP && res != NLOPT_ROUNDOFF_LIMITED) || !std::isfinite(best_cost_);
     }
     out.evaluations = evaluations_;
     if (!failed) {
       failures_ = 0;
-      if (res == NLOPT_MAXEVAL_REACHED) out.status = NmpcStatus::kIterationLimit;
+      if (res == NLOPT_MAXEVAL_REACHED)
+        out.status = NmpcStatus::kIterationLimit;
       else if (res == NLOPT_MAXTIME_REACHED || guard_tripped_ || res == NLOPT_FORCED_STOP)
         out.status = NmpcStatus::kTimeLimit;
-      else out.status = NmpcStatus::kConverged;
+      else
+        out.status = NmpcStatus::kConverged;
       std::copy(best_vars_.begin(), best_vars_.end(), prev_vars_.begin());
       prev_t_s_ = t_s;
       have_prev_ = true;

@@ -60,24 +60,24 @@ class ConfigReader;
 namespace tandem::usv {
 
 struct NmpcConfig {
-  int horizon_steps = 30;           // N (the paper's W_n)
-  double step_s = 0.05;             // dt of the prediction (the paper's)
+  int horizon_steps = 30;  // N (the paper's W_n)
+  double step_s = 0.05;    // dt of the prediction (the paper's)
   // How often step() is called (the paper's 0.1 s); usv_node sets it to its
   // control.period_s, it is no key of its own.
   double control_period_s = 0.1;
   // The paper's weights. State (x, y, psi, u, v, r); controls (tau_u, tau_r).
   std::vector<double> state_weights = {10.0, 10.0, 4.0, 2.0, 2.0, 2.0};
-  std::vector<double> control_weights = {2.0, 2.0};        // W_mpctau diag(2,0,2)
-  std::vector<double> control_rate_weights = {4.0, 4.0};   // W_mpcu diag(4,0,4)
+  std::vector<double> control_weights = {2.0, 2.0};       // W_mpctau diag(2,0,2)
+  std::vector<double> control_rate_weights = {4.0, 4.0};  // W_mpcu diag(4,0,4)
   // Normalisation of the controls in the cost; <= 0: from the hull model
   // (2 max_thrust_n, (max_thrust_n - min_thrust_n) * lever_arm).
   double tau_u_scale_n = 0.0;
   double tau_r_scale_nm = 0.0;
   // Solver: one of slsqp, lbfgs, mma, ccsaq.
   std::string algorithm = "lbfgs";
-  int max_evaluations = 60;         // cost+gradient evaluations per call
-  double max_solve_time_s = 0.004;  // time guard per call (4 % of the period)
-  double relative_tolerance = 1e-4; // ftol_rel
+  int max_evaluations = 60;          // cost+gradient evaluations per call
+  double max_solve_time_s = 0.004;   // time guard per call (4 % of the period)
+  double relative_tolerance = 1e-4;  // ftol_rel
   // The reference adapted to the estimated current: the trajectory was made
   // for calm water, and in a current the hull must crab to sail the same
   // ground track. Each reference point keeps its position, yaw rate and
@@ -148,8 +148,7 @@ class NmpcTracker {
   int num_variables() const { return num_vars_; }
   // Prepares the problem (reference, initial state, previous command) as
   // step() does, without solving.
-  void prepare(const core::HullState& x, double t_s, const Trajectory& ref,
-               const core::HullControl& previous_tau);
+  void prepare(const core::HullState& x, double t_s, const Trajectory& ref, const core::HullControl& previous_tau);
   // The cost and (if grad != nullptr) its exact gradient at `vars`
   // (port, starboard thrust per block), for the prepared problem.
   double cost(const double* vars, double* grad);
@@ -166,8 +165,8 @@ class NmpcTracker {
 
   const core::OtterModel& model_;
   NmpcConfig config_;
-  int n_;         // horizon steps
-  int hold_;      // steps in the first block
+  int n_;     // horizon steps
+  int hold_;  // steps in the first block
   int blocks_;
   int num_vars_;
   double lever_;
@@ -179,13 +178,13 @@ class NmpcTracker {
   // Problem data (sized at construction).
   core::HullState x0_;
   core::HullControl prev_tau_ = core::HullControl::Zero();
-  std::vector<core::HullState> xref_;        // N+1, index 1..N used
-  std::vector<core::HullControl> tauref_;    // N
-  std::vector<core::HullState> xs_;          // N+1
-  std::vector<core::HullStateJacobian> a_;   // N
-  std::vector<core::HullControlJacobian> b_; // N
-  std::vector<core::HullControl> tau_;       // N
-  std::vector<core::HullControl> gtau_;      // N, dJ/dtau_i
+  std::vector<core::HullState> xref_;         // N+1, index 1..N used
+  std::vector<core::HullControl> tauref_;     // N
+  std::vector<core::HullState> xs_;           // N+1
+  std::vector<core::HullStateJacobian> a_;    // N
+  std::vector<core::HullControlJacobian> b_;  // N
+  std::vector<core::HullControl> tau_;        // N
+  std::vector<core::HullControl> gtau_;       // N, dJ/dtau_i
   std::vector<double> vars_, prev_vars_, best_vars_, lower_, upper_;
   double best_cost_ = 0.0;
   double prev_t_s_ = 0.0;

@@ -40,8 +40,7 @@ void read_pid_config(core::ConfigReader& r, PidConfig& c) {
   c.validate();
 }
 
-PidLosTracker::PidLosTracker(const core::OtterModel& model, const PidConfig& config)
-    : model_(model), config_(config) {
+PidLosTracker::PidLosTracker(const core::OtterModel& model, const PidConfig& config) : model_(model), config_(config) {
   config_.validate();
 }
 
@@ -74,10 +73,9 @@ PidOutput PidLosTracker::step(const core::HullState& x, double t_s, const Trajec
 
   auto law = [&](double su, double sr) {
     return core::HullControl(
-        p.tau_u_n + config_.surge_kp_n_per_mps * eu + config_.surge_ki_n_per_m * su +
-            config_.surge_kd_ns2_per_m * deu,
-        p.tau_r_nm + config_.heading_kp_nm_per_rad * out.heading_error_rad +
-            config_.heading_ki_nm_per_rads * sr + config_.heading_kd_nms_per_rad * (p.r_radps - x(5)));
+        p.tau_u_n + config_.surge_kp_n_per_mps * eu + config_.surge_ki_n_per_m * su + config_.surge_kd_ns2_per_m * deu,
+        p.tau_r_nm + config_.heading_kp_nm_per_rad * out.heading_error_rad + config_.heading_ki_nm_per_rads * sr +
+            config_.heading_kd_nms_per_rad * (p.r_radps - x(5)));
   };
   // Conditional integration: keep an integrator's step only if it does not
   // push a saturated output further into saturation.

@@ -12,7 +12,7 @@ namespace tandem::usv {
 namespace {
 constexpr double kMaxSideslipRad = 0.5;  // search bound of SteadyStateSolver
 constexpr int kBisections = 60;
-constexpr int kSubsteps = 20;            // integration of the path per sample
+constexpr int kSubsteps = 20;  // integration of the path per sample
 }  // namespace
 
 Trajectory make_curvature_trajectory(const core::OtterModel& model, const ReferenceShape& shape,
@@ -57,14 +57,13 @@ Trajectory make_straight_reference(const core::OtterModel& model, const Referenc
   return make_curvature_trajectory(model, shape, [](double) { return 0.0; });
 }
 
-Trajectory make_circle_reference(const core::OtterModel& model, const ReferenceShape& shape,
-                                 double radius_m) {
+Trajectory make_circle_reference(const core::OtterModel& model, const ReferenceShape& shape, double radius_m) {
   const double c = 1.0 / radius_m;
   return make_curvature_trajectory(model, shape, [c](double) { return c; });
 }
 
-Trajectory make_figure_eight_reference(const core::OtterModel& model, const ReferenceShape& shape,
-                                       double radius_m, double ramp_length_m) {
+Trajectory make_figure_eight_reference(const core::OtterModel& model, const ReferenceShape& shape, double radius_m,
+                                       double ramp_length_m) {
   const double c = 1.0 / radius_m;
   const double loop = 2.0 * kPi * radius_m;
   const double ramp = ramp_length_m;
@@ -82,8 +81,8 @@ Trajectory make_figure_eight_reference(const core::OtterModel& model, const Refe
   });
 }
 
-Trajectory make_corner_reference(const core::OtterModel& model, const ReferenceShape& shape,
-                                 double corner_after_s, double corner_rad) {
+Trajectory make_corner_reference(const core::OtterModel& model, const ReferenceShape& shape, double corner_after_s,
+                                 double corner_rad) {
   Trajectory traj = make_straight_reference(model, shape);
   const TrajectoryPoint* corner = nullptr;
   for (TrajectoryPoint& p : traj) {

@@ -33,17 +33,16 @@ Trajectory make_curvature_trajectory(const core::OtterModel& model, const Refere
 // A straight line.
 Trajectory make_straight_reference(const core::OtterModel& model, const ReferenceShape& shape);
 // A circle of radius radius_m, turning to starboard from the start.
-Trajectory make_circle_reference(const core::OtterModel& model, const ReferenceShape& shape,
-                                 double radius_m);
+Trajectory make_circle_reference(const core::OtterModel& model, const ReferenceShape& shape, double radius_m);
 // A figure eight of two circles of radius radius_m (starboard loop, then
 // port loop, repeated), the curvature ramped over ramp_length_m at each switch.
-Trajectory make_figure_eight_reference(const core::OtterModel& model, const ReferenceShape& shape,
-                                       double radius_m, double ramp_length_m);
+Trajectory make_figure_eight_reference(const core::OtterModel& model, const ReferenceShape& shape, double radius_m,
+                                       double ramp_length_m);
 // A path the hull cannot follow: straight, then an instant turn of
 // corner_rad (the heading jumps) at corner_after_s, then straight. The
 // states are the ideal (kinematic) ones; v = r = 0 and the feed-forward is
 // the straight-line one throughout.
-Trajectory make_corner_reference(const core::OtterModel& model, const ReferenceShape& shape,
-                                 double corner_after_s, double corner_rad);
+Trajectory make_corner_reference(const core::OtterModel& model, const ReferenceShape& shape, double corner_after_s,
+                                 double corner_rad);
 
 }  // namespace tandem::usv

@@ -28,7 +28,10 @@ TrajectoryPoint sample_trajectory(const Trajectory& ref, double t_s, std::size_t
     std::size_t lo = i, hi = n - 1;  // ref[lo].t <= t < ref[hi].t
     while (hi - lo > 1) {
       const std::size_t mid = lo + (hi - lo) / 2;
-      if (ref[mid].t_s <= t_s) lo = mid; else hi = mid;
+      if (ref[mid].t_s <= t_s)
+        lo = mid;
+      else
+        hi = mid;
     }
     i = lo;
   }

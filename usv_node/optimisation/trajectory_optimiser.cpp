@@ -49,20 +49,28 @@ const OptimiserAlgorithm kAllAlgorithms[] = {OptimiserAlgorithm::kLbfgs, Optimis
 
 const char* to_string(OptimiserAlgorithm algorithm) {
   switch (algorithm) {
-    case OptimiserAlgorithm::kLbfgs: return "lbfgs";
-    case OptimiserAlgorithm::kLbfgsFiniteDifference: return "lbfgs_finite_difference";
-    case OptimiserAlgorithm::kSubplex: return "subplex";
-    case OptimiserAlgorithm::kBobyqa: return "bobyqa";
+    case OptimiserAlgorithm::kLbfgs:
+      return "lbfgs";
+    case OptimiserAlgorithm::kLbfgsFiniteDifference:
+      return "lbfgs_finite_difference";
+    case OptimiserAlgorithm::kSubplex:
+      return "subplex";
+    case OptimiserAlgorithm::kBobyqa:
+      return "bobyqa";
   }
   return "unknown";
 }
 
 const char* to_string(OptimiserStatus status) {
   switch (status) {
-    case OptimiserStatus::kSuccess: return "success";
-    case OptimiserStatus::kStoppedEarly: return "stopped_early";
-    case OptimiserStatus::kInfeasible: return "infeasible";
-    case OptimiserStatus::kInvalidInput: return "invalid_input";
+    case OptimiserStatus::kSuccess:
+      return "success";
+    case OptimiserStatus::kStoppedEarly:
+      return "stopped_early";
+    case OptimiserStatus::kInfeasible:
+      return "infeasible";
+    case OptimiserStatus::kInvalidInput:
+      return "invalid_input";
   }
   return "unknown";
 }
@@ -154,12 +162,12 @@ void read_optimiser_config(core::ConfigReader& reader, OptimiserConfig& c) {
 // ---------------------------------------------------------------------------
 
 struct TrajectoryOptimiser::Evaluation {
-  double paper_cost = 0.0;     // the paper's cost (no penalties, not normalised)
-  double clearance = 0.0;     // sum of squared hinges of the tightened clearance constraints (m^2)
-  double speed = 0.0;         // the same for the speed bounds ((m/s)^2, (rad/s)^2)
-  double terminal = 0.0;      // the same for the goal, normalised by the tolerances
-  double value = 0.0;         // the weighted sum asked for
-  double violation = 0.0;     // sum of the true constraints' violations (0: feasible)
+  double paper_cost = 0.0;  // the paper's cost (no penalties, not normalised)
+  double clearance = 0.0;   // sum of squared hinges of the tightened clearance constraints (m^2)
+  double speed = 0.0;       // the same for the speed bounds ((m/s)^2, (rad/s)^2)
+  double terminal = 0.0;    // the same for the goal, normalised by the tolerances
+  double value = 0.0;       // the weighted sum asked for
+  double violation = 0.0;   // sum of the true constraints' violations (0: feasible)
   bool feasible = false;
 };
 
@@ -463,8 +471,7 @@ FeasibilityReport TrajectoryOptimiser::check(const Trajectory& t, const Trajecto
     const core::HullControl tau(q.tau_u_n, q.tau_r_nm);
     const core::PropellerThrusts th = model_.thrusts_from_tau(tau);
     for (double v : {th.port_n, th.starboard_n}) {
-      r.max_thrust_violation_n =
-          std::max({r.max_thrust_violation_n, v - thrust_hi(), thrust_lo() - v});
+      r.max_thrust_violation_n = std::max({r.max_thrust_violation_n, v - thrust_hi(), thrust_lo() - v});
     }
     if (i > 0) {
       r.max_speed_violation = std::max({r.max_speed_violation, q.u_mps - c.max_surge_speed_mps,
@@ -516,8 +523,8 @@ struct TrajectoryOptimiser::Problem {
     Problem* p = static_cast<Problem*>(data);
     ++p->evaluations;
     Evaluation e;
-    p->self->evaluate(p->field, p->inflation, x, grad != nullptr && !p->finite_difference ? grad : nullptr,
-                      p->weights, e);
+    p->self->evaluate(p->field, p->inflation, x, grad != nullptr && !p->finite_difference ? grad : nullptr, p->weights,
+                      e);
     p->record(n, x, e);
     if (grad != nullptr && p->finite_difference) {
       p->work.assign(x, x + n);
@@ -579,9 +586,15 @@ OptimiserResult TrajectoryOptimiser::optimise(const Trajectory& x_ref, const cor
   nlopt_algorithm algorithm = NLOPT_LD_LBFGS;
   switch (c.algorithm) {
     case OptimiserAlgorithm::kLbfgs:
-    case OptimiserAlgorithm::kLbfgsFiniteDifference: algorithm = NLOPT_LD_LBFGS; break;
-    case OptimiserAlgorithm::kSubplex: algorithm = NLOPT_LN_SBPLX; break;
-    case OptimiserAlgorithm::kBobyqa: algorithm = NLOPT_LN_BOBYQA; break;
+    case OptimiserAlgorithm::kLbfgsFiniteDifference:
+      algorithm = NLOPT_LD_LBFGS;
+      break;
+    case OptimiserAlgorithm::kSubplex:
+      algorithm = NLOPT_LN_SBPLX;
+      break;
+    case OptimiserAlgorithm::kBobyqa:
+      algorithm = NLOPT_LN_BOBYQA;
+      break;
   }
   // The corrections never need to exceed the propellers' range.
   const double range = model_.max_thrust_n() - model_.min_thrust_n();

@@ -100,19 +100,19 @@ struct OptimiserConfig {
   // Penalties on the normalised cost: weight * max(0, violation of the
   // constraint tightened by its buffer)^2, weights multiplied by
   // penalty_growth per round while the result violates the true constraints.
-  double clearance_penalty_weight = 1e4;    // per m^2
+  double clearance_penalty_weight = 1e4;  // per m^2
   double clearance_buffer_m = 0.05;
-  double terminal_penalty_weight = 1e2;     // per (error / tolerance)^2
-  double terminal_buffer = 0.5;             // fraction of the tolerances kept as buffer
-  double speed_penalty_weight = 1e4;        // per (m/s)^2 and (rad/s)^2
-  double speed_buffer = 0.02;               // m/s and rad/s
+  double terminal_penalty_weight = 1e2;  // per (error / tolerance)^2
+  double terminal_buffer = 0.5;          // fraction of the tolerances kept as buffer
+  double speed_penalty_weight = 1e4;     // per (m/s)^2 and (rad/s)^2
+  double speed_buffer = 0.02;            // m/s and rad/s
   double penalty_growth = 10.0;
   int max_penalty_rounds = 3;
 
   // Solver.
   OptimiserAlgorithm algorithm = OptimiserAlgorithm::kLbfgs;
-  double max_time_s = 0.2;        // all rounds together
-  int max_evaluations = 400;      // per round
+  double max_time_s = 0.2;           // all rounds together
+  int max_evaluations = 400;         // per round
   double relative_tolerance = 1e-5;  // on the cost (ftol_rel)
   int lbfgs_memory = 10;
   double finite_difference_step_n = 1e-3;  // kLbfgsFiniteDifference only
@@ -128,11 +128,11 @@ void validate(const OptimiserConfig& config);
 void read_optimiser_config(core::ConfigReader& reader, OptimiserConfig& config);
 
 enum class OptimiserStatus {
-  kSuccess,        // converged; feasible
-  kStoppedEarly,   // time or evaluation limit: the best feasible trajectory found
-  kInfeasible,     // no feasible trajectory found: `trajectory` is the least
-                   // infeasible one and must not be used as a plan
-  kInvalidInput,   // empty X_ref, mismatched dt, non-finite numbers
+  kSuccess,       // converged; feasible
+  kStoppedEarly,  // time or evaluation limit: the best feasible trajectory found
+  kInfeasible,    // no feasible trajectory found: `trajectory` is the least
+                  // infeasible one and must not be used as a plan
+  kInvalidInput,  // empty X_ref, mismatched dt, non-finite numbers
 };
 const char* to_string(OptimiserStatus status);
 
@@ -148,13 +148,13 @@ struct FeasibilityReport {
 
 struct OptimiserResult {
   OptimiserStatus status = OptimiserStatus::kInvalidInput;
-  std::string reason;        // always set
-  Trajectory trajectory;     // states and reference controls, every dt
+  std::string reason;           // always set
+  Trajectory trajectory;        // states and reference controls, every dt
   double cost_reference = 0.0;  // the paper's cost of the warm start (X_ref's controls, tracking loop closed)
   double cost_optimised = 0.0;  // the paper's cost of `trajectory`
   FeasibilityReport feasibility;
   double solve_time_s = 0.0;
-  int iterations = 0;        // objective evaluations, all rounds
+  int iterations = 0;  // objective evaluations, all rounds
   int penalty_rounds = 0;
   bool ok() const { return status == OptimiserStatus::kSuccess || status == OptimiserStatus::kStoppedEarly; }
 };
@@ -183,7 +183,6 @@ class TrajectoryOptimiser {
   // Checks a trajectory: re-simulates its controls from x0, bounds, clearance, goal.
   FeasibilityReport check(const Trajectory& trajectory, const Trajectory& x_ref, const core::HullState& x0,
                           const core::DistanceField* field, double inflation_radius_m) const;
-
 
  private:
   struct Evaluation;  // one rollout's cost, constraint terms and feasibility

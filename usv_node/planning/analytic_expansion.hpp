@@ -24,14 +24,12 @@ namespace tandem::usv {
 // curve between two poses as path segments. For Reeds-Shepp `space` must be
 // OMPL's ReedsSheppStateSpace of radius radius_m (and the scratch states
 // its states); for Dubins they are not used.
-Path shortest_curve(const ompl::base::StateSpace& space, MotionModelKind kind, double radius_m,
-                    const Pose2& from, const Pose2& to, ompl::base::State* scratch_from,
-                    ompl::base::State* scratch_to);
+Path shortest_curve(const ompl::base::StateSpace& space, MotionModelKind kind, double radius_m, const Pose2& from,
+                    const Pose2& to, ompl::base::State* scratch_from, ompl::base::State* scratch_to);
 
 class AnalyticExpansion {
  public:
-  AnalyticExpansion(ompl::base::StateSpacePtr space, MotionModelKind kind, double radius_m,
-                    const SearchConfig& config);
+  AnalyticExpansion(ompl::base::StateSpacePtr space, MotionModelKind kind, double radius_m, const SearchConfig& config);
   ~AnalyticExpansion();
   AnalyticExpansion(const AnalyticExpansion&) = delete;
   AnalyticExpansion& operator=(const AnalyticExpansion&) = delete;

@@ -76,16 +76,17 @@ DubinsWord lrl(double d, double alpha, double beta, const Trig& c) {
 
 double segment_rate(ob::DubinsStateSpace::DubinsPathSegmentType type, double radius_m) {
   switch (type) {
-    case ob::DubinsStateSpace::DUBINS_LEFT: return 1.0 / radius_m;
-    case ob::DubinsStateSpace::DUBINS_RIGHT: return -1.0 / radius_m;
-    default: return 0.0;
+    case ob::DubinsStateSpace::DUBINS_LEFT:
+      return 1.0 / radius_m;
+    case ob::DubinsStateSpace::DUBINS_RIGHT:
+      return -1.0 / radius_m;
+    default:
+      return 0.0;
   }
 }
 }  // namespace
 
-double DubinsWord::length() const {
-  return type < 0 ? std::numeric_limits<double>::infinity() : t + p + q;
-}
+double DubinsWord::length() const { return type < 0 ? std::numeric_limits<double>::infinity() : t + p + q; }
 
 DubinsWord shortest_dubins_word(double d, double alpha, double beta) {
   if (d < kDubinsEps && std::abs(alpha - beta) < kDubinsEps) return {0, 0.0, d, 0.0};
@@ -136,8 +137,7 @@ double RobustDubinsStateSpace::distance(const ob::State* state1, const ob::State
   return dubins_length(to_pose(state1), to_pose(state2), rho_);
 }
 
-void RobustDubinsStateSpace::interpolate(const ob::State* from, const ob::State* to, double t,
-                                         ob::State* state) const {
+void RobustDubinsStateSpace::interpolate(const ob::State* from, const ob::State* to, double t, ob::State* state) const {
   bool first_time = true;
   DubinsPath path;
   interpolate(from, to, t, first_time, path, state);

@@ -22,7 +22,7 @@
 namespace tandem::usv {
 
 struct DubinsWord {
-  int type = -1;  // index into ompl::base::DubinsStateSpace::dubinsPathType; -1: none
+  int type = -1;                     // index into ompl::base::DubinsStateSpace::dubinsPathType; -1: none
   double t = 0.0, p = 0.0, q = 0.0;  // segment lengths in radii
   double length() const;             // t + p + q, infinite when there is no word
 };

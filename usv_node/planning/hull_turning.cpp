@@ -51,8 +51,7 @@ SteadyMotion simulate_steady_motion(const core::OtterModel& model, const core::H
                            std::to_string(config.max_settle_time_s) + " s");
 }
 
-SteadyMotion tightest_steady_turn(const core::OtterModel& model, double speed_mps,
-                                  const TurnDerivationConfig& config) {
+SteadyMotion tightest_steady_turn(const core::OtterModel& model, double speed_mps, const TurnDerivationConfig& config) {
   auto turn_at = [&](double tau_u) {
     const double tau_r = config.yaw_moment_fraction * max_yaw_moment_nm(model, tau_u);
     return simulate_steady_motion(model, core::HullControl(tau_u, tau_r), config);
@@ -76,8 +75,7 @@ SteadyMotion tightest_steady_turn(const core::OtterModel& model, double speed_mp
   return best;
 }
 
-SteadyStateSolver::SteadyStateSolver(const core::OtterModel& model, double max_sideslip_rad,
-                                     int iterations)
+SteadyStateSolver::SteadyStateSolver(const core::OtterModel& model, double max_sideslip_rad, int iterations)
     : model_(model), max_sideslip_rad_(max_sideslip_rad), iterations_(iterations) {}
 
 Eigen::Vector3d SteadyStateSolver::forces(double u, double v, double r) const {

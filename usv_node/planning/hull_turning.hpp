@@ -27,9 +27,9 @@ struct SteadyMotion {
   double tau_u_n = 0.0;
   double tau_r_nm = 0.0;
 
-  double speed_mps() const;          // over ground, |(u, v)|
-  double radius_m() const;           // U / |r|; infinite on a straight line
-  double sideslip_rad() const;       // atan2(v, u): velocity direction in the body frame
+  double speed_mps() const;     // over ground, |(u, v)|
+  double radius_m() const;      // U / |r|; infinite on a straight line
+  double sideslip_rad() const;  // atan2(v, u): velocity direction in the body frame
 };
 
 // The largest yaw moment the two propellers make when they must also add up
@@ -44,8 +44,7 @@ SteadyMotion simulate_steady_motion(const core::OtterModel& model, const core::H
 // The tightest steady turn at `speed_mps` (see the file comment), turning to
 // starboard (r > 0; the hull is symmetric, port is the mirror image). Throws
 // std::invalid_argument when the speed is beyond what the propellers give.
-SteadyMotion tightest_steady_turn(const core::OtterModel& model, double speed_mps,
-                                  const TurnDerivationConfig& config);
+SteadyMotion tightest_steady_turn(const core::OtterModel& model, double speed_mps, const TurnDerivationConfig& config);
 
 class SteadyStateSolver {
  public:

@@ -48,17 +48,17 @@ class SearchHeuristic {
 };
 
 enum class SearchOutcome {
-  kReachedGoal,   // path ends in the goal region
-  kExhausted,     // every reachable lattice state was expanded: no path exists on the lattice
-  kStopped,       // the termination condition (time budget) fired
-  kNodeLimit,     // SearchConfig::max_expansions reached
+  kReachedGoal,  // path ends in the goal region
+  kExhausted,    // every reachable lattice state was expanded: no path exists on the lattice
+  kStopped,      // the termination condition (time budget) fired
+  kNodeLimit,    // SearchConfig::max_expansions reached
 };
 
 struct SearchResult {
   SearchOutcome outcome = SearchOutcome::kExhausted;
-  Path path;                       // to the goal, or (partial) to the most promising node
-  double cost = 0.0;               // SearchCost of `path`
-  bool analytic_expansion = false; // the last part of the path is the analytic curve
+  Path path;                        // to the goal, or (partial) to the most promising node
+  double cost = 0.0;                // SearchCost of `path`
+  bool analytic_expansion = false;  // the last part of the path is the analytic curve
   int expansions = 0;
   int nodes = 0;
   int analytic_attempts = 0;
@@ -72,8 +72,7 @@ class HybridAStar {
   // `stop` is asked every SearchConfig::termination_check_interval
   // expansions; true ends the search (kStopped).
   SearchResult search(const Pose2& start, const PlanGoal& goal, const GridCollisionChecker& checker,
-                      const SearchHeuristic& heuristic, AnalyticExpansion& analytic,
-                      const std::function<bool()>& stop);
+                      const SearchHeuristic& heuristic, AnalyticExpansion& analytic, const std::function<bool()>& stop);
 
  private:
   struct Node {

@@ -63,24 +63,34 @@ void check_space(const ob::SpaceInformation& si, MotionModelKind kind, double ra
   space->freeState(a);
   space->freeState(b);
   if (std::abs(quarter - 0.5 * kPi * radius_m) > kRadiusCheckTolerance * (1.0 + radius_m)) {
-    throw std::invalid_argument("LatticePlanner: the state space's turning radius is not " +
-                                std::to_string(radius_m) + " m");
+    throw std::invalid_argument("LatticePlanner: the state space's turning radius is not " + std::to_string(radius_m) +
+                                " m");
   }
 }
 }  // namespace
 
 const char* to_string(PlanStatus status) {
   switch (status) {
-    case PlanStatus::kSuccess: return "success";
-    case PlanStatus::kAlreadyAtGoal: return "already at goal";
-    case PlanStatus::kStartOutsideMap: return "start outside map";
-    case PlanStatus::kStartInCollision: return "start in collision";
-    case PlanStatus::kGoalOutsideMap: return "goal outside map";
-    case PlanStatus::kGoalInCollision: return "goal in collision";
-    case PlanStatus::kTimeBudgetExceeded: return "time budget exceeded";
-    case PlanStatus::kNoPathExists: return "no path exists";
-    case PlanStatus::kNodeLimitReached: return "node limit reached";
-    case PlanStatus::kInvalidRequest: return "invalid request";
+    case PlanStatus::kSuccess:
+      return "success";
+    case PlanStatus::kAlreadyAtGoal:
+      return "already at goal";
+    case PlanStatus::kStartOutsideMap:
+      return "start outside map";
+    case PlanStatus::kStartInCollision:
+      return "start in collision";
+    case PlanStatus::kGoalOutsideMap:
+      return "goal outside map";
+    case PlanStatus::kGoalInCollision:
+      return "goal in collision";
+    case PlanStatus::kTimeBudgetExceeded:
+      return "time budget exceeded";
+    case PlanStatus::kNoPathExists:
+      return "no path exists";
+    case PlanStatus::kNodeLimitReached:
+      return "node limit reached";
+    case PlanStatus::kInvalidRequest:
+      return "invalid request";
   }
   return "unknown";
 }
@@ -90,8 +100,7 @@ bool is_partial(PlanStatus status) {
          status == PlanStatus::kNodeLimitReached;
 }
 
-LatticePlanner::LatticePlanner(const ob::SpaceInformationPtr& si, const PlannerConfig& config,
-                               double turning_radius_m)
+LatticePlanner::LatticePlanner(const ob::SpaceInformationPtr& si, const PlannerConfig& config, double turning_radius_m)
     : ob::Planner(si, "TandemLattice"),
       config_(config),
       radius_m_(turning_radius_m),
@@ -160,18 +169,16 @@ bool LatticePlanner::check_request(const Pose2& start, const PlanGoal& goal,
   }
   const double start_clearance = start_checker.clearance(start.x_m, start.y_m);
   if (start_clearance < 0.0) {
-    return fail(PlanStatus::kStartInCollision, "the start " + where(start) + " is " +
-                                                   format_m(start_clearance + radius) +
-                                                   " from an obstacle, closer than the hull radius " +
-                                                   format_m(radius));
+    return fail(PlanStatus::kStartInCollision,
+                "the start " + where(start) + " is " + format_m(start_clearance + radius) +
+                    " from an obstacle, closer than the hull radius " + format_m(radius));
   }
   // The goal keeps the whole margin, also when the start escapes.
   const double goal_clearance = checker_.clearance(goal.pose.x_m, goal.pose.y_m);
   if (goal_clearance < 0.0) {
-    return fail(PlanStatus::kGoalInCollision, "the goal " + where(goal.pose) + " is " +
-                                                  format_m(goal_clearance + checker_.inflation_radius_m()) +
-                                                  " from an obstacle, closer than the hull radius " +
-                                                  format_m(checker_.inflation_radius_m()));
+    return fail(PlanStatus::kGoalInCollision,
+                "the goal " + where(goal.pose) + " is " + format_m(goal_clearance + checker_.inflation_radius_m()) +
+                    " from an obstacle, closer than the hull radius " + format_m(checker_.inflation_radius_m()));
   }
   return true;
 }
@@ -193,20 +200,23 @@ ob::PlannerStatus LatticePlanner::finish(bool add_path) {
     si_->freeState(state);
     const bool approximate = is_partial(report_.status);
     const double difference =
-        approximate ? std::max(0.0, distance_m(report_.path.empty() ? to_pose(pdef_->getStartState(0))
-                                                                     : report_.path.end(),
-                                               report_.goal.pose) -
-                                        report_.goal.tolerance_m)
-                    : 0.0;
+        approximate
+            ? std::max(0.0, distance_m(report_.path.empty() ? to_pose(pdef_->getStartState(0)) : report_.path.end(),
+                                       report_.goal.pose) -
+                                report_.goal.tolerance_m)
+            : 0.0;
     pdef_->addSolutionPath(std::make_shared<og::PathGeometric>(geometric), approximate, difference, getName());
     return approximate ? ob::PlannerStatus::APPROXIMATE_SOLUTION : ob::PlannerStatus::EXACT_SOLUTION;
   }
   switch (report_.status) {
     case PlanStatus::kStartOutsideMap:
-    case PlanStatus::kStartInCollision: return ob::PlannerStatus::INVALID_START;
+    case PlanStatus::kStartInCollision:
+      return ob::PlannerStatus::INVALID_START;
     case PlanStatus::kGoalOutsideMap:
-    case PlanStatus::kGoalInCollision: return ob::PlannerStatus::INVALID_GOAL;
-    default: return ob::PlannerStatus::ABORT;
+    case PlanStatus::kGoalInCollision:
+      return ob::PlannerStatus::INVALID_GOAL;
+    default:
+      return ob::PlannerStatus::ABORT;
   }
 }
 
@@ -275,13 +285,13 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   SearchHeuristic heuristic(nonholonomic_heuristic_, obstacle_heuristic_);
   const bool reachable = std::isfinite(obstacle_heuristic_.cost_to_go(start.x_m, start.y_m));
   report_.search = search_.search(start, goal, checker, heuristic, analytic_, [&ptc] { return ptc.eval(); });
-  report_.path = config_.search.shortcut_path ? shortcutter_.shortcut(report_.search.path, checker)
-                                               : report_.search.path;
+  report_.path =
+      config_.search.shortcut_path ? shortcutter_.shortcut(report_.search.path, checker) : report_.search.path;
 
-  const std::string got = report_.path.empty() ? "no motion from the start is possible"
-                                               : "the partial path ends " +
-                                                     format_m(distance_m(report_.path.end(), goal.pose)) +
-                                                     " from the goal";
+  const std::string got =
+      report_.path.empty()
+          ? "no motion from the start is possible"
+          : "the partial path ends " + format_m(distance_m(report_.path.end(), goal.pose)) + " from the goal";
   const std::string stats = " (" + std::to_string(report_.search.expansions) + " expansions)";
   switch (report_.search.outcome) {
     case SearchOutcome::kReachedGoal:

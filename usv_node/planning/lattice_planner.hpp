@@ -35,8 +35,8 @@
 namespace tandem::usv {
 
 enum class PlanStatus {
-  kSuccess,             // path to the goal region
-  kAlreadyAtGoal,       // the start lies in the goal region: nothing to do
+  kSuccess,        // path to the goal region
+  kAlreadyAtGoal,  // the start lies in the goal region: nothing to do
   kStartOutsideMap,
   kStartInCollision,
   kGoalOutsideMap,
@@ -53,9 +53,9 @@ bool is_partial(PlanStatus status);
 struct LatticeSolveReport {
   PlanStatus status = PlanStatus::kInvalidRequest;
   std::string reason;
-  Path path;                      // empty unless success or partial
+  Path path;  // empty unless success or partial
   PlanGoal goal;
-  SearchResult search;            // statistics; search.path is the path before shortcutting
+  SearchResult search;  // statistics; search.path is the path before shortcutting
   bool heuristic_recomputed = false;
 };
 

@@ -6,10 +6,8 @@
 
 namespace tandem::usv {
 
-MotionPrimitiveSet::MotionPrimitiveSet(double turning_radius_m, const LatticeConfig& config,
-                                       bool allow_reverse)
-    : heading_bins_(config.heading_bins),
-      bin_width_rad_(kTwoPi / config.heading_bins) {
+MotionPrimitiveSet::MotionPrimitiveSet(double turning_radius_m, const LatticeConfig& config, bool allow_reverse)
+    : heading_bins_(config.heading_bins), bin_width_rad_(kTwoPi / config.heading_bins) {
   if (!(turning_radius_m > 0.0) || config.heading_bins < 1 || !(config.step_length_m > 0.0)) {
     throw std::invalid_argument("MotionPrimitiveSet: radius, heading bins and step must be positive");
   }

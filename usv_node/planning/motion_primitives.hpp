@@ -24,7 +24,7 @@ struct MotionPrimitive {
   double length_m = 0.0;
   double heading_rate_1pm = 0.0;  // > 0 to starboard, see path.hpp
   Direction direction = Direction::kForward;
-  int heading_bins = 0;           // signed heading change in bins
+  int heading_bins = 0;  // signed heading change in bins
 };
 
 class MotionPrimitiveSet {

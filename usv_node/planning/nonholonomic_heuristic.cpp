@@ -33,8 +33,7 @@ PointCurve cs_curve_to_point(const Pose2& from, double x_m, double y_m, double r
   return curve;
 }
 
-NonholonomicHeuristic::NonholonomicHeuristic(ompl::base::StateSpacePtr space, MotionModelKind kind,
-                                             double radius_m)
+NonholonomicHeuristic::NonholonomicHeuristic(ompl::base::StateSpacePtr space, MotionModelKind kind, double radius_m)
     : space_(std::move(space)), kind_(kind), radius_m_(radius_m) {
   from_ = space_->allocState();
   to_ = space_->allocState();

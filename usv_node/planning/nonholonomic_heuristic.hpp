@@ -30,7 +30,7 @@ namespace tandem::usv {
 // The arc-then-straight (CS) curve from a pose to a point, ahead only: the
 // first arc to starboard (side +1) or to port (side -1).
 struct PointCurve {
-  bool exists = false;      // false when the point is inside that side's turning circle
+  bool exists = false;  // false when the point is inside that side's turning circle
   double length_m = 0.0;
   double final_heading_rad = 0.0;
 };

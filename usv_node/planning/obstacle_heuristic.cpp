@@ -15,10 +15,10 @@ constexpr int kMoves = 16;
 // The 8 neighbours and the 8 knight's moves.
 constexpr int kDx[kMoves] = {1, -1, 0, 0, 1, 1, -1, -1, 2, 2, -2, -2, 1, 1, -1, -1};
 constexpr int kDy[kMoves] = {0, 0, 1, -1, 1, -1, 1, -1, 1, -1, 1, -1, 2, -2, 2, -2};
-constexpr std::uint32_t kWeight[kMoves] = {
-    kStraightUnits, kStraightUnits, kStraightUnits, kStraightUnits, kDiagonalUnits, kDiagonalUnits,
-    kDiagonalUnits, kDiagonalUnits, kKnightUnits,   kKnightUnits,   kKnightUnits,   kKnightUnits,
-    kKnightUnits,   kKnightUnits,   kKnightUnits,   kKnightUnits};
+constexpr std::uint32_t kWeight[kMoves] = {kStraightUnits, kStraightUnits, kStraightUnits, kStraightUnits,
+                                           kDiagonalUnits, kDiagonalUnits, kDiagonalUnits, kDiagonalUnits,
+                                           kKnightUnits,   kKnightUnits,   kKnightUnits,   kKnightUnits,
+                                           kKnightUnits,   kKnightUnits,   kKnightUnits,   kKnightUnits};
 static_assert(kMoves == 16, "the header sizes its move tables for 16 moves");
 // Cost rates in fixed point: kRateOne is a rate of 1 (no penalty).
 constexpr std::uint32_t kRateOne = 256;
@@ -34,8 +34,8 @@ ObstacleHeuristic::ObstacleHeuristic(const HeuristicConfig& config, const Penalt
     : config_(config), penalties_(penalties) {
   if (!config_.clearance_aware) penalties_.clearance = 0.0;
   // Weights are at most 11 * (1 + clearance penalty) * quantum: one bucket more.
-  const auto max_weight = static_cast<std::size_t>(
-      std::ceil(kKnightUnits * (1.0 + penalties_.clearance) * config_.weight_quantum));
+  const auto max_weight =
+      static_cast<std::size_t>(std::ceil(kKnightUnits * (1.0 + penalties_.clearance) * config_.weight_quantum));
   buckets_.resize(max_weight + 1);
   // Start and goal may lie anywhere in their cells: half a diagonal each, at
   // the highest cost rate.
@@ -44,8 +44,7 @@ ObstacleHeuristic::ObstacleHeuristic(const HeuristicConfig& config, const Penalt
 
 bool ObstacleHeuristic::prepare(const GridCollisionChecker& checker, const PlanGoal& goal) {
   const bool same = valid_ && field_ == &checker.field() && radius_m_ == checker.inflation_radius_m() &&
-                    goal_x_m_ == goal.pose.x_m && goal_y_m_ == goal.pose.y_m &&
-                    goal_tolerance_m_ == goal.tolerance_m;
+                    goal_x_m_ == goal.pose.x_m && goal_y_m_ == goal.pose.y_m && goal_tolerance_m_ == goal.tolerance_m;
   if (same) return false;
   const core::GridGeometry& map = checker.geometry();
   const double width_m = map.size_x * map.resolution_m;

@@ -64,19 +64,19 @@ class ObstacleHeuristic {
   PenaltyConfig penalties_;
   core::GridGeometry grid_;
   std::vector<std::uint8_t> open_;
-  std::vector<std::uint16_t> rate_;   // cost per metre in the cell, fixed point (>= 1)
+  std::vector<std::uint16_t> rate_;  // cost per metre in the cell, fixed point (>= 1)
   // The Dijkstra runs lazily: cost_to_go() carries it on until the cell it
   // asks for is final, so a search near the goal never pays for the whole map.
   mutable std::vector<std::uint32_t> units_;  // cost in units of resolution / (5 * quantum)
   mutable std::vector<std::vector<std::int32_t>> buckets_;
-  mutable std::uint32_t current_ = 0;          // the bucket being worked on
-  mutable std::size_t pending_ = 0;            // queue entries left
+  mutable std::uint32_t current_ = 0;  // the bucket being worked on
+  mutable std::size_t pending_ = 0;    // queue entries left
   static constexpr int kMoveCount = 16;
   std::ptrdiff_t move_offset_[kMoveCount] = {};
   std::ptrdiff_t side_offset_[kMoveCount][2] = {};
   std::uint32_t scaled_weight_[kMoveCount] = {};
   double slack_m_ = 0.0;
-  std::vector<float> row_max_;        // work buffer of the max-pooling
+  std::vector<float> row_max_;  // work buffer of the max-pooling
   bool valid_ = false;
   int computations_ = 0;
   // What the distances were computed for.

@@ -76,8 +76,7 @@ void PoseGoalRegion::sampleGoal(ob::State* state) const {
 
 unsigned int PoseGoalRegion::maxSampleCount() const { return max_samples_; }
 
-PathLengthObjective::PathLengthObjective(const ob::SpaceInformationPtr& si)
-    : ob::PathLengthOptimizationObjective(si) {
+PathLengthObjective::PathLengthObjective(const ob::SpaceInformationPtr& si) : ob::PathLengthOptimizationObjective(si) {
   setCostToGoHeuristic(&ob::goalRegionCostToGo);
 }
 

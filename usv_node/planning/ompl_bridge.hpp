@@ -79,9 +79,8 @@ class PathLengthObjective : public ompl::base::PathLengthOptimizationObjective {
 // space of the turning radius, bounded by the map, the
 // GridValidityChecker, OMPL's Dubins / Reeds-Shepp motion validator checking
 // states every check_resolution_m metres along a motion. Set up, ready to use.
-ompl::base::SpaceInformationPtr make_space_information(const GridCollisionChecker& checker,
-                                                       MotionModelKind kind, double turning_radius_m,
-                                                       double check_resolution_m);
+ompl::base::SpaceInformationPtr make_space_information(const GridCollisionChecker& checker, MotionModelKind kind,
+                                                       double turning_radius_m, double check_resolution_m);
 
 // The collision checker behind a space information made above; throws
 // std::invalid_argument when its validity checker is not a GridValidityChecker.

@@ -22,8 +22,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
-PathPlanner::PathPlanner(const core::DistanceField& field, const core::OtterModel& model,
-                         const PlannerConfig& config)
+PathPlanner::PathPlanner(const core::DistanceField& field, const core::OtterModel& model, const PlannerConfig& config)
     : config_(validated(config)),
       model_(model),
       design_turn_(tightest_steady_turn(model_, config.planning_speed_mps, config.turn)),

@@ -42,7 +42,7 @@ struct PlanRequest {
   Pose2 start;
   double start_speed_mps = 0.0;  // the vessel's surge speed now (0: from rest)
   PlanGoal goal;
-  double time_budget_s = 0.0;    // 0: PlannerConfig::time_budget_s
+  double time_budget_s = 0.0;  // 0: PlannerConfig::time_budget_s
   // The trajectory sails no faster than this (on the path planned at the
   // planning speed): infinity, the planning speed.
   double max_speed_mps = std::numeric_limits<double>::infinity();
@@ -50,9 +50,9 @@ struct PlanRequest {
 
 struct PlanResult {
   PlanStatus status = PlanStatus::kInvalidRequest;
-  std::string reason;            // always set: what happened, in words
-  Path path;                     // to the goal; for partial statuses the best partial path
-  Trajectory trajectory;         // along `path`; a single sample at the start for kAlreadyAtGoal
+  std::string reason;     // always set: what happened, in words
+  Path path;              // to the goal; for partial statuses the best partial path
+  Trajectory trajectory;  // along `path`; a single sample at the start for kAlreadyAtGoal
   int expansions = 0;
   bool heuristic_recomputed = false;
   double trajectory_time_s = 0.0;

@@ -11,10 +11,10 @@ namespace {
 
 // Accepted ranges: wide enough for any sensible setting, narrow enough to
 // catch a unit mistake (a speed in knots, a margin in centimetres).
-constexpr double kMaxSpeedMps = 3.0;          // the Otter's top speed is 3.09 m/s
+constexpr double kMaxSpeedMps = 3.0;  // the Otter's top speed is 3.09 m/s
 constexpr double kMaxDistanceM = 100.0;
 constexpr double kMaxTimeS = 60.0;
-constexpr int kMinHeadingBins = 72;            // 5 degrees or finer
+constexpr int kMinHeadingBins = 72;  // 5 degrees or finer
 constexpr int kMaxHeadingBins = 720;
 constexpr double kMaxPenalty = 100.0;
 
@@ -24,13 +24,10 @@ void require(bool ok, const std::string& what) {
 
 }  // namespace
 
-const char* to_string(MotionModelKind kind) {
-  return kind == MotionModelKind::kDubins ? "dubins" : "reeds_shepp";
-}
+const char* to_string(MotionModelKind kind) { return kind == MotionModelKind::kDubins ? "dubins" : "reeds_shepp"; }
 
 void validate(const PlannerConfig& c) {
-  require(c.planning_speed_mps > 0.0 && c.planning_speed_mps <= kMaxSpeedMps,
-          "planning_speed_mps must be in (0, 3]");
+  require(c.planning_speed_mps > 0.0 && c.planning_speed_mps <= kMaxSpeedMps, "planning_speed_mps must be in (0, 3]");
   core::validate(c.footprint);
   require(c.time_budget_s > 0.0, "time_budget_s must be positive");
   require(c.collision_min_step_m > 0.0, "collision_min_step_m must be positive");
@@ -40,8 +37,7 @@ void validate(const PlannerConfig& c) {
           "turn.yaw_moment_fraction must be in (0, 1]");
   require(c.turn.simulation_step_s > 0.0 && c.turn.max_settle_time_s > c.turn.simulation_step_s,
           "turn: simulation_step_s must be positive and below max_settle_time_s");
-  require(c.turn.steady_rate_tolerance > 0.0 && c.turn.speed_tolerance_mps > 0.0 &&
-              c.turn.max_bisection_steps > 0,
+  require(c.turn.steady_rate_tolerance > 0.0 && c.turn.speed_tolerance_mps > 0.0 && c.turn.max_bisection_steps > 0,
           "turn: tolerances and max_bisection_steps must be positive");
   require(c.lattice.heading_bins >= kMinHeadingBins && c.lattice.heading_bins <= kMaxHeadingBins,
           "lattice.heading_bins must be in [72, 720]");
@@ -50,21 +46,20 @@ void validate(const PlannerConfig& c) {
   require(c.search.heuristic_weight >= 1.0, "search.heuristic_weight must be >= 1");
   require(c.search.max_expansions > 0 && c.search.termination_check_interval > 0,
           "search: max_expansions and termination_check_interval must be positive");
-  require(c.search.analytic_expansion_spacing_m > 0.0,
-          "search.analytic_expansion_spacing_m must be positive");
+  require(c.search.analytic_expansion_spacing_m > 0.0, "search.analytic_expansion_spacing_m must be positive");
   require(c.search.goal_heading_candidates >= 0 && c.search.max_analytic_candidates_checked > 0,
           "search: goal_heading_candidates >= 0, max_analytic_candidates_checked > 0");
   const PenaltyConfig& p = c.penalties;
-  require(p.turn >= 0.0 && p.turn_change >= 0.0 && p.reverse >= 0.0 && p.direction_change_m >= 0.0 &&
-              p.clearance >= 0.0,
-          "penalties must be >= 0 (the heuristics rely on it)");
+  require(
+      p.turn >= 0.0 && p.turn_change >= 0.0 && p.reverse >= 0.0 && p.direction_change_m >= 0.0 && p.clearance >= 0.0,
+      "penalties must be >= 0 (the heuristics rely on it)");
   require(p.clearance_distance_m > 0.0, "penalties.clearance_distance_m must be positive");
   require(c.heuristic.resolution_m > 0.0, "heuristic.resolution_m must be positive");
   require(c.heuristic.weight_quantum >= 1, "heuristic.weight_quantum must be >= 1");
   const TrajectoryConfig& t = c.trajectory;
   require(t.dt_s > 0.0, "trajectory.dt_s must be positive");
-  require(t.acceleration_fraction > 0.0 && t.acceleration_fraction <= 1.0 &&
-              t.deceleration_fraction > 0.0 && t.deceleration_fraction <= 1.0,
+  require(t.acceleration_fraction > 0.0 && t.acceleration_fraction <= 1.0 && t.deceleration_fraction > 0.0 &&
+              t.deceleration_fraction <= 1.0,
           "trajectory: acceleration and deceleration fractions must be in (0, 1]");
   require(t.reverse_speed_mps > 0.0 && t.reverse_speed_mps <= kMaxSpeedMps,
           "trajectory.reverse_speed_mps must be in (0, 3]");
@@ -73,12 +68,11 @@ void validate(const PlannerConfig& c) {
   require(t.profile_step_m > 0.0 && t.table_speed_step_mps > 0.0 && t.solver_iterations > 0,
           "trajectory: profile_step_m, table_speed_step_mps and solver_iterations must be positive");
   require(t.yaw_rate_headroom >= 0.0 && t.yaw_rate_headroom < 1.0, "trajectory.yaw_rate_headroom must be in [0, 1)");
-  require(t.max_sideslip_rad > 0.0 && t.max_sideslip_rad < 1.5,
-          "trajectory.max_sideslip_rad must be in (0, 1.5)");
+  require(t.max_sideslip_rad > 0.0 && t.max_sideslip_rad < 1.5, "trajectory.max_sideslip_rad must be in (0, 1.5)");
 }
 
 void read_planner_config(core::ConfigReader& reader, PlannerConfig& config) {
-  PlannerConfig c = config;  // `config` is left alone when a value is rejected
+  PlannerConfig c = config;                                 // `config` is left alone when a value is rejected
   reader.read("planning_speed_mps", c.planning_speed_mps);  // ranges of these: validate()
   std::string model = to_string(c.motion_model);
   reader.read("motion_model", model, core::one_of({"dubins", "reeds_shepp"}));
@@ -104,11 +98,9 @@ void read_planner_config(core::ConfigReader& reader, PlannerConfig& config) {
   auto search = reader.section("search");
   search.read("heuristic_weight", c.search.heuristic_weight, core::in_range(1.0, 10.0));
   search.read("max_expansions", c.search.max_expansions, core::positive<int>());
-  search.read("analytic_expansion_spacing_m", c.search.analytic_expansion_spacing_m,
-              core::in_range(0.01, 1000.0));
+  search.read("analytic_expansion_spacing_m", c.search.analytic_expansion_spacing_m, core::in_range(0.01, 1000.0));
   search.read("goal_heading_candidates", c.search.goal_heading_candidates, core::in_range(0, 360));
-  search.read("max_analytic_candidates_checked", c.search.max_analytic_candidates_checked,
-              core::in_range(1, 400));
+  search.read("max_analytic_candidates_checked", c.search.max_analytic_candidates_checked, core::in_range(1, 400));
   search.read("shortcut_path", c.search.shortcut_path);
 
   auto penalties = reader.section("penalties");
@@ -117,8 +109,7 @@ void read_planner_config(core::ConfigReader& reader, PlannerConfig& config) {
   penalties.read("reverse", c.penalties.reverse, core::in_range(0.0, kMaxPenalty));
   penalties.read("direction_change_m", c.penalties.direction_change_m, core::in_range(0.0, 1000.0));
   penalties.read("clearance", c.penalties.clearance, core::in_range(0.0, kMaxPenalty));
-  penalties.read("clearance_distance_m", c.penalties.clearance_distance_m,
-                 core::in_range(0.01, kMaxDistanceM));
+  penalties.read("clearance_distance_m", c.penalties.clearance_distance_m, core::in_range(0.01, kMaxDistanceM));
 
   auto heuristic = reader.section("heuristic");
   heuristic.read("resolution_m", c.heuristic.resolution_m, core::in_range(0.05, 5.0));

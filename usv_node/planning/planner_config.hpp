@@ -33,7 +33,7 @@ struct TurnDerivationConfig {
 
 // The state lattice and its motion primitives.
 struct LatticeConfig {
-  int heading_bins = 72;          // 5 degree bins
+  int heading_bins = 72;  // 5 degree bins
   // x-y cell of the search's closed set: about half a primitive, so that a
   // step always leaves its cell (finer cells: more nodes, slower, rarely better).
   double resolution_m = 1.0;
@@ -41,8 +41,8 @@ struct LatticeConfig {
   // heading bins at exactly the hull's radius, so its length is rounded to
   // the nearest multiple of (radius * bin width); the straight and the gentle
   // turns get the same length.
-  double step_length_m = 2.0;     // at 1.6 m/s: 1.89 m at the Otter's 5.42 m radius (4 bins)
-  bool gentle_turns = true;       // add turns of one heading bin per primitive
+  double step_length_m = 2.0;  // at 1.6 m/s: 1.89 m at the Otter's 5.42 m radius (4 bins)
+  bool gentle_turns = true;    // add turns of one heading bin per primitive
 };
 
 // Search limits and the analytic expansion.
@@ -52,8 +52,8 @@ struct SearchConfig {
   // path costs at most `weight` times the cheapest (weighted A*). The
   // heuristic h itself stays admissible either way.
   double heuristic_weight = 1.5;
-  int max_expansions = 300000;            // a limit besides the time budget
-  int termination_check_interval = 32;    // expansions between looks at the clock
+  int max_expansions = 300000;          // a limit besides the time budget
+  int termination_check_interval = 32;  // expansions between looks at the clock
   // The analytic expansion is tried every max(1, floor(h / spacing))
   // expansions, h the node's heuristic: rarely far away, at every node close in.
   double analytic_expansion_spacing_m = 3.0;
@@ -71,11 +71,11 @@ struct SearchConfig {
 // below the path length and the heuristics (lower bounds on length) stay
 // admissible.
 struct PenaltyConfig {
-  double turn = 0.05;               // added fraction of the length of an arc
-  double turn_change = 0.10;        // added fraction when the turn flips side
-  double reverse = 1.0;             // added fraction of the length driven astern
-  double direction_change_m = 10.0; // added at every change between ahead and astern
-  double clearance = 0.5;           // added fraction of the length at zero clearance, ...
+  double turn = 0.05;                 // added fraction of the length of an arc
+  double turn_change = 0.10;          // added fraction when the turn flips side
+  double reverse = 1.0;               // added fraction of the length driven astern
+  double direction_change_m = 10.0;   // added at every change between ahead and astern
+  double clearance = 0.5;             // added fraction of the length at zero clearance, ...
   double clearance_distance_m = 2.0;  // ... tapering linearly to nothing at this clearance
 };
 
@@ -87,40 +87,40 @@ struct HeuristicConfig {
   double resolution_m = 1.0;
   // Charge the clearance penalty in the Dijkstra too (a lower bound of it).
   bool clearance_aware = true;
-  int weight_quantum = 4;           // move weights in 1 / (5 * quantum) cell: rounding error <= 1/20 cell
+  int weight_quantum = 4;  // move weights in 1 / (5 * quantum) cell: rounding error <= 1/20 cell
 };
 
 // From path to time-parameterised trajectory.
 struct TrajectoryConfig {
-  double dt_s = 0.05;               // the paper's sampling period
+  double dt_s = 0.05;  // the paper's sampling period
   // Fractions of what the propellers can do: the surge acceleration at the
   // planning speed with full ahead thrust, and the deceleration of full
   // astern thrust (drag ignored, so a lower bound).
   double acceleration_fraction = 0.5;
   double deceleration_fraction = 0.5;
-  double reverse_speed_mps = 0.5;   // speed astern (Reeds-Shepp only)
-  double end_speed_mps = 0.0;       // speed at the end of the path (0: stop on the goal)
-  double profile_step_m = 0.05;     // arc-length step of the speed profile
+  double reverse_speed_mps = 0.5;  // speed astern (Reeds-Shepp only)
+  double end_speed_mps = 0.0;      // speed at the end of the path (0: stop on the goal)
+  double profile_step_m = 0.05;    // arc-length step of the speed profile
   // On arcs the speed keeps the course rate this fraction below the hull's
   // turn-rate limit, so that the sideslip can build up without the yaw rate
   // (course rate + sideslip rate) passing the limit.
   double yaw_rate_headroom = 0.1;
-  double max_sideslip_rad = 0.6;    // search bracket of the steady-state sway solver
-  int solver_iterations = 60;       // bisection steps of that solver
+  double max_sideslip_rad = 0.6;       // search bracket of the steady-state sway solver
+  int solver_iterations = 60;          // bisection steps of that solver
   double table_speed_step_mps = 0.05;  // steady-state table: speed spacing
 };
 
 struct PlannerConfig {
   double planning_speed_mps = 1.6;  // cruise speed the turning radius is derived at
   MotionModelKind motion_model = MotionModelKind::kDubins;
-  core::HullFootprint footprint;    // the hull's half-width and safety margin
+  core::HullFootprint footprint;  // the hull's half-width and safety margin
   // Escape: a start inside the safety margin (an obstacle came closer, a
   // vessel crossed, the map grew) is planned from with the clearance it has:
   // the search keeps at least the start's distance to the obstacles, never
   // less than the half-width plus this. Negative: no escape (such a start
   // fails as "start in collision").
   double escape_min_clearance_m = 0.1;
-  double time_budget_s = 0.5;       // of the search in one plan() call (then: the best partial path)
+  double time_budget_s = 0.5;  // of the search in one plan() call (then: the best partial path)
   // Motions are checked at points no further apart than their clearance
   // allows, and never closer than this; the check is exact up to a
   // conservatism of sqrt(2) * min_step / 2 (0.07 m by default).

@@ -4,8 +4,8 @@
 
 namespace tandem::usv {
 
-double SearchCost::motion_cost(double length_m, double heading_rate_1pm, Direction direction,
-                               double min_clearance_m, const MotionHistory& before) const {
+double SearchCost::motion_cost(double length_m, double heading_rate_1pm, Direction direction, double min_clearance_m,
+                               const MotionHistory& before) const {
   double factor = 1.0;
   if (heading_rate_1pm != 0.0) {
     factor += p_.turn;

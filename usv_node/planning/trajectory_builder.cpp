@@ -45,8 +45,7 @@ TrajectoryBuilder::TrajectoryBuilder(const core::OtterModel& model, const Planne
   const double hold_n = solver_.solve(config.planning_speed_mps, 0.0, Direction::kForward).tau_u_n;
   limits_.ahead_speed_mps = config.planning_speed_mps;
   limits_.astern_speed_mps = config.trajectory.reverse_speed_mps;
-  limits_.max_acceleration_mps2 =
-      config.trajectory.acceleration_fraction * (2.0 * model.max_thrust_n() - hold_n) / m11;
+  limits_.max_acceleration_mps2 = config.trajectory.acceleration_fraction * (2.0 * model.max_thrust_n() - hold_n) / m11;
   limits_.max_deceleration_mps2 = config.trajectory.deceleration_fraction * (-2.0 * model.min_thrust_n()) / m11;
   limits_.max_yaw_rate_radps = std::abs(design_turn.yaw_rate_radps);
   if (!(limits_.max_acceleration_mps2 > 0.0) || !(limits_.max_yaw_rate_radps > 0.0)) {

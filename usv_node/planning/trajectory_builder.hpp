@@ -29,9 +29,9 @@
 // dt) repeat the end state.
 #pragma once
 
+#include <limits>
 #include <map>
 #include <utility>
-#include <limits>
 #include <vector>
 
 #include "shared/core/otter_model.hpp"
@@ -43,7 +43,7 @@ namespace tandem::usv {
 
 struct TrajectoryPoint {
   double t_s = 0.0;
-  double s_m = 0.0;       // arc length along the path
+  double s_m = 0.0;  // arc length along the path
   double x_m = 0.0;
   double y_m = 0.0;
   double psi_rad = 0.0;

@@ -96,8 +96,8 @@ TEST(PostProcessing, ExpansionByTheMarginAndConnectedClusters) {
   cv::rectangle(mask, cv::Rect(40, 30, 15, 8), cv::Scalar(1), cv::FILLED);
   mask.at<std::uint8_t>(55, 75) = 1;  // a speck
   const cv::Mat grown = expand_mask(mask, 2);
-  EXPECT_EQ(grown.at<std::uint8_t>(10, 8), 1);   // 2 px left of the first block
-  EXPECT_EQ(grown.at<std::uint8_t>(10, 7), 0);   // 3 px: outside
+  EXPECT_EQ(grown.at<std::uint8_t>(10, 8), 1);  // 2 px left of the first block
+  EXPECT_EQ(grown.at<std::uint8_t>(10, 7), 0);  // 3 px: outside
   EXPECT_EQ(grown.at<std::uint8_t>(15, 15), 1);
   const Clusters c = cluster_mask(grown, 30);  // the grown speck has 21 pixels
   EXPECT_EQ(c.count, 2);
@@ -117,10 +117,10 @@ TEST(Projection, TheExpansionGrowsAnObstacleAtItsOwnDepth) {
   raw.at<std::uint8_t>(12, 10) = 1;  // silhouette: depth 30
   const cv::Mat grown = expand_mask(raw, 2);
   const cv::Mat d = expansion_depth(raw, grown, depth, 2, 1.0);
-  EXPECT_FLOAT_EQ(d.at<float>(9, 9), 28.0f);   // the top keeps its depth
-  EXPECT_FLOAT_EQ(d.at<float>(8, 6), 28.0f);   // ring: the obstacle's depth
-  EXPECT_FLOAT_EQ(d.at<float>(12, 10), 28.0f); // silhouette pixel: pulled to the top
-  EXPECT_FLOAT_EQ(d.at<float>(0, 0), 30.0f);   // water far away: untouched
+  EXPECT_FLOAT_EQ(d.at<float>(9, 9), 28.0f);    // the top keeps its depth
+  EXPECT_FLOAT_EQ(d.at<float>(8, 6), 28.0f);    // ring: the obstacle's depth
+  EXPECT_FLOAT_EQ(d.at<float>(12, 10), 28.0f);  // silhouette pixel: pulled to the top
+  EXPECT_FLOAT_EQ(d.at<float>(0, 0), 30.0f);    // water far away: untouched
 }
 
 TEST(Projection, VoxelGridKeepsOnePointPerVoxelWithTheMajorityCluster) {
@@ -160,7 +160,8 @@ Scored score(Segmenter& s, int scenes, std::uint64_t seed) {
   dataset::render_split(spec, [&](const dataset::LabelledFrame& f) {
     const cv::Mat pred = s.segment(f.rgb);
     for (int r = 0; r < pred.rows; ++r) {
-      for (int c = 0; c < pred.cols; ++c) m[f.label.at<std::uint8_t>(r, c) ? 1 : 0][pred.at<std::uint8_t>(r, c) ? 1 : 0]++;
+      for (int c = 0; c < pred.cols; ++c)
+        m[f.label.at<std::uint8_t>(r, c) ? 1 : 0][pred.at<std::uint8_t>(r, c) ? 1 : 0]++;
     }
     ++out.frames;
   });
@@ -341,7 +342,8 @@ TEST(CameraSources, FolderWithPoseFileAndVideoFile) {
   EXPECT_TRUE(folder.finished());
 
   const Eigen::Isometry3d uav = Eigen::Translation3d(5.0, 6.0, -30.0) * Eigen::Isometry3d::Identity();
-  VideoSource clip((dir / "clip.avi").string(), cal, [&](std::int64_t) { return std::optional<Eigen::Isometry3d>(uav); });
+  VideoSource clip((dir / "clip.avi").string(), cal,
+                   [&](std::int64_t) { return std::optional<Eigen::Isometry3d>(uav); });
   int frames = 0;
   while (auto f = clip.next(std::chrono::milliseconds(0))) {
     ++frames;

@@ -19,7 +19,7 @@
 namespace tandem::usv::test {
 
 struct ClosedLoopResult {
-  double rmse_m = 0.0;       // position error against the reference at the same time
+  double rmse_m = 0.0;  // position error against the reference at the same time
   double max_error_m = 0.0;
   double final_error_m = 0.0;
   double max_abs_tau_u_n = 0.0;

@@ -29,19 +29,20 @@ struct Fixture : ::testing::Test {
     return s;
   }
   // The NMPC as usv_node runs it: with the current estimator.
-  ClosedLoopResult run_nmpc(const Trajectory& ref, const sim::DisturbanceConfig& d = {},
-                            NmpcConfig cfg = NmpcConfig{}, CurrentEstimatorConfig ec = CurrentEstimatorConfig{}) {
+  ClosedLoopResult run_nmpc(const Trajectory& ref, const sim::DisturbanceConfig& d = {}, NmpcConfig cfg = NmpcConfig{},
+                            CurrentEstimatorConfig ec = CurrentEstimatorConfig{}) {
     NmpcTracker nmpc(model, cfg);
     CurrentEstimator current(model, ec);
     return run_closed_loop(model, ref, test::nmpc_with_current_estimate(nmpc, current, ref), d);
   }
   ClosedLoopResult run_pid(const Trajectory& ref, const sim::DisturbanceConfig& d = {}) {
     PidLosTracker pid(model, PidConfig{});
-    return run_closed_loop(model, ref, [&](const core::HullState& x, double t) { return pid.step(x, t, ref).tau; }, d);
+    return run_closed_loop(
+        model, ref, [&](const core::HullState& x, double t) { return pid.step(x, t, ref).tau; }, d);
   }
   static void print(const char* name, const ClosedLoopResult& n, const ClosedLoopResult& p) {
-    std::printf("[ref %-12s] NMPC rmse %.4f m max %.4f m | PID rmse %.4f m max %.4f m\n", name, n.rmse_m,
-                n.max_error_m, p.rmse_m, p.max_error_m);
+    std::printf("[ref %-12s] NMPC rmse %.4f m max %.4f m | PID rmse %.4f m max %.4f m\n", name, n.rmse_m, n.max_error_m,
+                p.rmse_m, p.max_error_m);
   }
 };
 
@@ -97,10 +98,17 @@ TEST_F(Fixture, ReadsConfigFromYaml) {
 }
 
 TEST_F(Fixture, TracksStraightCircleAndFigureEightInCalmWater) {
-  const Trajectory straight = make_straight_reference(model, [&] { auto s = shape(); s.speed_mps = 1.5; return s; }());
+  const Trajectory straight = make_straight_reference(model, [&] {
+    auto s = shape();
+    s.speed_mps = 1.5;
+    return s;
+  }());
   const Trajectory circle = make_circle_reference(model, shape(), 10.0);
   const Trajectory eight = make_figure_eight_reference(model, shape(), 10.0, 3.0);
-  struct Case { const char* name; const Trajectory* ref; };
+  struct Case {
+    const char* name;
+    const Trajectory* ref;
+  };
   for (const Case& c : {Case{"straight", &straight}, Case{"circle10", &circle}, Case{"figure8", &eight}}) {
     const ClosedLoopResult n = run_nmpc(*c.ref);
     const ClosedLoopResult p = run_pid(*c.ref);
@@ -167,8 +175,7 @@ TEST_F(Fixture, CurrentEstimatorFindsTheCurrentAndStaysNearZeroInCalmWater) {
   drift.current.mean_world_mps = Eigen::Vector2d(-0.2, 0.25);
   const double in_current = final_estimate(drift);
   const double in_calm = final_estimate({});
-  std::printf("worst estimate error after 10 s: 0.32 m/s current %.3f m/s, calm water %.3f m/s\n", in_current,
-              in_calm);
+  std::printf("worst estimate error after 10 s: 0.32 m/s current %.3f m/s, calm water %.3f m/s\n", in_current, in_calm);
   EXPECT_LT(in_current, 0.08);
   EXPECT_LT(in_calm, 0.08);
 }

@@ -41,8 +41,8 @@ TEST_P(OptimisedTracking, NmpcTracksTheOptimisedTrajectoryAndBeatsPid) {
   PidLosTracker pid(model, PidConfig{});
   const test::ClosedLoopResult p =
       test::run_closed_loop(model, ref, [&](const core::HullState& x, double t) { return pid.step(x, t, ref).tau; });
-  std::printf("[%-16s] optimised %zu samples: NMPC rmse %.4f m max %.4f m | PID rmse %.4f m max %.4f m\n",
-              GetParam(), ref.size(), n.rmse_m, n.max_error_m, p.rmse_m, p.max_error_m);
+  std::printf("[%-16s] optimised %zu samples: NMPC rmse %.4f m max %.4f m | PID rmse %.4f m max %.4f m\n", GetParam(),
+              ref.size(), n.rmse_m, n.max_error_m, p.rmse_m, p.max_error_m);
   EXPECT_TRUE(n.finite);
   EXPECT_LE(n.rmse_m, 0.05);
   EXPECT_TRUE(p.finite);

@@ -61,7 +61,8 @@ class Short : public ::testing::Test {
 TEST_F(Short, AdjointGradientMatchesFiniteDifferences) {
   ASSERT_TRUE(plan.ok()) << plan.reason;
   // Keep 120 samples (6 s); add an obstacle near the path so the clearance penalty is active.
-  Trajectory x_ref(plan.trajectory.begin(), plan.trajectory.begin() + std::min<std::size_t>(120, plan.trajectory.size()));
+  Trajectory x_ref(plan.trajectory.begin(),
+                   plan.trajectory.begin() + std::min<std::size_t>(120, plan.trajectory.size()));
   water.add_box(14.0, 15.0, 18.0, 19.0);
   for (int block : {1, 3}) {
     OptimiserConfig config;
@@ -85,7 +86,8 @@ TEST_F(Short, AdjointGradientMatchesFiniteDifferences) {
       tp[j] += h;
       tm[j] -= h;
       const double fd = (opt.objective(x_ref, x0, &water.field, inflation, tp, nullptr) -
-                         opt.objective(x_ref, x0, &water.field, inflation, tm, nullptr)) / (2.0 * h);
+                         opt.objective(x_ref, x0, &water.field, inflation, tm, nullptr)) /
+                        (2.0 * h);
       const double err = std::abs(fd - g[j]) / std::max(1.0, std::abs(fd));
       max_err = std::max(max_err, err);
       EXPECT_LT(err, 1e-4) << "variable " << j << ": adjoint " << g[j] << " fd " << fd;
@@ -123,7 +125,8 @@ TEST(TrajectoryOptimiser, RejectsBadInput) {
 
 TEST(TrajectoryOptimiser, ReadsConfig) {
   auto reader = core::ConfigReader::from_string(
-      "optimisation:\n  w_state: [1, 2, 3, 4, 5, 6]\n  control_block_steps: 2\n  algorithm: subplex\n  max_time_s: 0.1\n",
+      "optimisation:\n  w_state: [1, 2, 3, 4, 5, 6]\n  control_block_steps: 2\n  algorithm: subplex\n  max_time_s: "
+      "0.1\n",
       "test");
   auto section = reader.section("optimisation");
   OptimiserConfig c;

@@ -17,11 +17,11 @@ TEST(GridCollisionChecker, PositionsInsideOutsideAndNearObstacles) {
   water.add_box(20.0, 30.0, 20.0, 30.0);
   const GridCollisionChecker checker(water.field, kRadiusM, kMinStepM);
   EXPECT_TRUE(checker.valid(10.0, 10.0));
-  EXPECT_FALSE(checker.valid(25.0, 25.0));           // inside the box
-  EXPECT_FALSE(checker.valid(19.0, 25.0));           // 1 m from it
-  EXPECT_TRUE(checker.valid(17.5, 25.0));            // 2.5 m from it
-  EXPECT_FALSE(checker.valid(-1.0, 10.0));           // off the map
-  EXPECT_FALSE(checker.valid(0.5, 10.0));            // the edge is a wall
+  EXPECT_FALSE(checker.valid(25.0, 25.0));  // inside the box
+  EXPECT_FALSE(checker.valid(19.0, 25.0));  // 1 m from it
+  EXPECT_TRUE(checker.valid(17.5, 25.0));   // 2.5 m from it
+  EXPECT_FALSE(checker.valid(-1.0, 10.0));  // off the map
+  EXPECT_FALSE(checker.valid(0.5, 10.0));   // the edge is a wall
   EXPECT_LT(checker.clearance(25.0, 25.0), 0.0);
   EXPECT_NEAR(checker.clearance(10.0, 10.0), water.field.distance(10.0, 10.0) - kRadiusM, 1e-12);
 }
@@ -32,8 +32,7 @@ TEST(GridCollisionChecker, SegmentCheckIsExactUpToItsConservatism) {
   test::ScenarioMap map("dense_blocks");
   const GridCollisionChecker checker(map.field, kRadiusM, kMinStepM);
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> x(0.0, 200.0), y(0.0, 100.0), a(-kPi, kPi), len(0.5, 30.0),
-      rate(-0.2, 0.2);
+  std::uniform_real_distribution<double> x(0.0, 200.0), y(0.0, 100.0), a(-kPi, kPi), len(0.5, 30.0), rate(-0.2, 0.2);
   int accepted = 0, rejected = 0;
   for (int i = 0; i < 5000; ++i) {
     PathSegment seg{Pose2{x(rng), y(rng), a(rng)}, len(rng), i % 3 ? rate(rng) : 0.0,

@@ -142,8 +142,8 @@ void check_scenario(const std::string& name, bool clearance_aware, int pairs) {
   config.heuristic.clearance_aware = clearance_aware;
   config.time_budget_s = 2.0;
   PathPlanner planner(map.field, core::OtterModel(), config);
-  PathShortcutter cost_of(planner.space_information()->getStateSpace(), config.motion_model,
-                          planner.turning_radius_m(), config.penalties);
+  PathShortcutter cost_of(planner.space_information()->getStateSpace(), config.motion_model, planner.turning_radius_m(),
+                          config.penalties);
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> x(0, 200), y(0, 100), a(-kPi, kPi);
   PlanRequest request = map.request();

@@ -18,10 +18,9 @@ core::HullControl tau_of(const core::OtterModel& model, double n_port, double n_
 TEST(HullTurning, TurningRadiusAtThePlanningSpeedIsTheHullsOwn) {
   const core::OtterModel model;
   const SteadyMotion turn = tightest_steady_turn(model, 1.6, TurnDerivationConfig{});
-  std::cout << "[ turning ] tightest steady turn at 1.6 m/s: R = " << turn.radius_m() << " m, r = "
-            << turn.yaw_rate_radps * kRadToDeg << " deg/s, tau_u = " << turn.tau_u_n
-            << " N, tau_r = " << turn.tau_r_nm << " N m, sideslip = " << turn.sideslip_rad() * kRadToDeg
-            << " deg\n";
+  std::cout << "[ turning ] tightest steady turn at 1.6 m/s: R = " << turn.radius_m()
+            << " m, r = " << turn.yaw_rate_radps * kRadToDeg << " deg/s, tau_u = " << turn.tau_u_n
+            << " N, tau_r = " << turn.tau_r_nm << " N m, sideslip = " << turn.sideslip_rad() * kRadToDeg << " deg\n";
   RecordProperty("turning_radius_at_1_6_mps_m", std::to_string(turn.radius_m()));
   EXPECT_NEAR(turn.speed_mps(), 1.6, 1e-3);
   EXPECT_GT(turn.radius_m(), 5.0);  // docs/hull_model.md: about 5-9 m at 1.5-2.3 m/s
@@ -60,8 +59,8 @@ TEST(HullTurning, SimulationReproducesTheReferenceTable) {
   struct Row {
     double n_port, n_starboard, speed_mps, yaw_rate_degps, radius_m;
   };
-  for (const Row& row : {Row{103.9, 80.0, 2.34, 15.6, 8.6}, Row{103.9, 0.0, 1.46, 17.3, 4.9},
-                         Row{103.9, -101.7, 0.64, 20.0, 1.9}}) {
+  for (const Row& row :
+       {Row{103.9, 80.0, 2.34, 15.6, 8.6}, Row{103.9, 0.0, 1.46, 17.3, 4.9}, Row{103.9, -101.7, 0.64, 20.0, 1.9}}) {
     const SteadyMotion m = simulate_steady_motion(model, tau_of(model, row.n_port, row.n_starboard), config);
     EXPECT_NEAR(m.speed_mps(), row.speed_mps, 0.02);
     EXPECT_NEAR(m.yaw_rate_radps * kRadToDeg, row.yaw_rate_degps, 0.15);

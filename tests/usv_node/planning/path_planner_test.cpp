@@ -49,8 +49,8 @@ Check check_plan(const test::ScenarioMap& map, const PathPlanner& planner, const
   EXPECT_GE(c.min_field_clearance_m, config.footprint.safety_margin_m - 1e-9);
   EXPECT_GE(c.min_true_clearance_m, config.footprint.safety_margin_m - kRasterToleranceM);
   // Curvature never above the hull's: its tightest turn at the planning speed.
-  const double hull_radius = tightest_steady_turn(core::OtterModel(), config.planning_speed_mps, TurnDerivationConfig{})
-                                 .radius_m();
+  const double hull_radius =
+      tightest_steady_turn(core::OtterModel(), config.planning_speed_mps, TurnDerivationConfig{}).radius_m();
   EXPECT_LE(result.path.max_curvature_1pm(), 1.0 / hull_radius + 1e-9);
   const TrajectoryBuilder& builder = planner.trajectory_builder();
   for (const TrajectoryPoint& p : result.trajectory) {
@@ -80,10 +80,10 @@ TEST_F(PathPlannerTest, FindsACollisionFreePathInEveryScenario) {
     ASSERT_FALSE(result.path.empty());
     ASSERT_FALSE(result.trajectory.empty());
     const Check c = check_plan(map, planner, request, result);
-    std::cout << "[ scenario ] " << name << ": " << result.path.length_m() << " m, "
-              << result.path.segments().size() << " segments, " << result.expansions << " expansions, "
-              << result.total_time_s * 1e3 << " ms, clearance " << c.min_field_clearance_m << " m (map) "
-              << c.min_true_clearance_m << " m (true), " << result.trajectory.back().t_s << " s\n";
+    std::cout << "[ scenario ] " << name << ": " << result.path.length_m() << " m, " << result.path.segments().size()
+              << " segments, " << result.expansions << " expansions, " << result.total_time_s * 1e3 << " ms, clearance "
+              << c.min_field_clearance_m << " m (map) " << c.min_true_clearance_m << " m (true), "
+              << result.trajectory.back().t_s << " s\n";
   }
 }
 
@@ -267,7 +267,7 @@ TEST_F(PathPlannerTest, StartsFromTheVesselsSpeed) {
 // out; with Reeds-Shepp the vessel backs out.
 TEST_F(PathPlannerTest, ReedsSheppBacksOutOfADeadEnd) {
   test::OpenWater water;
-  water.add_box(60, 100, 44, 45);   // the slot's walls, 8 m apart (6.9 m free)
+  water.add_box(60, 100, 44, 45);  // the slot's walls, 8 m apart (6.9 m free)
   water.add_box(60, 100, 53, 54);
   water.add_box(100, 101, 44, 54);  // its end
   PlanRequest request;

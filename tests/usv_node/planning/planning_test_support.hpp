@@ -13,9 +13,8 @@
 
 namespace tandem::usv::test {
 
-inline constexpr const char* kScenarioNames[] = {"paper",          "paper_long", "sparse_blocks",
-                                                 "dense_blocks",   "narrow_channel", "harbour",
-                                                 "crossing_vessels", "random"};
+inline constexpr const char* kScenarioNames[] = {"paper",          "paper_long", "sparse_blocks",    "dense_blocks",
+                                                 "narrow_channel", "harbour",    "crossing_vessels", "random"};
 inline constexpr double kMapResolutionM = 0.25;
 
 inline std::string scenario_path(const std::string& name) {

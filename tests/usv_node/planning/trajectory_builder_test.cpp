@@ -74,7 +74,7 @@ TEST(TrajectoryBuilder, RespectsSpeedAccelerationAndTurnRateLimits) {
     }
   }
   EXPECT_NEAR(top_speed, f.config.planning_speed_mps, 1e-6);  // it does reach cruise speed
-  EXPECT_GT(max_sway, 0.02);                                   // and slides in the turns
+  EXPECT_GT(max_sway, 0.02);                                  // and slides in the turns
 }
 
 // x' = u cos psi - v sin psi, y' = u sin psi + v cos psi, psi' = r.
