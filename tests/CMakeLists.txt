@@ -179,4 +179,4 @@ add_test(NAME Format.TheCheckFailsOnAFileLaidOutOtherwise
 set_tests_properties(Format.SourcesFollowClangFormat Format.TheCheckFailsOnAFileLaidOutOtherwise
   PROPERTIES LABELS unit TIMEOUT 120)
 set_tests_properties(Format.TheCheckFailsOnAFileLaidOutOtherwise PROPERTIES PASS_REGULAR_EXPRESSION
-  "check_format: 1 of 1 files differ from .clang-format[^\n]*\n *squeezed[.]cpp")
+  "check_format: differs: squeezed[.]cpp.*check_format: 1 of 1 files differ from [.]clang-format")

@@ -59,4 +59,12 @@ UavTarget corridor_target(const OverheadGuidanceConfig& config, const std::vecto
   return target;
 }
 
+UavTarget guidance_target(const OverheadGuidanceConfig& config, const std::vector<Eigen::Vector2d>& plan_xy_m,
+                          const Eigen::Vector2d& vessel_xy_m, double vessel_psi_rad, double u_mps, double v_mps) {
+  const double c = std::cos(vessel_psi_rad), s = std::sin(vessel_psi_rad);
+  const Eigen::Vector2d velocity_ne_mps(u_mps * c - v_mps * s, u_mps * s + v_mps * c);
+  if (plan_xy_m.size() >= 2) return corridor_target(config, plan_xy_m, vessel_xy_m, velocity_ne_mps);
+  return overhead_target(config, vessel_xy_m, vessel_psi_rad, velocity_ne_mps);
+}
+
 }  // namespace tandem::uav

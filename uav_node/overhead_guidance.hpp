@@ -36,4 +36,10 @@ UavTarget overhead_target(const OverheadGuidanceConfig& config, const Eigen::Vec
 UavTarget corridor_target(const OverheadGuidanceConfig& config, const std::vector<Eigen::Vector2d>& plan_xy_m,
                           const Eigen::Vector2d& vessel_xy_m, const Eigen::Vector2d& vessel_velocity_ne_mps);
 
+// Where uav_node flies: over the plan when there is one (`plan_xy_m`, at
+// least 2 points; empty: none), else ahead along the vessel's heading.
+// (u, v): the vessel's body-frame velocity over ground.
+UavTarget guidance_target(const OverheadGuidanceConfig& config, const std::vector<Eigen::Vector2d>& plan_xy_m,
+                          const Eigen::Vector2d& vessel_xy_m, double vessel_psi_rad, double u_mps, double v_mps);
+
 }  // namespace tandem::uav

@@ -184,18 +184,13 @@ void UavNode::set_state(const std::string& state) {
 // Over the USV's plan when following it and there is one, else ahead along
 // the USV's heading.
 UavTarget UavNode::guidance_target(const msg::VesselState& vessel) const {
-  const double c = std::cos(vessel.psi_rad()), s = std::sin(vessel.psi_rad());
-  const Eigen::Vector2d velocity_mps(vessel.u_mps() * c - vessel.v_mps() * s, vessel.u_mps() * s + vessel.v_mps() * c);
-  const Eigen::Vector2d position_m(vessel.x_m(), vessel.y_m());
   std::vector<Eigen::Vector2d> corridor_xy_m;
   if (config_.follow_plan) {
     std::lock_guard<std::mutex> lock(plan_mutex_);
     corridor_xy_m = plan_xy_m_;
   }
-  if (corridor_xy_m.size() >= 2) {
-    return corridor_target(config_.guidance, corridor_xy_m, position_m, velocity_mps);
-  }
-  return overhead_target(config_.guidance, position_m, vessel.psi_rad(), velocity_mps);
+  return uav::guidance_target(config_.guidance, corridor_xy_m, Eigen::Vector2d(vessel.x_m(), vessel.y_m()),
+                              vessel.psi_rad(), vessel.u_mps(), vessel.v_mps());
 }
 
 void UavNode::publish_setpoint(const UavTarget& target) {
