@@ -40,4 +40,15 @@ const char* check_goal(const std::string& frame_id, double x_m, double y_m, doub
   return nullptr;
 }
 
+const std::vector<std::string>& cloud_refusal_reasons() {
+  static const std::vector<std::string> reasons = {"wrong_frame",  "malformed", "too_many_points", "non_finite",
+                                                   "outside_area", "stale",     "future"};
+  return reasons;
+}
+
+const std::vector<std::string>& goal_refusal_reasons() {
+  static const std::vector<std::string> reasons = {"wrong_frame", "non_finite", "outside_area"};
+  return reasons;
+}
+
 }  // namespace tandem::usv

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "usv_node/operating_area.hpp"
 
@@ -36,6 +37,8 @@ struct CloudView {
 // "outside_area", "stale" or "future".
 const char* check_cloud(const CloudView& cloud, const InputLimits& limits, const OperatingArea& area,
                         std::int64_t now_ns);
+// Every reason check_cloud gives.
+const std::vector<std::string>& cloud_refusal_reasons();
 
 // nullptr when the goal may be planned for, else "wrong_frame",
 // "non_finite" (position, heading, tolerance or speed) or "outside_area"
@@ -43,5 +46,7 @@ const char* check_cloud(const CloudView& cloud, const InputLimits& limits, const
 // water is the planner's question, with the map it has then.
 const char* check_goal(const std::string& frame_id, double x_m, double y_m, double psi_rad, double tolerance_m,
                        double cruise_speed_mps, const InputLimits& limits, const OperatingArea& area);
+// Every reason check_goal gives.
+const std::vector<std::string>& goal_refusal_reasons();
 
 }  // namespace tandem::usv

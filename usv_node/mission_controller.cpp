@@ -45,6 +45,14 @@ constexpr std::pair<TrackerKind, const char*> kTrackerNames[] = {
 
 }  // namespace
 
+bool same_request(const GoalRequest& a, const GoalRequest& b) {
+  const PlanGoal &p = a.goal, &q = b.goal;
+  return a.goal_id == b.goal_id && a.cancel == b.cancel && a.cruise_speed_mps == b.cruise_speed_mps &&
+         p.pose.x_m == q.pose.x_m && p.pose.y_m == q.pose.y_m && p.pose.psi_rad == q.pose.psi_rad &&
+         p.heading_free == q.heading_free && p.tolerance_m == q.tolerance_m &&
+         p.heading_tolerance_rad == q.heading_tolerance_rad;
+}
+
 const char* to_string(MissionState state) {
   for (const auto& [s, name] : kStateNames) {
     if (s == state) return name;
@@ -162,7 +170,7 @@ ControlStep MissionController::step(const core::HullState& x, double state_time_
   // Hand a new goal (or a cancel) to the worker; a goal waits for the UAV's
   // first map unless one is there already or the wait is over.
   bool forwarded_now = false;
-  const bool goal_is_new = g && (!forwarded_ || forwarded_->goal_id != g->goal_id || forwarded_->cancel != g->cancel);
+  const bool goal_is_new = g && (!forwarded_ || !same_request(*forwarded_, *g));
   if (goal_is_new) {
     if (g->cancel) {
       planning_.cancel_goal();

@@ -116,6 +116,10 @@ struct GoalRequest {
   bool cancel = false;
 };
 
+// The same goal asked for again: id, cancel and every field equal. A goal
+// whose content changed under the same id is a new goal (planned again).
+bool same_request(const GoalRequest& a, const GoalRequest& b);
+
 struct ControlStep {
   MissionState state = MissionState::kIdle;
   core::HullControl tau = core::HullControl::Zero();

@@ -78,7 +78,10 @@ void UsvNode::refuse(core::RejectionCounter& counter, const char* what, const ch
 }
 
 void UsvNode::on_goal(const msg::MissionGoal& g) {
-  if (g.header().vehicle_id() != config_.basics.vehicle_id) return;
+  if (g.header().vehicle_id() != config_.basics.vehicle_id) {
+    ++goals_for_other_vehicles_;
+    return;
+  }
   if (const char* why = check_goal(g.header().frame_id(), g.x_m(), g.y_m(), g.psi_rad(), g.position_tolerance_m(),
                                    g.cruise_speed_mps(), config_.inputs, config_.planning.area)) {
     refuse(goals_refused_, "goal", why);
@@ -261,6 +264,7 @@ void UsvNode::publish_heartbeat() {
   set("reference_waits", static_cast<double>(mission_.reference_waits()));
   set("clouds_refused", static_cast<double>(clouds_refused_.total()));
   set("goals_refused", static_cast<double>(goals_refused_.total()));
+  set("goals_for_other_vehicles", static_cast<double>(goals_for_other_vehicles_));
   for (const auto& [why, n] : clouds_refused_.counts()) set("clouds_refused_" + why, static_cast<double>(n));
   for (const auto& [why, n] : goals_refused_.counts()) set("goals_refused_" + why, static_cast<double>(n));
   heartbeat_.publish();

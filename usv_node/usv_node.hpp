@@ -32,6 +32,7 @@
 #include "shared/dds/participant.hpp"
 #include "shared/dds/reader.hpp"
 #include "shared/dds/writer.hpp"
+#include "usv_node/input_validation.hpp"
 #include "usv_node/mission_controller.hpp"
 #include "usv_node/planning_worker.hpp"
 #include "usv_node/usv_messages.hpp"
@@ -98,10 +99,11 @@ class UsvNode {
   core::Stopwatch since_start_;
 
   // Written by the callbacks.
-  core::RejectionCounter clouds_refused_;
-  core::RejectionCounter goals_refused_;
-  std::atomic<std::uint64_t> clouds_accepted_{0};  // counted on arrival (the worker fuses them later)
-  std::atomic<int> uav_news_{0};                   // 0 nothing new, 1 back, 2 lost
+  core::RejectionCounter clouds_refused_{cloud_refusal_reasons()};
+  core::RejectionCounter goals_refused_{goal_refusal_reasons()};
+  std::atomic<std::uint64_t> goals_for_other_vehicles_{0};  // on a shared domain: not ours, not refused
+  std::atomic<std::uint64_t> clouds_accepted_{0};           // counted on arrival (the worker fuses them later)
+  std::atomic<int> uav_news_{0};                            // 0 nothing new, 1 back, 2 lost
   std::atomic<bool> uav_marked_lost_{false};
   std::atomic<bool> cloud_while_lost_logged_{false};
   // How old the clouds are when they arrive (the camera frame's stamp to

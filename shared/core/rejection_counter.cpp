@@ -2,6 +2,10 @@
 
 namespace tandem::core {
 
+RejectionCounter::RejectionCounter(const std::vector<std::string>& reasons) {
+  for (const auto& reason : reasons) counts_[reason] = 0;
+}
+
 bool RejectionCounter::count(const std::string& reason) {
   std::lock_guard<std::mutex> lock(mutex_);
   const std::uint64_t n = ++counts_[reason];
@@ -23,7 +27,9 @@ std::uint64_t RejectionCounter::total() const {
 std::string RejectionCounter::summary() const {
   std::lock_guard<std::mutex> lock(mutex_);
   std::string out;
-  for (const auto& [reason, c] : counts_) out += (out.empty() ? "" : ", ") + std::to_string(c) + " " + reason;
+  for (const auto& [reason, c] : counts_) {
+    if (c > 0) out += (out.empty() ? "" : ", ") + std::to_string(c) + " " + reason;
+  }
   return out.empty() ? "none" : out;
 }
 

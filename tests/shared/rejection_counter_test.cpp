@@ -16,5 +16,17 @@ TEST(RejectionCounter, CountsByReasonAndLogsTheFirstThenEveryHundredth) {
   EXPECT_EQ(RejectionCounter().summary(), "none");
 }
 
+TEST(RejectionCounter, KnownReasonsAreCountedFromZeroAndLeftOutOfTheSummaryUntilCounted) {
+  RejectionCounter c({"stale", "future"});
+  const auto zero = c.counts();
+  ASSERT_EQ(zero.size(), 2u);
+  EXPECT_EQ(zero.at("stale"), 0u);
+  EXPECT_EQ(zero.at("future"), 0u);
+  EXPECT_EQ(c.total(), 0u);
+  EXPECT_EQ(c.summary(), "none");
+  EXPECT_TRUE(c.count("future"));
+  EXPECT_EQ(c.summary(), "1 future");
+}
+
 }  // namespace
 }  // namespace tandem::core

@@ -123,8 +123,29 @@ TEST(MissionController, SailsToTheGoalAndAGoalChangedOnTheWay) {
   for (; i < 600 && state != MissionState::kArrived; ++i) state = h.step().state;
   EXPECT_EQ(state, MissionState::kArrived);
   EXPECT_LT(std::hypot(h.x(0) - 50.0, h.x(1) - 50.0), 2.0);
-  // Holding station: no thrust at the goal.
+  // At the goal: no thrust (no station keeping).
   EXPECT_EQ(h.step().tau, core::HullControl::Zero());
+}
+
+TEST(MissionController, AGoalMovedUnderTheSameIdIsPlannedAgainAndReached) {
+  Harness h(0.0);
+  h.see_open_water();
+  h.goal(100, 60.0, 30.0);
+  for (int i = 0; i < 100; ++i) h.step();  // 10 s: on the way
+  ASSERT_EQ(h.plans.size(), 1u);
+  h.goal(100, 50.0, 50.0);  // the same id, a new position
+  h.step();
+  h.step();
+  ASSERT_EQ(h.plans.size(), 2u) << "the moved goal is planned for";
+  EXPECT_EQ(h.plans[1].goal_id, 100u);
+  MissionState state = MissionState::kIdle;
+  for (int i = 0; i < 600 && state != MissionState::kArrived; ++i) state = h.step().state;
+  EXPECT_EQ(state, MissionState::kArrived);
+  EXPECT_LT(std::hypot(h.x(0) - 50.0, h.x(1) - 50.0), 2.0);
+  // The same goal again (a repeated sample) plans nothing new.
+  h.goal(100, 50.0, 50.0);
+  h.step();
+  EXPECT_EQ(h.plans.size(), 2u);
 }
 
 TEST(MissionController, ACancelledGoalStopsTheMission) {
