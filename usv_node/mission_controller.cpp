@@ -106,18 +106,20 @@ void MissionController::set_uav_available(bool available) {
 }
 
 void MissionController::set_goal(const GoalRequest& goal) {
-  const double asked = goal.cruise_speed_mps > 0 ? goal.cruise_speed_mps : config_.default_cruise_speed_mps;
-  if (!goal.cancel && asked > planning_.planning_speed_mps()) {
+  if (!goal.cancel && asked_speed_of(goal) > planning_.planning_speed_mps()) {
     spdlog::warn("goal {}: {:.2f} m/s asked for; trajectories sail at most the planning speed, {:.2f} m/s",
-                 goal.goal_id, asked, planning_.planning_speed_mps());
+                 goal.goal_id, asked_speed_of(goal), planning_.planning_speed_mps());
   }
   std::lock_guard<std::mutex> lock(goal_mutex_);
   goal_ = goal;
 }
 
+double MissionController::asked_speed_of(const GoalRequest& goal) const {
+  return goal.cruise_speed_mps > 0 ? goal.cruise_speed_mps : config_.default_cruise_speed_mps;
+}
+
 double MissionController::cruise_speed_of(const GoalRequest& goal) const {
-  const double asked = goal.cruise_speed_mps > 0 ? goal.cruise_speed_mps : config_.default_cruise_speed_mps;
-  return std::min(asked, planning_.planning_speed_mps());
+  return std::min(asked_speed_of(goal), planning_.planning_speed_mps());
 }
 
 void MissionController::take_plans(bool wait_for_first, double state_time_s) {

@@ -168,6 +168,8 @@ class MissionController {
   // The speed `goal` is sailed at: its own, else the configured default,
   // never above the planning speed.
   double cruise_speed_of(const GoalRequest& goal) const;
+  // The speed `goal` asks for: its own, else the configured default.
+  double asked_speed_of(const GoalRequest& goal) const;
   core::HullControl track(const core::HullState& x_now, double t_now, double cruise_mps, double tolerance_m,
                           ControlStep& out);
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "usv_node/control/reference_sampler.hpp"
 
@@ -58,6 +59,29 @@ struct Harness {
     return out;
   }
 };
+
+TEST(MissionState, EveryStateHasANameThatReadsBack) {
+  // The names NodeStatus carries and the record's readers compare with.
+  const MissionState states[] = {
+      MissionState::kWaitingForState,  MissionState::kStateLost,  MissionState::kIdle,     MissionState::kWaitingForMap,
+      MissionState::kPlanning,         MissionState::kOptimising, MissionState::kTracking, MissionState::kReplanning,
+      MissionState::kTrackingFallback, MissionState::kArrived,    MissionState::kAborted};
+  for (const MissionState s : states) {
+    EXPECT_STRNE(to_string(s), "unknown");
+    EXPECT_EQ(mission_state_from_string(to_string(s)), s) << to_string(s);
+  }
+  EXPECT_STREQ(to_string(MissionState::kArrived), "arrived");
+  EXPECT_FALSE(mission_state_from_string("holding").has_value());
+  EXPECT_TRUE(is_degraded(MissionState::kAborted));
+  EXPECT_FALSE(is_degraded(MissionState::kTracking));
+}
+
+TEST(TrackerKind, NamesReadBackAndAnUnknownNameIsRefused) {
+  for (const TrackerKind k : {TrackerKind::kNmpc, TrackerKind::kPid, TrackerKind::kPathFollower}) {
+    EXPECT_EQ(tracker_from_string(to_string(k)), k) << to_string(k);
+  }
+  EXPECT_THROW(tracker_from_string("mpc"), std::invalid_argument);
+}
 
 TEST(MissionController, IdleWithoutAGoalThenWaitsForTheMapBeforePlanning) {
   Harness h(5.0);
