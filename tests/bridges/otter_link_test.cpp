@@ -18,6 +18,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "shared/core/clock.hpp"
 #include "sim/otter_emulator.hpp"
@@ -186,8 +187,15 @@ TEST(OtterLink, StaleCommandBecomesAnAbort) {
   pump_for(link, 0.3);
   EXPECT_GE(link.stats().aborts_sent - aborts_then, 2u);
   EXPECT_LE(link.stats().aborts_sent - aborts_then, 4u);
-  EXPECT_EQ(link.stats().manual_sent + link.stats().aborts_sent,
-            emulator.stats().commands_accepted + link.stats().commands_dropped);
+  // Every sentence sent is accepted or counted as dropped. The emulator reads
+  // on its own thread: the last one may still be in flight, so it gets up to
+  // a second to take it (the link is not stepped meanwhile).
+  const std::uint64_t sent = link.stats().manual_sent + link.stats().aborts_sent;
+  const double until = now_s() + 1.0;
+  while (emulator.stats().commands_accepted + link.stats().commands_dropped < sent && now_s() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_EQ(sent, emulator.stats().commands_accepted + link.stats().commands_dropped);
 }
 
 TEST(OtterLink, ReconnectsWithBackOffAndAbortsUntilAFreshCommand) {
