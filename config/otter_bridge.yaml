@@ -19,3 +19,4 @@ link:
   reconnect_initial_s: 0.5    # back-off after a failed connect or a drop, doubled up to reconnect_max_s
   reconnect_max_s: 5.0
 max_state_age_s: 1.0          # older telemetry is not published as the vessel's state
+max_command_future_s: 1.0     # a ThrusterCommand stamped further ahead is refused (one older than its valid_for_s too)

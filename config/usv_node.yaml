@@ -4,6 +4,8 @@ vehicle_id: usv1
 heartbeat_period_s: 0.5
 time_source: wall           # wall, or sim: follow tandem/clock and answer each vessel state (lockstep)
 progress_log_period_s: 2.0    # a progress line in the log this often (0: never)
+state_file: ""                # the goal held and the next plan id, kept across restarts ("": none; on a vessel
+                              # e.g. /var/lib/tandem/usv1_state.yaml; relative paths are from this file)
 dds:
   domain_id: 0
   profile: loopback
@@ -48,6 +50,10 @@ inputs:                       # what an ObstacleCloud or MissionGoal must satisf
   max_cloud_age_s: 5.0        # its camera frame older than this: stale
   max_future_s: 0.5           # stamped further ahead than this: future (clocks apart, or forged)
   area_margin_m: 100.0        # a point further outside the map area: refused (goals must be inside the area)
+goals:                        # which MissionGoal is taken: the newest stamp wins (docs/contract.md, "Goals")
+  max_future_s: 2.0           # stamped further ahead of the node's clock than this: refused (future)
+  max_age_s: 3600.0           # stamped longer ago than this: refused (stale; 0: no limit)
+  settle_s: 1.0               # at start, latched goals are gathered this long before the newest is taken (wall time only)
 planning:                     # the lattice / Hybrid A* planner (usv_node/planning/README.md)
   planning_speed_mps: 1.9     # the turning radius is derived at this speed, and no trajectory is planned faster (the paper's mean speed is 1.675 m/s)
   motion_model: dubins        # dubins (ahead only) or reeds_shepp

@@ -2,7 +2,7 @@
 # owns); fastddsgen generates the C++ types and their serialisation into the
 # build tree at build time. Nothing generated is ever committed.
 set(TANDEM_IDL_FILES
-  Header
+  MessageHeader
   VesselState
   UavState
   CameraFrame
@@ -33,10 +33,9 @@ foreach(name IN LISTS TANDEM_IDL_FILES)
               ${gen_dir}/${name}PubSubTypes.h ${gen_dir}/${name}PubSubTypes.cxx)
   add_custom_command(
     OUTPUT ${outputs}
-    # -cs: case-sensitive names (without it "Header header" breaks the generator)
-    COMMAND ${FASTDDSGEN} -cs -replace -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${gen_dir}
+    COMMAND ${FASTDDSGEN} -replace -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${gen_dir}
             ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl
-    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl ${CMAKE_CURRENT_SOURCE_DIR}/Header.idl
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl ${CMAKE_CURRENT_SOURCE_DIR}/MessageHeader.idl
     WORKING_DIRECTORY ${gen_dir}
     COMMENT "fastddsgen ${name}.idl"
     VERBATIM)
@@ -47,7 +46,7 @@ foreach(name IN LISTS TANDEM_PX4_IDL_FILES)
               ${gen_dir}/${name}PubSubTypes.h ${gen_dir}/${name}PubSubTypes.cxx)
   add_custom_command(
     OUTPUT ${outputs}
-    COMMAND ${FASTDDSGEN} -cs -replace -d ${gen_dir} ${CMAKE_CURRENT_SOURCE_DIR}/px4/${name}.idl
+    COMMAND ${FASTDDSGEN} -replace -d ${gen_dir} ${CMAKE_CURRENT_SOURCE_DIR}/px4/${name}.idl
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/px4/${name}.idl
     WORKING_DIRECTORY ${gen_dir}
     COMMENT "fastddsgen px4/${name}.idl"

@@ -9,6 +9,9 @@ packages=(
   build-essential cmake pkg-config git
   # middleware: Fast DDS 2.9 with its code generator (pulls in Java)
   libfastrtps-dev libfastcdr-dev fastddsgen
+  # a second DDS vendor: the interoperability test's client (tests/interop)
+  # and the IDL check with Cyclone DDS's idlc
+  cyclonedds-dev cyclonedds-tools
   # numerics, vision, planning, optimisation
   libeigen3-dev libopencv-dev libompl-dev libnlopt-dev libnlopt-cxx-dev
   # geodesy: latitude/longitude <-> the local plane (shared/core/geodesy.cpp)

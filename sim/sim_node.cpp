@@ -41,7 +41,7 @@ SimNode::SimNode(const SimNodeConfig& config)
       model_(config_.vessel),
       simulation_(config_.scenario, model_, config_.simulation),
       participant_(config_.basics.node_name, config_.basics.dds),
-      heartbeat_(participant_, config_.basics.node_name, config_.basics.vehicle_id, clock_),
+      heartbeat_(participant_, config_.basics.node_name, "fleet", clock_),
       peers_(participant_, config_.basics.node_name, log_peer),
       state_writer_(participant_, dds::topics::kVesselState),
       true_state_writer_(participant_, dds::topics::kVesselStateTrue),
@@ -49,7 +49,6 @@ SimNode::SimNode(const SimNodeConfig& config)
       camera_writer_(participant_, dds::topics::kCamera),
       scan_writer_(participant_, dds::topics::kRangeScan),
       clock_writer_(participant_, dds::topics::kClock),
-      goal_writer_(participant_, dds::topics::kGoal),
       truth_writer_(truth_writer_if(config_.ground_truth_obstacles, participant_)),
       thrust_reader_(
           participant_, dds::topics::kThrust,
@@ -57,6 +56,8 @@ SimNode::SimNode(const SimNodeConfig& config)
       setpoint_reader_(
           participant_, dds::topics::kUavSetpoint,
           [this](const msg::UavSetpoint& s, const eprosima::fastdds::dds::SampleInfo&) { on_uav_setpoint(s); }),
+      goal_reader_(participant_, dds::topics::kGoal,
+                   [this](const msg::MissionGoal& g, const eprosima::fastdds::dds::SampleInfo& i) { on_goal(g, i); }),
       goal_changes_(config_.publish_goal ? config_.scenario.goal_changes : std::vector<ScenarioGoalChange>{}),
       timed_obstacles_(timed_obstacles_of(config_.scenario)),
       camera_due_(config_.camera_period_s),
@@ -132,8 +133,8 @@ void SimNode::wait_for_usv() {
     core::Shutdown::wait_for(std::chrono::milliseconds(10));
   }
   // ... and knows its goal (the goal writer is reliable: wait for the acknowledgement).
-  if (config_.publish_goal && thrust_reader_.matched() > 0) {
-    goal_writer_.native()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(config_.lockstep_timeout_s));
+  if (goal_writer_ && thrust_reader_.matched() > 0) {
+    goal_writer_->native()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(config_.lockstep_timeout_s));
   }
   spdlog::info(thrust_reader_.matched() > 0 ? "lockstep: the USV's controller is here, starting"
                                             : "lockstep: no USV controller, running free");
@@ -166,6 +167,7 @@ void SimNode::step() {
   clock_.set_sim_time(t_s);
   const std::uint64_t stamp_ns = static_cast<std::uint64_t>(clock_.now_ns());
   log_obstacle_changes(t_s);
+  withdraw_superseded_goal();
   // A goal change whose time has come, before the state of this time.
   publish_goal_changes(t_s);
   publish_sensors(t_s, stamp_ns);
@@ -196,16 +198,36 @@ void SimNode::publish_goal_changes(double t_s) {
         g.heading_free ? "" : fmt::format(", heading {:.2f} rad", g.pose.psi_rad), g.tolerance_m, g.cruise_speed_mps);
     // Lockstep: the USV knows the new goal before it answers this state.
     if (lockstep_ && thrust_reader_.matched() > 0) {
-      goal_writer_.native()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(config_.lockstep_timeout_s));
+      goal_writer_->native()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(config_.lockstep_timeout_s));
     }
   }
 }
 
 void SimNode::publish_goal(std::uint32_t goal_id, const ScenarioGoal& goal) {
+  if (!goal_writer_) goal_writer_.emplace(participant_, dds::topics::kGoal);
   msg::MissionGoal message;
   dds::stamp(message, clock_, "world", config_.basics.vehicle_id);
   fill_mission_goal(goal, goal_id, message);
-  goal_writer_.write(message);
+  message.source("scenario");
+  scenario_goal_stamp_ns_ = message.header().stamp_ns();
+  goal_writer_->write(message);
+}
+
+// Another writer's goal (an operator's), on the listener thread; this
+// participant's own samples are not another writer's.
+void SimNode::on_goal(const msg::MissionGoal& goal, const eprosima::fastdds::dds::SampleInfo& info) {
+  if (info.sample_identity.writer_guid().guidPrefix == participant_.native()->guid().guidPrefix) return;
+  if (goal.header().vehicle_id() != config_.basics.vehicle_id) return;
+  std::uint64_t seen = newest_other_goal_ns_;
+  while (goal.header().stamp_ns() > seen &&
+         !newest_other_goal_ns_.compare_exchange_weak(seen, goal.header().stamp_ns())) {
+  }
+}
+
+void SimNode::withdraw_superseded_goal() {
+  if (!goal_writer_ || newest_other_goal_ns_ <= scenario_goal_stamp_ns_) return;
+  goal_writer_.reset();
+  spdlog::info("a newer goal from another writer supersedes the scenario's: its goal writer is withdrawn");
 }
 
 // What the sensors see now.
@@ -243,8 +265,8 @@ void SimNode::publish_uav(double t_s) {
 }
 
 void SimNode::publish_clock(double t_s) {
-  dds::stamp(clock_msg_, clock_, "", config_.basics.vehicle_id);
-  clock_msg_.sim_time_ns(static_cast<std::uint64_t>(core::seconds_to_ns(t_s)));
+  dds::stamp(clock_msg_, clock_, "none", "fleet");
+  clock_msg_.elapsed_ns(static_cast<std::uint64_t>(core::seconds_to_ns(t_s)));
   clock_msg_.real_time_factor(lockstep_ ? 0.0 : config_.real_time_factor);
   clock_writer_.write(clock_msg_);
 }

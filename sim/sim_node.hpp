@@ -15,6 +15,7 @@
 // vehicles.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
@@ -82,6 +83,8 @@ class SimNode {
   void log_obstacle_changes(double t_s);
   void publish_goal_changes(double t_s);
   void publish_goal(std::uint32_t goal_id, const ScenarioGoal& goal);
+  void on_goal(const msg::MissionGoal& goal, const eprosima::fastdds::dds::SampleInfo& info);
+  void withdraw_superseded_goal();
   void wait_for_goal_acknowledgement();
   void publish_sensors(double t_s, std::uint64_t stamp_ns);
   void publish_vessel_state();
@@ -119,13 +122,20 @@ class SimNode {
   dds::Writer<msg::CameraFrame> camera_writer_;
   dds::Writer<msg::RangeScan> scan_writer_;
   dds::Writer<msg::Clock> clock_writer_;
-  dds::Writer<msg::MissionGoal> goal_writer_;
+  // The scenario's goals: one writer among others on the goal topic. Once
+  // another writer's newer goal (or cancel) is seen it is withdrawn, so a
+  // late joiner never reads a superseded scenario goal; a later goal change
+  // of the scenario makes it again.
+  std::optional<dds::Writer<msg::MissionGoal>> goal_writer_;
+  std::uint64_t scenario_goal_stamp_ns_ = 0;            // the last goal the scenario published
+  std::atomic<std::uint64_t> newest_other_goal_ns_{0};  // the newest goal from another writer
   // Only when asked for: with DDS Security, obstacle clouds are the UAV's to publish.
   std::optional<dds::Writer<msg::ObstacleCloud>> truth_writer_;
 
   Inputs inputs_;  // before the readers, whose callbacks fill it
   dds::Reader<msg::ThrusterCommand> thrust_reader_;
   dds::Reader<msg::UavSetpoint> setpoint_reader_;
+  dds::Reader<msg::MissionGoal> goal_reader_;
 
   // With PX4's topics emulated the UAV's state and setpoints go through them
   // (px4_bridge carries them to and from Tandem's), as on the real drone.

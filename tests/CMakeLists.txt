@@ -60,6 +60,9 @@ add_dependencies(px4_bridge_test sim_node px4_bridge dds_probe)
 # usv_node against bad clouds and goals.
 tandem_add_test(bad_input_test DDS SOURCES nodes/bad_input_test.cpp LIBS tandem_test_support)
 add_dependencies(bad_input_test usv_node dds_probe)
+# The goal rules between processes: newest goal wins, a cancel survives a restart.
+tandem_add_test(goal_contract_test DDS SOURCES nodes/goal_contract_test.cpp LIBS tandem_test_support)
+add_dependencies(goal_contract_test sim_node usv_node dds_probe)
 # DDS Security: outsiders locked out, permissions by role.
 tandem_add_test(security_test DDS SOURCES nodes/security_test.cpp LIBS tandem_test_support)
 add_dependencies(security_test sim_node dds_probe)
@@ -71,6 +74,7 @@ tandem_add_test(map_fusion_test SOURCES usv_node/map_fusion_test.cpp LIBS tandem
 tandem_add_test(path_follower_test SOURCES usv_node/path_follower_test.cpp LIBS tandem_usv)
 tandem_add_test(input_validation_test SOURCES usv_node/input_validation_test.cpp LIBS tandem_usv)
 tandem_add_test(planning_worker_test SOURCES usv_node/planning_worker_test.cpp LIBS tandem_usv tandem_sim)
+tandem_add_test(goal_rules_test SOURCES usv_node/goal_rules_test.cpp LIBS tandem_usv_config)
 tandem_add_test(overhead_guidance_test SOURCES uav_node/overhead_guidance_test.cpp LIBS tandem_uav)
 
 add_subdirectory(usv_node/planning)
@@ -78,6 +82,7 @@ add_subdirectory(usv_node/optimisation)
 add_subdirectory(usv_node/control)
 # libFuzzer targets (clang), run briefly.
 add_subdirectory(fuzz)
+add_subdirectory(interop)
 
 # Multi-process DDS tests: dds_probe is the far end of each.
 add_executable(dds_probe dds/dds_probe.cpp dds/probe_messages.cpp)

@@ -103,6 +103,7 @@ class MissionRun {
                    usv::to_string(update.result.status), update.result.reason);
     }
     for (const msg::Trajectory& plan_msg : plan_messages_.of(update)) {
+      if (plan_msg.points().empty()) continue;  // not optimised: no trajectory of its own
       corridor_.clear();
       for (const auto& q : plan_msg.points()) corridor_.emplace_back(q.x_m(), q.y_m());
       record_.plan(report::plan_record_of(plan_msg, update.start_time_s));

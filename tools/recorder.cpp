@@ -144,6 +144,8 @@ class Recorder {
 
   void on_plan(const msg::Trajectory& t) {
     if (t.header().vehicle_id() != options_.usv_id) return;
+    // No points (not optimised, or a cancel): no trajectory to record.
+    if (t.points().empty()) return;
     report::PlanRecord p = report::plan_record_of(t, ns_to_s(t.header().stamp_ns()));
     std::lock_guard<std::mutex> lock(mutex_);
     log_.plan(std::move(p));
@@ -165,7 +167,7 @@ class Recorder {
 
   void on_clock(const msg::Clock& c) {
     std::lock_guard<std::mutex> lock(mutex_);
-    log_.world_time_offset(ns_to_s(c.header().stamp_ns()) - ns_to_s(c.sim_time_ns()));
+    log_.world_time_offset(ns_to_s(c.header().stamp_ns()) - ns_to_s(c.elapsed_ns()));
   }
 
   const RecorderOptions options_;

@@ -59,10 +59,16 @@ void UavNode::on_uav_state(const msg::UavState& state) {
 // by the initial one of the same id.
 void UavNode::on_plan(const msg::Trajectory& plan) {
   ++plans_rx_;
+  // No points: a plan not optimised, or a cancel; the last route stays the guide.
   if (plan.header().vehicle_id() != config_.usv_id || plan.points().size() < 2) return;
   const bool optimised = plan.kind() == msg::TRAJECTORY_KIND_OPTIMISED;
   std::lock_guard<std::mutex> lock(plan_mutex_);
-  if (plan.plan_id() < plan_id_ || (plan.plan_id() == plan_id_ && plan_optimised_ && !optimised)) return;
+  // Newer plans start later (ids restart with a usv_node that keeps no state
+  // file); of one plan, the optimised trajectory replaces the initial one.
+  const std::uint64_t stamp_ns = plan.header().stamp_ns();
+  if (stamp_ns < plan_stamp_ns_) return;
+  if (plan.plan_id() == plan_id_ && stamp_ns == plan_stamp_ns_ && plan_optimised_ && !optimised) return;
+  plan_stamp_ns_ = stamp_ns;
   plan_id_ = plan.plan_id();
   plan_optimised_ = optimised;
   plan_xy_m_.clear();

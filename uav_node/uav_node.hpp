@@ -119,6 +119,7 @@ class UavNode {
   mutable std::mutex plan_mutex_;
   std::vector<Eigen::Vector2d> plan_xy_m_;
   std::uint32_t plan_id_ = 0;
+  std::uint64_t plan_stamp_ns_ = 0;  // the guiding plan's start
   bool plan_optimised_ = false;
   dds::Reader<msg::Trajectory> plan_reader_;
 

@@ -14,12 +14,13 @@ add_library(tandem_usv STATIC
   planning_worker.cpp
   mission_controller.cpp
   input_validation.cpp
+  goal_arbiter.cpp
 )
 target_link_libraries(tandem_usv PUBLIC tandem_core tandem_planning tandem_optimisation tandem_control Threads::Threads
   PRIVATE spdlog::spdlog tandem_warnings)
 
 # The node's configuration and its message conversions (also the in-process runner's).
-add_library(tandem_usv_config STATIC usv_node_config.cpp usv_messages.cpp)
+add_library(tandem_usv_config STATIC usv_node_config.cpp usv_messages.cpp state_file.cpp)
 target_link_libraries(tandem_usv_config PUBLIC tandem_usv tandem_dds PRIVATE tandem_warnings)
 
 add_executable(usv_node usv_node_main.cpp usv_node.cpp)

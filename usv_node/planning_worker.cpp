@@ -214,6 +214,7 @@ void PlanningWorker::step() {
     return;
   }
 
+  if (goal_changed) goal_has_plan_ = false;
   std::string trigger;
   if (goal_changed) {
     trigger = "new goal";
@@ -228,6 +229,9 @@ void PlanningWorker::step() {
     trigger = speed_reason;
   }
   if (trigger.empty()) return;
+  // Until a plan for this goal is found, each attempt is for the new goal
+  // (whatever woke the worker: a map change after a failed first attempt, say).
+  if (!goal_has_plan_) trigger = "new goal";
 
   PlanRequest request;
   request.start = plan_start ? plan_start->pose : *vessel;
@@ -237,10 +241,15 @@ void PlanningWorker::step() {
   PlanUpdate update;
   if (plan_start) update.start_time_s = plan_start->time_s;
   planning_ = true;
-  update.plan_id = next_plan_id_++;
   update.goal_id = goal->first;
   update.trigger = trigger;
   update.result = planner_.plan(request);
+  // Only a plan found gets an id (0: an attempt that failed), so the ids
+  // published and commanded have no gaps.
+  if (update.result.ok()) {
+    update.plan_id = next_plan_id_++;
+    goal_has_plan_ = true;
+  }
   update.map_stamp_ns = newest_cloud_ns_;
   update.clearance_min_m = map_.distance_field().max_distance_m();
   for (const auto& p : update.result.path.sample(config_.path_check_spacing_m)) {

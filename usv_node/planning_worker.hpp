@@ -74,7 +74,7 @@ struct PlanStart {
 enum class WorkerPhase { kIdle, kPlanning, kOptimising };
 
 struct PlanUpdate {
-  std::uint32_t plan_id = 0;  // +1 per plan
+  std::uint32_t plan_id = 0;  // +1 per plan found; 0: the attempt failed
   // The mission time the trajectories' t = 0 stands for (from the PlanStart
   // it was planned from); NaN: from the vessel's pose when asked, at once.
   double start_time_s = std::numeric_limits<double>::quiet_NaN();
@@ -148,6 +148,11 @@ class PlanningWorker {
   void set_speed_limit(double max_speed_mps, const std::string& reason);
   void cancel_goal();
 
+  // The id the next plan found gets (ids increase by one per plan found);
+  // set before the first goal to continue the numbering of an earlier run.
+  std::uint32_t next_plan_id() const { return next_plan_id_; }
+  void set_next_plan_id(std::uint32_t id) { next_plan_id_ = id; }
+
   // The newest plan not yet taken.
   std::optional<PlanUpdate> take_plan();
   // The same, waiting up to `timeout` for one (on simulated time the node
@@ -201,7 +206,8 @@ class PlanningWorker {
   std::optional<PlanUpdate> current_;
   bool last_failed_ = false;
   std::uint64_t newest_cloud_ns_ = 0;
-  std::uint32_t next_plan_id_ = 1;
+  std::atomic<std::uint32_t> next_plan_id_{1};
+  bool goal_has_plan_ = false;    // the worker's thread: a plan was found for the current goal
   bool async_optimiser_ = false;  // its own thread, initial trajectories first
   // The optimiser's job: the newest plan to optimise, on its map.
   struct OptimiserJob {

@@ -1,6 +1,7 @@
 #include "usv_node/usv_messages.hpp"
 
 #include <cmath>
+#include <string>
 
 namespace tandem::usv {
 
@@ -44,16 +45,24 @@ PlanGoal plan_goal_of(const msg::MissionGoal& goal) {
 }
 
 void fill_trajectory(const PlanUpdate& plan, msg::TrajectoryKind kind, msg::Trajectory& out) {
-  const bool optimised = kind == msg::TRAJECTORY_KIND_OPTIMISED && plan.optimised.has_value();
-  const Trajectory& trajectory = optimised ? plan.optimised->trajectory : plan.result.trajectory;
+  const bool optimised = kind == msg::TRAJECTORY_KIND_OPTIMISED;
+  // The optimised sample of a plan the optimiser did not make feasible (or
+  // did not run on) carries no points: the vessel tracks the initial one.
+  static const Trajectory kNone;
+  const Trajectory& trajectory =
+      optimised ? (plan.has_optimised() ? plan.optimised->trajectory : kNone) : plan.result.trajectory;
   out.plan_id(plan.plan_id);
   out.goal_id(plan.goal_id);
   out.kind(kind);
   out.trigger(plan.trigger);
   out.map_stamp_ns(plan.map_stamp_ns);
-  if (optimised) {
+  if (optimised && plan.optimised) {
     out.clearance_min_m(plan.optimised->feasibility.min_clearance_m);
-    out.solver_status(std::string(to_string(plan.optimised->status)) + ": " + plan.optimised->reason);
+    const std::string status = std::string(to_string(plan.optimised->status)) + ": " + plan.optimised->reason;
+    out.solver_status(plan.optimised->ok() ? status : "not_optimised: " + status);
+  } else if (optimised) {
+    out.clearance_min_m(plan.clearance_min_m);
+    out.solver_status("not_optimised: optimisation off");
   } else {
     out.clearance_min_m(plan.clearance_min_m);
     out.solver_status(std::string(to_string(plan.result.status)) + ": " + plan.result.reason);
@@ -78,10 +87,37 @@ std::vector<msg::Trajectory>& PlanMessages::of(const PlanUpdate& update) {
   out_.clear();
   if (!update.result.ok()) return out_;
   if (update.plan_id != initial_sent_) {
-    fill_trajectory(update, msg::TRAJECTORY_KIND_INITIAL, out_.emplace_back());
+    // A plan replaced before its optimiser finished gets its pair closed.
+    if (initial_sent_ != 0 && optimised_sent_ != initial_sent_) {
+      msg::Trajectory& closing = out_.emplace_back(last_initial_);
+      closing.kind(msg::TRAJECTORY_KIND_OPTIMISED);
+      closing.points().clear();
+      closing.solver_status("not_optimised: superseded by plan " + std::to_string(update.plan_id));
+      optimised_sent_ = initial_sent_;
+    }
+    msg::Trajectory& initial = out_.emplace_back();
+    fill_trajectory(update, msg::TRAJECTORY_KIND_INITIAL, initial);
     initial_sent_ = update.plan_id;
+    last_initial_ = initial;
+    last_initial_.points().clear();
   }
-  if (update.has_optimised()) fill_trajectory(update, msg::TRAJECTORY_KIND_OPTIMISED, out_.emplace_back());
+  if (!update.optimisation_pending && update.plan_id != optimised_sent_) {
+    fill_trajectory(update, msg::TRAJECTORY_KIND_OPTIMISED, out_.emplace_back());
+    optimised_sent_ = update.plan_id;
+  }
+  return out_;
+}
+
+std::vector<msg::Trajectory>& PlanMessages::cancelled(std::uint32_t goal_id) {
+  out_.clear();
+  for (const auto kind : {msg::TRAJECTORY_KIND_INITIAL, msg::TRAJECTORY_KIND_OPTIMISED}) {
+    msg::Trajectory& m = out_.emplace_back();
+    m.plan_id(0);
+    m.goal_id(goal_id);
+    m.kind(kind);
+    m.solver_status("cancelled");
+    m.trigger("cancel");
+  }
   return out_;
 }
 

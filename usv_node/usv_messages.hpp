@@ -23,18 +23,26 @@ PlanGoal plan_goal_of(const msg::MissionGoal& goal);
 // TRAJECTORY_KIND_OPTIMISED (with its status and clearance).
 void fill_trajectory(const PlanUpdate& plan, msg::TrajectoryKind kind, msg::Trajectory& out);
 
-// The Trajectory messages a plan's updates add, each once: its initial
-// trajectory the first time a successful plan is seen, its optimised one
-// when the optimiser found it feasible. A failed plan adds none, so a late
-// joiner of the plan topic (transient local, depth 2) gets the plan in
+// The Trajectory messages a plan's updates add, each once, always as a pair
+// under the plan's id: its initial trajectory the first time a successful
+// plan is seen, then its optimised one when the optimiser is done (without
+// points, and "not_optimised: ..." in solver_status, when the optimiser
+// found no feasible trajectory or is off, or when a newer plan replaced it
+// before the optimiser was done). A failed plan adds none, so a
+// late joiner of the plan topic (transient local, depth 2) gets the plan in
 // force. usv_node publishes them; the in-process runner records them.
 class PlanMessages {
  public:
   // The messages `update` adds, headers left to the caller (valid until the next call).
   std::vector<msg::Trajectory>& of(const PlanUpdate& update);
+  // The pair that says a goal was cancelled: plan id 0, no points,
+  // solver_status "cancelled", so a late joiner sees no plan in force.
+  std::vector<msg::Trajectory>& cancelled(std::uint32_t goal_id);
 
  private:
-  std::uint32_t initial_sent_ = 0;  // plan id of the last initial trajectory added
+  std::uint32_t initial_sent_ = 0;    // plan id of the last initial trajectory added
+  std::uint32_t optimised_sent_ = 0;  // plan id of the last optimised trajectory added
+  msg::Trajectory last_initial_;      // the last initial trajectory added, without its points
   std::vector<msg::Trajectory> out_;
 };
 

@@ -27,6 +27,17 @@ UsvNodeConfig adjusted_for_time_source(UsvNodeConfig config) {
   return config;
 }
 
+// Every reason a goal is refused: its content (input_validation) or the rules (goal_arbiter).
+std::vector<std::string> goal_refusals() {
+  std::vector<std::string> reasons = goal_refusal_reasons();
+  for (const auto& r : GoalArbiter::refusal_reasons()) reasons.push_back(r);
+  return reasons;
+}
+
+StampedGoal stamped_goal_of(const msg::MissionGoal& g) {
+  return {g.header().stamp_ns(), g.source(), {g.goal_id(), plan_goal_of(g), g.cruise_speed_mps(), g.cancel()}};
+}
+
 template <class Msg>
 auto callback(UsvNode* node, void (UsvNode::*handler)(const Msg&)) {
   return [node, handler](const Msg& m, const eprosima::fastdds::dds::SampleInfo&) { (node->*handler)(m); };
@@ -46,17 +57,20 @@ UsvNode::UsvNode(const UsvNodeConfig& config)
       heartbeat_(participant_, config_.basics.node_name, config_.basics.vehicle_id, clock_),
       thrust_writer_(participant_, dds::topics::kThrust),
       plan_writer_(participant_, dds::topics::kPlan),
+      goals_(config_.goals),
       distance_to_go_m_(kNaN),
       tracking_error_m_(kNaN),
       frame_to_command_s_(kNaN),
       progress_due_(config_.progress_log_period_s),
       heartbeat_due_(config_.basics.heartbeat_period_s),
+      goals_refused_(goal_refusals()),
       peers_(participant_, config_.basics.node_name, [this](const std::string& n, bool up) { on_peer(n, up); }),
       state_reader_(participant_, dds::topics::kVesselState, callback(this, &UsvNode::on_vessel_state)),
       goal_reader_(participant_, dds::topics::kGoal, callback(this, &UsvNode::on_goal)),
       cloud_reader_(participant_, dds::topics::kObstacles, callback(this, &UsvNode::on_cloud)),
       scan_reader_(participant_, dds::topics::kRangeScan, callback(this, &UsvNode::on_scan)) {
   if (sim_time_) mission_.wait_for_first_plan(kFirstPlanWait);
+  restore_state();
   mission_.on_new_plan([this](const PlanUpdate& update) { publish_plan(update); });
   heartbeat_.set_state(to_string(MissionState::kWaitingForState));
 }
@@ -87,8 +101,9 @@ void UsvNode::on_goal(const msg::MissionGoal& g) {
     refuse(goals_refused_, "goal", why);
     return;
   }
-  spdlog::info("goal {}: ({:.1f}, {:.1f}) m{}", g.goal_id(), g.x_m(), g.y_m(), g.cancel() ? " cancelled" : "");
-  mission_.set_goal({g.goal_id(), plan_goal_of(g), g.cruise_speed_mps(), g.cancel()});
+  // The rules (goal_arbiter.hpp) are applied on the control thread.
+  std::lock_guard<std::mutex> lock(incoming_goals_mutex_);
+  incoming_goals_.push_back(stamped_goal_of(g));
 }
 
 void UsvNode::on_cloud(const msg::ObstacleCloud& c) {
@@ -120,6 +135,74 @@ void UsvNode::on_peer(const std::string& node_name, bool up) {
   if (node_name == config_.uav_node_name) uav_news_ = up ? 1 : 2;
 }
 
+// --- goals and what is kept across restarts ---------------------------------
+
+void UsvNode::restore_state() {
+  if (config_.state_file.empty()) return;
+  state_file_.emplace(config_.state_file);
+  const std::optional<PersistedState> state = state_file_->load();
+  if (!state) {
+    spdlog::info("state file {}: none yet (a first start)", state_file_->path());
+    return;
+  }
+  planning_.set_next_plan_id(state->next_plan_id);
+  std::string held = "no goal";
+  // A simulation's goals are stamped on its own clock: not restored on simulated time.
+  if (state->goal && !sim_time_) {
+    const StampedGoal& g = *state->goal;
+    goals_ = GoalArbiter(config_.goals, g);
+    if (!g.request.cancel) mission_.set_goal(g.request);
+    held = fmt::format("goal {} from {}{}", g.request.goal_id, g.source.empty() ? "an unnamed source" : g.source,
+                       g.request.cancel ? " (cancelled)" : ", resumed");
+  }
+  spdlog::info("state file {}: next plan id {}, {}", state_file_->path(), state->next_plan_id, held);
+}
+
+void UsvNode::save_state() {
+  if (!state_file_) return;
+  PersistedState state;
+  state.next_plan_id = planning_.next_plan_id();
+  if (!sim_time_) state.goal = goals_.held();
+  state_file_->save(state);
+}
+
+// The goals that came in, newest first, through the rules: the newest is
+// taken, the others are refused as older (or repetitions). Nothing is decided
+// before the node has a time, nor, on wall time, during the first
+// goal_settle_s, so that the order latched goals arrive in does not matter.
+void UsvNode::handle_goals() {
+  const std::int64_t now_ns = clock_.now_ns();
+  if (now_ns <= 0) return;
+  if (!sim_time_ && since_start_.elapsed_s() < config_.goal_settle_s) return;
+  std::vector<StampedGoal> incoming;
+  {
+    std::lock_guard<std::mutex> lock(incoming_goals_mutex_);
+    incoming.swap(incoming_goals_);
+  }
+  std::stable_sort(incoming.begin(), incoming.end(),
+                   [](const StampedGoal& a, const StampedGoal& b) { return a.stamp_ns > b.stamp_ns; });
+  for (const StampedGoal& g : incoming) {
+    const GoalDecision d = goals_.offer(g, now_ns);
+    if (d.verdict == GoalVerdict::kTake) {
+      take_goal(g);
+    } else if (d.verdict == GoalVerdict::kRepeat) {
+      ++goals_repeated_;
+    } else {
+      refuse(goals_refused_, "goal", d.reason);
+    }
+  }
+}
+
+void UsvNode::take_goal(const StampedGoal& g) {
+  const GoalRequest& r = g.request;
+  ++goals_taken_;
+  spdlog::info("goal {}: ({:.1f}, {:.1f}) m{}, from {}", r.goal_id, r.goal.pose.x_m, r.goal.pose.y_m,
+               r.cancel ? " cancelled" : "", g.source.empty() ? "an unnamed source" : g.source);
+  mission_.set_goal(r);
+  if (r.cancel) cancel_to_publish_ = r.goal_id;
+  save_state();
+}
+
 // --- the control loop -------------------------------------------------------
 
 int UsvNode::run(double run_for_s) {
@@ -128,6 +211,9 @@ int UsvNode::run(double run_for_s) {
   while (!core::Shutdown::requested() && !deadline.passed()) {
     handle_uav_news();
     const TakenState taken = take_state();
+    // After the state: on simulated time a goal arrives before the state of its step.
+    handle_goals();
+    if (cancel_to_publish_) publish_cancel();
     // On simulated time nothing happens between two vessel states.
     if (sim_time_ && !taken.fresh && taken.value) continue;
     control_step(taken);
@@ -219,9 +305,11 @@ void UsvNode::publish_command(const TakenState& taken) {
 void UsvNode::publish_plan(const PlanUpdate& update) {
   const PlanResult& r = update.result;
   if (update.plan_id != plan_logged_) {
-    spdlog::info("plan {} ({}): {} - {}; {:.1f} m, {} samples, {:.1f} ms", update.plan_id, update.trigger,
-                 to_string(r.status), r.reason, r.path.length_m(), r.trajectory.size(), 1e3 * r.total_time_s);
+    spdlog::info("plan {} ({}): {} - {}; goal {}, {:.1f} m, {} samples, {:.1f} ms", update.plan_id, update.trigger,
+                 to_string(r.status), r.reason, update.goal_id, r.path.length_m(), r.trajectory.size(),
+                 1e3 * r.total_time_s);
     plan_logged_ = update.plan_id;
+    if (r.ok()) save_state();  // the next plan id
   }
   if (update.optimised) {
     const OptimiserResult& o = *update.optimised;
@@ -235,6 +323,15 @@ void UsvNode::publish_plan(const PlanUpdate& update) {
     m.header().stamp_ns(static_cast<std::uint64_t>(core::seconds_to_ns(update.start_time_s)));
     plan_writer_.write(m);
   }
+}
+
+// No plan in force: the pair a late joiner of the plan topic then reads.
+void UsvNode::publish_cancel() {
+  for (msg::Trajectory& m : plan_messages_.cancelled(*cancel_to_publish_)) {
+    dds::stamp(m, clock_, "world", config_.basics.vehicle_id);
+    plan_writer_.write(m);
+  }
+  cancel_to_publish_.reset();
 }
 
 void UsvNode::log_progress(const core::HullState& x) {
@@ -265,6 +362,9 @@ void UsvNode::publish_heartbeat() {
   set("clouds_refused", static_cast<double>(clouds_refused_.total()));
   set("goals_refused", static_cast<double>(goals_refused_.total()));
   set("goals_for_other_vehicles", static_cast<double>(goals_for_other_vehicles_));
+  set("goals_taken", static_cast<double>(goals_taken_));
+  set("goals_repeated", static_cast<double>(goals_repeated_));
+  if (goals_.held()) set("goal_id", static_cast<double>(goals_.held()->request.goal_id));
   for (const auto& [why, n] : clouds_refused_.counts()) set("clouds_refused_" + why, static_cast<double>(n));
   for (const auto& [why, n] : goals_refused_.counts()) set("goals_refused_" + why, static_cast<double>(n));
   heartbeat_.publish();

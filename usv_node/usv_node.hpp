@@ -32,9 +32,11 @@
 #include "shared/dds/participant.hpp"
 #include "shared/dds/reader.hpp"
 #include "shared/dds/writer.hpp"
+#include "usv_node/goal_arbiter.hpp"
 #include "usv_node/input_validation.hpp"
 #include "usv_node/mission_controller.hpp"
 #include "usv_node/planning_worker.hpp"
+#include "usv_node/state_file.hpp"
 #include "usv_node/usv_messages.hpp"
 #include "usv_node/usv_node_config.hpp"
 
@@ -60,12 +62,17 @@ class UsvNode {
   void refuse(core::RejectionCounter& counter, const char* what, const char* reason);
 
   // The control thread's steps.
+  void restore_state();
+  void handle_goals();
+  void take_goal(const StampedGoal& goal);
+  void save_state();
   TakenState take_state();
   void handle_uav_news();
   void control_step(const TakenState& taken);
   void set_state(MissionState state);
   void publish_command(const TakenState& taken);
   void publish_plan(const PlanUpdate& update);
+  void publish_cancel();
   void log_progress(const core::HullState& x);
   void publish_heartbeat();
   void log_summary() const;
@@ -84,7 +91,10 @@ class UsvNode {
   dds::Writer<msg::ThrusterCommand> thrust_writer_;
   dds::Writer<msg::Trajectory> plan_writer_;
   PlanMessages plan_messages_;
-  std::uint32_t plan_logged_ = 0;  // the last plan whose outcome was logged
+  GoalArbiter goals_;                               // the control thread's: which goal is in force
+  std::optional<StateFile> state_file_;             // what is kept across restarts (when configured)
+  std::optional<std::uint32_t> cancel_to_publish_;  // a cancel taken: its empty plan pair goes out
+  std::uint32_t plan_logged_ = 0;                   // the last plan whose outcome was logged
   msg::ThrusterCommand command_;
 
   // The control loop's view.
@@ -100,7 +110,11 @@ class UsvNode {
 
   // Written by the callbacks.
   core::RejectionCounter clouds_refused_{cloud_refusal_reasons()};
-  core::RejectionCounter goals_refused_{goal_refusal_reasons()};
+  core::RejectionCounter goals_refused_;
+  std::mutex incoming_goals_mutex_;
+  std::vector<StampedGoal> incoming_goals_;                 // checked, waiting for the control thread's rules
+  std::uint64_t goals_taken_ = 0;                           // the control thread's
+  std::uint64_t goals_repeated_ = 0;                        // the sample held, delivered again
   std::atomic<std::uint64_t> goals_for_other_vehicles_{0};  // on a shared domain: not ours, not refused
   std::atomic<std::uint64_t> clouds_accepted_{0};           // counted on arrival (the worker fuses them later)
   std::atomic<int> uav_news_{0};                            // 0 nothing new, 1 back, 2 lost

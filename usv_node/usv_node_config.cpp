@@ -79,6 +79,14 @@ UsvNodeConfig load_usv_node_config(const std::string& path) {
   inputs.read("max_future_s", in.max_future_s, core::in_range(0.0, 60.0));
   inputs.read("area_margin_m", in.area_margin_m, core::in_range(0.0, 10000.0));
 
+  auto goals = reader.section("goals");
+  goals.read("max_future_s", config.goals.max_future_s, core::in_range(0.0, 3600.0));
+  goals.read("max_age_s", config.goals.max_age_s, core::in_range(0.0, 1e7));
+  goals.read("settle_s", config.goal_settle_s, core::in_range(0.0, 10.0));
+
+  reader.read("state_file", config.state_file);
+  if (!config.state_file.empty()) config.state_file = reader.resolve_path(config.state_file);
+
   auto planning = reader.section("planning");
   read_planner_config(planning, config.planning.planner);
   auto optimisation = reader.section("optimisation");

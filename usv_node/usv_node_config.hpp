@@ -5,6 +5,7 @@
 
 #include "shared/core/otter_model.hpp"
 #include "shared/dds/node_runtime.hpp"
+#include "usv_node/goal_arbiter.hpp"
 #include "usv_node/input_validation.hpp"
 #include "usv_node/mission_controller.hpp"
 #include "usv_node/planning_worker.hpp"
@@ -21,8 +22,14 @@ struct UsvNodeConfig {
   double progress_log_period_s = 2.0;      // a progress line in the log this often (0: never)
   std::string uav_node_name = "uav_node";  // the UAV's node, whose loss slows the vessel down
   InputLimits inputs;                      // what ObstacleClouds and MissionGoals must satisfy
-  MissionConfig mission;                   // the state machine, replan triggers and the tracker
-  PlanningWorkerConfig planning;           // the map (area, resolution, margins) and the planner
+  GoalLimits goals;                        // which MissionGoal is taken (goal_arbiter.hpp)
+  // At start, goals are gathered this long (wall time) before the newest is
+  // taken, so that the order in which latched goals arrive does not matter.
+  // Not on simulated time, where the simulator's steps wait for the node.
+  double goal_settle_s = 1.0;
+  std::string state_file;         // what the node keeps across restarts (state_file.hpp); "": nothing
+  MissionConfig mission;          // the state machine, replan triggers and the tracker
+  PlanningWorkerConfig planning;  // the map (area, resolution, margins) and the planner
 };
 
 UsvNodeConfig load_usv_node_config(const std::string& path);

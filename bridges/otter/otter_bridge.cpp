@@ -40,7 +40,19 @@ int OtterBridge::run(double run_for_s) {
 
 void OtterBridge::on_thrust_command(const msg::ThrusterCommand& command) {
   if (command.header().vehicle_id() != config_.basics.vehicle_id) return;
+  // Compared as doubles: a stamp from a hostile peer may be any 64-bit value.
+  const double age_s = 1e-9 * (static_cast<double>(clock_.now_ns()) - static_cast<double>(command.header().stamp_ns()));
+  const char* refused = age_s < -config_.max_command_future_s ? "future"
+                        : age_s > command.valid_for_s()       ? "stale"
+                                                              : nullptr;
   std::lock_guard<std::mutex> lock(inbox_mutex_);
+  if (refused) {
+    if (commands_refused_.count(refused)) {
+      spdlog::warn("refused ThrusterCommand: {} (stamped {:.3f} s from now; refused so far: {})", refused, -age_s,
+                   commands_refused_.summary());
+    }
+    return;
+  }
   pending_tau_ = core::HullControl(command.tau_u_n(), command.tau_r_nm());
   ++thrust_commands_received_;
 }
@@ -113,6 +125,13 @@ void OtterBridge::publish_heartbeat(double now_s) {
   heartbeat_.set_value("obs_manual_sent", static_cast<double>(stats.manual_sent));
   heartbeat_.set_value("obs_aborts_sent", static_cast<double>(stats.aborts_sent));
   heartbeat_.set_value("vessel_states_published", static_cast<double>(states_published_));
+  {
+    std::lock_guard<std::mutex> lock(inbox_mutex_);
+    heartbeat_.set_value("commands_refused", static_cast<double>(commands_refused_.total()));
+    for (const auto& [why, n] : commands_refused_.counts()) {
+      heartbeat_.set_value("commands_refused_" + why, static_cast<double>(n));
+    }
+  }
   heartbeat_.publish();
 }
 

@@ -29,6 +29,7 @@
 #include "bridges/otter/otter_link.hpp"
 #include "shared/core/clock.hpp"
 #include "shared/core/otter_model.hpp"
+#include "shared/core/rejection_counter.hpp"
 #include "shared/core/schedule.hpp"
 #include "shared/dds/node_status.hpp"
 #include "shared/dds/reader.hpp"
@@ -73,6 +74,7 @@ class OtterBridge {
   std::mutex inbox_mutex_;
   std::optional<core::HullControl> pending_tau_;  // surge force N, yaw moment N m
   std::uint64_t thrust_commands_received_ = 0;
+  core::RejectionCounter commands_refused_{{"future", "stale"}};
 
   // The loop's own state.
   core::Schedule heartbeat_due_;

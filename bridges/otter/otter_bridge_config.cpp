@@ -12,6 +12,7 @@ OtterBridgeConfig load_otter_bridge_config(const std::string& path) {
   read_otter_link_config(link, c.link);
   reader.read("max_state_age_s", c.max_state_age_s, core::in_range(0.01, 60.0));
   reader.read("loop_period_s", c.loop_period_s, core::in_range(0.001, 0.1));
+  reader.read("max_command_future_s", c.max_command_future_s, core::in_range(0.0, 60.0));
   reader.finish();
   return c;
 }

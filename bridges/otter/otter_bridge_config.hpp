@@ -15,6 +15,9 @@ struct OtterBridgeConfig {
   OtterLinkConfig link;          // the "link" section
   double max_state_age_s = 1.0;  // telemetry older than this is not published as the vessel's state
   double loop_period_s = 0.01;   // the bridge's loop: the link is stepped at least this often
+  // A ThrusterCommand stamped further ahead of the bridge's clock than this
+  // is refused ("future"), as is one older than its own valid_for_s ("stale").
+  double max_command_future_s = 1.0;
 };
 
 // Throws core::ConfigError naming the file, the key and what was expected.

@@ -14,7 +14,7 @@ Heartbeat::Heartbeat(Participant& participant, const std::string& node_name, con
       assert_period_(std::chrono::duration<double>(participant.config().qos.liveliness_lease_s / 4.0)) {
   status_.node_name(node_name);
   status_.header().vehicle_id(vehicle_id);
-  status_.header().frame_id("");
+  status_.header().frame_id("none");
   status_.state("starting");
   status_.health(msg::HEALTH_OK);
   status_.pid(static_cast<std::uint64_t>(::getpid()));

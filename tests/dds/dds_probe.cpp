@@ -49,6 +49,12 @@ struct Options {
   double max_state_age_ms = 0.0;
   std::string security_dir;  // DDS Security: the PKI folder (empty: none)
   std::string identity;      // ... and whose certificate and permissions
+  // send-goal: the goal (or cancel), its stamp relative to now, who sends it
+  unsigned goal_id = 100;
+  double goal_x_m = 150.0;
+  double goal_y_m = 50.0;
+  bool cancel = false;
+  double stamp_offset_s = 0.0;
   std::string out;  // write-cloud-corpus: the folder  // sim-topics: the median age of a VesselState on arrival must be
                     // below (0: no check)
 };
@@ -402,6 +408,30 @@ int fly_uav(const Options& o) {
   return miss_m <= o.within_m && std::abs(median_age_ms) < 100.0 ? kOk : kWrongContent;
 }
 
+// An operator's tool: one MissionGoal (or cancel) for usv1, latched on the
+// goal topic for as long as the probe lives (--for-s), stamped --stamp-offset-s
+// from now (negative: an old goal).
+int send_goal(const Options& o) {
+  const core::SystemClock clock;
+  dds::Participant participant("probe_operator", config_of(o));
+  dds::Writer<msg::MissionGoal> goal_writer(participant, dds::topics::kGoal);
+  msg::MissionGoal g;
+  dds::stamp(g, clock, "world", "usv1");
+  g.header().stamp_ns(static_cast<std::uint64_t>(clock.now_ns() + static_cast<std::int64_t>(o.stamp_offset_s * 1e9)));
+  g.goal_id(o.goal_id);
+  g.source("probe");
+  g.x_m(o.goal_x_m);
+  g.y_m(o.goal_y_m);
+  g.heading_free(true);
+  g.position_tolerance_m(3.0);
+  g.cancel(o.cancel);
+  goal_writer.write(g);
+  std::printf("goal %u%s sent, stamped %+.1f s from now\n", o.goal_id, o.cancel ? " (cancel)" : "", o.stamp_offset_s);
+  std::fflush(stdout);
+  core::Shutdown::wait_for(std::chrono::duration_cast<std::chrono::nanoseconds>(secs(o.for_s)));
+  return kOk;
+}
+
 // Plays a hostile or broken network around usv_node: the vessel's state at
 // (20, 50) m, then one ObstacleCloud of each bad kind, one good cloud (a 4 x
 // 4 m block at (60, 50) m), two bad goals and a goal inside the block, each
@@ -586,7 +616,7 @@ int main(int argc, char** argv) {
   app.add_option("mode", o.mode,
                  "publish-cloud, receive-cloud, publish-plan, receive-plan, receive-plan-pair, publish-camera, "
                  "check-camera-clouds, heartbeat, sim-topics, drive-vessel, fly-uav, send-bad-input, outsider, "
-                 "forbidden-writer, write-cloud-corpus")
+                 "forbidden-writer, write-cloud-corpus, send-goal")
       ->required();
   app.add_option("--domain", o.domain)->required();
   app.add_option("--profile", o.profile);
@@ -606,6 +636,11 @@ int main(int argc, char** argv) {
   app.add_option("--security-dir", o.security_dir);
   app.add_option("--identity", o.identity);
   app.add_option("--out", o.out);
+  app.add_option("--goal-id", o.goal_id);
+  app.add_option("--x", o.goal_x_m);
+  app.add_option("--y", o.goal_y_m);
+  app.add_flag("--cancel", o.cancel);
+  app.add_option("--stamp-offset-s", o.stamp_offset_s);
   CLI11_PARSE(app, argc, argv);
   tandem::core::Shutdown::install();
   try {
@@ -621,6 +656,7 @@ int main(int argc, char** argv) {
     if (o.mode == "drive-vessel") return drive_vessel(o);
     if (o.mode == "fly-uav") return fly_uav(o);
     if (o.mode == "send-bad-input") return send_bad_input(o);
+    if (o.mode == "send-goal") return send_goal(o);
     if (o.mode == "outsider") return outsider(o);
     if (o.mode == "write-cloud-corpus") return write_cloud_corpus(o);
     if (o.mode == "forbidden-writer") return forbidden_writer(o);

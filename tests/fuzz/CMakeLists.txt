@@ -38,7 +38,7 @@ set(cloud_fuzz_sources
   ${CMAKE_CURRENT_SOURCE_DIR}/cloud_fuzz.cpp
   ${PROJECT_SOURCE_DIR}/usv_node/input_validation.cpp
   ${msgs_dir}/ObstacleCloud.cxx
-  ${msgs_dir}/Header.cxx)
+  ${msgs_dir}/MessageHeader.cxx)
 add_custom_command(
   OUTPUT ${cloud_fuzz}
   COMMAND ${TANDEM_CLANGXX} -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined

@@ -21,7 +21,7 @@ Msg round_trip(Msg& original) {
   return copy;
 }
 
-void fill_header(msg::Header& h) {
+void fill_header(msg::MessageHeader& h) {
   h.stamp_ns(1'700'000'000'123'456'789ull);
   h.frame_id("world");
   h.sequence_number(4'000'000'000u);
@@ -207,7 +207,7 @@ TEST(MessageRoundTrip, NodeStatusWithKey) {
 TEST(MessageRoundTrip, Clock) {
   msg::Clock m;
   fill_header(m.header());
-  m.sim_time_ns(123'456'789'000ull);
+  m.elapsed_ns(123'456'789'000ull);
   m.real_time_factor(10.0);
   m.paused(false);
   EXPECT_EQ(round_trip(m), m);
