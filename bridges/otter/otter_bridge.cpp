@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "shared/core/stamp_check.hpp"
 #include "shared/dds/node_runtime.hpp"
 
 namespace tandem::bridge {
@@ -40,15 +41,15 @@ int OtterBridge::run(double run_for_s) {
 
 void OtterBridge::on_thrust_command(const msg::ThrusterCommand& command) {
   if (command.header().vehicle_id() != config_.basics.vehicle_id) return;
-  // Compared as doubles: a stamp from a hostile peer may be any 64-bit value.
-  const double age_s = 1e-9 * (static_cast<double>(clock_.now_ns()) - static_cast<double>(command.header().stamp_ns()));
-  const char* refused = age_s < -config_.max_command_future_s ? "future"
-                        : age_s > command.valid_for_s()       ? "stale"
-                                                              : nullptr;
+  // A command older than its own validity is dead already.
+  const std::int64_t now_ns = clock_.now_ns();
+  const char* refused =
+      core::check_stamp(command.header().stamp_ns(), now_ns, command.valid_for_s(), config_.max_command_future_s);
   std::lock_guard<std::mutex> lock(inbox_mutex_);
   if (refused) {
     if (commands_refused_.count(refused)) {
-      spdlog::warn("refused ThrusterCommand: {} (stamped {:.3f} s from now; refused so far: {})", refused, -age_s,
+      spdlog::warn("refused ThrusterCommand: {} (stamped {:.3f} s from now; refused so far: {})", refused,
+                   1e-9 * (static_cast<double>(command.header().stamp_ns()) - static_cast<double>(now_ns)),
                    commands_refused_.summary());
     }
     return;
@@ -138,15 +139,17 @@ void OtterBridge::publish_heartbeat(double now_s) {
 void OtterBridge::log_summary() {
   const OtterLinkStats& stats = link_.stats();
   std::uint64_t commands_received = 0;
+  std::string refused;
   {
     std::lock_guard<std::mutex> lock(inbox_mutex_);
     commands_received = thrust_commands_received_;
+    refused = commands_refused_.summary();
   }
   spdlog::info(
       "summary: {} connects, {} drops, {} sentences accepted, {} rejected; received {} "
-      "ThrusterCommand, sent {} manual and {} abort commands; published {} VesselState",
+      "ThrusterCommand, sent {} manual and {} abort commands; published {} VesselState; refused ThrusterCommand: {}",
       stats.connects, stats.drops, stats.sentences_accepted, stats.rejected_total(), commands_received,
-      stats.manual_sent, stats.aborts_sent, states_published_);
+      stats.manual_sent, stats.aborts_sent, states_published_, refused);
 }
 
 }  // namespace tandem::bridge

@@ -340,6 +340,7 @@ int drive_vessel(const Options& o) {
   msg::ThrusterCommand c;
   while (Steady::now() < until && !core::Shutdown::requested()) {
     dds::stamp(c, clock, "body", "usv1");
+    c.header().stamp_ns(static_cast<std::uint64_t>(clock.now_ns() + static_cast<std::int64_t>(o.stamp_offset_s * 1e9)));
     c.tau_u_n(150.0);
     c.tau_r_nm(0.0);
     c.valid_for_s(0.5);

@@ -63,6 +63,35 @@ TEST(OtterBridge, CarriesTheVesselsStateAndCommandsBetweenDdsAndTheObs) {
   EXPECT_NE(sim.output().find("published 0 VesselState"), std::string::npos) << sim.output();
 }
 
+// Commands stamped on a clock that is far off the bridge's (older than their
+// own validity, or seconds ahead) are refused with their reason and never
+// reach the OBS.
+TEST(OtterBridge, RefusesCommandsStampedFarFromItsClock) {
+  DomainLease domain;
+  const std::string d = std::to_string(domain.id());
+  TempConfigDir config;
+  config.enable_otter_emulator();
+  config.edit("sim_node.yaml", "camera_period_s: 0.1", "camera_period_s: 0");
+  ChildProcess sim({built_executable("sim/sim_node"), "--config", config.path("sim_node.yaml"), "--domain", d},
+                   temp_path("bridge_stamp_sim.log"));
+  const auto port = emulated_otter_port(sim, 15s);
+  ASSERT_TRUE(port) << sim.output();
+  ChildProcess bridge({built_executable("bridges/otter/otter_bridge"), "--config", config.path("otter_bridge.yaml"),
+                       "--domain", d, "--port", *port},
+                      temp_path("bridge_stamp_bridge.log"));
+  for (const char* offset : {"-5", "5"}) {
+    ChildProcess driver({built_executable("tests/dds_probe"), "drive-vessel", "--domain", d, "--for-s", "2",
+                         "--stamp-offset-s", offset},
+                        temp_path("bridge_stamp_driver.log"));
+    EXPECT_TRUE(driver.wait(30s).has_value()) << driver.output();
+  }
+  EXPECT_EQ(bridge.stop(5s), std::optional<int>(0)) << bridge.output();
+  const std::string log = bridge.output();
+  EXPECT_NE(log.find("refused ThrusterCommand: stale"), std::string::npos) << log;
+  EXPECT_NE(log.find("refused ThrusterCommand: future"), std::string::npos) << log;
+  EXPECT_NE(log.find("received 0 ThrusterCommand, sent 0 manual"), std::string::npos) << log;
+}
+
 // Waits until `text` appears in the child's output after position `from`;
 // returns where, or npos on timeout.
 std::size_t wait_for_text(const ChildProcess& child, const std::string& text, std::size_t from,
