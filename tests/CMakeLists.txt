@@ -186,3 +186,11 @@ set_tests_properties(Format.SourcesFollowClangFormat Format.TheCheckFailsOnAFile
   PROPERTIES LABELS unit TIMEOUT 120)
 set_tests_properties(Format.TheCheckFailsOnAFileLaidOutOtherwise PROPERTIES PASS_REGULAR_EXPRESSION
   "check_format: differs: squeezed[.]cpp.*check_format: 1 of 1 files differ from [.]clang-format")
+
+# The QoS contract as a client outside Tandem meets it (durations, incompatible
+# peers, camera frames over UDP alone). Its own main: it is also the camera
+# writer process of its camera tests.
+add_executable(qos_contract_test dds/qos_contract_test.cpp)
+target_link_libraries(qos_contract_test PRIVATE tandem_test_support GTest::gtest tandem_warnings)
+gtest_discover_tests(qos_contract_test DISCOVERY_TIMEOUT 30
+  PROPERTIES LABELS "dds" TIMEOUT 90 FIXTURES_REQUIRED dds_shm)

@@ -11,6 +11,7 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
+#include <spdlog/spdlog.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include <cstdlib>
@@ -99,6 +100,10 @@ fdds::DomainParticipantQos loopback_qos(const std::string& name, const DdsConfig
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
     udp->interfaceWhiteList.emplace_back("127.0.0.1");
     udp->maxInitialPeersRange = kInitialPeersRange;
+    if (config.udp_buffer_bytes > 0) {
+      udp->receiveBufferSize = config.udp_buffer_bytes;
+      udp->sendBufferSize = config.udp_buffer_bytes;
+    }
     qos.transport().user_transports.push_back(udp);
   }
 
@@ -226,6 +231,32 @@ Participant::~Participant() {
   // shared-memory segments.
   participant_->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+void Participant::report_incompatible_qos(const std::string& topic, bool on_writer, fdds::QosPolicyId_t policy,
+                                          int count) {
+  count = std::max(count, 1);
+  incompatible_qos_.fetch_add(static_cast<std::uint64_t>(count), std::memory_order_relaxed);
+  const char* name = qos_policy_name(policy);
+  const auto now = std::chrono::steady_clock::now();
+  int suppressed = 0;
+  {
+    std::lock_guard<std::mutex> lock(qos_warnings_mutex_);
+    auto [it, first] = qos_warnings_.try_emplace(topic + (on_writer ? "|w|" : "|r|") + name);
+    if (!first && now - it->second.last < std::chrono::seconds(10)) {
+      it->second.suppressed += count;
+      return;
+    }
+    it->second.last = now;
+    suppressed = it->second.suppressed;
+    it->second.suppressed = 0;
+  }
+  const std::string more = suppressed > 0 ? " (" + std::to_string(suppressed) + " more since the last warning)" : "";
+  if (on_writer) {
+    spdlog::warn("{}: a reader asks for QoS this writer does not offer ({}); it is not matched{}", topic, name, more);
+  } else {
+    spdlog::warn("{}: a writer offers QoS this reader does not accept ({}); it is not matched{}", topic, name, more);
+  }
 }
 
 fdds::Topic* Participant::find_or_create_topic(const char* topic_name, fdds::TypeSupport type) {

@@ -13,6 +13,8 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <mutex>
@@ -58,6 +60,12 @@ struct DdsConfig {
   // flight. Large samples still travel as 64 KB fragments (the smallest
   // transport's message size), but through shared memory, not the network stack.
   std::uint32_t shm_segment_bytes = 32u << 20;
+  // UDP socket buffers of the loopback profiles, in bytes; 0: the system's
+  // default (net.core.rmem_default, 208 KiB on Debian 12; the kernel caps a
+  // larger value at net.core.rmem_max). A camera frame is 33 datagrams sent
+  // at once: a best-effort reader on UDP alone keeps it whole only if its
+  // buffer holds them (docs/dds.md, "Camera frames over UDP").
+  std::uint32_t udp_buffer_bytes = 0;
   // Participant lease (loopback profiles; the field profile sets its own in
   // its XML): a peer silent this long is dropped from discovery.
   double participant_lease_s = 20.0;
@@ -94,6 +102,18 @@ class Participant {
   const DdsConfig& config() const { return config_; }
   int domain_id() const { return config_.domain_id; }
 
+  // Pairings refused for incompatible QoS: a remote reader asking for more
+  // than one of this participant's writers offers, or a remote writer
+  // offering less than one of its readers asks, each counted once. A node
+  // can carry it in its NodeStatus ("qos_incompatible").
+  std::uint64_t incompatible_qos_count() const { return incompatible_qos_.load(std::memory_order_relaxed); }
+
+  // Called by Writer and Reader from their listeners (the listener thread):
+  // counts `count` refused pairings on `topic` and logs a warning naming the
+  // topic and `policy`, at most one per topic, side and policy every 10 s.
+  void report_incompatible_qos(const std::string& topic, bool on_writer, eprosima::fastdds::dds::QosPolicyId_t policy,
+                               int count);
+
  private:
   eprosima::fastdds::dds::Topic* find_or_create_topic(const char* topic_name, eprosima::fastdds::dds::TypeSupport type);
 
@@ -103,6 +123,13 @@ class Participant {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::mutex topics_mutex_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::atomic<std::uint64_t> incompatible_qos_{0};
+  struct QosWarning {
+    std::chrono::steady_clock::time_point last;
+    int suppressed = 0;
+  };
+  std::mutex qos_warnings_mutex_;
+  std::map<std::string, QosWarning> qos_warnings_;  // by topic, side and policy
 };
 
 }  // namespace tandem::dds

@@ -4,6 +4,8 @@
 //  - with a callback: every valid sample is handed to it on the participant's
 //    listener thread (keep it short; never create or delete entities there);
 //  - without: poll with take(), or block with wait_for_data().
+// A writer whose QoS this reader does not accept is counted (incompatible_qos()
+// and the participant's incompatible_qos_count()) and logged as a warning.
 #pragma once
 
 #include <fastdds/dds/core/status/StatusMask.hpp>
@@ -16,6 +18,7 @@
 #include <cstdint>
 #include <functional>
 #include <mutex>
+#include <string>
 #include <thread>
 
 #include "shared/dds/participant.hpp"
@@ -35,9 +38,14 @@ class Reader {
   using Callback = std::function<void(const Msg&, const eprosima::fastdds::dds::SampleInfo&)>;
 
   Reader(Participant& participant, const Topic<Msg>& topic, Callback on_sample = {}, ReaderEvents events = {})
-      : participant_(participant), listener_(*this), on_sample_(std::move(on_sample)), events_(std::move(events)) {
+      : participant_(participant),
+        topic_name_(topic.name),
+        listener_(*this),
+        on_sample_(std::move(on_sample)),
+        events_(std::move(events)) {
     using eprosima::fastdds::dds::StatusMask;
     StatusMask mask = StatusMask::liveliness_changed();
+    mask << StatusMask::requested_incompatible_qos();
     if (on_sample_) mask << StatusMask::data_available();
     reader_ = participant.subscriber()->create_datareader(
         participant.topic(topic), reader_qos(topic.qos, participant.config().qos), &listener_, mask);
@@ -86,6 +94,9 @@ class Reader {
     return true;
   }
 
+  // Writers refused so far because this reader does not accept their QoS.
+  std::uint64_t incompatible_qos() const { return incompatible_qos_.load(std::memory_order_relaxed); }
+
   eprosima::fastdds::dds::DataReader* native() { return reader_; }
 
  private:
@@ -109,13 +120,21 @@ class Reader {
                                const eprosima::fastdds::dds::LivelinessChangedStatus& s) override {
       if (owner_.events_.on_liveliness_changed) owner_.events_.on_liveliness_changed(s);
     }
+    void on_requested_incompatible_qos(eprosima::fastdds::dds::DataReader*,
+                                       const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& s) override {
+      const int count = s.total_count_change > 0 ? s.total_count_change : 1;
+      owner_.incompatible_qos_.fetch_add(static_cast<std::uint64_t>(count), std::memory_order_relaxed);
+      owner_.participant_.report_incompatible_qos(owner_.topic_name_, false, s.last_policy_id, count);
+    }
 
    private:
     Reader& owner_;
   };
 
   Participant& participant_;
+  std::string topic_name_;
   Listener listener_;
+  std::atomic<std::uint64_t> incompatible_qos_{0};
   Callback on_sample_;
   ReaderEvents events_;
   std::mutex listener_mutex_;

@@ -1,10 +1,17 @@
 // Typed RAII DataWriter: Writer<msg::VesselState> w(participant, topics::kVesselState).
+// A reader asking for QoS this writer does not offer is counted
+// (incompatible_qos() and the participant's incompatible_qos_count()) and
+// logged as a warning.
 #pragma once
 
+#include <fastdds/dds/core/status/StatusMask.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <string>
 #include <thread>
 #include <type_traits>
 #include <utility>
@@ -22,14 +29,19 @@ struct HasHeader<Msg, std::void_t<decltype(std::declval<Msg&>().header())>> : st
 template <class Msg>
 class Writer {
  public:
-  Writer(Participant& participant, const Topic<Msg>& topic) : participant_(participant) {
-    writer_ = participant.publisher()->create_datawriter(participant.topic(topic),
-                                                         writer_qos(topic.qos, participant.config().qos));
+  Writer(Participant& participant, const Topic<Msg>& topic)
+      : participant_(participant), topic_name_(topic.name), listener_(*this) {
+    writer_ = participant.publisher()->create_datawriter(
+        participant.topic(topic), writer_qos(topic.qos, participant.config().qos), &listener_,
+        eprosima::fastdds::dds::StatusMask::offered_incompatible_qos());
     if (writer_ == nullptr) {
       throw DdsError(std::string("cannot create a writer for ") + topic.name);
     }
   }
-  ~Writer() { participant_.publisher()->delete_datawriter(writer_); }
+  ~Writer() {
+    writer_->set_listener(nullptr);
+    participant_.publisher()->delete_datawriter(writer_);
+  }
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
@@ -62,10 +74,30 @@ class Writer {
   }
 
   std::uint32_t written() const { return sequence_; }
+  // Readers refused so far because they ask for QoS this writer does not offer.
+  std::uint64_t incompatible_qos() const { return incompatible_qos_.load(std::memory_order_relaxed); }
   eprosima::fastdds::dds::DataWriter* native() { return writer_; }
 
  private:
+  // Runs on the participant's listener thread.
+  class Listener : public eprosima::fastdds::dds::DataWriterListener {
+   public:
+    explicit Listener(Writer& owner) : owner_(owner) {}
+    void on_offered_incompatible_qos(eprosima::fastdds::dds::DataWriter*,
+                                     const eprosima::fastdds::dds::OfferedIncompatibleQosStatus& s) override {
+      const int count = s.total_count_change > 0 ? s.total_count_change : 1;
+      owner_.incompatible_qos_.fetch_add(static_cast<std::uint64_t>(count), std::memory_order_relaxed);
+      owner_.participant_.report_incompatible_qos(owner_.topic_name_, true, s.last_policy_id, count);
+    }
+
+   private:
+    Writer& owner_;
+  };
+
   Participant& participant_;
+  std::string topic_name_;
+  Listener listener_;
+  std::atomic<std::uint64_t> incompatible_qos_{0};
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::uint32_t sequence_ = 0;
 };
