@@ -49,7 +49,8 @@ publish[usv_node]="tandem/usv/plan tandem/usv/thrust $status"
 subscribe[usv_node]="tandem/usv/state tandem/uav/obstacles tandem/usv/scan tandem/usv/goal tandem/clock $status"
 # The vessel side: the simulator (the world, the vessel and the UAV's sensors; the operator's goal) ...
 publish[sim_node]="tandem/usv/state tandem/sim/usv_state_true tandem/uav/state tandem/uav/camera tandem/usv/scan tandem/clock tandem/usv/goal $status"
-subscribe[sim_node]="tandem/usv/thrust tandem/uav/setpoint $status"
+# (it reads the goal topic to withdraw its scenario goal once another writer's is newer)
+subscribe[sim_node]="tandem/usv/thrust tandem/uav/setpoint tandem/usv/goal $status"
 # ... or the real vessel's bridge: its state only.
 publish[otter_bridge]="tandem/usv/state $status"
 subscribe[otter_bridge]="tandem/usv/thrust $status"

@@ -170,8 +170,10 @@ void UsvNode::save_state() {
 // taken, the others are refused as older (or repetitions). Nothing is decided
 // before the node has a time, nor, on wall time, during the first
 // goal_settle_s, so that the order latched goals arrive in does not matter.
-void UsvNode::handle_goals() {
-  const std::int64_t now_ns = clock_.now_ns();
+void UsvNode::handle_goals(std::uint64_t state_stamp_ns) {
+  std::int64_t now_ns = clock_.now_ns();
+  // On simulated time the first vessel state may come before the first Clock.
+  if (now_ns <= 0 && sim_time_) now_ns = static_cast<std::int64_t>(state_stamp_ns);
   if (now_ns <= 0) return;
   if (!sim_time_ && since_start_.elapsed_s() < config_.goal_settle_s) return;
   std::vector<StampedGoal> incoming;
@@ -212,7 +214,7 @@ int UsvNode::run(double run_for_s) {
     handle_uav_news();
     const TakenState taken = take_state();
     // After the state: on simulated time a goal arrives before the state of its step.
-    handle_goals();
+    handle_goals(taken.stamp_ns);
     if (cancel_to_publish_) publish_cancel();
     // On simulated time nothing happens between two vessel states.
     if (sim_time_ && !taken.fresh && taken.value) continue;
@@ -304,12 +306,21 @@ void UsvNode::publish_command(const TakenState& taken) {
 // one, each once (PlanMessages).
 void UsvNode::publish_plan(const PlanUpdate& update) {
   const PlanResult& r = update.result;
-  if (update.plan_id != plan_logged_) {
+  if (r.ok() && update.plan_id != plan_logged_) {
     spdlog::info("plan {} ({}): {} - {}; goal {}, {:.1f} m, {} samples, {:.1f} ms", update.plan_id, update.trigger,
                  to_string(r.status), r.reason, update.goal_id, r.path.length_m(), r.trajectory.size(),
                  1e3 * r.total_time_s);
     plan_logged_ = update.plan_id;
-    if (r.ok()) save_state();  // the next plan id
+    failure_logged_.clear();
+    save_state();  // the next plan id
+  } else if (!r.ok()) {
+    // A failed attempt has no plan id; each new reason is logged once.
+    std::string failure = fmt::format("{} - {}", to_string(r.status), r.reason);
+    if (failure != failure_logged_) {
+      spdlog::info("planning failed ({}): {}; goal {}, {:.1f} ms", update.trigger, failure, update.goal_id,
+                   1e3 * r.total_time_s);
+      failure_logged_ = std::move(failure);
+    }
   }
   if (update.optimised) {
     const OptimiserResult& o = *update.optimised;

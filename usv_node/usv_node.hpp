@@ -63,7 +63,9 @@ class UsvNode {
 
   // The control thread's steps.
   void restore_state();
-  void handle_goals();
+  // The goals that came in, through the rules; `state_stamp_ns`: the vessel
+  // state's stamp, the time on simulated time before the first Clock.
+  void handle_goals(std::uint64_t state_stamp_ns);
   void take_goal(const StampedGoal& goal);
   void save_state();
   TakenState take_state();
@@ -95,6 +97,7 @@ class UsvNode {
   std::optional<StateFile> state_file_;             // what is kept across restarts (when configured)
   std::optional<std::uint32_t> cancel_to_publish_;  // a cancel taken: its empty plan pair goes out
   std::uint32_t plan_logged_ = 0;                   // the last plan whose outcome was logged
+  std::string failure_logged_;                      // the last failed attempt's outcome logged since
   msg::ThrusterCommand command_;
 
   // The control loop's view.

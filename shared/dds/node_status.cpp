@@ -8,9 +8,10 @@ namespace fdds = eprosima::fastdds::dds;
 
 Heartbeat::Heartbeat(Participant& participant, const std::string& node_name, const std::string& vehicle_id,
                      const core::Clock& clock)
-    : clock_(clock),
+    : participant_(participant),
+      clock_(clock),
       writer_(participant, topics::kStatus),
-      start_ns_(clock.now_ns()),
+      started_(std::chrono::steady_clock::now()),
       assert_period_(std::chrono::duration<double>(participant.config().qos.liveliness_lease_s / 4.0)) {
   status_.node_name(node_name);
   status_.header().vehicle_id(vehicle_id);
@@ -64,10 +65,10 @@ void Heartbeat::set_value(const std::string& key, double value) {
 }
 
 void Heartbeat::publish() {
+  set_value("qos_incompatible", static_cast<double>(participant_.incompatible_qos_count()));
   std::lock_guard<std::mutex> lock(mutex_);
-  const std::int64_t now = clock_.now_ns();
-  status_.header().stamp_ns(static_cast<std::uint64_t>(now));
-  status_.uptime_s(static_cast<double>(now - start_ns_) * 1e-9);
+  status_.header().stamp_ns(static_cast<std::uint64_t>(clock_.now_ns()));
+  status_.uptime_s(std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count());
   writer_.write(status_);
 }
 

@@ -42,15 +42,18 @@ class Heartbeat {
   void set_state(const std::string& state, msg::Health health = msg::HEALTH_OK, const std::string& detail = "");
   // Sets (or adds) one named counter or gauge.
   void set_value(const std::string& key, double value);
+  // Publishes the status, with the participant's count of peers refused for
+  // incompatible QoS ("qos_incompatible") among the values.
   void publish();
 
   const std::string& state() const { return status_.state(); }
 
  private:
+  Participant& participant_;
   const core::Clock& clock_;
   Writer<msg::NodeStatus> writer_;
   msg::NodeStatus status_;
-  std::int64_t start_ns_;
+  std::chrono::steady_clock::time_point started_;  // uptime_s is wall time, whatever the clock
   std::mutex mutex_;
   std::chrono::duration<double> assert_period_;
   std::mutex assert_mutex_;
