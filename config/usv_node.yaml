@@ -42,7 +42,8 @@ map:                          # the operating area and the occupancy grid over i
   y_min_m: 0.0
   y_max_m: 100.0
   resolution_m: 0.25
-  margin_m: 5.0               # the grid extends beyond the area (its edge is a wall)
+  margin_m: 5.0               # the grid extends beyond the area, to map what is seen there
+  geofence: true              # the area is a hard boundary: no plan takes the hull outside it
   max_distance_m: 30.0        # distance field cap
   min_point_height_m: 0.0     # cloud points lower than this above the water are ignored
 inputs:                       # what an ObstacleCloud or MissionGoal must satisfy, else it is refused (counted, logged)

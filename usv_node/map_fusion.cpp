@@ -11,7 +11,28 @@ ObstacleMap::ObstacleMap(double x_min_m, double x_max_m, double y_min_m, double 
             config.log_odds),
       field_(grid_.geometry(), config.max_distance_m, true),
       cloud_stamp_(grid_.geometry().cells(), 0) {
-  field_.compute(grid_);
+  if (config.geofence) {
+    const core::GridGeometry& g = grid_.geometry();
+    outside_area_.assign(g.cells(), 0);
+    for (int iy = 0; iy < g.size_y; ++iy) {
+      for (int ix = 0; ix < g.size_x; ++ix) {
+        const Eigen::Vector2d c = g.centre(ix, iy);
+        const bool inside = c.x() >= x_min_m && c.x() <= x_max_m && c.y() >= y_min_m && c.y() <= y_max_m;
+        outside_area_[g.index(ix, iy)] = inside ? 0 : 1;
+      }
+    }
+  }
+  compute_field();
+}
+
+void ObstacleMap::compute_field() {
+  if (outside_area_.empty()) {
+    field_.compute(grid_);
+    return;
+  }
+  std::vector<std::uint8_t> mask = grid_.occupancy_mask();
+  for (std::size_t i = 0; i < mask.size(); ++i) mask[i] |= outside_area_[i];
+  field_.compute(mask);
 }
 
 void ObstacleMap::add_cloud(const CloudInput& cloud) {
@@ -97,7 +118,7 @@ void ObstacleMap::add_scan(const ScanInput& scan) {
 
 bool ObstacleMap::update_distance_field() {
   if (!grid_.take_changed()) return false;
-  field_.compute(grid_);
+  compute_field();
   ++version_;
   return true;
 }

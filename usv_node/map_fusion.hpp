@@ -7,6 +7,10 @@
 //    move away are cleared within a few clouds.
 //  - A range scan marks misses along each beam (Bresenham) and a hit at its
 //    end; a beam without a return clears up to the sensor's range.
+//  - The operating area is a geofence: cells outside it count as occupied
+//    in the distance field, so the planner, the optimiser's clearance and the
+//    checks of the tracked path keep the whole hull inside the area (the
+//    grid's margin beyond the area still maps what is seen there).
 //  - The distance field is recomputed when the occupancy changed; a planner
 //    treats a position as free when its distance exceeds the hull
 //    footprint's inflation radius (core::HullFootprint: inflation by
@@ -27,6 +31,7 @@ namespace tandem::usv {
 struct MapConfig {
   double resolution_m = 0.25;
   double margin_m = 5.0;            // the grid extends this far beyond the operating area
+  bool geofence = true;             // outside the operating area counts as occupied
   double max_distance_m = 30.0;     // distance field cap
   double min_point_height_m = 0.0;  // cloud points lower than this above the water are ignored
   core::LogOddsParams log_odds;
@@ -65,7 +70,9 @@ class ObstacleMap {
 
  private:
   void trace_ray(const Eigen::Vector2d& from, const Eigen::Vector2d& to, bool hit_at_end);
+  void compute_field();
   core::OccupancyGrid grid_;
+  std::vector<std::uint8_t> outside_area_;  // per cell: 1 outside the operating area (empty: no geofence)
   core::DistanceField field_;
   std::uint64_t version_ = 0;
   std::vector<std::uint32_t> cloud_stamp_;  // per cell: the cloud that last hit it

@@ -214,12 +214,19 @@ void PlanningWorker::step() {
     return;
   }
 
-  if (goal_changed) goal_has_plan_ = false;
+  if (goal_changed) {
+    goal_has_plan_ = false;
+    retry_after_map_changes_ = 1;
+    last_failure_status_.reset();
+  }
   std::string trigger;
   if (goal_changed) {
     trigger = "new goal";
   } else if (map_changed && last_failed_) {
-    trigger = "map changed";
+    // After a failed attempt the map changes with every cloud; the same
+    // failure again makes the worker wait for more changes (1, 2, 4 ... up
+    // to max_retry_map_changes) before it tries again: a failure settles.
+    if (++map_changes_since_failure_ >= retry_after_map_changes_) trigger = "map changed";
   } else if (map_changed && remaining_path_blocked()) {
     trigger = "obstacle on path";
   } else if (!replan_reason.empty()) {
@@ -256,6 +263,15 @@ void PlanningWorker::step() {
     update.clearance_min_m = std::min(update.clearance_min_m, map_.distance_field().distance(p.x_m, p.y_m));
   }
   last_failed_ = !update.result.ok();
+  if (last_failed_) {
+    const bool same_failure = update.result.status == last_failure_status_;
+    retry_after_map_changes_ = same_failure ? std::min(2 * retry_after_map_changes_, config_.max_retry_map_changes) : 1;
+    last_failure_status_ = update.result.status;
+  } else {
+    retry_after_map_changes_ = 1;
+    last_failure_status_.reset();
+  }
+  map_changes_since_failure_ = 0;
   const bool to_optimise = !last_failed_ && config_.optimise && update.result.trajectory.size() >= 2;
   if (to_optimise && !async_optimiser_) {
     optimise(update, map_.distance_field());

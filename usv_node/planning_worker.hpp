@@ -58,6 +58,9 @@ struct PlanningWorkerConfig {
   bool initial_first = true;
   std::size_t max_queued_inputs = 16;  // older clouds / scans are dropped beyond this
   double path_check_spacing_m = 0.25;  // sampling of the remaining path for the replan check
+  // After the same failure again, the map changes to wait for before the
+  // next attempt double up to this (a cloud at 10 Hz changes the map each time).
+  int max_retry_map_changes = 32;
 };
 
 // Where and when a new plan should begin while one is being tracked: the
@@ -207,7 +210,13 @@ class PlanningWorker {
   bool last_failed_ = false;
   std::uint64_t newest_cloud_ns_ = 0;
   std::atomic<std::uint32_t> next_plan_id_{1};
-  bool goal_has_plan_ = false;    // the worker's thread: a plan was found for the current goal
+  bool goal_has_plan_ = false;  // the worker's thread: a plan was found for the current goal
+  // The worker's thread: after a failed attempt, the map changes seen and
+  // the number to wait for before the next attempt (doubling while it fails
+  // the same way).
+  int map_changes_since_failure_ = 0;
+  int retry_after_map_changes_ = 1;
+  std::optional<PlanStatus> last_failure_status_;
   bool async_optimiser_ = false;  // its own thread, initial trajectories first
   // The optimiser's job: the newest plan to optimise, on its map.
   struct OptimiserJob {

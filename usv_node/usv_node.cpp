@@ -175,7 +175,7 @@ void UsvNode::handle_goals(std::uint64_t state_stamp_ns) {
   // On simulated time the first vessel state may come before the first Clock.
   if (now_ns <= 0 && sim_time_) now_ns = static_cast<std::int64_t>(state_stamp_ns);
   if (now_ns <= 0) return;
-  if (!sim_time_ && since_start_.elapsed_s() < config_.goal_settle_s) return;
+  if (!sim_time_ && !settled()) return;
   std::vector<StampedGoal> incoming;
   {
     std::lock_guard<std::mutex> lock(incoming_goals_mutex_);
@@ -193,6 +193,21 @@ void UsvNode::handle_goals(std::uint64_t state_stamp_ns) {
       refuse(goals_refused_, "goal", d.reason);
     }
   }
+}
+
+// On wall time the first decision waits goal_settle_s after the start, and
+// again after each goal writer discovered meanwhile (up to four times that),
+// so the latched goals of writers discovered one after the other all count.
+bool UsvNode::settled() {
+  if (settled_) return true;
+  const double now_s = since_start_.elapsed_s();
+  const int writers = goal_reader_.matched();
+  if (writers != goal_writers_seen_) {
+    goal_writers_seen_ = writers;
+    settle_until_s_ = std::max(settle_until_s_, now_s + config_.goal_settle_s);
+  }
+  settled_ = now_s >= std::min(std::max(settle_until_s_, config_.goal_settle_s), 4.0 * config_.goal_settle_s);
+  return settled_;
 }
 
 void UsvNode::take_goal(const StampedGoal& g) {

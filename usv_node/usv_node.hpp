@@ -67,6 +67,7 @@ class UsvNode {
   // state's stamp, the time on simulated time before the first Clock.
   void handle_goals(std::uint64_t state_stamp_ns);
   void take_goal(const StampedGoal& goal);
+  bool settled();
   void save_state();
   TakenState take_state();
   void handle_uav_news();
@@ -115,9 +116,12 @@ class UsvNode {
   core::RejectionCounter clouds_refused_{cloud_refusal_reasons()};
   core::RejectionCounter goals_refused_;
   std::mutex incoming_goals_mutex_;
-  std::vector<StampedGoal> incoming_goals_;                 // checked, waiting for the control thread's rules
-  std::uint64_t goals_taken_ = 0;                           // the control thread's
-  std::uint64_t goals_repeated_ = 0;                        // the sample held, delivered again
+  std::vector<StampedGoal> incoming_goals_;  // checked, waiting for the control thread's rules
+  std::uint64_t goals_taken_ = 0;            // the control thread's
+  std::uint64_t goals_repeated_ = 0;         // the sample held, delivered again
+  bool settled_ = false;                     // the first goals may be decided on (settled())
+  int goal_writers_seen_ = 0;
+  double settle_until_s_ = 0.0;
   std::atomic<std::uint64_t> goals_for_other_vehicles_{0};  // on a shared domain: not ours, not refused
   std::atomic<std::uint64_t> clouds_accepted_{0};           // counted on arrival (the worker fuses them later)
   std::atomic<int> uav_news_{0};                            // 0 nothing new, 1 back, 2 lost

@@ -20,7 +20,7 @@ namespace tandem::dds {
 // reader QoS in qos.cpp; every topic names exactly one class.
 enum class QosClass {
   kState,      // best-effort, volatile, keep-last 1: only the newest matters
-  kSensor,     // best-effort, volatile, keep-last 1, large samples (camera, scan)
+  kSensor,     // written reliable, read best-effort; volatile, keep-last 1; large samples (camera, scan)
   kObstacles,  // reliable, volatile, keep-last 4: no point set is silently lost
   kLatched,    // reliable, transient-local, keep-last 2: a late joiner gets the last ones
   kCommand,    // reliable, volatile, keep-last 1, with a deadline the vessel side watches

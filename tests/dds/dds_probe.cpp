@@ -55,6 +55,7 @@ struct Options {
   double goal_y_m = 50.0;
   bool cancel = false;
   double stamp_offset_s = 0.0;
+  int readers = 0;
   std::string out;  // write-cloud-corpus: the folder  // sim-topics: the median age of a VesselState on arrival must be
                     // below (0: no check)
 };
@@ -416,6 +417,11 @@ int send_goal(const Options& o) {
   const core::SystemClock clock;
   dds::Participant participant("probe_operator", config_of(o));
   dds::Writer<msg::MissionGoal> goal_writer(participant, dds::topics::kGoal);
+  // --readers: how many goal readers to wait for (the simulator's, usv_node's).
+  if (!goal_writer.wait_for_readers(o.readers, std::chrono::milliseconds(int(o.wait_reader_s * 1000)))) {
+    std::printf("only %d of %d goal readers matched\n", goal_writer.matched(), o.readers);
+    return kTimeout;
+  }
   msg::MissionGoal g;
   dds::stamp(g, clock, "world", "usv1");
   g.header().stamp_ns(static_cast<std::uint64_t>(clock.now_ns() + static_cast<std::int64_t>(o.stamp_offset_s * 1e9)));
@@ -427,6 +433,7 @@ int send_goal(const Options& o) {
   g.position_tolerance_m(3.0);
   g.cancel(o.cancel);
   goal_writer.write(g);
+  goal_writer.native()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(o.wait_reader_s));
   std::printf("goal %u%s sent, stamped %+.1f s from now\n", o.goal_id, o.cancel ? " (cancel)" : "", o.stamp_offset_s);
   std::fflush(stdout);
   core::Shutdown::wait_for(std::chrono::duration_cast<std::chrono::nanoseconds>(secs(o.for_s)));
@@ -642,6 +649,7 @@ int main(int argc, char** argv) {
   app.add_option("--y", o.goal_y_m);
   app.add_flag("--cancel", o.cancel);
   app.add_option("--stamp-offset-s", o.stamp_offset_s);
+  app.add_option("--readers", o.readers);
   CLI11_PARSE(app, argc, argv);
   tandem::core::Shutdown::install();
   try {

@@ -25,6 +25,8 @@ using namespace std::chrono_literals;
 // range scans at once), publishing the scenario's goal or not.
 void configure(const TempConfigDir& config, bool scenario_goal) {
   config.edit("sim_node.yaml", "camera_period_s: 0.1", "camera_period_s: 0");
+  // Discovery on a loaded two-core machine can take seconds: gather longer.
+  config.edit("usv_node.yaml", "settle_s: 1.0 ", "settle_s: 3.0 ");
   if (!scenario_goal) config.edit("sim_node.yaml", "publish_goal: true", "publish_goal: false");
   config.edit("usv_node.yaml", "wait_for_map_s: 5.0", "wait_for_map_s: 0.0");
 }
@@ -112,7 +114,9 @@ TEST(GoalContract, ACancelSurvivesARestartWhileAnOlderGoalIsStillLatched) {
   std::optional<ChildProcess> usv;
   usv.emplace(usv_args(config, d, state_file), temp_path("cancel_usv_1.log"));
   ASSERT_TRUE(wait_for_output(*usv, R"((plan [0-9]+ \(new goal\)))", 30s)) << usv->output();
-  ChildProcess cancel(goal_args(d, 1, 70, 52, 0, 1, true), temp_path("cancel_cancel.log"));
+  std::vector<std::string> cancel_args = goal_args(d, 1, 70, 52, 0, 1, true);
+  cancel_args.insert(cancel_args.end(), {"--readers", "2"});  // the simulator's and usv_node's
+  ChildProcess cancel(cancel_args, temp_path("cancel_cancel.log"));
   ASSERT_TRUE(wait_for_output(*usv, R"((goal 1: \(70.0, 52.0\) m cancelled))", 20s)) << usv->output();
   EXPECT_EQ(cancel.wait(20s), std::optional<int>(0));
   EXPECT_EQ(usv->stop(10s), std::optional<int>(0));
@@ -145,7 +149,7 @@ TEST(GoalContract, TheScenarioGoalIsWithdrawnOnceANewerGoalIsOut) {
   EXPECT_EQ(goal.wait(20s), std::optional<int>(0));
   ChildProcess usv(usv_args(config, d), temp_path("withdraw_usv.log"));
   ASSERT_TRUE(wait_for_output(usv, "(state: )", 20s)) << usv.output();
-  std::this_thread::sleep_for(3s);
+  std::this_thread::sleep_for(5s);  // beyond the 3 s it gathers goals
   EXPECT_EQ(usv.stop(10s), std::optional<int>(0));
   EXPECT_EQ(usv.output().find("goal 1: "), std::string::npos) << usv.output();
 }

@@ -290,7 +290,7 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
 
   const std::string got =
       report_.path.empty()
-          ? "no motion from the start is possible"
+          ? "start boxed in: no move of the motion model from the start is free"
           : "the partial path ends " + format_m(distance_m(report_.path.end(), goal.pose)) + " from the goal";
   const std::string stats = " (" + std::to_string(report_.search.expansions) + " expansions)";
   switch (report_.search.outcome) {

@@ -1,0 +1,106 @@
+// The operating area is a geofence: no plan takes the hull outside it, even
+// where the grid's margin beyond the area would let it round a wall's end.
+#include <gtest/gtest.h>
+
+#include "usv_node/planning_worker.hpp"
+
+namespace tandem::usv {
+namespace {
+
+// 100 x 60 m; a wall across it at x = 50 from y = 0 to `wall_end_y`.
+PlanningWorkerConfig area_with_wall(bool geofence) {
+  PlanningWorkerConfig c;
+  c.area = {0.0, 100.0, 0.0, 60.0};
+  c.map.geofence = geofence;
+  c.optimise = false;
+  return c;
+}
+
+CloudInput wall_to(double wall_end_y) {
+  CloudInput c;
+  for (double y = -5.0; y <= wall_end_y; y += 0.2) {
+    for (double x = 49.0; x <= 51.0; x += 0.2) c.points_m.emplace_back(x, y);
+  }
+  c.observed_region_m = {{-5, -5}, {105, -5}, {105, 65}, {-5, 65}};
+  return c;
+}
+
+std::optional<PlanUpdate> plan_across(bool geofence, double wall_end_y) {
+  static const core::OtterModel model;
+  auto worker = PlanningWorker::synchronous(area_with_wall(geofence), model);
+  worker->add_cloud(wall_to(wall_end_y));
+  worker->update_vessel({20.0, 30.0, 0.0}, 0.0);
+  PlanGoal goal;
+  goal.pose = {80.0, 30.0, 0.0};
+  goal.heading_free = true;
+  goal.tolerance_m = 2.0;
+  worker->set_goal(1, goal);
+  worker->step();
+  return worker->take_plan();
+}
+
+// The farthest any point of the path lies outside the area (0: inside).
+double farthest_outside_m(const PlanUpdate& plan) {
+  double worst = 0.0;
+  for (const auto& p : plan.result.path.sample(0.2)) {
+    worst = std::max({worst, -p.x_m, p.x_m - 100.0, -p.y_m, p.y_m - 60.0});
+  }
+  return worst;
+}
+
+TEST(Geofence, AWallEndingAtTheAreasEdgeIsNotRoundedOutsideIt) {
+  // Without the fence the map's 5 m margin beyond the area is water: the
+  // path rounds the wall's end outside the area.
+  const auto unfenced = plan_across(false, 60.0);
+  ASSERT_TRUE(unfenced && unfenced->result.ok()) << (unfenced ? unfenced->result.reason : "no update");
+  EXPECT_GT(farthest_outside_m(*unfenced), 0.5);
+  // With it the wall closes the area: no path, and none outside it.
+  const auto fenced = plan_across(true, 60.0);
+  ASSERT_TRUE(fenced.has_value());
+  EXPECT_FALSE(fenced->result.ok()) << "a path through " << farthest_outside_m(*fenced) << " m outside the area";
+}
+
+TEST(Geofence, AGapInsideTheAreaIsStillSailedThroughAndTheHullStaysInside) {
+  // The wall ends 8 m short of the edge: the gap is inside the area.
+  const auto plan = plan_across(true, 52.0);
+  ASSERT_TRUE(plan && plan->result.ok()) << (plan ? plan->result.reason : "no update");
+  EXPECT_EQ(farthest_outside_m(*plan), 0.0);
+  // And the whole hull, not only its centre: the path keeps the inflation
+  // radius from the edge.
+  const double inflation = area_with_wall(true).planner.footprint.inflation_radius_m();
+  for (const auto& p : plan->result.path.sample(0.2)) EXPECT_LE(p.y_m, 60.0 - inflation + 0.3);
+}
+
+// An unreachable goal (walled off by the fence-to-fence wall) fails once
+// with its reason; the map then changes with every cloud, and the worker
+// tries again after 1, 2, 4, ... changes, not at each one.
+TEST(PlanningFailure, AnUnreachableGoalSettlesInsteadOfReplanningAtEveryCloud) {
+  static const core::OtterModel model;
+  auto worker = PlanningWorker::synchronous(area_with_wall(true), model);
+  worker->add_cloud(wall_to(60.0));
+  worker->update_vessel({20.0, 30.0, 0.0}, 0.0);
+  PlanGoal goal;
+  goal.pose = {80.0, 30.0, 0.0};
+  goal.heading_free = true;
+  goal.tolerance_m = 2.0;
+  worker->set_goal(1, goal);
+  worker->step();
+  const auto first = worker->take_plan();
+  ASSERT_TRUE(first.has_value());
+  ASSERT_FALSE(first->result.ok());
+  EXPECT_NE(first->result.reason.find("walled off"), std::string::npos) << first->result.reason;
+  constexpr int kClouds = 31;
+  for (int i = 0; i < kClouds; ++i) {
+    CloudInput c;  // a small block somewhere else each time: the map changes
+    c.points_m.emplace_back(10.0 + i, 5.0);
+    c.observed_region_m = {{9.0 + i, 4.0}, {11.0 + i, 4.0}, {11.0 + i, 6.0}, {9.0 + i, 6.0}};
+    worker->add_cloud(c);
+    worker->step();
+  }
+  // The first attempt, then after 1, 2, 4, 8 and 16 more changes.
+  EXPECT_EQ(worker->stats().plans, 6u);
+  EXPECT_EQ(worker->stats().failed_plans, 6u);
+}
+
+}  // namespace
+}  // namespace tandem::usv
