@@ -4,7 +4,8 @@
 # loopback (and a recorder of the mission's topics), shows a live line while
 # the USV sails to the scenario's goal, stops everything cleanly at the goal
 # or on timeout, and writes a report: map.png, states.png, metrics.md, the
-# record (CSV) and each node's log.
+# record (CSV) and each node's log. It prints the mission's outcome, from the
+# record (make_report: collided, arrived, aborted (<reason>) or timed out).
 # Usage (as root on Debian 12):
 #   bash scripts/run_demo.sh [--scenario NAME] [--fast] [--otter-bridge] [--px4-bridge] [--report DIR] [--timeout S]
 #     --scenario NAME  a file of config/scenarios/ (default: paper)
@@ -17,6 +18,9 @@
 #     --report DIR     where the report goes (default: report/demo)
 #     --timeout S      give up after S seconds of wall time (default: 120)
 # Environment: TANDEM_DOMAIN_ID (default 0).
+# Exit code: 0 arrived (every node exited cleanly and the report was written);
+# 3 collided; 4 aborted; 5 timed out; 1 arrived but a node did not exit
+# cleanly, or no report; 2 a bad option or scenario.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 root=$(pwd)
@@ -106,13 +110,18 @@ if [ "$px4" = 1 ]; then
 fi
 
 # A live line from usv_node's progress: state, distance to go, speed, tracking error.
-outcome="timeout after ${timeout_s} s"
+ended="timeout after ${timeout_s} s"  # why the live loop ended (the outcome is the record's)
+stopped_because=()
 start=$(date +%s)
 last_print=0
 while true; do
-  if grep -q "state: arrived" "$report/usv_node.log" 2>/dev/null; then outcome="arrived"; break; fi
+  if grep -q "state: arrived" "$report/usv_node.log" 2>/dev/null; then ended="arrived"; break; fi
   for n in "${!pids[@]}"; do
-    if ! kill -0 "${pids[$n]}" 2>/dev/null; then outcome="$n exited early"; break 2; fi
+    if ! kill -0 "${pids[$n]}" 2>/dev/null; then
+      ended="$n exited early"
+      stopped_because=(--stopped-because "$n exited early")
+      break 2
+    fi
   done
   now=$(date +%s)
   if [ $((now - start)) -ge "$timeout_s" ]; then break; fi
@@ -142,11 +151,20 @@ recorder_pid=
 trap - EXIT
 
 shm_after=$(ls /dev/shm | grep -c fastrtps || true)
+# The outcome is the report's (tools/mission_report.hpp, mission_outcome): one
+# rule for the demo, run_mission and the experiments.
+hull_half_width=$(sed -n 's/^ *hull_half_width_m: *\([0-9.]*\).*/\1/p' "$report/config/usv_node.yaml" | head -1)
 report_ok=0
-build/tools/make_report --record "$report/record" --scenario "$scenario_file" --out "$report" >/dev/null && report_ok=1
+outcome="unknown (make_report failed; the live loop ended: $ended)"
+if made=$(build/tools/make_report --record "$report/record" --scenario "$scenario_file" --out "$report" \
+    ${hull_half_width:+--hull-half-width "$hull_half_width"} ${stopped_because[@]+"${stopped_because[@]}"}); then
+  report_ok=1
+  outcome=$(printf '%s\n' "$made" | sed -n 's/^outcome: //p' | head -1)
+fi
 {
   echo "== What happened"
   echo "outcome: $outcome"
+  echo "the run stopped: $ended"
   for n in sim_node uav_node usv_node $([ "$otter" = 1 ] && echo otter_bridge) $([ "$px4" = 1 ] && echo px4_bridge); do
     echo "$n: exit code ${codes[$n]}; $(grep -h "peer .* up" "$report/$n.log" | sed 's/.*peer \(.*\) up/\1/' | sort -u | tr '\n' ' ' | sed 's/ $//;s/ /, /g;s/^/discovered /')"
     grep -h "summary:" "$report/$n.log" | sed "s/.*summary: /  /"
@@ -163,4 +181,10 @@ build/tools/make_report --record "$report/record" --scenario "$scenario_file" --
 
 all_ok=1
 for n in "${!codes[@]}"; do [ "${codes[$n]}" = 0 ] || all_ok=0; done
-[ "$outcome" = "arrived" ] && [ "$all_ok" = 1 ] && [ "$report_ok" = 1 ]
+case "$outcome" in
+  collided*) exit 3 ;;
+  aborted*) exit 4 ;;
+  "timed out"*) exit 5 ;;
+  arrived*) [ "$all_ok" = 1 ] && [ "$report_ok" = 1 ] || exit 1 ;;
+  *) exit 1 ;;
+esac

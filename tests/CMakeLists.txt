@@ -157,6 +157,8 @@ gtest_discover_tests(mission_test DISCOVERY_TIMEOUT 30
 tandem_add_test(experiments_test SOURCES tools/experiments_test.cpp LIBS tandem_experiments)
 # A goal's cruise speed, planned and sailed (a whole mission in one process, tools/mission_runner).
 tandem_add_test(mission_runner_test SOURCES tools/mission_runner_test.cpp LIBS tandem_runner)
+# A mission's outcome (collided, arrived, aborted, timed out) on synthetic records, in every report.
+tandem_add_test(mission_outcome_test SOURCES tools/mission_outcome_test.cpp LIBS tandem_experiments)
 
 # The dependency rules (the table in tools/check_dependencies.cmake) over every
 # #include of the tree; and the check failing, as it must, on a small tree

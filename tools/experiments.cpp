@@ -144,9 +144,12 @@ RunRow run_one(const std::string& config_dir, const RunSpec& spec) {
   row.scenario = spec.scenario;
   row.method = spec.method.name;
   row.seed = spec.seed;
-  row.arrived = r.arrived;
-  row.collided = r.collided;
-  row.figures = report::compute_figures(report::report_inputs(r.log, config.sim.scenario));
+  report::ReportInputs in = report::report_inputs(r.log, config.sim.scenario);
+  in.hull_half_width_m = config.usv.planning.planner.footprint.half_width_m;
+  in.usv_node = config.usv.basics.node_name;
+  row.figures = report::compute_figures(in);
+  row.arrived = row.figures.outcome.kind == report::Outcome::kArrived;
+  row.collided = row.figures.outcome.collision.touched;
   row.wall_time_s = r.wall_time_s;
   if (spec.keep_log) row.log = std::move(r.log);
   return row;
@@ -206,15 +209,26 @@ std::vector<RunRow> run_experiment(const ExperimentConfig& experiment, const std
 std::string runs_csv(const std::vector<RunRow>& rows) {
   std::ostringstream o;
   o.precision(10);
+  // A figure that does not apply (the time to arrival of a run that did not arrive) is left empty.
+  const auto value = [](double x) {
+    std::ostringstream v;
+    v.precision(10);
+    if (std::isfinite(x)) v << x;
+    return v.str();
+  };
   o << "group,scenario,method,seed,arrived,collided,length_m,tracking_rmse_m,tracking_max_m,cross_track_rmse_m,"
-       "mean_speed_mps,control_time_mean_s,energy_j,min_clearance_m,mission_time_s,plans,wall_time_s\n";
+       "mean_speed_mps,control_time_mean_s,energy_j,min_clearance_m,mission_time_s,plans,wall_time_s,outcome,"
+       "outcome_at_s,collision_at_s,min_clearance_at_s,tracked_time_s\n";
   for (const RunRow& r : rows) {
     const auto& f = r.figures;
     o << (r.group.empty() ? "comparison" : r.group) << ',' << r.scenario << ',' << r.method << ',' << r.seed << ','
       << (r.arrived ? 1 : 0) << ',' << (r.collided ? 1 : 0) << ',' << f.metrics.length_m << ','
       << f.metrics.tracking_rmse_m << ',' << f.metrics.tracking_max_m << ',' << f.metrics.cross_track_rmse_m << ','
       << f.metrics.mean_speed_mps << ',' << f.metrics.control_time_mean_s << ',' << f.metrics.energy_j << ','
-      << f.min_clearance_m << ',' << f.mission_time_s << ',' << f.plans << ',' << r.wall_time_s << '\n';
+      << value(f.min_clearance_m) << ',' << value(f.time_to_arrival_s()) << ',' << f.plans << ',' << r.wall_time_s
+      << ",\"" << report::outcome_text(f.outcome) << "\"," << value(f.outcome.at_s) << ','
+      << value(f.outcome.collision.first_contact_s) << ',' << value(f.outcome.collision.min_clearance_at_s) << ','
+      << f.tracked_time_s << '\n';
   }
   return o.str();
 }
@@ -246,14 +260,16 @@ std::string fixed(double x, int digits) {
 }
 
 std::string cell(const Stat& s, int digits) {
+  if (s.v.empty()) return "n/a";
   std::string c = fixed(s.mean(), digits);
   if (s.v.size() > 1) c += " ± " + fixed(s.stddev(), digits);
   return c;
 }
 
 // One method's figures over a set of runs.
+// (Each run's outcome is the report's, report::mission_outcome.)
 struct MethodStats {
-  int runs = 0, arrived = 0, collided = 0;
+  int runs = 0, arrived = 0, collided = 0, aborted = 0, timed_out = 0;
   Stat length, rmse, max, speed, control_ms, energy_kj, clearance, time;
 };
 
@@ -262,19 +278,58 @@ MethodStats stats_of(const std::vector<const RunRow*>& rows, const std::string& 
   for (const RunRow* r : rows) {
     if (r->method != method) continue;
     ++m.runs;
-    m.arrived += r->arrived && !r->collided ? 1 : 0;
-    m.collided += r->collided ? 1 : 0;
     const auto& f = r->figures;
+    switch (f.outcome.kind) {
+      case report::Outcome::kArrived:
+        ++m.arrived;
+        break;
+      case report::Outcome::kCollided:
+        ++m.collided;
+        break;
+      case report::Outcome::kAborted:
+        ++m.aborted;
+        break;
+      case report::Outcome::kTimedOut:
+        ++m.timed_out;
+        break;
+    }
     m.length.v.push_back(f.metrics.length_m);
     m.rmse.v.push_back(f.metrics.tracking_rmse_m);
     m.max.v.push_back(f.metrics.tracking_max_m);
     m.speed.v.push_back(f.metrics.mean_speed_mps);
     m.control_ms.v.push_back(1e3 * f.metrics.control_time_mean_s);
     m.energy_kj.v.push_back(1e-3 * f.metrics.energy_j);
-    m.clearance.v.push_back(f.min_clearance_m);
-    m.time.v.push_back(f.mission_time_s);
+    if (std::isfinite(f.min_clearance_m)) m.clearance.v.push_back(f.min_clearance_m);
+    if (std::isfinite(f.time_to_arrival_s())) m.time.v.push_back(f.time_to_arrival_s());  // arrived runs only
   }
   return m;
+}
+
+// The success cell: the outcomes of a method's runs, "3/3 arrived", or "1/3 arrived, 1 collided, 1 aborted".
+std::string outcomes_cell(const MethodStats& m) {
+  std::string c = std::to_string(m.arrived) + "/" + std::to_string(m.runs) + " arrived";
+  if (m.collided > 0) c += ", " + std::to_string(m.collided) + " collided";
+  if (m.aborted > 0) c += ", " + std::to_string(m.aborted) + " aborted";
+  if (m.timed_out > 0) c += ", " + std::to_string(m.timed_out) + " timed out";
+  return c;
+}
+
+// One line per run of `rows` whose outcome is not arrived: its outcome, when,
+// and its closest approach to an obstacle; "none" when every run arrived.
+std::string runs_not_arrived(const std::vector<const RunRow*>& rows) {
+  std::ostringstream o;
+  for (const RunRow* r : rows) {
+    const auto& f = r->figures;
+    if (f.outcome.kind == report::Outcome::kArrived) continue;
+    o << "- " << (r->group.empty() ? "comparison" : r->group) << ", " << r->scenario << ", " << r->method << ", seed "
+      << r->seed << ": " << report::outcome_line(f.outcome);
+    if (f.outcome.kind != report::Outcome::kCollided) {
+      o << "; collision: " << report::collision_text(f.outcome.collision);
+    }
+    o << "\n";
+  }
+  const std::string list = o.str();
+  return list.empty() ? "Runs that did not arrive: none.\n" : "Runs that did not arrive:\n\n" + list;
 }
 
 std::vector<const RunRow*> select(const std::vector<RunRow>& rows, const std::string& group,
@@ -293,7 +348,7 @@ const char* kTableHead =
 
 std::string table_line(const std::string& label, const MethodStats& m) {
   std::ostringstream o;
-  o << "| " << label << " | " << m.runs << " | " << m.arrived << "/" << m.runs << " | " << m.collided << " | "
+  o << "| " << label << " | " << m.runs << " | " << outcomes_cell(m) << " | " << m.collided << " | "
     << cell(m.length, 2) << " | " << cell(m.rmse, 3) << " | " << cell(m.max, 3) << " | " << cell(m.speed, 3) << " | "
     << cell(m.control_ms, 3) << " | " << cell(m.energy_kj, 1) << " | " << cell(m.clearance, 2) << " | "
     << cell(m.time, 1) << " |\n";
@@ -344,16 +399,20 @@ void group_tables(std::ostringstream& o, const RunGroup& g, const std::vector<Ru
     o << "\n" << heading << " " << s << "\n\n";
     table(o, g.methods, select(rows, g.name, s));
   }
+  o << "\n" << runs_not_arrived(select(rows, g.name));
 }
 
 const char* kDefinitions =
-    "Definitions (the report's, tools/mission_report.hpp): length is the path sailed from the first plan to "
-    "arrival; tracking error is the distance to the tracked reference (the timed trajectory of the plan in "
-    "force) at the same time, its RMSE and maximum; mean speed is length / mission time; control time is the "
-    "tracker's wall time per 0.1 s call (the only figure that differs between two runs of the same batch); "
-    "energy is the propulsion's electrical energy; minimum clearance is from the hull's centre to the nearest "
-    "true obstacle; success is arrival within the goal's tolerance without a collision (the hull closer than its "
-    "half-beam to an obstacle).\n";
+    "Definitions (the report's, tools/mission_report.hpp): a run's outcome is collided if the true hull touched "
+    "a true obstacle (its centre closer than its half-width) at any time, whatever came after; else arrived if it "
+    "came within the goal's tolerance; else aborted if usv_node stopped tracking for good (no path to the goal, "
+    "the vessel's state lost); else timed out. Length, tracking error, mean speed, control time and energy are "
+    "measured while a plan was tracked, from the first plan to arrival: length is the path sailed; tracking error "
+    "is the distance to the tracked reference (the timed trajectory of the plan in force) at the same time, its "
+    "RMSE and maximum; mean speed is length / time measured; control time is the tracker's wall time per 0.1 s "
+    "call (the only figure that differs between two runs of the same batch); energy is the propulsion's "
+    "electrical energy; minimum clearance is from the hull's centre to the nearest true obstacle over the whole "
+    "run; mission time is from the first plan to arrival, over the runs that arrived (n/a: none did).\n";
 
 }  // namespace
 
@@ -395,7 +454,7 @@ std::string doc_tables(const ExperimentConfig& experiment, const std::vector<Run
     const MethodStats st = stats_of(these, m);
     if (st.runs == 0) continue;
     o << "| " << m << " | " << cell(st.length, 2) << " | " << cell(st.rmse, 3) << " | " << cell(st.max, 3) << " | "
-      << cell(st.speed, 3) << " | " << cell(st.control_ms, 3) << " | " << st.arrived << "/" << st.runs << " |\n";
+      << cell(st.speed, 3) << " | " << cell(st.control_ms, 3) << " | " << outcomes_cell(st) << " |\n";
   }
   for (const PaperRow& s : paper_rows()) {
     o << "| paper, " << s.method << " | " << opt(s.length_m, 2) << " | " << opt(s.tracking_rmse_m, 3) << " | "
@@ -413,15 +472,18 @@ std::string doc_tables(const ExperimentConfig& experiment, const std::vector<Run
       for (const auto& m : v.methods) {
         const MethodStats st = stats_of(select(rows, v.name), m);
         if (st.runs == 0) continue;
-        o << "| " << v.name << " | " << m << " | " << st.runs << " | " << st.arrived << "/" << st.runs << " | "
-          << st.collided << " | " << cell(st.length, 2) << " | " << cell(st.rmse, 3) << " | " << cell(st.max, 3)
-          << " | " << cell(st.speed, 3) << " | " << cell(st.energy_kj, 1) << " | " << cell(st.clearance, 2) << " | "
+        o << "| " << v.name << " | " << m << " | " << st.runs << " | " << outcomes_cell(st) << " | " << st.collided
+          << " | " << cell(st.length, 2) << " | " << cell(st.rmse, 3) << " | " << cell(st.max, 3) << " | "
+          << cell(st.speed, 3) << " | " << cell(st.energy_kj, 1) << " | " << cell(st.clearance, 2) << " | "
           << cell(st.time, 1) << " |\n";
       }
     }
     o << "\n";
     for (const auto& v : experiment.variants) o << "- `" << v.name << "`: " << group_setting(v) << "\n";
   }
+  std::vector<const RunRow*> all;
+  for (const RunRow& r : rows) all.push_back(&r);
+  o << "\n" << runs_not_arrived(all);
   return o.str();
 }
 

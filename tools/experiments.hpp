@@ -80,6 +80,8 @@ struct RunRow {
   std::string scenario;
   std::string method;
   std::uint64_t seed = 0;
+  // From the report (report::mission_outcome, figures.outcome): the outcome
+  // is arrived; the true hull touched an obstacle (the outcome is collided).
   bool arrived = false;
   bool collided = false;
   report::MissionFigures figures;
@@ -107,11 +109,14 @@ std::vector<RunRow> run_experiment(const ExperimentConfig& experiment, const std
                                    const std::function<void(std::size_t, std::size_t, const RunRow&)>& progress = {},
                                    const BatchOptions& options = {});
 
-// runs.csv: one row per run, every figure.
+// runs.csv: one row per run, every figure, its outcome (report::outcome_text)
+// and when; a figure that does not apply (time to arrival) is left empty.
 std::string runs_csv(const std::vector<RunRow>& rows);
 // The tables: for the comparison and each variant, over all its scenarios
-// and per scenario, one line per method, mean and standard deviation over
-// the seeds, with units and definitions.
+// and per scenario, one line per method (its runs' outcomes, collisions,
+// mean and standard deviation over the seeds; time to arrival over the runs
+// that arrived), then each run that did not arrive with its outcome, with
+// units and definitions.
 std::string summary_markdown(const ExperimentConfig& experiment, const std::vector<RunRow>& rows);
 
 // The paper's published figures (its tables 1 and 2, the paper-like scenario).
@@ -126,8 +131,8 @@ struct PaperRow {
 const std::vector<PaperRow>& paper_rows();
 
 // The tables docs/experiments.md shows: the comparison on `scenario` next to
-// the paper's rows, the comparison over all its scenarios, and one line per
-// variant and method.
+// the paper's rows, the comparison over all its scenarios, one line per
+// variant and method, and each run that did not arrive with its outcome.
 std::string doc_tables(const ExperimentConfig& experiment, const std::vector<RunRow>& rows,
                        const std::string& scenario);
 

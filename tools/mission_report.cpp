@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -9,6 +10,8 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "tools/plot.hpp"
 
@@ -53,11 +56,28 @@ PlanPoint sample(const PlanRecord& p, double t) {
   return q;
 }
 
-// Mission window: from the first plan's start to arrival (or the last sample).
+// usv_node's states in which it tracks a plan.
+bool tracks_a_plan(const std::string& state) {
+  return state == "tracking" || state == "replanning" || state == "tracking_fallback";
+}
+
+// The mission's span: from the first plan's start (mission time 0) to
+// arrival or the record's end, and the parts of it in which a plan was
+// tracked.
 struct Window {
-  double begin = 0.0;
-  double end = 0.0;
+  double begin = 0.0;       // mission time 0
+  double end = 0.0;         // arrival, or the record's last vessel state
+  double record_end = 0.0;  // the record's last vessel state
   bool arrived = false;
+  std::vector<StateChange> usv;                    // usv_node's states up to record_end, in time order
+  std::vector<std::pair<double, double>> tracked;  // [from, to] within [begin, end]: a plan tracked
+
+  bool measured(double t_s) const {
+    for (const auto& [from, to] : tracked) {
+      if (t_s >= from && t_s <= to) return true;
+    }
+    return false;
+  }
 };
 
 Window mission_window(const ReportInputs& in) {
@@ -65,7 +85,12 @@ Window mission_window(const ReportInputs& in) {
   const auto plans = tracked_plans(in.log);
   if (in.log.vessel.empty()) return w;
   w.begin = plans.empty() ? in.log.vessel.front().t_s : plans.front()->start_s;
-  w.end = in.log.vessel.back().t_s;
+  w.record_end = in.log.vessel.back().t_s;
+  w.end = w.record_end;
+  for (const StateChange& s : in.log.states) {
+    if (s.node == in.usv_node && s.t_s <= w.record_end) w.usv.push_back(s);
+  }
+  std::stable_sort(w.usv.begin(), w.usv.end(), [](const auto& a, const auto& b) { return a.t_s < b.t_s; });
   for (const VesselSample& v : in.log.vessel) {
     if (v.t_s < w.begin) continue;
     if (std::hypot(v.x_m - in.goal_m.x(), v.y_m - in.goal_m.y()) <= in.goal_tolerance_m) {
@@ -74,7 +99,95 @@ Window mission_window(const ReportInputs& in) {
       break;
     }
   }
+  // usv_node judges arrival on its estimate of the hull's position: its
+  // last word, when it is arrived, counts too.
+  if (!w.arrived && !w.usv.empty() && w.usv.back().state == "arrived" && w.usv.back().t_s >= w.begin) {
+    w.end = w.usv.back().t_s;
+    w.arrived = true;
+  }
+  if (w.usv.empty()) {
+    w.tracked.emplace_back(w.begin, w.end);
+  } else {
+    for (std::size_t i = 0; i < w.usv.size(); ++i) {
+      if (!tracks_a_plan(w.usv[i].state)) continue;
+      const double from = std::max(w.begin, w.usv[i].t_s);
+      const double to = std::min(w.end, i + 1 < w.usv.size() ? w.usv[i + 1].t_s : w.end);
+      if (to >= from) w.tracked.emplace_back(from, to);
+    }
+  }
   return w;
+}
+
+// Why usv_node stopped tracking for good, from its last state ("": it had not).
+std::string stop_reason(const std::string& state) {
+  if (state == "aborted") return "no path to the goal";
+  if (state == "state_lost") return "the vessel's state was lost";
+  if (state == "idle") return "no goal, or it was cancelled";
+  return "";
+}
+
+CollisionCheck check_collision(const ReportInputs& in, double begin_s) {
+  CollisionCheck c;
+  c.hull_half_width_m = in.hull_half_width_m;
+  if (in.world == nullptr) return c;
+  for (const VesselSample& v : in.log.vessel) {
+    const double d = in.world->at(v.t_s - in.log.world_time_offset_s).distance_to_obstacles({v.x_m, v.y_m});
+    if (d < c.min_clearance_m) {
+      c.min_clearance_m = d;
+      c.min_clearance_at_s = v.t_s - begin_s;
+    }
+    if (d < in.hull_half_width_m && !c.touched) {
+      c.touched = true;
+      c.first_contact_s = v.t_s - begin_s;
+    }
+  }
+  return c;
+}
+
+std::string seconds(double t_s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f s", t_s);
+  return text;
+}
+
+std::string metres(double d_m) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f m", d_m);
+  return text;
+}
+
+MissionOutcome outcome_of(const ReportInputs& in, const Window& w) {
+  MissionOutcome o;
+  o.collision = check_collision(in, w.begin);
+  if (in.log.vessel.empty()) {
+    o.kind = Outcome::kAborted;
+    o.reason = "no vessel state in the record";
+    return o;
+  }
+  if (o.collision.touched) {
+    o.kind = Outcome::kCollided;
+    o.at_s = o.collision.first_contact_s;
+    return o;
+  }
+  if (w.arrived) {
+    o.kind = Outcome::kArrived;
+    o.at_s = w.end - w.begin;
+    return o;
+  }
+  const std::string why = w.usv.empty() ? "" : stop_reason(w.usv.back().state);
+  if (!why.empty()) {
+    o.kind = Outcome::kAborted;
+    o.reason = why;
+    o.at_s = w.usv.back().t_s - w.begin;
+  } else if (!in.stopped_because.empty()) {
+    o.kind = Outcome::kAborted;
+    o.reason = in.stopped_because;
+    o.at_s = w.record_end - w.begin;
+  } else {
+    o.kind = Outcome::kTimedOut;
+    o.at_s = w.record_end - w.begin;
+  }
+  return o;
 }
 
 // --- drawing (tools/plot.hpp) --------------------------------------------------------
@@ -111,11 +224,46 @@ bool tracked_reference_at(const MissionLog& log, double t_s, PlanPoint& out) {
   return reference_in(tracked_plans(log), t_s, out);
 }
 
+MissionOutcome mission_outcome(const ReportInputs& in) { return outcome_of(in, mission_window(in)); }
+
+std::string outcome_text(const MissionOutcome& o) {
+  switch (o.kind) {
+    case Outcome::kCollided:
+      return "collided";
+    case Outcome::kArrived:
+      return "arrived";
+    case Outcome::kAborted:
+      return "aborted (" + o.reason + ")";
+    case Outcome::kTimedOut:
+      return "timed out";
+  }
+  return "timed out";
+}
+
+std::string outcome_line(const MissionOutcome& o) {
+  std::string line = outcome_text(o);
+  if (std::isfinite(o.at_s)) line += " at " + seconds(o.at_s);
+  if (o.kind == Outcome::kCollided) {
+    line += " (minimum clearance " + metres(o.collision.min_clearance_m) + " at " +
+            seconds(o.collision.min_clearance_at_s) + ")";
+  }
+  return line;
+}
+
+std::string collision_text(const CollisionCheck& c) {
+  if (!std::isfinite(c.min_clearance_m)) return "not checked (no obstacles or no vessel state)";
+  const std::string clearance =
+      "(minimum clearance " + metres(c.min_clearance_m) + " at " + seconds(c.min_clearance_at_s) + ")";
+  return c.touched ? "yes, first at " + seconds(c.first_contact_s) + " " + clearance : "no " + clearance;
+}
+
 MissionFigures compute_figures(const ReportInputs& in) {
   MissionFigures f;
   const Window w = mission_window(in);
+  f.outcome = outcome_of(in, w);
   f.arrived = w.arrived;
-  f.mission_time_s = w.end - w.begin;
+  if (w.arrived) f.mission_time_s = w.end - w.begin;
+  for (const auto& [from, to] : w.tracked) f.tracked_time_s += to - from;
   std::map<std::uint32_t, bool> ids;
   for (const PlanRecord& p : in.log.plans) ids[p.plan_id] = ids[p.plan_id] || p.optimised;
   f.plans = static_cast<int>(ids.size());
@@ -129,7 +277,7 @@ MissionFigures compute_figures(const ReportInputs& in) {
   const VesselSample* prev = nullptr;
   std::size_t ci = 0;
   for (const VesselSample& v : in.log.vessel) {
-    if (v.t_s < w.begin || v.t_s > w.end) continue;
+    if (!w.measured(v.t_s)) continue;
     PlanPoint r;
     if (!reference_in(plans, v.t_s, r)) continue;
     core::RunSample s;
@@ -152,10 +300,10 @@ MissionFigures compute_figures(const ReportInputs& in) {
   }
   std::vector<double> times;
   for (const CommandSample& c : in.log.commands) {
-    if (c.t_s >= w.begin && c.t_s <= w.end && c.compute_time_s > 0.0) times.push_back(c.compute_time_s);
+    if (w.measured(c.t_s) && c.compute_time_s > 0.0) times.push_back(c.compute_time_s);
   }
   if (!run.empty()) f.metrics = core::compute_metrics(run, ref, times);
-  f.min_clearance_m = f.metrics.min_clearance_m;
+  f.min_clearance_m = f.outcome.collision.min_clearance_m;
 
   // Camera frame to thrust, per obstacle-triggered replan.
   std::vector<double> latencies;
@@ -199,7 +347,13 @@ MissionFigures write_report(const ReportInputs& in, const std::string& dir) {
   std::ofstream(std::filesystem::path(dir) / "metrics.md")
       << "# " << in.title << "\n\n"
       << figures_markdown(f)
-      << "\nTracking error: distance to the tracked reference (the optimised trajectory of the plan in force) at "
+      << "\nOutcome: collided if the true hull touched a true obstacle at any time of the record (whatever came "
+      << "after), else arrived if it came within the goal's tolerance, else aborted if usv_node stopped tracking "
+      << "for good (aborted: no path to the goal; state_lost; idle), else timed out. Times are mission time: "
+      << "seconds from the first plan's start. Path length, tracking and cross-track error, mean speed, control "
+      << "time and energy are measured while usv_node tracked a plan (tracking, replanning, tracking_fallback), "
+      << "up to arrival; the minimum clearance is over the whole record. "
+      << "Tracking error: distance to the tracked reference (the optimised trajectory of the plan in force) at "
       << "the same time; cross-track error: distance to that reference's path. Camera frame to thrust: for each "
       << "replan made because an obstacle appeared on the path, from the stamp of the newest camera frame in the "
       << "map it was planned on to the first thruster command of that plan. Times are the mission clock's (wall "
@@ -215,8 +369,17 @@ std::string figures_markdown(const MissionFigures& f) {
     o << "| " << name << " | " << v << " " << unit << " |\n";
   };
   o << "| figure | value |\n|---|---|\n";
-  o << "| arrived | " << (f.arrived ? "yes" : "no") << " |\n";
-  row("mission time (first plan to arrival)", f.mission_time_s, 1, "s");
+  o << "| outcome | " << outcome_line(f.outcome) << " |\n";
+  o << "| collision (the true hull's centre closer than its half-width, ";
+  o.precision(2);
+  o << f.outcome.collision.hull_half_width_m << " m, to a true obstacle) | " << collision_text(f.outcome.collision)
+    << " |\n";
+  if (std::isfinite(f.time_to_arrival_s())) {
+    row("mission time to arrival (first plan to arrival)", f.time_to_arrival_s(), 1, "s");
+  } else {
+    o << "| mission time to arrival (first plan to arrival) | n/a (the mission did not arrive) |\n";
+  }
+  row("time measured (a plan tracked)", f.tracked_time_s, 1, "s");
   row("path length sailed", f.metrics.length_m, 2, "m");
   row("tracking error to the timed reference, RMSE", f.metrics.tracking_rmse_m, 3, "m");
   row("tracking error, maximum", f.metrics.tracking_max_m, 3, "m");
@@ -225,7 +388,6 @@ std::string figures_markdown(const MissionFigures& f) {
   row("control time per call, mean", 1e3 * f.metrics.control_time_mean_s, 3, "ms");
   row("control time per call, p99", 1e3 * f.metrics.control_time_p99_s, 3, "ms");
   row("propulsion energy", f.metrics.energy_j, 0, "J");
-  row("minimum clearance (hull centre to the nearest obstacle)", f.min_clearance_m, 2, "m");
   o << "| plans (replans) | " << f.plans << " (" << f.replans << ") |\n";
   o << "| plans tracked on an optimised trajectory | " << f.optimised_plans << " |\n";
   o << "| obstacle points mapped by the UAV | " << f.mapped_points << " |\n";
@@ -358,16 +520,21 @@ void draw_states(const ReportInputs& in, const std::string& png_path) {
   Series s[8] = {{"x (m)", {}, {}},   {"y (m)", {}, {}},     {"psi (rad)", {}, {}}, {"u (m/s)", {}, {}},
                  {"v (m/s)", {}, {}}, {"r (rad/s)", {}, {}}, {"tau_u (N)", {}, {}}, {"tau_r (N m)", {}, {}}};
   const auto plans = tracked_plans(in.log);
+  std::vector<std::size_t> ref_breaks;  // where a stretch of the reference begins (a plan tracked again)
+  bool was_tracked = false;
   for (const VesselSample& v : in.log.vessel) {
     if (v.t_s < win.begin || v.t_s > win.end) continue;
     const double t = v.t_s - win.begin;
     const double vals[6] = {v.x_m, v.y_m, v.psi_rad, v.u_mps, v.v_mps, v.r_radps};
     for (int i = 0; i < 6; ++i) s[i].sailed.emplace_back(t, vals[i]);
     PlanPoint r;
-    if (reference_in(plans, v.t_s, r)) {
+    const bool tracked = win.measured(v.t_s) && reference_in(plans, v.t_s, r);
+    if (tracked) {
       const double rv[8] = {r.x_m, r.y_m, r.psi_rad, r.u_mps, r.v_mps, r.r_radps, r.tau_u_n, r.tau_r_nm};
+      if (!was_tracked) ref_breaks.push_back(s[0].ref.size());
       for (int i = 0; i < 8; ++i) s[i].ref.emplace_back(t, rv[i]);
     }
+    was_tracked = tracked;
   }
   for (const CommandSample& c : in.log.commands) {
     if (c.t_s < win.begin || c.t_s > win.end) continue;
@@ -399,7 +566,12 @@ void draw_states(const ReportInputs& in, const std::string& png_path) {
     const int col = i % 2, row = i / 2;
     Axes a{cv::Rect(col * cw + 70, row * ch + 50, cw - 110, ch - 100), 0.0, t1, y0 - pad, y1 + pad};
     draw_axes(img, a, "t (s)", s[i].name);
-    polyline(img, a, s[i].ref, kGreen, 2);
+    // The reference only while a plan was tracked: one line per stretch.
+    for (std::size_t k = 0; k < ref_breaks.size(); ++k) {
+      const std::size_t from = ref_breaks[k];
+      const std::size_t to = k + 1 < ref_breaks.size() ? ref_breaks[k + 1] : s[i].ref.size();
+      polyline(img, a, std::vector<cv::Point2d>(s[i].ref.begin() + from, s[i].ref.begin() + to), kGreen, 2);
+    }
     polyline(img, a, s[i].sailed, kBlack, 1);
   }
   cv::putText(img, in.title + ": sailed (black) and the tracked reference (green)", cv::Point(70, 4 * ch + 40),

@@ -1,5 +1,6 @@
 // run_experiments: the paper's comparisons as a batch of in-process missions
-// (tools/experiments.hpp), deterministic, with a progress line per run.
+// (tools/experiments.hpp), deterministic, with a progress line per run (its
+// outcome, report::outcome_line, length and tracking RMSE).
 //   run_experiments [--experiment FILE] [--config DIR] [--out DIR] [--jobs N] [--records]
 // Writes to DIR: runs.csv (every run, every figure), summary.md (every
 // table), tables.md (the tables of docs/experiments.md and the paper's
@@ -45,14 +46,10 @@ int main(int argc, char** argv) {
     const auto rows = experiments::run_experiment(
         experiment, config_dir,
         [&](std::size_t i, std::size_t n, const experiments::RunRow& r) {
-          std::printf("[%3zu/%zu] %-18s %-16s %-8s seed %-3llu %s  %6.2f m  RMSE %.3f m  %.1f s in %.1f s\n", i, n,
-                      r.group.empty() ? "comparison" : r.group.c_str(), r.scenario.c_str(), r.method.c_str(),
-                      static_cast<unsigned long long>(r.seed),
-                      r.collided  ? "COLLIDED"
-                      : r.arrived ? "arrived "
-                                  : "stopped ",
-                      r.figures.metrics.length_m, r.figures.metrics.tracking_rmse_m, r.figures.mission_time_s,
-                      r.wall_time_s);
+          std::printf("[%3zu/%zu] %-18s %-16s %-8s seed %-3llu %-22s %6.2f m  RMSE %.3f m  (%.1f s of wall time)\n", i,
+                      n, r.group.empty() ? "comparison" : r.group.c_str(), r.scenario.c_str(), r.method.c_str(),
+                      static_cast<unsigned long long>(r.seed), report::outcome_line(r.figures.outcome).c_str(),
+                      r.figures.metrics.length_m, r.figures.metrics.tracking_rmse_m, r.wall_time_s);
           std::fflush(stdout);
         },
         options);

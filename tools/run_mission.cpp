@@ -2,7 +2,9 @@
 // with the same record and report as the demo over DDS.
 //   run_mission [--config DIR] [--scenario NAME|FILE] [--obstacles camera|truth|none]
 //               [--report DIR] [--timeout S] [--quiet]
-// Writes DIR/record/ (the recorder's CSV files), map.png, states.png and metrics.md.
+// Writes DIR/record/ (the recorder's CSV files), map.png, states.png and metrics.md,
+// and prints the outcome (report::mission_outcome) and the figures.
+// Exit code: 0 arrived, 3 collided, 4 aborted, 5 timed out, 1 an error.
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -46,13 +48,25 @@ int main(int argc, char** argv) {
     });
     if (!quiet) std::printf("\n");
     report::write_mission_log(r.log, (std::filesystem::path(report_dir) / "record").string());
-    const auto figures = report::write_report(report::report_inputs(r.log, config.sim.scenario), report_dir);
-    std::printf("%s: %s after %.1f s simulated in %.1f s of wall time (%.1fx), %llu camera frames%s\n\n%s",
-                config.sim.scenario.name.c_str(), r.arrived ? "arrived" : ("stopped " + r.final_state).c_str(),
-                r.sim_time_s, r.wall_time_s, r.sim_time_s / std::max(1e-9, r.wall_time_s),
-                static_cast<unsigned long long>(r.frames), r.collided ? ", COLLIDED" : "",
+    report::ReportInputs in = report::report_inputs(r.log, config.sim.scenario);
+    in.hull_half_width_m = config.usv.planning.planner.footprint.half_width_m;
+    in.usv_node = config.usv.basics.node_name;
+    const auto figures = report::write_report(in, report_dir);
+    std::printf("%s: %s; %.1f s simulated in %.1f s of wall time (%.1fx), %llu camera frames\n\n%s",
+                config.sim.scenario.name.c_str(), report::outcome_line(figures.outcome).c_str(), r.sim_time_s,
+                r.wall_time_s, r.sim_time_s / std::max(1e-9, r.wall_time_s), static_cast<unsigned long long>(r.frames),
                 report::figures_markdown(figures).c_str());
-    return r.arrived && !r.collided ? 0 : 3;
+    switch (figures.outcome.kind) {
+      case report::Outcome::kArrived:
+        return 0;
+      case report::Outcome::kCollided:
+        return 3;
+      case report::Outcome::kAborted:
+        return 4;
+      case report::Outcome::kTimedOut:
+        return 5;
+    }
+    return 5;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "run_mission: %s\n", e.what());
     return 1;
