@@ -14,6 +14,9 @@ target_compile_definitions(sim_bench PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE
 add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE tandem_sim benchmark::benchmark tandem_warnings)
 
+# The map's memory per km^2 of operating area (a table; no Google Benchmark).
+add_executable(map_memory map_memory.cpp)
+target_link_libraries(map_memory PRIVATE tandem_usv tandem_warnings)
 add_executable(map_bench map_bench.cpp)
 target_link_libraries(map_bench PRIVATE tandem_usv benchmark::benchmark tandem_warnings)
 

@@ -44,6 +44,7 @@ map:                          # the operating area and the occupancy grid over i
   resolution_m: 0.25
   margin_m: 5.0               # the grid extends beyond the area, to map what is seen there
   geofence: true              # the area is a hard boundary: no plan takes the hull outside it
+  max_memory_mib: 2048        # a goal's own area (MissionGoal.area_m) whose map needs more is refused (about 600 MiB per km^2 at 0.25 m)
   max_distance_m: 30.0        # distance field cap
   min_point_height_m: 0.0     # cloud points lower than this above the water are ignored
 inputs:                       # what an ObstacleCloud or MissionGoal must satisfy, else it is refused (counted, logged)

@@ -39,6 +39,10 @@ void fill_mission_goal(const ScenarioGoal& goal, std::uint32_t goal_id, msg::Mis
   out.cruise_speed_mps(goal.cruise_speed_mps);
 }
 
+void fill_operating_area(const Area& area, msg::MissionGoal& out) {
+  out.area_m({area.x_min_m, area.x_max_m, area.y_min_m, area.y_max_m});
+}
+
 void fill_range_scan(const RangeScanData& scan, msg::RangeScan& out) {
   out.origin_x_m(scan.origin_x_m);
   out.origin_y_m(scan.origin_y_m);

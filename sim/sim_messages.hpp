@@ -24,6 +24,8 @@ void fill_uav_state(const UavPlant& uav, msg::UavState& out);
 void fill_range_scan(const RangeScanData& scan, msg::RangeScan& out);
 // A scenario's goal as the operator's MissionGoal (header left to the caller).
 void fill_mission_goal(const ScenarioGoal& goal, std::uint32_t goal_id, msg::MissionGoal& out);
+// The scenario's area as the goal's operating area (usv_node sizes its map by it).
+void fill_operating_area(const Area& area, msg::MissionGoal& out);
 // The true obstacles in view, as a ground-truth ObstacleCloud seen from `sensor_ned_m`.
 void fill_oracle_cloud(const OracleCloud& cloud, const Eigen::Vector3d& sensor_ned_m, double spacing_m,
                        msg::ObstacleCloud& out);

@@ -208,6 +208,7 @@ void SimNode::publish_goal(std::uint32_t goal_id, const ScenarioGoal& goal) {
   msg::MissionGoal message;
   dds::stamp(message, clock_, "world", config_.basics.vehicle_id);
   fill_mission_goal(goal, goal_id, message);
+  fill_operating_area(config_.scenario.world.area, message);
   message.source("scenario");
   scenario_goal_stamp_ns_ = message.header().stamp_ns();
   goal_writer_->write(message);

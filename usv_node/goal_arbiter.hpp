@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "usv_node/mission_controller.hpp"
+#include "usv_node/operating_area.hpp"
 
 namespace tandem::usv {
 
@@ -36,7 +37,11 @@ struct StampedGoal {
   std::uint64_t stamp_ns = 0;  // the issuer's stamp (mission clock)
   std::string source;          // who issued it, for the logs
   GoalRequest request;
+  std::optional<OperatingArea> area;  // the area it is sailed in (none: the node's configured one)
 };
+
+// Both name the same operating area (or both none).
+bool same_area(const std::optional<OperatingArea>& a, const std::optional<OperatingArea>& b);
 
 enum class GoalVerdict {
   kTake,    // newer than what the node holds: it becomes the goal (or cancel) in force

@@ -40,6 +40,15 @@ const char* check_goal(const std::string& frame_id, double x_m, double y_m, doub
   return nullptr;
 }
 
+const char* check_area(const OperatingArea& a, double map_bytes, double max_map_bytes) {
+  if (!std::isfinite(a.x_min_m) || !std::isfinite(a.x_max_m) || !std::isfinite(a.y_min_m) ||
+      !std::isfinite(a.y_max_m) || a.x_max_m <= a.x_min_m || a.y_max_m <= a.y_min_m) {
+    return "bad_area";
+  }
+  if (!(map_bytes <= max_map_bytes)) return "area_too_large";
+  return nullptr;
+}
+
 const std::vector<std::string>& cloud_refusal_reasons() {
   static const std::vector<std::string> reasons = {"wrong_frame",  "malformed", "too_many_points", "non_finite",
                                                    "outside_area", "stale",     "future"};
@@ -47,7 +56,8 @@ const std::vector<std::string>& cloud_refusal_reasons() {
 }
 
 const std::vector<std::string>& goal_refusal_reasons() {
-  static const std::vector<std::string> reasons = {"wrong_frame", "non_finite", "outside_area"};
+  static const std::vector<std::string> reasons = {"wrong_frame", "non_finite", "outside_area", "bad_area",
+                                                   "area_too_large"};
   return reasons;
 }
 

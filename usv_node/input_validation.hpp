@@ -46,7 +46,12 @@ const std::vector<std::string>& cloud_refusal_reasons();
 // water is the planner's question, with the map it has then.
 const char* check_goal(const std::string& frame_id, double x_m, double y_m, double psi_rad, double tolerance_m,
                        double cruise_speed_mps, const InputLimits& limits, const OperatingArea& area);
-// Every reason check_goal gives.
+// nullptr when a goal's operating area may be mapped, else "bad_area" (not
+// finite, or empty) or "area_too_large" (its map would need more than
+// `max_map_bytes`, given the bytes the map costs per square metre).
+const char* check_area(const OperatingArea& area, double map_bytes, double max_map_bytes);
+
+// Every reason check_goal and check_area give.
 const std::vector<std::string>& goal_refusal_reasons();
 
 }  // namespace tandem::usv

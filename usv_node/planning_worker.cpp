@@ -6,14 +6,21 @@
 
 namespace tandem::usv {
 
+namespace {
+// Measured by bench/map_memory (docs/planning.md): resident memory per map
+// cell of a PlanningWorker with its map, distance field and planner.
+constexpr double kMapBytesPerCell = 40.0;
+}  // namespace
+
 PlanningWorker::PlanningWorker(const PlanningWorkerConfig& config, const core::OtterModel& model)
     : PlanningWorker(config, model, true) {}
 
 PlanningWorker::PlanningWorker(const PlanningWorkerConfig& config, const core::OtterModel& model, bool start_thread)
     : config_(config),
       model_(model),
-      map_(config.area.x_min_m, config.area.x_max_m, config.area.y_min_m, config.area.y_max_m, config.map),
-      planner_(map_.distance_field(), model, config.planner) {
+      map_(std::make_unique<ObstacleMap>(config.area.x_min_m, config.area.x_max_m, config.area.y_min_m,
+                                         config.area.y_max_m, config.map)),
+      planner_(std::make_unique<PathPlanner>(map_->distance_field(), model, config.planner)) {
   async_optimiser_ = start_thread && config.optimise && config.initial_first;
   if (start_thread) thread_ = std::thread([this] { loop(); });
   if (async_optimiser_) optimiser_thread_ = std::thread([this] { optimiser_loop(); });
@@ -85,6 +92,33 @@ void PlanningWorker::set_goal(std::uint32_t goal_id, const PlanGoal& goal, doubl
   wake_.notify_all();
 }
 
+void PlanningWorker::set_area(const OperatingArea& area) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const OperatingArea& now = new_area_ ? *new_area_ : config_.area;
+    if (area.x_min_m == now.x_min_m && area.x_max_m == now.x_max_m && area.y_min_m == now.y_min_m &&
+        area.y_max_m == now.y_max_m) {
+      return;
+    }
+    new_area_ = area;
+  }
+  wake_.notify_all();
+}
+
+OperatingArea PlanningWorker::area() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return new_area_ ? *new_area_ : config_.area;
+}
+
+// Per cell: the log-odds grid and its changed flags, the distance field and
+// its work buffer, the cloud stamps, the geofence and the occupancy mask
+// (about 22 bytes), and the planner's obstacle heuristic over the same cells.
+double PlanningWorker::map_bytes_for(const OperatingArea& a, const MapConfig& map) {
+  const double cells = (a.x_max_m - a.x_min_m + 2 * map.margin_m) * (a.y_max_m - a.y_min_m + 2 * map.margin_m) /
+                       (map.resolution_m * map.resolution_m);
+  return cells * kMapBytesPerCell;
+}
+
 void PlanningWorker::set_speed_limit(double max_speed_mps, const std::string& reason) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -153,7 +187,7 @@ double PlanningWorker::remaining_path_distance_m() const {
   if (!current_ || !current_->result.ok()) return closest;
   const auto samples = current_->result.path.sample(config_.path_check_spacing_m);
   for (std::size_t i = closest_sample(samples, vessel_); i < samples.size(); ++i) {
-    closest = std::min(closest, map_.distance_field().distance(samples[i].x_m, samples[i].y_m));
+    closest = std::min(closest, map_->distance_field().distance(samples[i].x_m, samples[i].y_m));
   }
   return closest;
 }
@@ -163,7 +197,7 @@ bool PlanningWorker::remaining_path_blocked() const {
   // Only what lies ahead of the vessel matters: from the closest sample on.
   const auto samples = current_->result.path.sample(config_.path_check_spacing_m);
   const std::size_t from = closest_sample(samples, vessel_);
-  const core::DistanceField& field = map_.distance_field();
+  const core::DistanceField& field = map_->distance_field();
   const double radius_m = config_.planner.footprint.inflation_radius_m();
   for (std::size_t i = from; i < samples.size(); ++i) {
     if (field.distance(samples[i].x_m, samples[i].y_m) < radius_m) return true;
@@ -171,7 +205,23 @@ bool PlanningWorker::remaining_path_blocked() const {
   return false;
 }
 
+void PlanningWorker::apply_new_area() {
+  std::optional<OperatingArea> area;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    area.swap(new_area_);
+    if (area) config_.area = *area;
+  }
+  if (!area) return;
+  planner_.reset();
+  map_ = std::make_unique<ObstacleMap>(area->x_min_m, area->x_max_m, area->y_min_m, area->y_max_m, config_.map);
+  planner_ = std::make_unique<PathPlanner>(map_->distance_field(), model_, config_.planner);
+  current_.reset();
+  last_failed_ = false;
+}
+
 void PlanningWorker::step() {
+  apply_new_area();
   std::deque<CloudInput> clouds;
   std::deque<ScanInput> scans;
   std::optional<Pose2> vessel;
@@ -198,12 +248,12 @@ void PlanningWorker::step() {
     speed_limit = std::min(speed_limit_mps_, goal_cruise_mps_);
   }
   for (const auto& c : clouds) {
-    map_.add_cloud(c);
+    map_->add_cloud(c);
     newest_cloud_ns_ = std::max(newest_cloud_ns_, c.stamp_ns);
   }
-  for (const auto& s : scans) map_.add_scan(s);
-  const bool map_changed = map_.update_distance_field();
-  if (map_changed) planner_.map_changed();
+  for (const auto& s : scans) map_->add_scan(s);
+  const bool map_changed = map_->update_distance_field();
+  if (map_changed) planner_->map_changed();
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stats_.clouds += clouds.size();
@@ -250,7 +300,7 @@ void PlanningWorker::step() {
   planning_ = true;
   update.goal_id = goal->first;
   update.trigger = trigger;
-  update.result = planner_.plan(request);
+  update.result = planner_->plan(request);
   // Only a plan found gets an id (0: an attempt that failed), so the ids
   // published and commanded have no gaps.
   if (update.result.ok()) {
@@ -258,9 +308,9 @@ void PlanningWorker::step() {
     goal_has_plan_ = true;
   }
   update.map_stamp_ns = newest_cloud_ns_;
-  update.clearance_min_m = map_.distance_field().max_distance_m();
+  update.clearance_min_m = map_->distance_field().max_distance_m();
   for (const auto& p : update.result.path.sample(config_.path_check_spacing_m)) {
-    update.clearance_min_m = std::min(update.clearance_min_m, map_.distance_field().distance(p.x_m, p.y_m));
+    update.clearance_min_m = std::min(update.clearance_min_m, map_->distance_field().distance(p.x_m, p.y_m));
   }
   last_failed_ = !update.result.ok();
   if (last_failed_) {
@@ -274,7 +324,7 @@ void PlanningWorker::step() {
   map_changes_since_failure_ = 0;
   const bool to_optimise = !last_failed_ && config_.optimise && update.result.trajectory.size() >= 2;
   if (to_optimise && !async_optimiser_) {
-    optimise(update, map_.distance_field());
+    optimise(update, map_->distance_field());
     count_optimisation(*update.optimised);
   }
   // A failed replan keeps the plan before it (for the blocked check too)
@@ -288,7 +338,7 @@ void PlanningWorker::step() {
   // The initial trajectory goes out at once; the optimiser gets the plan
   // (replacing one it has not started) with a copy of this map.
   std::shared_ptr<const core::DistanceField> field_copy;
-  if (to_optimise && async_optimiser_) field_copy = std::make_shared<const core::DistanceField>(map_.distance_field());
+  if (to_optimise && async_optimiser_) field_copy = std::make_shared<const core::DistanceField>(map_->distance_field());
   std::lock_guard<std::mutex> lock(mutex_);
   ++stats_.plans;
   if (last_failed_) ++stats_.failed_plans;

@@ -151,6 +151,13 @@ class PlanningWorker {
   void set_speed_limit(double max_speed_mps, const std::string& reason);
   void cancel_goal();
 
+  // The operating area a goal brings: the map (and with it the planner) is
+  // made anew over it at the worker's next step, empty, when it differs from
+  // the area in use. map_bytes_for() is what a map over an area costs.
+  void set_area(const OperatingArea& area);
+  OperatingArea area() const;
+  static double map_bytes_for(const OperatingArea& area, const MapConfig& map);
+
   // The id the next plan found gets (ids increase by one per plan found);
   // set before the first goal to continue the numbering of an earlier run.
   std::uint32_t next_plan_id() const { return next_plan_id_; }
@@ -174,6 +181,8 @@ class PlanningWorker {
   PlanningWorker(const PlanningWorkerConfig& config, const core::OtterModel& model, bool start_thread);
   void loop();
   void optimiser_loop();
+  // The worker's thread: a map (and planner) over the area set_area asked for.
+  void apply_new_area();
   // Optimises `update`'s initial trajectory on `field` and fills update.optimised.
   void optimise(PlanUpdate& update, const core::DistanceField& field) const;
   void count_optimisation(const OptimiserResult& result);
@@ -184,8 +193,10 @@ class PlanningWorker {
 
   PlanningWorkerConfig config_;
   const core::OtterModel& model_;
-  ObstacleMap map_;  // touched by the worker only
-  PathPlanner planner_;
+  // Touched by the worker only; made anew when the operating area changes.
+  std::unique_ptr<ObstacleMap> map_;
+  std::unique_ptr<PathPlanner> planner_;
+  std::optional<OperatingArea> new_area_;  // guarded by mutex_: set_area's, for the next step
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::condition_variable plan_ready_;

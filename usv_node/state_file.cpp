@@ -26,6 +26,10 @@ void emit_goal(YAML::Emitter& out, const StampedGoal& g) {
   out << YAML::Key << "tolerance_m" << YAML::Value << r.goal.tolerance_m;
   out << YAML::Key << "heading_tolerance_rad" << YAML::Value << r.goal.heading_tolerance_rad;
   out << YAML::Key << "cruise_speed_mps" << YAML::Value << r.cruise_speed_mps;
+  if (g.area) {
+    out << YAML::Key << "area_m" << YAML::Value << YAML::Flow << YAML::BeginSeq << g.area->x_min_m << g.area->x_max_m
+        << g.area->y_min_m << g.area->y_max_m << YAML::EndSeq;
+  }
   out << YAML::EndMap;
 }
 
@@ -41,6 +45,9 @@ StampedGoal goal_of(const YAML::Node& n) {
   r.goal.tolerance_m = n["tolerance_m"].as<double>();
   r.goal.heading_tolerance_rad = n["heading_tolerance_rad"].as<double>();
   r.cruise_speed_mps = n["cruise_speed_mps"].as<double>();
+  if (const YAML::Node a = n["area_m"]) {
+    g.area = OperatingArea{a[0].as<double>(), a[1].as<double>(), a[2].as<double>(), a[3].as<double>()};
+  }
   return g;
 }
 

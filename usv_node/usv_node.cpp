@@ -35,7 +35,13 @@ std::vector<std::string> goal_refusals() {
 }
 
 StampedGoal stamped_goal_of(const msg::MissionGoal& g) {
-  return {g.header().stamp_ns(), g.source(), {g.goal_id(), plan_goal_of(g), g.cruise_speed_mps(), g.cancel()}};
+  StampedGoal s{g.header().stamp_ns(),
+                g.source(),
+                {g.goal_id(), plan_goal_of(g), g.cruise_speed_mps(), g.cancel()},
+                std::nullopt};
+  const auto& a = g.area_m();
+  if (a[0] != 0.0 || a[1] != 0.0 || a[2] != 0.0 || a[3] != 0.0) s.area = OperatingArea{a[0], a[1], a[2], a[3]};
+  return s;
 }
 
 template <class Msg>
@@ -64,6 +70,7 @@ UsvNode::UsvNode(const UsvNodeConfig& config)
       progress_due_(config_.progress_log_period_s),
       heartbeat_due_(config_.basics.heartbeat_period_s),
       goals_refused_(goal_refusals()),
+      cloud_area_(config_.planning.area),
       peers_(participant_, config_.basics.node_name, [this](const std::string& n, bool up) { on_peer(n, up); }),
       state_reader_(participant_, dds::topics::kVesselState, callback(this, &UsvNode::on_vessel_state)),
       goal_reader_(participant_, dds::topics::kGoal, callback(this, &UsvNode::on_goal)),
@@ -96,19 +103,32 @@ void UsvNode::on_goal(const msg::MissionGoal& g) {
     ++goals_for_other_vehicles_;
     return;
   }
+  StampedGoal goal = stamped_goal_of(g);
+  const OperatingArea area = goal.area.value_or(config_.planning.area);
+  const double map_bytes = PlanningWorker::map_bytes_for(area, config_.planning.map);
+  if (const char* why = check_area(area, map_bytes, config_.max_map_mib * 1024.0 * 1024.0)) {
+    if (std::string(why) == "area_too_large") {
+      spdlog::warn(
+          "goal {}: its area of {:.0f} x {:.0f} m needs a map of {:.0f} MiB, more than map.max_memory_mib ({:.0f})",
+          g.goal_id(), area.x_max_m - area.x_min_m, area.y_max_m - area.y_min_m, map_bytes / 1048576.0,
+          config_.max_map_mib);
+    }
+    refuse(goals_refused_, "goal", why);
+    return;
+  }
   if (const char* why = check_goal(g.header().frame_id(), g.x_m(), g.y_m(), g.psi_rad(), g.position_tolerance_m(),
-                                   g.cruise_speed_mps(), config_.inputs, config_.planning.area)) {
+                                   g.cruise_speed_mps(), config_.inputs, area)) {
     refuse(goals_refused_, "goal", why);
     return;
   }
   // The rules (goal_arbiter.hpp) are applied on the control thread.
   std::lock_guard<std::mutex> lock(incoming_goals_mutex_);
-  incoming_goals_.push_back(stamped_goal_of(g));
+  incoming_goals_.push_back(std::move(goal));
 }
 
 void UsvNode::on_cloud(const msg::ObstacleCloud& c) {
   const CloudView view{c.header().frame_id(), c.header().stamp_ns(), c.points_xyz_m().data(), c.points_xyz_m().size()};
-  if (const char* why = check_cloud(view, config_.inputs, config_.planning.area, clock_.now_ns())) {
+  if (const char* why = check_cloud(view, config_.inputs, cloud_area(), clock_.now_ns())) {
     refuse(clouds_refused_, "ObstacleCloud", why);
     return;
   }
@@ -151,7 +171,10 @@ void UsvNode::restore_state() {
   if (state->goal && !sim_time_) {
     const StampedGoal& g = *state->goal;
     goals_ = GoalArbiter(config_.goals, g);
-    if (!g.request.cancel) mission_.set_goal(g.request);
+    if (!g.request.cancel) {
+      use_area(g.area.value_or(config_.planning.area));
+      mission_.set_goal(g.request);
+    }
     held = fmt::format("goal {} from {}{}", g.request.goal_id, g.source.empty() ? "an unnamed source" : g.source,
                        g.request.cancel ? " (cancelled)" : ", resumed");
   }
@@ -215,9 +238,27 @@ void UsvNode::take_goal(const StampedGoal& g) {
   ++goals_taken_;
   spdlog::info("goal {}: ({:.1f}, {:.1f}) m{}, from {}", r.goal_id, r.goal.pose.x_m, r.goal.pose.y_m,
                r.cancel ? " cancelled" : "", g.source.empty() ? "an unnamed source" : g.source);
+  if (!r.cancel) use_area(g.area.value_or(config_.planning.area));
   mission_.set_goal(r);
   if (r.cancel) cancel_to_publish_ = r.goal_id;
   save_state();
+}
+
+// The map covers the area a goal brings (or the configured one).
+void UsvNode::use_area(const OperatingArea& area) {
+  const OperatingArea now = planning_.area();
+  if (same_area(area, now)) return;
+  spdlog::info("operating area ({:.0f}, {:.0f}) - ({:.0f}, {:.0f}) m: the map is made anew over it ({:.0f} MiB)",
+               area.x_min_m, area.y_min_m, area.x_max_m, area.y_max_m,
+               PlanningWorker::map_bytes_for(area, config_.planning.map) / 1048576.0);
+  planning_.set_area(area);
+  std::lock_guard<std::mutex> lock(area_mutex_);
+  cloud_area_ = area;
+}
+
+OperatingArea UsvNode::cloud_area() const {
+  std::lock_guard<std::mutex> lock(area_mutex_);
+  return cloud_area_;
 }
 
 // --- the control loop -------------------------------------------------------

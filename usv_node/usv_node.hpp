@@ -68,6 +68,8 @@ class UsvNode {
   void handle_goals(std::uint64_t state_stamp_ns);
   void take_goal(const StampedGoal& goal);
   bool settled();
+  void use_area(const OperatingArea& area);
+  OperatingArea cloud_area() const;
   void save_state();
   TakenState take_state();
   void handle_uav_news();
@@ -115,6 +117,8 @@ class UsvNode {
   // Written by the callbacks.
   core::RejectionCounter clouds_refused_{cloud_refusal_reasons()};
   core::RejectionCounter goals_refused_;
+  mutable std::mutex area_mutex_;
+  OperatingArea cloud_area_;  // the area clouds are checked against (the map's)
   std::mutex incoming_goals_mutex_;
   std::vector<StampedGoal> incoming_goals_;  // checked, waiting for the control thread's rules
   std::uint64_t goals_taken_ = 0;            // the control thread's

@@ -68,6 +68,7 @@ UsvNodeConfig load_usv_node_config(const std::string& path) {
   map.read("resolution_m", m.resolution_m, core::in_range(0.05, 5.0));
   map.read("margin_m", m.margin_m, core::in_range(0.0, 100.0));
   map.read("geofence", m.geofence);
+  map.read("max_memory_mib", config.max_map_mib, core::in_range(1.0, 1e6));
   map.read("max_distance_m", m.max_distance_m, core::in_range(1.0, 500.0));
   map.read("min_point_height_m", m.min_point_height_m, core::in_range(0.0, 10.0));
 

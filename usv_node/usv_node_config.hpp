@@ -27,6 +27,7 @@ struct UsvNodeConfig {
   // taken, so that the order in which latched goals arrive does not matter.
   // Not on simulated time, where the simulator's steps wait for the node.
   double goal_settle_s = 1.0;
+  double max_map_mib = 2048.0;    // a goal's area whose map would need more is refused (map.max_memory_mib)
   std::string state_file;         // what the node keeps across restarts (state_file.hpp); "": nothing
   MissionConfig mission;          // the state machine, replan triggers and the tracker
   PlanningWorkerConfig planning;  // the map (area, resolution, margins) and the planner

@@ -268,6 +268,17 @@ TEST(Mission, AnObstacleAppearingOnThePathMakesTheUsvReplanAroundIt) {
   }
 }
 
+// The scenario's area (400 x 150 m) is larger than usv_node's configured map
+// (200 x 100 m) and its goal outside it: the goal brings the area, the node
+// maps it, and nothing is edited to sail there.
+TEST(Mission, AnAreaLargerThanTheConfiguredMapIsSailedWithoutEditingAConfig) {
+  const Mission m = sail("wide_area", 300s);
+  expect_safe_arrival(m);
+  EXPECT_NE(m.usv_log.find("operating area (0, 0) - (400, 150) m: the map is made anew"), std::string::npos)
+      << m.usv_log;
+  EXPECT_EQ(m.usv_log.find("refused goal"), std::string::npos) << m.usv_log;
+}
+
 TEST(Mission, AGoalChangedMidMissionIsReached) {
   const Mission m = sail("paper_goal_change", 240s);
   ASSERT_FALSE(m.scenario.goal_changes.empty());

@@ -71,6 +71,38 @@ TEST(Geofence, AGapInsideTheAreaIsStillSailedThroughAndTheHullStaysInside) {
   for (const auto& p : plan->result.path.sample(0.2)) EXPECT_LE(p.y_m, 60.0 - inflation + 0.3);
 }
 
+// A goal's own operating area replaces the configured one: a goal outside
+// the configured map is planned for once the map covers the new area, and
+// the fence is then the new area's edge.
+TEST(OperatingArea, AGoalsAreaLargerThanTheConfiguredMapIsMappedAndPlannedIn) {
+  static const core::OtterModel model;
+  PlanningWorkerConfig c;
+  c.area = {0.0, 200.0, 0.0, 100.0};
+  c.optimise = false;
+  auto worker = PlanningWorker::synchronous(c, model);
+  worker->update_vessel({20.0, 75.0, 0.0}, 0.0);
+  PlanGoal goal;
+  goal.pose = {300.0, 120.0, 0.0};
+  goal.heading_free = true;
+  goal.tolerance_m = 2.0;
+  worker->set_goal(1, goal);
+  worker->step();
+  const auto outside = worker->take_plan();
+  ASSERT_TRUE(outside.has_value());
+  EXPECT_EQ(outside->result.status, PlanStatus::kGoalOutsideMap);
+
+  worker->set_area({0.0, 400.0, 0.0, 150.0});
+  worker->set_goal(1, goal);
+  worker->step();
+  const auto inside = worker->take_plan();
+  ASSERT_TRUE(inside && inside->result.ok()) << (inside ? inside->result.reason : "no update");
+  EXPECT_EQ(worker->area().x_max_m, 400.0);
+  // About 600 MiB per km^2 at 0.25 m: 0.06 km^2 plus the margin.
+  const double mib = PlanningWorker::map_bytes_for(worker->area(), c.map) / 1048576.0;
+  EXPECT_GT(mib, 30.0);
+  EXPECT_LT(mib, 60.0);
+}
+
 // An unreachable goal (walled off by the fence-to-fence wall) fails once
 // with its reason; the map then changes with every cloud, and the worker
 // tries again after 1, 2, 4, ... changes, not at each one.
@@ -94,7 +126,7 @@ TEST(PlanningFailure, AnUnreachableGoalSettlesInsteadOfReplanningAtEveryCloud) {
     CloudInput c;  // a small block somewhere else each time: the map changes
     c.points_m.emplace_back(10.0 + i, 5.0);
     c.observed_region_m = {{9.0 + i, 4.0}, {11.0 + i, 4.0}, {11.0 + i, 6.0}, {9.0 + i, 6.0}};
-    worker->add_cloud(c);
+    for (int hit = 0; hit < 4; ++hit) worker->add_cloud(c);  // enough hits to mark it occupied
     worker->step();
   }
   // The first attempt, then after 1, 2, 4, 8 and 16 more changes.

@@ -89,5 +89,14 @@ TEST(GoalCheck, RefusesGoalsOutsideTheAreaOrNotANumber) {
   EXPECT_STREQ(check_goal("body", 150.0, 50.0, 0.0, 2.0, 1.5, limits, area), "wrong_frame");
 }
 
+TEST(AreaCheck, AGoalsAreaMustBeARealRectangleWithinTheMemoryLimit) {
+  EXPECT_EQ(check_area({0, 400, 0, 150}, 40e6, 2e9), nullptr);
+  EXPECT_STREQ(check_area({0, 0, 0, 150}, 0, 2e9), "bad_area");
+  EXPECT_STREQ(check_area({10, 5, 0, 150}, 0, 2e9), "bad_area");
+  EXPECT_STREQ(check_area({0, std::nan(""), 0, 150}, 0, 2e9), "bad_area");
+  EXPECT_STREQ(check_area({0, 10000, 0, 10000}, 4e12, 2e9), "area_too_large");
+  EXPECT_STREQ(check_area({0, 10, 0, 10}, std::nan(""), 2e9), "area_too_large");
+}
+
 }  // namespace
 }  // namespace tandem::usv
