@@ -20,7 +20,8 @@ PlanningWorker::PlanningWorker(const PlanningWorkerConfig& config, const core::O
       model_(model),
       map_(std::make_unique<ObstacleMap>(config.area.x_min_m, config.area.x_max_m, config.area.y_min_m,
                                          config.area.y_max_m, config.map)),
-      planner_(std::make_unique<PathPlanner>(map_->distance_field(), model, config.planner)) {
+      planner_(nullptr) {
+  make_planners();
   async_optimiser_ = start_thread && config.optimise && config.initial_first;
   if (start_thread) thread_ = std::thread([this] { loop(); });
   if (async_optimiser_) optimiser_thread_ = std::thread([this] { optimiser_loop(); });
@@ -214,10 +215,30 @@ void PlanningWorker::apply_new_area() {
   }
   if (!area) return;
   planner_.reset();
+  astern_planner_.reset();
   map_ = std::make_unique<ObstacleMap>(area->x_min_m, area->x_max_m, area->y_min_m, area->y_max_m, config_.map);
-  planner_ = std::make_unique<PathPlanner>(map_->distance_field(), model_, config_.planner);
+  make_planners();
   current_.reset();
   last_failed_ = false;
+}
+
+void PlanningWorker::make_planners() {
+  planner_ = std::make_unique<PathPlanner>(map_->distance_field(), model_, config_.planner);
+  if (config_.planner.astern_when_stuck && config_.planner.motion_model == MotionModelKind::kDubins) {
+    PlannerConfig astern = config_.planner;
+    astern.motion_model = MotionModelKind::kReedsShepp;
+    astern_planner_ = std::make_unique<PathPlanner>(map_->distance_field(), model_, astern);
+  }
+}
+
+PlanResult PlanningWorker::plan(const PlanRequest& request) {
+  PlanResult result = planner_->plan(request);
+  if (result.ok() || !astern_planner_ || !is_partial(result.status)) return result;
+  PlanResult astern = astern_planner_->plan(request);
+  if (!astern.ok()) return result;
+  astern.reason += "; ahead only: " + result.reason + ", so the lattice that may go astern was used";
+  astern.total_time_s += result.total_time_s;
+  return astern;
 }
 
 void PlanningWorker::step() {
@@ -253,7 +274,10 @@ void PlanningWorker::step() {
   }
   for (const auto& s : scans) map_->add_scan(s);
   const bool map_changed = map_->update_distance_field();
-  if (map_changed) planner_->map_changed();
+  if (map_changed) {
+    planner_->map_changed();
+    if (astern_planner_) astern_planner_->map_changed();
+  }
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stats_.clouds += clouds.size();
@@ -300,7 +324,7 @@ void PlanningWorker::step() {
   planning_ = true;
   update.goal_id = goal->first;
   update.trigger = trigger;
-  update.result = planner_->plan(request);
+  update.result = plan(request);
   // Only a plan found gets an id (0: an attempt that failed), so the ids
   // published and commanded have no gaps.
   if (update.result.ok()) {

@@ -279,6 +279,15 @@ TEST(Mission, AnAreaLargerThanTheConfiguredMapIsSailedWithoutEditingAConfig) {
   EXPECT_EQ(m.usv_log.find("refused goal"), std::string::npos) << m.usv_log;
 }
 
+// Boxed in at the start: a wall across the bow 4 m ahead, too close for the
+// ahead-only lattice to turn away; the vessel backs out and arrives, with the
+// default configuration.
+TEST(Mission, AStartFacingAWallBacksOutAndArrives) {
+  const Mission m = sail("wall_ahead", 240s);
+  expect_safe_arrival(m);
+  EXPECT_NE(m.usv_log.find("the lattice that may go astern was used"), std::string::npos) << m.usv_log;
+}
+
 TEST(Mission, AGoalChangedMidMissionIsReached) {
   const Mission m = sail("paper_goal_change", 240s);
   ASSERT_FALSE(m.scenario.goal_changes.empty());

@@ -103,6 +103,40 @@ TEST(OperatingArea, AGoalsAreaLargerThanTheConfiguredMapIsMappedAndPlannedIn) {
   EXPECT_LT(mib, 60.0);
 }
 
+// Started 4 m in front of a wall across its bow, the ahead-only lattice
+// cannot turn away (its turning radius at the planning speed is 6.7 m); the
+// worker then plans with the lattice that may go astern, and finds a way.
+TEST(BoxedIn, AStartFacingAWallBacksOutWhenTheAheadOnlyLatticeCannotLeave) {
+  static const core::OtterModel model;
+  for (const bool astern : {false, true}) {
+    SCOPED_TRACE(astern ? "astern allowed" : "ahead only");
+    PlanningWorkerConfig c = area_with_wall(true);
+    c.planner.astern_when_stuck = astern;
+    auto worker = PlanningWorker::synchronous(c, model);
+    CloudInput wall;  // across the bow, x = 24 .. 26, y = 15 .. 45
+    for (double y = 15.0; y <= 45.0; y += 0.2) {
+      for (double x = 24.0; x <= 26.0; x += 0.2) wall.points_m.emplace_back(x, y);
+    }
+    wall.observed_region_m = {{-5, -5}, {105, -5}, {105, 65}, {-5, 65}};
+    worker->add_cloud(wall);
+    worker->update_vessel({20.0, 30.0, 0.0}, 0.0);
+    PlanGoal goal;
+    goal.pose = {80.0, 30.0, 0.0};
+    goal.heading_free = true;
+    goal.tolerance_m = 2.0;
+    worker->set_goal(1, goal);
+    worker->step();
+    const auto plan = worker->take_plan();
+    ASSERT_TRUE(plan.has_value());
+    EXPECT_EQ(plan->result.ok(), astern) << plan->result.reason;
+    if (!astern) continue;
+    EXPECT_NE(plan->result.reason.find("astern"), std::string::npos) << plan->result.reason;
+    bool backs = false;  // some of the trajectory is sailed astern
+    for (const auto& p : plan->result.trajectory) backs = backs || p.u_mps < -0.05;
+    EXPECT_TRUE(backs);
+  }
+}
+
 // An unreachable goal (walled off by the fence-to-fence wall) fails once
 // with its reason; the map then changes with every cloud, and the worker
 // tries again after 1, 2, 4, ... changes, not at each one.

@@ -77,6 +77,7 @@ void read_planner_config(core::ConfigReader& reader, PlannerConfig& config) {
   std::string model = to_string(c.motion_model);
   reader.read("motion_model", model, core::one_of({"dubins", "reeds_shepp"}));
   c.motion_model = model == "dubins" ? MotionModelKind::kDubins : MotionModelKind::kReedsShepp;
+  reader.read("astern_when_stuck", c.astern_when_stuck);
   core::read_hull_footprint(reader, c.footprint);
   reader.read("escape_min_clearance_m", c.escape_min_clearance_m, core::in_range(-1.0, kMaxDistanceM));
   reader.read("time_budget_s", c.time_budget_s, core::in_range(1e-4, kMaxTimeS));

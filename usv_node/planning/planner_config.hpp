@@ -113,6 +113,10 @@ struct TrajectoryConfig {
 struct PlannerConfig {
   double planning_speed_mps = 1.6;  // cruise speed the turning radius is derived at
   MotionModelKind motion_model = MotionModelKind::kDubins;
+  // With the ahead-only (Dubins) lattice: when it finds no path (boxed in at
+  // the start, a bay narrower than its turning circle), plan again with the
+  // Reeds-Shepp lattice, which may go astern (the PlanningWorker does).
+  bool astern_when_stuck = true;
   core::HullFootprint footprint;  // the hull's half-width and safety margin
   // Escape: a start inside the safety margin (an obstacle came closer, a
   // vessel crossed, the map grew) is planned from with the clearance it has:
