@@ -333,8 +333,10 @@ void UsvNode::control_step(const TakenState& taken) {
 
 void UsvNode::set_state(MissionState state) {
   if (state_ == state) return;
-  spdlog::info("state: {}", to_string(state));
-  heartbeat_.set_state(to_string(state), is_degraded(state) ? msg::HEALTH_WARN : msg::HEALTH_OK);
+  // Aborted: the reason the planner gave is the status's detail.
+  const std::string detail = state == MissionState::kAborted ? failure_logged_ : "";
+  spdlog::info("state: {}{}", to_string(state), detail.empty() ? "" : " (" + detail + ")");
+  heartbeat_.set_state(to_string(state), is_degraded(state) ? msg::HEALTH_WARN : msg::HEALTH_OK, detail);
   state_ = state;
 }
 

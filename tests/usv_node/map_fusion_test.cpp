@@ -69,10 +69,18 @@ TEST(ObstacleMap, ScansMarkHitsAndClearAlongTheBeams) {
 }
 
 TEST(ObstacleMap, TheAreaEdgeIsAnObstacle) {
-  ObstacleMap map(0, 100, 0, 50, MapConfig{});
-  map.update_distance_field();
-  // The grid extends 5 m beyond the area; its edge counts as occupied.
-  EXPECT_NEAR(map.distance_field().distance(50, -4.0), 1.0, 0.2);
+  // The geofence (the default): everything outside the area counts as
+  // occupied, so the distance inside is measured to the area's edge.
+  ObstacleMap fenced(0, 100, 0, 50, MapConfig{});
+  fenced.update_distance_field();
+  EXPECT_NEAR(fenced.distance_field().distance(50, 3.0), 3.0, 0.3);
+  EXPECT_NEAR(fenced.distance_field().distance(50, -2.0), 0.0, 1e-6);
+  // Without it the grid extends 5 m beyond the area and only its edge counts.
+  MapConfig open;
+  open.geofence = false;
+  ObstacleMap unfenced(0, 100, 0, 50, open);
+  unfenced.update_distance_field();
+  EXPECT_NEAR(unfenced.distance_field().distance(50, -4.0), 1.0, 0.2);
 }
 
 }  // namespace

@@ -245,9 +245,10 @@ TEST_F(Fixture, TimeGuardStopsTheSolver) {
       EXPECT_EQ(o.status, NmpcStatus::kTimeLimit) << alg;
       // The guard stops the solver after a handful of evaluations (run to
       // convergence it takes hundreds); the wall-time bound is loose on
-      // purpose: this machine is shared, the figures are in nmpc_bench.
+      // purpose (a build beside it stretched one solve to 58 ms): this
+      // machine is shared, the figures are in nmpc_bench.
       EXPECT_LE(o.evaluations, 5) << alg;
-      EXPECT_LT(o.solve_time_s, 0.05) << alg << ": " << o.evaluations << " evaluations";
+      EXPECT_LT(o.solve_time_s, 0.25) << alg << ": " << o.evaluations << " evaluations";
       EXPECT_TRUE(o.tau.allFinite());
     }
   }
