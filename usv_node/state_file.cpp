@@ -74,16 +74,19 @@ bool StateFile::save(const PersistedState& state) const {
   if (state.goal) emit_goal(out, *state.goal);
   out << YAML::EndMap;
   const std::string temporary = path_ + ".tmp";
+  const std::filesystem::path folder = std::filesystem::path(path_).parent_path();
+  std::error_code ignored;
+  if (!folder.empty()) std::filesystem::create_directories(folder, ignored);
   {
     std::ofstream file(temporary, std::ios::trunc);
     file << "# usv_node's state across restarts (rewritten by the node)\n" << out.c_str() << "\n";
     if (!file.good()) {
-      spdlog::warn("cannot write the state file {}", temporary);
+      if (!warned_.exchange(true)) spdlog::warn("cannot write the state file {} (warned once)", temporary);
       return false;
     }
   }
   if (std::rename(temporary.c_str(), path_.c_str()) != 0) {
-    spdlog::warn("cannot replace the state file {}", path_);
+    if (!warned_.exchange(true)) spdlog::warn("cannot replace the state file {} (warned once)", path_);
     return false;
   }
   return true;

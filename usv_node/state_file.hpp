@@ -2,9 +2,11 @@
 // (`state_file` in its configuration; none when empty): the goal (or cancel)
 // it held, so that a restarted node never takes an older one (GoalArbiter),
 // and the next plan id, so that plan ids keep increasing. The file is
-// rewritten whole (a temporary file, then a rename) whenever either changes.
+// rewritten whole (a temporary file, then a rename) whenever either changes;
+// its folder is made when missing.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -34,6 +36,7 @@ class StateFile {
 
  private:
   std::string path_;
+  mutable std::atomic<bool> warned_{false};  // a failed write is logged once
 };
 
 }  // namespace tandem::usv

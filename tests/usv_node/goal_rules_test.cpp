@@ -121,6 +121,18 @@ TEST(StateFile, KeepsTheGoalHeldAndTheNextPlanIdWholeAcrossARestart) {
   std::filesystem::remove(path);
 }
 
+TEST(StateFile, ItsFolderIsMadeWhenMissing) {
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("usv_state_folder_" + std::to_string(::getpid())) / "deeper";
+  const StateFile file((folder / "state.yaml").string());
+  PersistedState state;
+  state.next_plan_id = 7;
+  ASSERT_TRUE(file.save(state));
+  ASSERT_TRUE(file.load().has_value());
+  EXPECT_EQ(file.load()->next_plan_id, 7u);
+  std::filesystem::remove_all(folder.parent_path());
+}
+
 TEST(StateFile, AnUnreadableFileIsAnErrorNotAFirstStart) {
   const std::string path = temp_file("usv_state_bad");
   std::ofstream(path) << "next_plan_id: [not, a, number]\n";
