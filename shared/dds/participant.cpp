@@ -16,6 +16,7 @@
 
 #include <cstdlib>
 #include <memory>
+#include "shared/core/network_namespace.hpp"
 
 namespace tandem::dds {
 
@@ -38,32 +39,13 @@ rtps::Locator_t loopback_udp_locator() {
   return locator;
 }
 
-// True when this process's network namespace has no interface but lo
-// (/proc/net/dev is per namespace; /sys/class/net is not).
-bool only_loopback_in_this_network_namespace() {
-  std::ifstream dev("/proc/net/dev");
-  std::string line;
-  int interfaces = 0;
-  bool only_lo = true;
-  for (int n = 0; std::getline(dev, line); ++n) {
-    if (n < 2) continue;  // two header lines
-    const auto colon = line.find(':');
-    if (colon == std::string::npos) continue;
-    std::string iface = line.substr(0, colon);
-    iface.erase(0, iface.find_first_not_of(' '));
-    ++interfaces;
-    if (iface != "lo") only_lo = false;
-  }
-  return interfaces > 0 && only_lo;
-}
-
 // The lossy test transport: UDP through Fast DDS's test transport, every
 // datagram this participant sends dropped with probability
 // test_loss_fraction, and all of them while test_partition_file exists. It
 // cannot be restricted to 127.0.0.1, so it runs only inside a network
 // namespace that has nothing but loopback (the tests make one).
 std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> lossy_udp_transport(const DdsConfig& config) {
-  if (!only_loopback_in_this_network_namespace()) {
+  if (!core::only_loopback_in_this_network_namespace()) {
     throw DdsError(
         "the lossy_udp profile runs only in a network namespace with nothing but loopback "
         "(unshare -n), never on a real network");

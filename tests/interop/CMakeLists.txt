@@ -54,6 +54,8 @@ target_link_libraries(tandem_cyclone_msgs PUBLIC CycloneDDS::ddsc)
 
 add_executable(cyclone_client cyclone_client.cpp)
 target_link_libraries(cyclone_client PRIVATE tandem_cyclone_msgs tandem_warnings)
+# Its one piece of the project: shared/core/network_namespace.hpp (header only).
+target_include_directories(cyclone_client PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(cyclone_client PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/interop)
 
 # The client and the three nodes on one domain, inside a network namespace

@@ -37,6 +37,7 @@
 #include "NodeStatus.h"
 #include "Trajectory.h"
 #include "VesselState.h"
+#include "shared/core/network_namespace.hpp"
 
 namespace {
 
@@ -93,24 +94,6 @@ bool parse(int argc, char** argv, Options& o) {
     if (end == nullptr || *end != '\0') return false;
   }
   return o.domain >= 0 && o.domain <= 232 && o.timeout_s > 0.0;
-}
-
-// True when this process's network namespace has no interface but lo.
-bool only_loopback_in_this_network_namespace() {
-  std::ifstream dev("/proc/net/dev");
-  std::string line;
-  int interfaces = 0;
-  bool only_lo = true;
-  for (int n = 0; std::getline(dev, line); ++n) {
-    if (n < 2) continue;
-    const auto colon = line.find(':');
-    if (colon == std::string::npos) continue;
-    std::string iface = line.substr(0, colon);
-    iface.erase(0, iface.find_first_not_of(' '));
-    ++interfaces;
-    if (iface != "lo") only_lo = false;
-  }
-  return interfaces > 0 && only_lo;
 }
 
 // Unix time (CLOCK_REALTIME) in nanoseconds: the mission clock of a node on
@@ -443,7 +426,7 @@ int main(int argc, char** argv) {
     usage();
     return 2;
   }
-  if (!only_loopback_in_this_network_namespace()) {
+  if (!tandem::core::only_loopback_in_this_network_namespace()) {
     std::fprintf(stderr,
                  "cyclone_client: refusing to start: this network namespace has interfaces besides lo, and Cyclone "
                  "DDS 0.10 binds every address (run it under unshare -n)\n");

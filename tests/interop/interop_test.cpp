@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "shared/core/network_namespace.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/dds_test_env.hpp"
 
@@ -36,27 +37,10 @@ std::string config_path(const std::string& node) {
   return std::string(TANDEM_SOURCE_DIR) + "/config/" + node + ".yaml";
 }
 
-// True when this process's network namespace has no interface but lo.
-bool only_loopback_in_this_network_namespace() {
-  std::ifstream dev("/proc/net/dev");
-  std::string line;
-  int interfaces = 0;
-  bool only_lo = true;
-  for (int n = 0; std::getline(dev, line); ++n) {
-    if (n < 2) continue;
-    const auto colon = line.find(':');
-    if (colon == std::string::npos) continue;
-    std::string iface = line.substr(0, colon);
-    iface.erase(0, iface.find_first_not_of(' '));
-    ++interfaces;
-    if (iface != "lo") only_lo = false;
-  }
-  return interfaces > 0 && only_lo;
-}
-
 TEST(Interop, CycloneClientExchangesDataWithTandemNodes) {
-  ASSERT_TRUE(only_loopback_in_this_network_namespace()) << "run inside a network namespace with nothing but loopback: "
-                                                            "unshare -n sh -c 'ip link set lo up && exec interop_test'";
+  ASSERT_TRUE(core::only_loopback_in_this_network_namespace())
+      << "run inside a network namespace with nothing but loopback: "
+         "unshare -n sh -c 'ip link set lo up && exec interop_test'";
   DomainLease domain;
   const std::string d = std::to_string(domain.id());
   std::vector<std::unique_ptr<ChildProcess>> nodes;

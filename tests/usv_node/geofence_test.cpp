@@ -25,18 +25,28 @@ CloudInput wall_to(double wall_end_y) {
   return c;
 }
 
+// Any heading, within 2 m.
+PlanGoal goal_at(double x, double y) {
+  PlanGoal goal;
+  goal.pose = {x, y, 0.0};
+  goal.heading_free = true;
+  goal.tolerance_m = 2.0;
+  return goal;
+}
+
+// Goal 1 set, one step of the worker, and what it made of it.
+std::optional<PlanUpdate> plan_to(PlanningWorker& worker, const PlanGoal& goal) {
+  worker.set_goal(1, goal);
+  worker.step();
+  return worker.take_plan();
+}
+
 std::optional<PlanUpdate> plan_across(bool geofence, double wall_end_y) {
   static const core::OtterModel model;
   auto worker = PlanningWorker::synchronous(area_with_wall(geofence), model);
   worker->add_cloud(wall_to(wall_end_y));
   worker->update_vessel({20.0, 30.0, 0.0}, 0.0);
-  PlanGoal goal;
-  goal.pose = {80.0, 30.0, 0.0};
-  goal.heading_free = true;
-  goal.tolerance_m = 2.0;
-  worker->set_goal(1, goal);
-  worker->step();
-  return worker->take_plan();
+  return plan_to(*worker, goal_at(80.0, 30.0));
 }
 
 // The farthest any point of the path lies outside the area (0: inside).
@@ -81,20 +91,13 @@ TEST(OperatingArea, AGoalsAreaLargerThanTheConfiguredMapIsMappedAndPlannedIn) {
   c.optimise = false;
   auto worker = PlanningWorker::synchronous(c, model);
   worker->update_vessel({20.0, 75.0, 0.0}, 0.0);
-  PlanGoal goal;
-  goal.pose = {300.0, 120.0, 0.0};
-  goal.heading_free = true;
-  goal.tolerance_m = 2.0;
-  worker->set_goal(1, goal);
-  worker->step();
-  const auto outside = worker->take_plan();
+  const PlanGoal goal = goal_at(300.0, 120.0);
+  const auto outside = plan_to(*worker, goal);
   ASSERT_TRUE(outside.has_value());
   EXPECT_EQ(outside->result.status, PlanStatus::kGoalOutsideMap);
 
   worker->set_area({0.0, 400.0, 0.0, 150.0});
-  worker->set_goal(1, goal);
-  worker->step();
-  const auto inside = worker->take_plan();
+  const auto inside = plan_to(*worker, goal);
   ASSERT_TRUE(inside && inside->result.ok()) << (inside ? inside->result.reason : "no update");
   EXPECT_EQ(worker->area().x_max_m, 400.0);
   // About 600 MiB per km^2 at 0.25 m: 0.06 km^2 plus the margin.
@@ -120,13 +123,7 @@ TEST(BoxedIn, AStartFacingAWallBacksOutWhenTheAheadOnlyLatticeCannotLeave) {
     wall.observed_region_m = {{-5, -5}, {105, -5}, {105, 65}, {-5, 65}};
     worker->add_cloud(wall);
     worker->update_vessel({20.0, 30.0, 0.0}, 0.0);
-    PlanGoal goal;
-    goal.pose = {80.0, 30.0, 0.0};
-    goal.heading_free = true;
-    goal.tolerance_m = 2.0;
-    worker->set_goal(1, goal);
-    worker->step();
-    const auto plan = worker->take_plan();
+    const auto plan = plan_to(*worker, goal_at(80.0, 30.0));
     ASSERT_TRUE(plan.has_value());
     EXPECT_EQ(plan->result.ok(), astern) << plan->result.reason;
     if (!astern) continue;
@@ -145,13 +142,7 @@ TEST(PlanningFailure, AnUnreachableGoalSettlesInsteadOfReplanningAtEveryCloud) {
   auto worker = PlanningWorker::synchronous(area_with_wall(true), model);
   worker->add_cloud(wall_to(60.0));
   worker->update_vessel({20.0, 30.0, 0.0}, 0.0);
-  PlanGoal goal;
-  goal.pose = {80.0, 30.0, 0.0};
-  goal.heading_free = true;
-  goal.tolerance_m = 2.0;
-  worker->set_goal(1, goal);
-  worker->step();
-  const auto first = worker->take_plan();
+  const auto first = plan_to(*worker, goal_at(80.0, 30.0));
   ASSERT_TRUE(first.has_value());
   ASSERT_FALSE(first->result.ok());
   EXPECT_NE(first->result.reason.find("walled off"), std::string::npos) << first->result.reason;
