@@ -59,7 +59,6 @@ goals:                        # which MissionGoal is taken: the newest stamp win
 planning:                     # the lattice / Hybrid A* planner (usv_node/planning/README.md)
   planning_speed_mps: 1.9     # the turning radius is derived at this speed, and no trajectory is planned faster (the paper's mean speed is 1.675 m/s)
   motion_model: dubins        # dubins (ahead only) or reeds_shepp
-  astern_when_stuck: true     # dubins: when it finds no path (boxed in, a narrow bay), plan with reeds_shepp (astern)
   hull_half_width_m: 0.54
   safety_margin_m: 1.0        # inflation = half-width + margin, for map and planner
   escape_min_clearance_m: 0.1 # a start inside the margin (an obstacle came closer) plans with the clearance it has, down to half-width + this

@@ -215,7 +215,6 @@ void PlanningWorker::apply_new_area() {
   }
   if (!area) return;
   planner_.reset();
-  astern_planner_.reset();
   map_ = std::make_unique<ObstacleMap>(area->x_min_m, area->x_max_m, area->y_min_m, area->y_max_m, config_.map);
   make_planners();
   current_.reset();
@@ -224,21 +223,6 @@ void PlanningWorker::apply_new_area() {
 
 void PlanningWorker::make_planners() {
   planner_ = std::make_unique<PathPlanner>(map_->distance_field(), model_, config_.planner);
-  if (config_.planner.astern_when_stuck && config_.planner.motion_model == MotionModelKind::kDubins) {
-    PlannerConfig astern = config_.planner;
-    astern.motion_model = MotionModelKind::kReedsShepp;
-    astern_planner_ = std::make_unique<PathPlanner>(map_->distance_field(), model_, astern);
-  }
-}
-
-PlanResult PlanningWorker::plan(const PlanRequest& request) {
-  PlanResult result = planner_->plan(request);
-  if (result.ok() || !astern_planner_ || !is_partial(result.status)) return result;
-  PlanResult astern = astern_planner_->plan(request);
-  if (!astern.ok()) return result;
-  astern.reason += "; ahead only: " + result.reason + ", so the lattice that may go astern was used";
-  astern.total_time_s += result.total_time_s;
-  return astern;
 }
 
 void PlanningWorker::step() {
@@ -276,7 +260,6 @@ void PlanningWorker::step() {
   const bool map_changed = map_->update_distance_field();
   if (map_changed) {
     planner_->map_changed();
-    if (astern_planner_) astern_planner_->map_changed();
   }
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -324,7 +307,7 @@ void PlanningWorker::step() {
   planning_ = true;
   update.goal_id = goal->first;
   update.trigger = trigger;
-  update.result = plan(request);
+  update.result = planner_->plan(request);
   // Only a plan found gets an id (0: an attempt that failed), so the ids
   // published and commanded have no gaps.
   if (update.result.ok()) {

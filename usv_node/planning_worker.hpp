@@ -184,8 +184,6 @@ class PlanningWorker {
   // The worker's thread: a map (and planner) over the area set_area asked for.
   void apply_new_area();
   void make_planners();
-  // planner_'s result, or the astern planner's where planner_ found no path.
-  PlanResult plan(const PlanRequest& request);
   // Optimises `update`'s initial trajectory on `field` and fills update.optimised.
   void optimise(PlanUpdate& update, const core::DistanceField& field) const;
   void count_optimisation(const OptimiserResult& result);
@@ -199,8 +197,7 @@ class PlanningWorker {
   // Touched by the worker only; made anew when the operating area changes.
   std::unique_ptr<ObstacleMap> map_;
   std::unique_ptr<PathPlanner> planner_;
-  std::unique_ptr<PathPlanner> astern_planner_;  // Reeds-Shepp, when planner_ is ahead-only and may fall back
-  std::optional<OperatingArea> new_area_;        // guarded by mutex_: set_area's, for the next step
+  std::optional<OperatingArea> new_area_;  // guarded by mutex_: set_area's, for the next step
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::condition_variable plan_ready_;

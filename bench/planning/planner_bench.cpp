@@ -1,7 +1,9 @@
 // The lattice planner against OMPL's own planners, on every scenario of
 // config/scenarios/ (t = 0 snapshot), on exactly the same problem: the same
 // state space (Dubins at the Otter's radius), validity checker (the grid),
-// goal region and objective (path length).
+// goal region and objective (path length). The lattice has the hull's
+// whole repertoire (slow turns, pivots, astern: usv_node's default); where
+// its path uses any of it, the row says so.
 //
 // For each scenario: the lattice planner's median time over repeated calls
 // (heuristic recomputed every time, as for a new goal or map; the path
@@ -193,6 +195,7 @@ int main(int argc, char** argv) {
   std::vector<double> lattice_medians;
   int goals_met = 0, scenarios = 0;
   std::vector<double> field_times;
+  int comparable = 0;
   for (const char* name : kScenarios) {
     if (!only.empty() && only != name) continue;
     const tandem::sim::Scenario scenario =
@@ -233,6 +236,14 @@ int main(int argc, char** argv) {
     std::printf("%-17s %-20s %10s %9s %10s %9s %10s\n", name, "TandemLattice", ms(t_lattice).c_str(),
                 metres(length).c_str(), ms(t_lattice).c_str(), metres(length).c_str(), "");
     std::printf("%-17s %-20s %10s %9s\n", "", "  + trajectory", ms(median(total_times)).c_str(), "");
+    // OMPL's planners sail the Dubins space (the cruise set); a lattice path
+    // that also pivots, turns slowly or backs is not the same problem.
+    const double beyond_cruise = result.path.length_of(tandem::usv::Manoeuvre::kSlowTurn) +
+                                 result.path.length_of(tandem::usv::Manoeuvre::kPivot) +
+                                 result.path.length_of(tandem::usv::Manoeuvre::kAstern);
+    std::printf("%-17s %-20s %10s %9s%s\n", "", "  beyond cruise", "", metres(beyond_cruise).c_str(),
+                beyond_cruise > 0.0 ? "  (not comparable with OMPL's Dubins paths)" : "");
+    comparable += beyond_cruise == 0.0;
 
     const ob::SpaceInformationPtr& si = planner.space_information();
     const double target = kWithin * length;
@@ -261,6 +272,8 @@ int main(int argc, char** argv) {
   const double overall = median(lattice_medians);
   std::printf("\nLattice median planning time over the scenarios (path + trajectory): %.1f ms (goal <= 20 ms: %s)\n",
               overall * 1e3, overall <= 0.020 ? "met" : "NOT met");
+  std::printf("Lattice paths of the cruise set alone (the same problem as OMPL's): %d of %d scenarios\n", comparable,
+              scenarios);
   std::printf("At least 10x faster than the best OMPL planner to a path within 2 %%: %d of %d scenarios%s\n", goals_met,
               scenarios, goals_met == scenarios ? "" : " (NOT met everywhere)");
   std::printf("Distance field, 800 x 400 cells (EDT, 0.25 m): median %.2f ms over %zu computes\n",

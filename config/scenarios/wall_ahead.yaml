@@ -1,5 +1,5 @@
 name: wall_ahead
-description: "started 4 m in front of a wall across the bow: too close to turn away ahead, so the vessel backs out first"
+description: "started 4 m in front of a wall across the bow: too close for the cruise turn, so the vessel turns on the spot or backs out first"
 seed: 41
 area: {x_min_m: 0, x_max_m: 200, y_min_m: 0, y_max_m: 100}
 start: {x_m: 20, y_m: 50, psi_rad: 0.0}

@@ -279,13 +279,23 @@ TEST(Mission, AnAreaLargerThanTheConfiguredMapIsSailedWithoutEditingAConfig) {
   EXPECT_EQ(m.usv_log.find("refused goal"), std::string::npos) << m.usv_log;
 }
 
-// Boxed in at the start: a wall across the bow 4 m ahead, too close for the
-// ahead-only lattice to turn away; the vessel backs out and arrives, with the
-// default configuration.
-TEST(Mission, AStartFacingAWallBacksOutAndArrives) {
-  const Mission m = sail("wall_ahead", 240s);
-  expect_safe_arrival(m);
-  EXPECT_NE(m.usv_log.find("the lattice that may go astern was used"), std::string::npos) << m.usv_log;
+// Boxed in at the start, with the default configuration: a wall across the
+// bow 4 m ahead, and the closed end of a bay 8 m wide 5 m ahead; the cruise
+// turn (6.7 m radius) cannot turn away in either. The search pivots or backs
+// out, the trackers sail it, and the vessel arrives.
+TEST(Mission, BoxedInStartsPivotOrBackOutAndArrive) {
+  for (const char* scenario : {"wall_ahead", "narrow_bay"}) {
+    SCOPED_TRACE(scenario);
+    const Mission m = sail(scenario, 240s);
+    expect_safe_arrival(m);
+    // The plan's reason names them: "path found (...); with 1.0 m pivot".
+    const std::size_t with = m.usv_log.find("); with ");
+    ASSERT_NE(with, std::string::npos) << m.usv_log;
+    const std::string named = m.usv_log.substr(with, 80);
+    EXPECT_TRUE(named.find("pivot") != std::string::npos || named.find("astern") != std::string::npos ||
+                named.find("slow turn") != std::string::npos)
+        << named;
+  }
 }
 
 TEST(Mission, AGoalChangedMidMissionIsReached) {

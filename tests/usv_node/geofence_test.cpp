@@ -2,6 +2,10 @@
 // where the grid's margin beyond the area would let it round a wall's end.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+#include <vector>
+
 #include "usv_node/planning_worker.hpp"
 
 namespace tandem::usv {
@@ -106,32 +110,72 @@ TEST(OperatingArea, AGoalsAreaLargerThanTheConfiguredMapIsMappedAndPlannedIn) {
   EXPECT_LT(mib, 60.0);
 }
 
-// Started 4 m in front of a wall across its bow, the ahead-only lattice
-// cannot turn away (its turning radius at the planning speed is 6.7 m); the
-// worker then plans with the lattice that may go astern, and finds a way.
-TEST(BoxedIn, AStartFacingAWallBacksOutWhenTheAheadOnlyLatticeCannotLeave) {
-  static const core::OtterModel model;
-  for (const bool astern : {false, true}) {
-    SCOPED_TRACE(astern ? "astern allowed" : "ahead only");
-    PlanningWorkerConfig c = area_with_wall(true);
-    c.planner.astern_when_stuck = astern;
-    auto worker = PlanningWorker::synchronous(c, model);
-    CloudInput wall;  // across the bow, x = 24 .. 26, y = 15 .. 45
-    for (double y = 15.0; y <= 45.0; y += 0.2) {
-      for (double x = 24.0; x <= 26.0; x += 0.2) wall.points_m.emplace_back(x, y);
-    }
-    wall.observed_region_m = {{-5, -5}, {105, -5}, {105, 65}, {-5, 65}};
-    worker->add_cloud(wall);
-    worker->update_vessel({20.0, 30.0, 0.0}, 0.0);
-    const auto plan = plan_to(*worker, goal_at(80.0, 30.0));
-    ASSERT_TRUE(plan.has_value());
-    EXPECT_EQ(plan->result.ok(), astern) << plan->result.reason;
-    if (!astern) continue;
-    EXPECT_NE(plan->result.reason.find("astern"), std::string::npos) << plan->result.reason;
-    bool backs = false;  // some of the trajectory is sailed astern
-    for (const auto& p : plan->result.trajectory) backs = backs || p.u_mps < -0.05;
-    EXPECT_TRUE(backs);
+// usv_node's planning speed (a 6.7 m cruise turning radius), with the hull's
+// whole repertoire or with the cruise set alone.
+PlanningWorkerConfig boxed_in_config(bool repertoire) {
+  PlanningWorkerConfig c = area_with_wall(true);
+  c.planner.planning_speed_mps = 1.9;
+  if (!repertoire) {
+    c.planner.lattice.slow_turn_speed_mps = 0.0;
+    c.planner.lattice.pivot_radius_m = 0.0;
+    c.planner.lattice.astern = false;
   }
+  return c;
+}
+
+CloudInput blocks(const std::vector<std::array<double, 4>>& boxes) {  // x0, x1, y0, y1
+  CloudInput c;
+  for (const auto& b : boxes) {
+    for (double y = b[2]; y <= b[3] + 1e-9; y += 0.2) {
+      for (double x = b[0]; x <= b[1] + 1e-9; x += 0.2) c.points_m.emplace_back(x, y);
+    }
+  }
+  c.observed_region_m = {{-5, -5}, {105, -5}, {105, 65}, {-5, 65}};
+  return c;
+}
+
+// Plans from `start` among `boxes` with and without the repertoire: the
+// cruise set alone cannot leave; the whole repertoire does, by the
+// manoeuvres beyond the cruise set, and stays inside the area.
+void leaves_only_with_the_repertoire(const std::vector<std::array<double, 4>>& boxes, const Pose2& start,
+                                     const PlanGoal& goal) {
+  static const core::OtterModel model;
+  for (const bool repertoire : {false, true}) {
+    SCOPED_TRACE(repertoire ? "whole repertoire" : "cruise set only");
+    auto worker = PlanningWorker::synchronous(boxed_in_config(repertoire), model);
+    const CloudInput cloud = blocks(boxes);
+    for (int hit = 0; hit < 2; ++hit) worker->add_cloud(cloud);
+    worker->update_vessel(start, 0.0);
+    const auto plan = plan_to(*worker, goal);
+    ASSERT_TRUE(plan.has_value());
+    EXPECT_EQ(plan->result.ok(), repertoire) << plan->result.reason;
+    if (!repertoire) continue;
+    const Path& path = plan->result.path;
+    const double beyond_cruise =
+        path.length_of(Manoeuvre::kPivot) + path.length_of(Manoeuvre::kAstern) + path.length_of(Manoeuvre::kSlowTurn);
+    EXPECT_GT(beyond_cruise, 0.0) << plan->result.reason;
+    EXPECT_NE(plan->result.reason.find("with"), std::string::npos) << plan->result.reason;
+    EXPECT_EQ(farthest_outside_m(*plan), 0.0);
+    // The trajectory slows for them: somewhere it sails at most the slow speed.
+    double slowest = 1e9;
+    for (const auto& p : plan->result.trajectory) {
+      if (p.t_s > 5.0) slowest = std::min(slowest, std::hypot(p.u_mps, p.v_mps));
+    }
+    EXPECT_LT(slowest, 0.8);
+  }
+}
+
+// Started 4 m in front of a wall across its bow: the cruise turn (6.7 m
+// radius) cannot turn away; the search pivots or backs out by itself.
+TEST(BoxedIn, AStartFacingAWallPivotsOrBacksOutByItself) {
+  leaves_only_with_the_repertoire({{24.0, 26.0, 15.0, 45.0}}, {20.0, 30.0, 0.0}, goal_at(80.0, 30.0));
+}
+
+// Started 5 m from the end of a bay 8 m wide (the cruise U-turn needs about
+// 16 m), heading into it: the search turns on the spot or backs out.
+TEST(BoxedIn, AStartInABayNarrowerThanTheTurningCircleTurnsAndLeaves) {
+  leaves_only_with_the_repertoire({{30.0, 61.0, 25.0, 26.0}, {30.0, 61.0, 34.0, 35.0}, {60.0, 61.0, 25.0, 35.0}},
+                                  {55.0, 30.0, 0.0}, goal_at(10.0, 30.0));
 }
 
 // An unreachable goal (walled off by the fence-to-fence wall) fails once

@@ -113,8 +113,8 @@ bool AnalyticExpansion::connect(const Pose2& from, const MotionHistory& before, 
         free = false;
         break;
       }
-      total += cost_model.motion_cost(seg.length_m, seg.heading_rate_1pm, seg.direction, clearance, history);
-      history = {seg.heading_rate_1pm, seg.direction};
+      total += cost_model.segment_cost(seg, clearance, history);
+      history = SearchCost::after(seg);
     }
     if (free) {
       curve = std::move(candidate);

@@ -18,8 +18,8 @@ double SearchHeuristic::cost_to_go(const Pose2& pose) const {
 }
 
 HybridAStar::HybridAStar(const core::GridGeometry& map, const MotionPrimitiveSet& primitives,
-                         const LatticeConfig& lattice, const SearchConfig& search, const PenaltyConfig& penalties)
-    : primitives_(primitives), lattice_(lattice), config_(search), cost_(penalties) {
+                         const LatticeConfig& lattice, const SearchConfig& search, const SearchCost& cost)
+    : primitives_(primitives), lattice_(lattice), config_(search), cost_(cost) {
   origin_x_m_ = map.origin_x_m;
   origin_y_m_ = map.origin_y_m;
   cells_x_ = std::max(1, static_cast<int>(std::ceil(map.size_x * map.resolution_m / lattice.resolution_m)));
@@ -53,7 +53,7 @@ bool HybridAStar::in_goal(const Pose2& pose, const PlanGoal& goal) const {
 MotionHistory HybridAStar::history_of(const Node& node) const {
   if (node.primitive < 0) return MotionHistory{};
   const MotionPrimitive& p = primitives_.primitives()[static_cast<std::size_t>(node.primitive)];
-  return {p.heading_rate_1pm, p.direction};
+  return {p.heading_rate_1pm, p.direction, p.speed_mps};
 }
 
 Path HybridAStar::path_to(std::int32_t node) const {
@@ -67,6 +67,8 @@ Path HybridAStar::path_to(std::int32_t node) const {
     seg.length_m = p.length_m;
     seg.heading_rate_1pm = p.heading_rate_1pm;
     seg.direction = p.direction;
+    seg.speed_mps = p.speed_mps;
+    seg.manoeuvre = p.manoeuvre;
     reversed.push_back(seg);
   }
   Path path;
@@ -157,6 +159,8 @@ SearchResult HybridAStar::search(const Pose2& start, const PlanGoal& goal, const
       seg.length_m = p.length_m;
       seg.heading_rate_1pm = p.heading_rate_1pm;
       seg.direction = p.direction;
+      seg.speed_mps = p.speed_mps;
+      seg.manoeuvre = p.manoeuvre;
       const Pose2 end = seg.end();
       const int bin = ((current.heading_bin + p.heading_bins) % bins + bins) % bins;
       const std::int32_t cell = cell_of(end, bin);
@@ -165,7 +169,7 @@ SearchResult HybridAStar::search(const Pose2& start, const PlanGoal& goal, const
       if (occupant >= 0 && nodes_[static_cast<std::size_t>(occupant)].closed) continue;
       double clearance = 0.0;
       if (!checker.segment_valid(seg, &clearance)) continue;
-      const double g = current.g + cost_.motion_cost(p.length_m, p.heading_rate_1pm, p.direction, clearance, history);
+      const double g = current.g + cost_.segment_cost(seg, clearance, history);
       if (occupant >= 0 && nodes_[static_cast<std::size_t>(occupant)].g <= g) continue;
       const double h = heuristic.cost_to_go(end);
       if (!std::isfinite(h)) continue;  // the goal cannot be reached from there

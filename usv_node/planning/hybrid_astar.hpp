@@ -67,7 +67,7 @@ struct SearchResult {
 class HybridAStar {
  public:
   HybridAStar(const core::GridGeometry& map, const MotionPrimitiveSet& primitives, const LatticeConfig& lattice,
-              const SearchConfig& search, const PenaltyConfig& penalties);
+              const SearchConfig& search, const SearchCost& cost);
 
   // `stop` is asked every SearchConfig::termination_check_interval
   // expansions; true ends the search (kStopped).

@@ -40,6 +40,30 @@ std::string where(const Pose2& p) {
   return s.str();
 }
 
+// "; with 6.0 m astern, 1.6 m pivot" for the parts of a path beyond the cruise set.
+std::string manoeuvres(const Path& path) {
+  std::string out;
+  for (Manoeuvre m : {Manoeuvre::kSlowTurn, Manoeuvre::kPivot, Manoeuvre::kAstern}) {
+    const double length = path.length_of(m);
+    if (length <= 0.0) continue;
+    out += (out.empty() ? "; with " : ", ") + format_m(length) + " " + to_string(m);
+  }
+  return out;
+}
+
+// What the lattice offers from a start: "ahead, pivot or astern".
+std::string repertoire_words(const MotionPrimitiveSet& set) {
+  bool pivot = false, astern = false;
+  for (const MotionPrimitive& p : set.primitives()) {
+    pivot = pivot || p.manoeuvre == Manoeuvre::kPivot;
+    astern = astern || p.direction == Direction::kReverse;
+  }
+  if (pivot && astern) return "ahead, pivot or astern";
+  if (pivot) return "ahead or pivot";
+  if (astern) return "ahead or astern";
+  return "ahead";
+}
+
 void check_space(const ob::SpaceInformation& si, MotionModelKind kind, double radius_m) {
   const ob::StateSpacePtr& space = si.getStateSpace();
   const auto* dubins = dynamic_cast<const RobustDubinsStateSpace*>(space.get());
@@ -100,17 +124,21 @@ bool is_partial(PlanStatus status) {
          status == PlanStatus::kNodeLimitReached;
 }
 
-LatticePlanner::LatticePlanner(const ob::SpaceInformationPtr& si, const PlannerConfig& config, double turning_radius_m)
+LatticePlanner::LatticePlanner(const ob::SpaceInformationPtr& si, const PlannerConfig& config, double turning_radius_m,
+                               const HullRepertoire& repertoire)
     : ob::Planner(si, "TandemLattice"),
       config_(config),
       radius_m_(turning_radius_m),
       checker_(collision_checker_of(*si)),
-      primitives_(turning_radius_m, config.lattice, config.motion_model == MotionModelKind::kReedsShepp),
+      primitives_(turning_radius_m, config.lattice, config.motion_model == MotionModelKind::kReedsShepp, repertoire),
+      cost_(config.penalties, config.planning_speed_mps, config.trajectory.reverse_speed_mps,
+            {1.0, repertoire.energy_ratio(Manoeuvre::kSlowTurn), repertoire.energy_ratio(Manoeuvre::kPivot),
+             repertoire.energy_ratio(Manoeuvre::kAstern)}),
       nonholonomic_heuristic_(si->getStateSpace(), config.motion_model, turning_radius_m),
       obstacle_heuristic_(config.heuristic, config.penalties),
       analytic_(si->getStateSpace(), config.motion_model, turning_radius_m, config.search),
-      search_(checker_.geometry(), primitives_, config.lattice, config.search, config.penalties),
-      shortcutter_(si->getStateSpace(), config.motion_model, turning_radius_m, config.penalties) {
+      search_(checker_.geometry(), primitives_, config.lattice, config.search, cost_),
+      shortcutter_(si->getStateSpace(), config.motion_model, turning_radius_m, cost_) {
   validate(config);
   check_space(*si, config.motion_model, turning_radius_m);
   specs_.approximateSolutions = true;
@@ -265,7 +293,7 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   {
     Path curve;
     double cost = 0.0;
-    if (analytic_.connect(start, MotionHistory{}, goal, checker, SearchCost(config_.penalties), curve, cost)) {
+    if (analytic_.connect(start, MotionHistory{}, goal, checker, cost_, curve, cost)) {
       report_.search = SearchResult{};
       report_.search.outcome = SearchOutcome::kReachedGoal;
       report_.search.path = curve;
@@ -290,13 +318,13 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
 
   const std::string got =
       report_.path.empty()
-          ? "start boxed in: no move of the motion model from the start is free"
+          ? "start boxed in: no " + repertoire_words(primitives_) + " motion from the start is free"
           : "the partial path ends " + format_m(distance_m(report_.path.end(), goal.pose)) + " from the goal";
   const std::string stats = " (" + std::to_string(report_.search.expansions) + " expansions)";
   switch (report_.search.outcome) {
     case SearchOutcome::kReachedGoal:
       report_.status = PlanStatus::kSuccess;
-      report_.reason = "path found" + stats;
+      report_.reason = "path found" + stats + manoeuvres(report_.path);
       break;
     case SearchOutcome::kStopped:
       report_.status = PlanStatus::kTimeBudgetExceeded;

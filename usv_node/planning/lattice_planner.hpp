@@ -63,7 +63,10 @@ class LatticePlanner : public ompl::base::Planner {
  public:
   // `si` from make_space_information() with the same motion model and radius
   // (checked: std::invalid_argument otherwise).
-  LatticePlanner(const ompl::base::SpaceInformationPtr& si, const PlannerConfig& config, double turning_radius_m);
+  // `repertoire`: the motions beyond the cruise set (derive_repertoire();
+  // PathPlanner passes the hull's); none by default.
+  LatticePlanner(const ompl::base::SpaceInformationPtr& si, const PlannerConfig& config, double turning_radius_m,
+                 const HullRepertoire& repertoire = {});
   ~LatticePlanner() override;
 
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
@@ -93,6 +96,7 @@ class LatticePlanner : public ompl::base::Planner {
   double radius_m_;
   const GridCollisionChecker& checker_;
   MotionPrimitiveSet primitives_;
+  SearchCost cost_;
   NonholonomicHeuristic nonholonomic_heuristic_;
   ObstacleHeuristic obstacle_heuristic_;
   AnalyticExpansion analytic_;

@@ -53,7 +53,8 @@ void Path::append(const PathSegment& segment) {
   if (!segments_.empty()) {
     PathSegment& last = segments_.back();
     const Pose2 end = last.end();
-    const bool continues = last.direction == segment.direction &&
+    const bool continues = last.direction == segment.direction && last.speed_mps == segment.speed_mps &&
+                           last.manoeuvre == segment.manoeuvre &&
                            std::abs(last.heading_rate_1pm - segment.heading_rate_1pm) < kMergeRateTolerance1pm &&
                            distance_m(end, segment.start) < kMergePositionToleranceM &&
                            std::abs(wrap_angle(end.psi_rad - segment.start.psi_rad)) < kMergeAngleToleranceRad;
@@ -121,6 +122,26 @@ double Path::max_curvature_1pm() const {
   double k = 0.0;
   for (const auto& s : segments_) k = std::max(k, s.curvature_1pm());
   return k;
+}
+
+double Path::length_of(Manoeuvre m) const {
+  double total = 0.0;
+  for (const auto& s : segments_) total += s.manoeuvre == m ? s.length_m : 0.0;
+  return total;
+}
+
+const char* to_string(Manoeuvre m) {
+  switch (m) {
+    case Manoeuvre::kCruise:
+      return "cruise";
+    case Manoeuvre::kSlowTurn:
+      return "slow turn";
+    case Manoeuvre::kPivot:
+      return "pivot";
+    case Manoeuvre::kAstern:
+      return "astern";
+  }
+  return "unknown";
 }
 
 }  // namespace tandem::usv

@@ -8,7 +8,9 @@
 // distance travelled) with the heading changing at `heading_rate_1pm` radians
 // per metre travelled (> 0 turns the bow to starboard; the geometric
 // curvature is its absolute value); the hull moves along +heading ahead and
-// along -heading astern.
+// along -heading astern. `speed_mps` is the speed the segment is sailed at
+// at most (0: the planning speed), `manoeuvre` the part of the hull's
+// repertoire it comes from.
 #pragma once
 
 #include <vector>
@@ -22,6 +24,8 @@ struct PathSegment {
   double length_m = 0.0;
   double heading_rate_1pm = 0.0;
   Direction direction = Direction::kForward;
+  double speed_mps = 0.0;
+  Manoeuvre manoeuvre = Manoeuvre::kCruise;
 
   // The pose after travelling s metres (0 <= s <= length_m) along the segment.
   Pose2 pose_at(double s_m) const;
@@ -57,6 +61,8 @@ class Path {
   int direction_changes() const;
   // The largest curvature of any segment.
   double max_curvature_1pm() const;
+  // Metres of the path sailed as that manoeuvre.
+  double length_of(Manoeuvre m) const;
 
  private:
   std::vector<PathSegment> segments_;

@@ -28,7 +28,8 @@ PathPlanner::PathPlanner(const core::DistanceField& field, const core::OtterMode
       design_turn_(tightest_steady_turn(model_, config.planning_speed_mps, config.turn)),
       checker_(field, config.footprint.inflation_radius_m(), config.collision_min_step_m) {
   si_ = make_space_information(checker_, config_.motion_model, turning_radius_m(), config_.ompl_check_resolution_m);
-  planner_ = std::make_shared<LatticePlanner>(si_, config_, turning_radius_m());
+  planner_ = std::make_shared<LatticePlanner>(si_, config_, turning_radius_m(),
+                                              derive_repertoire(model_, config_, design_turn_));
   builder_ = std::make_unique<TrajectoryBuilder>(model_, config_, design_turn_, planner_->primitives().heading_rates());
 }
 

@@ -16,8 +16,8 @@ constexpr double kMinSavingM = 1e-6;
 }  // namespace
 
 PathShortcutter::PathShortcutter(ompl::base::StateSpacePtr space, MotionModelKind kind, double radius_m,
-                                 const PenaltyConfig& penalties)
-    : space_(std::move(space)), kind_(kind), radius_m_(radius_m), cost_(penalties) {
+                                 const SearchCost& cost)
+    : space_(std::move(space)), kind_(kind), radius_m_(radius_m), cost_(cost) {
   from_ = space_->allocState();
   to_ = space_->allocState();
 }
@@ -33,8 +33,8 @@ double PathShortcutter::cost(const Path& path, const GridCollisionChecker& check
   for (const PathSegment& seg : path.segments()) {
     double clearance = 0.0;
     if (!checker.segment_valid(seg, &clearance)) return kInfinity;
-    total += cost_.motion_cost(seg.length_m, seg.heading_rate_1pm, seg.direction, clearance, history);
-    history = {seg.heading_rate_1pm, seg.direction};
+    total += cost_.segment_cost(seg, clearance, history);
+    history = SearchCost::after(seg);
   }
   return total;
 }
@@ -52,9 +52,8 @@ Path PathShortcutter::shortcut(const Path& path, const GridCollisionChecker& che
     waypoints[k] = segments[k].start;
     double clearance = 0.0;
     if (!checker.segment_valid(segments[k], &clearance)) return path;
-    cumulative[k + 1] = cumulative[k] + cost_.motion_cost(segments[k].length_m, segments[k].heading_rate_1pm,
-                                                          segments[k].direction, clearance, history);
-    history = {segments[k].heading_rate_1pm, segments[k].direction};
+    cumulative[k + 1] = cumulative[k] + cost_.segment_cost(segments[k], clearance, history);
+    history = SearchCost::after(segments[k]);
   }
   waypoints[n] = path.end();
 

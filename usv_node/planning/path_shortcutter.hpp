@@ -20,8 +20,7 @@ namespace tandem::usv {
 
 class PathShortcutter {
  public:
-  PathShortcutter(ompl::base::StateSpacePtr space, MotionModelKind kind, double radius_m,
-                  const PenaltyConfig& penalties);
+  PathShortcutter(ompl::base::StateSpacePtr space, MotionModelKind kind, double radius_m, const SearchCost& cost);
   ~PathShortcutter();
   PathShortcutter(const PathShortcutter&) = delete;
   PathShortcutter& operator=(const PathShortcutter&) = delete;

@@ -43,6 +43,10 @@ void validate(const PlannerConfig& c) {
           "lattice.heading_bins must be in [72, 720]");
   require(c.lattice.resolution_m > 0.0, "lattice.resolution_m must be positive");
   require(c.lattice.step_length_m > 0.0, "lattice.step_length_m must be positive");
+  require(c.lattice.slow_turn_speed_mps >= 0.0 && c.lattice.slow_turn_speed_mps < c.planning_speed_mps,
+          "lattice.slow_turn_speed_mps must be in [0, planning_speed_mps) (0: no slow turns)");
+  require(c.lattice.pivot_radius_m >= 0.0 && c.lattice.pivot_bins >= 1,
+          "lattice.pivot_radius_m must be >= 0 (0: no pivots) and lattice.pivot_bins >= 1");
   require(c.search.heuristic_weight >= 1.0, "search.heuristic_weight must be >= 1");
   require(c.search.max_expansions > 0 && c.search.termination_check_interval > 0,
           "search: max_expansions and termination_check_interval must be positive");
@@ -50,9 +54,9 @@ void validate(const PlannerConfig& c) {
   require(c.search.goal_heading_candidates >= 0 && c.search.max_analytic_candidates_checked > 0,
           "search: goal_heading_candidates >= 0, max_analytic_candidates_checked > 0");
   const PenaltyConfig& p = c.penalties;
-  require(
-      p.turn >= 0.0 && p.turn_change >= 0.0 && p.reverse >= 0.0 && p.direction_change_m >= 0.0 && p.clearance >= 0.0,
-      "penalties must be >= 0 (the heuristics rely on it)");
+  require(p.turn >= 0.0 && p.turn_change >= 0.0 && p.reverse >= 0.0 && p.direction_change_m >= 0.0 &&
+              p.clearance >= 0.0 && p.energy >= 0.0 && p.speed_change_m_per_mps >= 0.0,
+          "penalties must be >= 0 (the heuristics rely on it)");
   require(p.clearance_distance_m > 0.0, "penalties.clearance_distance_m must be positive");
   require(c.heuristic.resolution_m > 0.0, "heuristic.resolution_m must be positive");
   require(c.heuristic.weight_quantum >= 1, "heuristic.weight_quantum must be >= 1");
@@ -77,7 +81,6 @@ void read_planner_config(core::ConfigReader& reader, PlannerConfig& config) {
   std::string model = to_string(c.motion_model);
   reader.read("motion_model", model, core::one_of({"dubins", "reeds_shepp"}));
   c.motion_model = model == "dubins" ? MotionModelKind::kDubins : MotionModelKind::kReedsShepp;
-  reader.read("astern_when_stuck", c.astern_when_stuck);
   core::read_hull_footprint(reader, c.footprint);
   reader.read("escape_min_clearance_m", c.escape_min_clearance_m, core::in_range(-1.0, kMaxDistanceM));
   reader.read("time_budget_s", c.time_budget_s, core::in_range(1e-4, kMaxTimeS));
@@ -95,6 +98,10 @@ void read_planner_config(core::ConfigReader& reader, PlannerConfig& config) {
   lattice.read("resolution_m", c.lattice.resolution_m, core::in_range(0.05, 5.0));
   lattice.read("step_length_m", c.lattice.step_length_m, core::in_range(0.1, 20.0));
   lattice.read("gentle_turns", c.lattice.gentle_turns);
+  lattice.read("slow_turn_speed_mps", c.lattice.slow_turn_speed_mps, core::in_range(0.0, kMaxSpeedMps));
+  lattice.read("pivot_radius_m", c.lattice.pivot_radius_m, core::in_range(0.0, 20.0));
+  lattice.read("pivot_bins", c.lattice.pivot_bins, core::in_range(1, 360));
+  lattice.read("astern", c.lattice.astern);
 
   auto search = reader.section("search");
   search.read("heuristic_weight", c.search.heuristic_weight, core::in_range(1.0, 10.0));
@@ -111,6 +118,8 @@ void read_planner_config(core::ConfigReader& reader, PlannerConfig& config) {
   penalties.read("direction_change_m", c.penalties.direction_change_m, core::in_range(0.0, 1000.0));
   penalties.read("clearance", c.penalties.clearance, core::in_range(0.0, kMaxPenalty));
   penalties.read("clearance_distance_m", c.penalties.clearance_distance_m, core::in_range(0.01, kMaxDistanceM));
+  penalties.read("energy", c.penalties.energy, core::in_range(0.0, kMaxPenalty));
+  penalties.read("speed_change_m_per_mps", c.penalties.speed_change_m_per_mps, core::in_range(0.0, 1000.0));
 
   auto heuristic = reader.section("heuristic");
   heuristic.read("resolution_m", c.heuristic.resolution_m, core::in_range(0.05, 5.0));

@@ -11,8 +11,11 @@
 namespace tandem::usv {
 
 // The OMPL state space the planner works in.
-//  kDubins: ahead only (the default: reversing an Otter is slow and costly).
-//  kReedsShepp: ahead and astern, the paper's option.
+//  kDubins: the analytic expansion, the heuristic and the shortcuts sail
+//    ahead (the default: reversing an Otter is slow and costly); the
+//    lattice's own astern and pivot primitives (LatticeConfig) still let the
+//    search back out or turn on the spot.
+//  kReedsShepp: ahead and astern everywhere, the paper's option.
 enum class MotionModelKind { kDubins, kReedsShepp };
 const char* to_string(MotionModelKind kind);
 
@@ -43,6 +46,18 @@ struct LatticeConfig {
   // turns get the same length.
   double step_length_m = 2.0;  // at 1.6 m/s: 1.89 m at the Otter's 5.42 m radius (4 bins)
   bool gentle_turns = true;    // add turns of one heading bin per primitive
+  // The rest of the hull's repertoire, in the same search (derived from the
+  // hull model, motion_primitives.hpp); each is off at 0 / false:
+  // slow tight turns: the tightest steady turn at this speed;
+  double slow_turn_speed_mps = 0.8;
+  // turns (nearly) on the spot: arcs of this radius, `pivot_bins` heading
+  // bins each, at the speed that keeps the yaw rate within the hull's limit;
+  double pivot_radius_m = 1.0;
+  int pivot_bins = 6;
+  // astern: straight, and the tightest steady turns astern, at
+  // TrajectoryConfig::reverse_speed_mps (the Dubins lattice too; with
+  // Reeds-Shepp every cruise primitive also has an astern twin).
+  bool astern = true;
 };
 
 // Search limits and the analytic expansion.
@@ -67,9 +82,11 @@ struct SearchConfig {
   bool shortcut_path = true;
 };
 
-// Penalties of the cost g (metres). Every one is >= 0, so the cost is never
-// below the path length and the heuristics (lower bounds on length) stay
-// admissible.
+// The cost g, in metres sailed at the planning speed: a motion's length
+// times (planning speed / its speed), so that a slow motion costs its time,
+// times 1 plus the penalties below. Every penalty is >= 0 and no motion is
+// faster than the planning speed, so the cost is never below the path length
+// (the heuristics are lower bounds on length).
 struct PenaltyConfig {
   double turn = 0.05;                 // added fraction of the length of an arc
   double turn_change = 0.10;          // added fraction when the turn flips side
@@ -77,6 +94,12 @@ struct PenaltyConfig {
   double direction_change_m = 10.0;   // added at every change between ahead and astern
   double clearance = 0.5;             // added fraction of the length at zero clearance, ...
   double clearance_distance_m = 2.0;  // ... tapering linearly to nothing at this clearance
+  // Energy: added fraction per unit of energy per metre above the cruise
+  // line's (the steady thrust power over the speed, from the hull model).
+  double energy = 0.5;
+  // Added at every change of speed between motions, per m/s of change (the
+  // time lost slowing down and speeding up again).
+  double speed_change_m_per_mps = 5.0;
 };
 
 // The 2-D obstacle-aware heuristic.
@@ -98,7 +121,7 @@ struct TrajectoryConfig {
   // astern thrust (drag ignored, so a lower bound).
   double acceleration_fraction = 0.5;
   double deceleration_fraction = 0.5;
-  double reverse_speed_mps = 0.5;  // speed astern (Reeds-Shepp only)
+  double reverse_speed_mps = 0.5;  // speed astern
   double end_speed_mps = 0.0;      // speed at the end of the path (0: stop on the goal)
   double profile_step_m = 0.05;    // arc-length step of the speed profile
   // On arcs the speed keeps the course rate this fraction below the hull's
@@ -113,10 +136,6 @@ struct TrajectoryConfig {
 struct PlannerConfig {
   double planning_speed_mps = 1.6;  // cruise speed the turning radius is derived at
   MotionModelKind motion_model = MotionModelKind::kDubins;
-  // With the ahead-only (Dubins) lattice: when it finds no path (boxed in at
-  // the start, a bay narrower than its turning circle), plan again with the
-  // Reeds-Shepp lattice, which may go astern (the PlanningWorker does).
-  bool astern_when_stuck = true;
   core::HullFootprint footprint;  // the hull's half-width and safety margin
   // Escape: a start inside the safety margin (an obstacle came closer, a
   // vessel crossed, the map grew) is planned from with the clearance it has:

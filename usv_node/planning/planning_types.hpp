@@ -36,6 +36,13 @@ enum class Direction : int { kForward = 1, kReverse = -1 };
 
 inline double direction_sign(Direction d) { return d == Direction::kForward ? 1.0 : -1.0; }
 
+// What part of the hull's repertoire a motion is (motion_primitives.hpp):
+// the cruise turns and lines at the planning speed, slow tight turns, turns
+// (nearly) on the spot, and motion astern.
+enum class Manoeuvre : int { kCruise = 0, kSlowTurn = 1, kPivot = 2, kAstern = 3 };
+inline constexpr int kManoeuvreKinds = 4;
+const char* to_string(Manoeuvre m);
+
 // Wraps an angle into [-pi, pi).
 inline double wrap_angle(double a_rad) {
   a_rad = std::fmod(a_rad + kPi, kTwoPi);

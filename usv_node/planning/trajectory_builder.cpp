@@ -55,7 +55,7 @@ TrajectoryBuilder::TrajectoryBuilder(const core::OtterModel& model, const Planne
   table_top_speed_mps_ = std::max(limits_.ahead_speed_mps, limits_.astern_speed_mps);
   const double step = config_.table_speed_step_mps;
   const int speeds = static_cast<int>(std::ceil(table_top_speed_mps_ / step)) + 1;
-  const bool astern = config.motion_model == MotionModelKind::kReedsShepp;
+  const bool astern = config.motion_model == MotionModelKind::kReedsShepp || config.lattice.astern;
   for (double rate : heading_rates) {
     for (Direction d : {Direction::kForward, Direction::kReverse}) {
       if (d == Direction::kReverse && !astern) continue;
@@ -99,8 +99,9 @@ Trajectory TrajectoryBuilder::build(const Path& path, double start_speed_mps, do
   // the sideslip needs to build up (see step 5).
   const double course_rate_limit = (1.0 - config_.yaw_rate_headroom) * limits_.max_yaw_rate_radps;
   auto segment_limit = [&](const PathSegment& seg) {
-    const double top = seg.direction == Direction::kForward ? std::min(limits_.ahead_speed_mps, max_speed_mps)
-                                                            : std::min(limits_.astern_speed_mps, max_speed_mps);
+    double top = seg.direction == Direction::kForward ? std::min(limits_.ahead_speed_mps, max_speed_mps)
+                                                      : std::min(limits_.astern_speed_mps, max_speed_mps);
+    if (seg.speed_mps > 0.0) top = std::min(top, seg.speed_mps);  // a slow manoeuvre's own speed
     const double k = seg.curvature_1pm();
     return k > 0.0 ? std::min(top, course_rate_limit / k) : top;
   };

@@ -4,7 +4,8 @@
 // the paper's X_ref for the trajectory optimisation.
 //
 // Speed profile (along the arc length s): at most the planning speed ahead
-// (the reverse speed astern); on arcs at most (1 - yaw_rate_headroom) *
+// (the reverse speed astern) and a segment's own speed (slow turns, pivots);
+// on arcs at most (1 - yaw_rate_headroom) *
 // max_yaw_rate / curvature, max_yaw_rate being the yaw rate of the hull's
 // tightest steady turn at the planning speed (its turn-rate limit);
 // accelerating at most max_acceleration and slowing at most max_deceleration

@@ -134,16 +134,22 @@ TEST(ObstacleHeuristic, WalledOffGoalIsUnreachable) {
 // On the scenarios: from sampled start poses, h never exceeds the cost of a
 // path that reaches the goal (the planner's, searched with weight 1 and
 // shortcut: an upper bound of the cheapest). Without the clearance term h
-// must not exceed the path length either.
+// must not exceed the path length either, on the cruise set's paths (a
+// pivot can be shorter than the Dubins curve, never cheaper).
 void check_scenario(const std::string& name, bool clearance_aware, int pairs) {
   test::ScenarioMap map(name);
   PlannerConfig config;
+  if (!clearance_aware) {
+    config.lattice.slow_turn_speed_mps = 0.0;
+    config.lattice.pivot_radius_m = 0.0;
+    config.lattice.astern = false;
+  }
   config.search.heuristic_weight = 1.0;
   config.heuristic.clearance_aware = clearance_aware;
   config.time_budget_s = 2.0;
   PathPlanner planner(map.field, core::OtterModel(), config);
   PathShortcutter cost_of(planner.space_information()->getStateSpace(), config.motion_model, planner.turning_radius_m(),
-                          config.penalties);
+                          SearchCost(config.penalties, config.planning_speed_mps, config.trajectory.reverse_speed_mps));
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> x(0, 200), y(0, 100), a(-kPi, kPi);
   PlanRequest request = map.request();

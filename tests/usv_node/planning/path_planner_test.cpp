@@ -263,9 +263,10 @@ TEST_F(PathPlannerTest, StartsFromTheVesselsSpeed) {
   EXPECT_NEAR(result.trajectory.front().u_mps, 1.5, 1e-9);
 }
 
-// Facing a wall in a slot too narrow to turn in: ahead only there is no way
-// out; with Reeds-Shepp the vessel backs out.
-TEST_F(PathPlannerTest, ReedsSheppBacksOutOfADeadEnd) {
+// Facing a wall in a slot too narrow to turn in: with the cruise set alone
+// there is no way out; the hull's whole repertoire (the default) turns on
+// the spot or backs out, and so does Reeds-Shepp.
+TEST_F(PathPlannerTest, TheRepertoireAndReedsSheppLeaveADeadEnd) {
   test::OpenWater water;
   water.add_box(60, 100, 44, 45);  // the slot's walls, 8 m apart (6.9 m free)
   water.add_box(60, 100, 53, 54);
@@ -274,20 +275,70 @@ TEST_F(PathPlannerTest, ReedsSheppBacksOutOfADeadEnd) {
   request.start = {94, 49.5, 0.0};  // 6 m from the end, heading into it
   request.goal.pose = {150, 20, 0};
   request.time_budget_s = 2.0;
-  PathPlanner ahead_only(water.field, core::OtterModel(), PlannerConfig{});
+  PlannerConfig cruise_only;
+  cruise_only.lattice.slow_turn_speed_mps = 0.0;
+  cruise_only.lattice.pivot_radius_m = 0.0;
+  cruise_only.lattice.astern = false;
+  PathPlanner ahead_only(water.field, core::OtterModel(), cruise_only);
   const PlanResult stuck = ahead_only.plan(request);
   EXPECT_FALSE(stuck.ok());
   EXPECT_TRUE(stuck.partial());
+
+  PathPlanner repertoire(water.field, core::OtterModel(), PlannerConfig{});
+  const PlanResult turned = repertoire.plan(request);
+  ASSERT_EQ(turned.status, PlanStatus::kSuccess) << turned.reason;
+  EXPECT_GT(turned.path.length_of(Manoeuvre::kPivot) + turned.path.length_of(Manoeuvre::kAstern) +
+                turned.path.length_of(Manoeuvre::kSlowTurn),
+            0.0);
+  EXPECT_TRUE(repertoire.collision_checker().path_valid(turned.path));
+
   PlannerConfig config;
   config.motion_model = MotionModelKind::kReedsShepp;
   PathPlanner planner(water.field, core::OtterModel(), config);
   const PlanResult result = planner.plan(request);
   ASSERT_EQ(result.status, PlanStatus::kSuccess) << result.reason;
+  EXPECT_TRUE(planner.collision_checker().path_valid(result.path));
+  bool astern = false;
+  for (const TrajectoryPoint& p : result.trajectory) astern |= p.u_mps < -0.05;
+  EXPECT_TRUE(astern);
+}
+
+// A slot too narrow to pivot round in (4.6 m between the walls: a 1.5 m wide
+// lane for the hull's centre, a half turn on the spot sweeps 2 m): the
+// search backs out (and pivots where it has room), and the trajectory sails
+// it astern.
+TEST_F(PathPlannerTest, TheRepertoireBacksOutOfASlotTooNarrowToPivotIn) {
+  test::OpenWater water;
+  water.add_box(60, 100, 46, 47);  // walls 4.6 m apart
+  water.add_box(60, 100, 51.6, 52.6);
+  water.add_box(100, 101, 46, 52.6);  // the slot's end
+  PlanRequest request;
+  request.start = {94, 49.3, 0.0};  // 6 m from the end, heading into it
+  request.goal.pose = {150, 20, 0};
+  request.time_budget_s = 2.0;
+  PathPlanner planner(water.field, core::OtterModel(), PlannerConfig{});
+  const PlanResult result = planner.plan(request);
+  ASSERT_EQ(result.status, PlanStatus::kSuccess) << result.reason;
+  EXPECT_GT(result.path.length_of(Manoeuvre::kAstern), 2.0) << result.reason;
   EXPECT_GE(result.path.direction_changes(), 1);
   EXPECT_TRUE(planner.collision_checker().path_valid(result.path));
   bool astern = false;
   for (const TrajectoryPoint& p : result.trajectory) astern |= p.u_mps < -0.05;
   EXPECT_TRUE(astern);
+}
+
+// Where the cruise turns get through, the search keeps to them: the slow
+// manoeuvres cost their time, energy and speed changes.
+TEST_F(PathPlannerTest, TheScenariosAreSailedWithTheCruiseSetAlone) {
+  for (const char* name : {"paper", "paper_long", "sparse_blocks", "dense_blocks", "narrow_channel", "harbour",
+                           "crossing_vessels", "random"}) {
+    SCOPED_TRACE(name);
+    test::ScenarioMap map(name);
+    PathPlanner planner(map.field, core::OtterModel(), PlannerConfig{});
+    const PlanResult result = planner.plan(map.request());
+    ASSERT_EQ(result.status, PlanStatus::kSuccess) << result.reason;
+    EXPECT_EQ(result.path.length_of(Manoeuvre::kCruise), result.path.length_m()) << result.reason;
+  }
 }
 
 TEST_F(PathPlannerTest, ReedsSheppPlansTheScenariosToo) {

@@ -41,7 +41,7 @@ TEST(Path, PoseAtAndSampleAreConsistent) {
   Path path;
   PathSegment a{Pose2{0, 0, 0}, 10.0, 0.2, Direction::kForward};
   path.append(a);
-  path.append(PathSegment{a.end(), 5.0, 0.0, Direction::kReverse});
+  path.append(PathSegment{a.end(), 5.0, 0.0, Direction::kReverse, 0.0, Manoeuvre::kAstern});
   EXPECT_EQ(path.direction_changes(), 1);
   const auto poses = path.sample(0.1);
   EXPECT_NEAR(poses.front().x_m, 0.0, 1e-12);

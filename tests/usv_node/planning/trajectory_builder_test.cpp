@@ -134,7 +134,7 @@ TEST(TrajectoryBuilder, StopsAtDirectionChanges) {
   Path path;
   PathSegment ahead{Pose2{5, 5, 0}, 10.0, 0.0, Direction::kForward};
   path.append(ahead);
-  path.append(PathSegment{ahead.end(), 6.0, 1.0 / f.radius, Direction::kReverse});
+  path.append(PathSegment{ahead.end(), 6.0, 1.0 / f.radius, Direction::kReverse, 0.0, Manoeuvre::kAstern});
   const Trajectory traj = builder.build(path, 0.0);
   double min_speed_mid = 1e9;
   bool astern = false;
