@@ -22,7 +22,8 @@ perception:                   # segmentation -> image expansion -> clusters -> w
     model_config: ../models/segmenter.yaml
     classical_config: ../models/classical_segmenter.yaml
     threads: 2
-  expansion_margin_m: 0.25    # the paper's image expansion: the obstacle mask grown by this on the water
+  expansion_margin_m: 0.0     # the paper's image expansion: the obstacle mask grown by this on the water; off, as the map's
+                              # cells and the planner's safety margin cover the edges (0.25 closed 4 m gaps: docs/perception.md)
   min_cluster_px: 4           # smaller connected components are noise
   voxel_m: 0.25               # the published points are thinned on this grid
   depth_source: auto          # depth map of the frame, else stereo, else the water plane

@@ -105,6 +105,9 @@ set_tests_properties(shm_leftovers PROPERTIES LABELS "dds" FIXTURES_CLEANUP dds_
 # The UAV's perception (uav_node/perception, uav_node/camera_frame_source).
 tandem_add_test(perception_test SOURCES uav_node/perception/perception_test.cpp
                 LIBS tandem_uav_dds tandem_sim_dds tandem_dataset)
+# A gap between two walls stays open in the USV's map built from the UAV's camera.
+tandem_add_test(gap_test SOURCES uav_node/perception/gap_test.cpp
+                LIBS tandem_uav_dds tandem_sim_dds tandem_usv_config tandem_dataset)
 
 # A mission's record and report (tools/mission_log, tools/mission_report).
 tandem_add_test(mission_report_test SOURCES tools/mission_report_test.cpp LIBS tandem_report)

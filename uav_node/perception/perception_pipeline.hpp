@@ -27,9 +27,14 @@ namespace tandem::uav {
 
 struct PerceptionConfig {
   SegmenterConfig segmenter;
-  double expansion_margin_m = 0.25;  // the paper's image expansion: obstacle mask dilated by this on the water
-  int min_cluster_px = 4;            // smaller connected components are dropped (noise)
-  double voxel_m = 0.25;             // voxel grid of the published points
+  // The paper's image expansion: the obstacle mask dilated by this on the
+  // water (in whole pixels, rounded up). Off by default: the map already
+  // grows every edge to its cell, and the planner keeps the hull's
+  // half-width + safety margin from it; 0.25 m closed a 4 m gap
+  // (docs/perception.md, "Gaps and recall").
+  double expansion_margin_m = 0.0;
+  int min_cluster_px = 4;  // smaller connected components are dropped (noise)
+  double voxel_m = 0.25;   // voxel grid of the published points
   // "auto": the frame's depth map, else stereo when the frame has a pair,
   // else the water plane; or force "depth_map", "stereo" or "water_plane".
   std::string depth_source = "auto";

@@ -15,11 +15,11 @@ cv::Mat depth_at_mask(const cv::Mat& depth_full_m, const cv::Size& mask_size) {
   const double sx = static_cast<double>(depth_full_m.cols) / mask_size.width;
   const double sy = static_cast<double>(depth_full_m.rows) / mask_size.height;
   for (int r = 0; r < mask_size.height; ++r) {
-    const int v = std::clamp(static_cast<int>(std::floor((r + 0.5) * sy)), 0, depth_full_m.rows - 1);
+    const int v = std::clamp(static_cast<int>(std::floor(r * sy)), 0, depth_full_m.rows - 1);
     const float* in = depth_full_m.ptr<float>(v);
     float* o = out.ptr<float>(r);
     for (int c = 0; c < mask_size.width; ++c) {
-      o[c] = in[std::clamp(static_cast<int>(std::floor((c + 0.5) * sx)), 0, depth_full_m.cols - 1)];
+      o[c] = in[std::clamp(static_cast<int>(std::floor(c * sx)), 0, depth_full_m.cols - 1)];
     }
   }
   return out;
@@ -65,11 +65,11 @@ ProjectedPoints project_clusters(const cv::Mat& labels, const Frame& frame, cons
   const bool at_mask_size = have_depth && depth_m.size() == labels.size();
   for (int r = 0; r < labels.rows; ++r) {
     const int* lr = labels.ptr<int>(r);
-    // The full-size pixel at this mask row's centre.
-    const int v = std::clamp(static_cast<int>(std::floor((r + 0.5) * sy)), 0, k.height_px - 1);
+    // The full-size pixel this mask row's labels were sampled at (see the header).
+    const int v = std::clamp(static_cast<int>(std::floor(r * sy)), 0, k.height_px - 1);
     for (int c = 0; c < labels.cols; ++c) {
       if (lr[c] <= 0) continue;
-      const int u = std::clamp(static_cast<int>(std::floor((c + 0.5) * sx)), 0, k.width_px - 1);
+      const int u = std::clamp(static_cast<int>(std::floor(c * sx)), 0, k.width_px - 1);
       const float d = !have_depth    ? std::numeric_limits<float>::quiet_NaN()
                       : at_mask_size ? depth_m.at<float>(r, c)
                                      : depth_m.at<float>(v, u);

@@ -23,7 +23,15 @@ struct ProjectedPoints {
   int dropped = 0;                         // pixels whose ray meets neither (above the horizon, beyond range)
 };
 
-// The depth of each mask pixel: the full-size depth of the pixel at its centre.
+// A mask pixel (r, c) of a mask smaller than the image by sx = width /
+// mask width, sy likewise, stands for the full-size pixel (floor(c sx),
+// floor(r sy)): the training labels are the full-size labels reduced by
+// nearest neighbour (cv::INTER_NEAREST takes that pixel), so that is the
+// ray whose label the segmenter estimates. (Taking the ray through the
+// mask pixel's centre instead put every point one full-size pixel, 0.1 m
+// at 50 m, off the label it came from.)
+
+// The depth of each mask pixel: the full-size depth of the pixel it stands for.
 cv::Mat depth_at_mask(const cv::Mat& depth_full_m, const cv::Size& mask_size);
 
 // Depths for the expanded mask, so that the expansion grows an obstacle at
@@ -38,7 +46,7 @@ cv::Mat expansion_depth(const cv::Mat& raw_mask, const cv::Mat& expanded_mask, c
 
 // Projects every pixel with a cluster label (CV_32SC1, > 0) of a mask made at
 // labels.size() from `frame` (whose image may be larger: each mask pixel
-// takes the ray of the full-size pixel at its centre). `depth_m` is at the
+// takes the ray of the full-size pixel it stands for, above). `depth_m` is at the
 // frame's size (sampled at those pixels) or at the labels' size (used as it
 // is); empty: none.
 ProjectedPoints project_clusters(const cv::Mat& labels, const Frame& frame, const cv::Mat& depth_m, double min_depth_m,
