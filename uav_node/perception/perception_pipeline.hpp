@@ -1,12 +1,12 @@
 // The UAV's perception, frame in, obstacle points out (the paper's first
 // contribution): segment the downward image into water and obstacles, expand
-// the obstacle mask by the safety margin, split it into connected clusters,
-// put every cluster pixel into the world with its depth (the frame's depth
-// map, or stereo matching of the rectified pair; the water plane where there
-// is none; the expansion ring at the depth of the obstacle it grows), thin
-// the points on a voxel grid, and say which water the camera saw (its
-// footprint on the water plane). No middleware: uav_node turns the
-// result into an ObstacleCloud.
+// the obstacle mask by a margin (the paper's; off by default), split it into
+// connected clusters, put every cluster pixel into the world with its depth
+// (the frame's depth map, or stereo matching of the rectified pair; the
+// water plane where there is none; the expansion ring at the depth of the
+// obstacle it grows), thin the points on a voxel grid, and say which water
+// the camera saw (its footprint on the water plane). No middleware: uav_node
+// turns the result into an ObstacleCloud.
 #pragma once
 
 #include <Eigen/Core>

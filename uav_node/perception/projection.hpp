@@ -27,9 +27,10 @@ struct ProjectedPoints {
 // mask width, sy likewise, stands for the full-size pixel (floor(c sx),
 // floor(r sy)): the training labels are the full-size labels reduced by
 // nearest neighbour (cv::INTER_NEAREST takes that pixel), so that is the
-// ray whose label the segmenter estimates. (Taking the ray through the
-// mask pixel's centre instead put every point one full-size pixel, 0.1 m
-// at 50 m, off the label it came from.)
+// ray whose label the segmenter estimates. (Taking the full-size pixel at
+// the mask pixel's centre, floor((c + 0.5) sx) = 2c + 1 at half size,
+// would put every point one full-size pixel, 0.1 m at 50 m, off the label
+// it came from.)
 
 // The depth of each mask pixel: the full-size depth of the pixel it stands for.
 cv::Mat depth_at_mask(const cv::Mat& depth_full_m, const cv::Size& mask_size);
