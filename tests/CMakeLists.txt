@@ -82,6 +82,7 @@ tandem_add_test(overhead_guidance_test SOURCES uav_node/overhead_guidance_test.c
 add_subdirectory(usv_node/planning)
 add_subdirectory(usv_node/optimisation)
 add_subdirectory(usv_node/control)
+add_subdirectory(tracking)
 # libFuzzer targets (clang), run briefly.
 add_subdirectory(fuzz)
 add_subdirectory(interop)
