@@ -47,6 +47,15 @@ map:                          # the operating area and the occupancy grid over i
   max_memory_mib: 2048        # a goal's own area (MissionGoal.area_m) whose map needs more is refused (about 600 MiB per km^2 at 0.25 m)
   max_distance_m: 30.0        # distance field cap
   min_point_height_m: 0.0     # cloud points lower than this above the water are ignored
+moving_obstacles:             # clusters and scans tracked (shared/tracking): what moves stays out of the static map
+  enabled: true
+  keep_out_lead_s: 10.0       # a moving track's footprint, swept this far ahead along its velocity, is kept out of
+                              # (never over the vessel itself: it ends a hull radius and 0.5 m short of it)
+  min_extent_m: 2.0           # ... and is at least this long and wide
+  moving_on_speed_mps: 0.4    # a confirmed track faster than this (and 3 sigma) is moving ...
+  moving_off_speed_mps: 0.25  # ... and static again below this
+  confirm_hits: 3             # confirmed with 3 hits in 5 frames in view
+  confirm_window: 5
 inputs:                       # what an ObstacleCloud or MissionGoal must satisfy, else it is refused (counted, logged)
   max_cloud_points: 200000    # more in one cloud: refused
   max_cloud_age_s: 5.0        # its camera frame older than this: stale

@@ -7,6 +7,7 @@ set(TANDEM_IDL_FILES
   UavState
   CameraFrame
   ObstacleCloud
+  ObstacleTracks
   RangeScan
   MissionGoal
   Trajectory

@@ -1,5 +1,6 @@
 #include "sim/sim_messages.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -123,6 +124,44 @@ void fill_camera_frame(const RenderedFrame& frame, const CameraRendererConfig& c
   const Eigen::Matrix4d T = T_world_camera.matrix();
   for (int r = 0; r < 4; ++r) {
     for (int c = 0; c < 4; ++c) out.T_world_camera()[4 * r + c] = T(r, c);
+  }
+}
+
+void fill_true_tracks(const World& world, const WorldSnapshot& snapshot, msg::ObstacleTracks& out) {
+  out.tracks().clear();
+  for (const Prism& prism : snapshot.prisms()) {
+    const Obstacle& obstacle = world.obstacles[static_cast<std::size_t>(prism.obstacle)];
+    if (!obstacle.moving() || prism.vertices_m.empty()) continue;
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (const auto& v : prism.vertices_m) centre += v;
+    centre /= static_cast<double>(prism.vertices_m.size());
+    const Eigen::Vector2d vel = prism.velocity_mps;
+    const double heading = vel.norm() > 0.0 ? std::atan2(vel.y(), vel.x()) : 0.0;
+    const Eigen::Vector2d along(std::cos(heading), std::sin(heading));
+    const Eigen::Vector2d across(-along.y(), along.x());
+    double a_min = 1e300, a_max = -1e300, c_min = 1e300, c_max = -1e300;
+    for (const auto& v : prism.vertices_m) {
+      a_min = std::min(a_min, (v - centre).dot(along));
+      a_max = std::max(a_max, (v - centre).dot(along));
+      c_min = std::min(c_min, (v - centre).dot(across));
+      c_max = std::max(c_max, (v - centre).dot(across));
+    }
+    msg::ObstacleTrack t;
+    t.track_id(static_cast<std::uint32_t>(prism.obstacle));
+    t.confirmed(true);
+    t.moving(vel.norm() > 0.0);
+    t.x_m(centre.x());
+    t.y_m(centre.y());
+    t.vx_mps(vel.x());
+    t.vy_mps(vel.y());
+    t.heading_rad(heading);
+    t.length_m(a_max - a_min);
+    t.width_m(c_max - c_min);
+    t.covariance().fill(0.0);
+    t.existence(1.0);
+    t.sources(msg::TRACK_SOURCE_GROUND_TRUTH);
+    t.name(obstacle.name.substr(0, 64));
+    out.tracks().push_back(t);
   }
 }
 

@@ -7,6 +7,7 @@
 #include "CameraFrame.h"
 #include "MissionGoal.h"
 #include "ObstacleCloud.h"
+#include "ObstacleTracks.h"
 #include "RangeScan.h"
 #include "UavState.h"
 #include "VesselState.h"
@@ -29,6 +30,10 @@ void fill_operating_area(const Area& area, msg::MissionGoal& out);
 // The true obstacles in view, as a ground-truth ObstacleCloud seen from `sensor_ned_m`.
 void fill_oracle_cloud(const OracleCloud& cloud, const Eigen::Vector3d& sensor_ned_m, double spacing_m,
                        msg::ObstacleCloud& out);
+// The moving obstacles of `world` as they are in `snapshot`, as true tracks
+// (tandem/sim/tracks_true): id = the obstacle's index in the scenario, its
+// name, centroid, velocity, course and extent along and across it.
+void fill_true_tracks(const World& world, const WorldSnapshot& snapshot, msg::ObstacleTracks& out);
 // Fills image, depth (when `with_depth`), the stereo image, intrinsics and pose.
 void fill_camera_frame(const RenderedFrame& frame, const CameraRendererConfig& config,
                        const Eigen::Isometry3d& T_world_camera, bool with_depth, msg::CameraFrame& out);

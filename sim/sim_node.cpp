@@ -49,6 +49,7 @@ SimNode::SimNode(const SimNodeConfig& config)
       camera_writer_(participant_, dds::topics::kCamera),
       scan_writer_(participant_, dds::topics::kRangeScan),
       clock_writer_(participant_, dds::topics::kClock),
+      tracks_true_writer_(participant_, dds::topics::kTracksTrue),
       truth_writer_(truth_writer_if(config_.ground_truth_obstacles, participant_)),
       thrust_reader_(
           participant_, dds::topics::kThrust,
@@ -62,7 +63,8 @@ SimNode::SimNode(const SimNodeConfig& config)
       timed_obstacles_(timed_obstacles_of(config_.scenario)),
       camera_due_(config_.camera_period_s),
       scan_due_(config_.scan_period_s),
-      truth_due_(config_.ground_truth_obstacles ? config_.ground_truth_period_s : 0.0) {
+      truth_due_(config_.ground_truth_obstacles ? config_.ground_truth_period_s : 0.0),
+      tracks_true_due_(config_.camera_period_s > 0.0 ? config_.camera_period_s : config_.ground_truth_period_s) {
   start_emulators();
   if (config_.publish_goal) publish_goal(1, config_.scenario.goal);
   log_scenario();
@@ -243,6 +245,7 @@ void SimNode::publish_sensors(double t_s, std::uint64_t stamp_ns) {
   publish_clock(t_s);
   if (scan_due_.due(t_s)) publish_scan();
   if (truth_due_.due(t_s)) publish_ground_truth();
+  if (tracks_true_due_.due(t_s)) publish_true_tracks();
   if (camera_due_.due(t_s)) publish_camera(t_s, stamp_ns);
   if (otter_) publish_otter_state();
 }
@@ -287,6 +290,12 @@ void SimNode::publish_ground_truth() {
   dds::stamp(truth_msg_, clock_, "world", config_.uav_id);
   fill_oracle_cloud(cloud, pose.translation(), config_.ground_truth_spacing_m, truth_msg_);
   truth_writer_->write(truth_msg_);
+}
+
+void SimNode::publish_true_tracks() {
+  fill_true_tracks(config_.scenario.world, simulation_.snapshot(), tracks_true_msg_);
+  dds::stamp(tracks_true_msg_, clock_, "world", "fleet");
+  tracks_true_writer_.write(tracks_true_msg_);
 }
 
 // Real time: handed to the render thread. Lockstep: rendered here.

@@ -92,6 +92,7 @@ class SimNode {
   void publish_clock(double t_s);
   void publish_scan();
   void publish_ground_truth();
+  void publish_true_tracks();
   void publish_camera(double t_s, std::uint64_t stamp_ns);
   void publish_otter_state();
   void wait_for_answer(std::uint64_t stamp_ns);
@@ -122,6 +123,7 @@ class SimNode {
   dds::Writer<msg::CameraFrame> camera_writer_;
   dds::Writer<msg::RangeScan> scan_writer_;
   dds::Writer<msg::Clock> clock_writer_;
+  dds::Writer<msg::ObstacleTracks> tracks_true_writer_;  // the moving obstacles' truth, at the camera rate
   // The scenario's goals: one writer among others on the goal topic. Once
   // another writer's newer goal (or cancel) is seen it is withdrawn, so a
   // late joiner never reads a superseded scenario goal; a later goal change
@@ -156,6 +158,7 @@ class SimNode {
   core::Schedule camera_due_;
   core::Schedule scan_due_;
   core::Schedule truth_due_;
+  core::Schedule tracks_true_due_;
   std::uint64_t frame_index_ = 0;
   std::uint64_t lockstep_timeouts_ = 0;
   std::uint64_t last_thrust_stamp_ns_ = 0;
@@ -164,6 +167,7 @@ class SimNode {
   // Reused messages.
   msg::VesselState state_msg_;
   msg::VesselState true_msg_;
+  msg::ObstacleTracks tracks_true_msg_;
   msg::UavState uav_msg_;
   msg::RangeScan scan_msg_;
   msg::CameraFrame frame_msg_;

@@ -77,6 +77,7 @@ tandem_add_test(input_validation_test SOURCES usv_node/input_validation_test.cpp
 tandem_add_test(planning_worker_test SOURCES usv_node/planning_worker_test.cpp LIBS tandem_usv tandem_sim)
 tandem_add_test(goal_rules_test SOURCES usv_node/goal_rules_test.cpp LIBS tandem_usv_config)
 tandem_add_test(geofence_test SOURCES usv_node/geofence_test.cpp LIBS tandem_usv)
+tandem_add_test(moving_obstacles_test SOURCES usv_node/moving_obstacles_test.cpp LIBS tandem_usv tandem_sim)
 tandem_add_test(overhead_guidance_test SOURCES uav_node/overhead_guidance_test.cpp LIBS tandem_uav)
 
 add_subdirectory(usv_node/planning)

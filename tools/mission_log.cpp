@@ -48,6 +48,25 @@ void read_csv(const std::string& dir, const char* name, std::size_t fields,
 
 double d(const std::string& s) { return std::stod(s); }
 
+constexpr const char* kTrackHeader = "t_s,id,confirmed,moving,x_m,y_m,vx_mps,vy_mps,length_m,width_m,existence";
+
+void write_tracks(const std::string& dir, const char* name, const std::vector<TrackSample>& tracks) {
+  auto out = open_out(dir, name, kTrackHeader);
+  for (const auto& t : tracks) {
+    out << t.t_s << ',' << t.id << ',' << (t.confirmed ? 1 : 0) << ',' << (t.moving ? 1 : 0) << ',' << t.x_m << ','
+        << t.y_m << ',' << t.vx_mps << ',' << t.vy_mps << ',' << t.length_m << ',' << t.width_m << ',' << t.existence
+        << '\n';
+  }
+}
+
+void read_tracks(const std::string& dir, const char* name, std::vector<TrackSample>& tracks) {
+  if (!std::filesystem::exists(std::filesystem::path(dir) / name)) return;
+  read_csv(dir, name, 11, [&](const auto& c) {
+    tracks.push_back({d(c[0]), static_cast<std::uint32_t>(std::stoul(c[1])), c[2] == "1", c[3] == "1", d(c[4]), d(c[5]),
+                      d(c[6]), d(c[7]), d(c[8]), d(c[9]), d(c[10])});
+  });
+}
+
 }  // namespace
 
 void MissionLogBuilder::mapped(double t_s, double x_m, double y_m) {
@@ -115,6 +134,8 @@ void write_mission_log(const MissionLog& log, const std::string& dir) {
     auto out = open_out(dir, "states.csv", "t_s,node,state");
     for (const auto& s : log.states) out << s.t_s << ',' << s.node << ',' << s.state << '\n';
   }
+  write_tracks(dir, "tracks.csv", log.tracks);
+  write_tracks(dir, "tracks_true.csv", log.true_tracks);
 }
 
 MissionLog read_mission_log(const std::string& dir) {
@@ -138,6 +159,8 @@ MissionLog read_mission_log(const std::string& dir) {
   });
   read_csv(dir, "mapped.csv", 3, [&](const auto& c) { log.mapped.push_back({d(c[0]), d(c[1]), d(c[2])}); });
   read_csv(dir, "states.csv", 3, [&](const auto& c) { log.states.push_back({d(c[0]), c[1], c[2]}); });
+  read_tracks(dir, "tracks.csv", log.tracks);
+  read_tracks(dir, "tracks_true.csv", log.true_tracks);
   return log;
 }
 

@@ -55,6 +55,18 @@ struct MappedPoint {
   double x_m = 0.0, y_m = 0.0;
 };
 
+// One track at one time: usv_node's estimate (tandem/usv/tracks) or the
+// simulator's truth (tandem/sim/tracks_true, id = the obstacle's index).
+struct TrackSample {
+  double t_s = 0.0;
+  std::uint32_t id = 0;
+  bool confirmed = false;
+  bool moving = false;
+  double x_m = 0.0, y_m = 0.0, vx_mps = 0.0, vy_mps = 0.0;
+  double length_m = 0.0, width_m = 0.0;
+  double existence = 0.0;
+};
+
 struct StateChange {
   double t_s = 0.0;
   std::string node;
@@ -71,6 +83,8 @@ struct MissionLog {
   std::vector<PlanRecord> plans;
   std::vector<MappedPoint> mapped;
   std::vector<StateChange> states;
+  std::vector<TrackSample> tracks;       // every track of every tracks message
+  std::vector<TrackSample> true_tracks;  // the truth, likewise
 };
 
 // Builds a record from the mission's data as it comes: the recorder's DDS
@@ -84,6 +98,8 @@ class MissionLogBuilder {
   void command(const CommandSample& c) { log_.commands.push_back(c); }
   void uav(const UavSample& u) { log_.uav.push_back(u); }
   void plan(PlanRecord p) { log_.plans.push_back(std::move(p)); }
+  void track(const TrackSample& t) { log_.tracks.push_back(t); }
+  void true_track(const TrackSample& t) { log_.true_tracks.push_back(t); }
   // An obstacle point the UAV's camera mapped at t; a cell already mapped is skipped.
   void mapped(double t_s, double x_m, double y_m);
   // A node's state; only changes are recorded.
@@ -101,7 +117,9 @@ class MissionLogBuilder {
 };
 
 // CSV files in `dir` (created): meta.csv, vessel.csv, commands.csv, uav.csv,
-// plans.csv (one row per trajectory point), mapped.csv, states.csv.
+// plans.csv (one row per trajectory point), mapped.csv, states.csv,
+// tracks.csv and tracks_true.csv (one row per track and message; optional
+// when read: older records have none).
 void write_mission_log(const MissionLog& log, const std::string& dir);
 // Throws std::runtime_error naming the file and line of a malformed row.
 MissionLog read_mission_log(const std::string& dir);

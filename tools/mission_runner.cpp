@@ -127,12 +127,37 @@ class MissionRun {
     planning_->update_vessel({x(0), x(1), x(2)}, x(3));
     if (scan_due_.due(t)) {
       sim::fill_range_scan(simulation_.scan(), scan_msg_);
+      scan_msg_.header().stamp_ns(stamp_ns(t));
       planning_->add_scan(usv::scan_input_of(scan_msg_));
     }
-    if (camera_due_.due(t)) add_camera_cloud(t);
-    if (truth_due_.due(t)) add_truth_cloud(t);
+    bool frame = camera_due_.due(t);
+    if (frame) add_camera_cloud(t);
+    if (truth_due_.due(t)) {
+      add_truth_cloud(t);
+      frame = true;
+    }
     planning_->step();
+    record_tracks(t, frame);
     return x;
+  }
+
+  // usv_node's tracks when the tracker took a frame (what it would publish),
+  // and the simulator's truth at each sensor frame.
+  void record_tracks(double t, bool frame) {
+    const usv::TrackSnapshot snapshot = planning_->tracks();
+    if (snapshot.version != tracks_version_) {
+      tracks_version_ = snapshot.version;
+      for (const auto& k : snapshot.tracks) {
+        record_.track({snapshot.t_s, static_cast<std::uint32_t>(k.id), k.confirmed, k.moving, k.position_m.x(),
+                       k.position_m.y(), k.velocity_mps.x(), k.velocity_mps.y(), k.length_m, k.width_m, k.existence});
+      }
+    }
+    if (!frame) return;
+    sim::fill_true_tracks(config_.sim.scenario.world, simulation_.snapshot(), true_tracks_msg_);
+    for (const auto& k : true_tracks_msg_.tracks()) {
+      record_.true_track({t, k.track_id(), true, k.moving(), k.x_m(), k.y_m(), k.vx_mps(), k.vy_mps(), k.length_m(),
+                          k.width_m(), 1.0});
+    }
   }
 
   // uav_node's perception on the simulator's camera frame.
@@ -197,6 +222,8 @@ class MissionRun {
   usv::ControlStep out_;
   msg::VesselState state_msg_;
   msg::RangeScan scan_msg_;
+  msg::ObstacleTracks true_tracks_msg_;
+  std::uint64_t tracks_version_ = 0;
   msg::CameraFrame frame_msg_;
   msg::ObstacleCloud cloud_msg_;
   std::uint64_t frame_index_ = 0;

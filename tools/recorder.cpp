@@ -83,6 +83,10 @@ class Recorder {
     status_reader_.emplace(p, dds::topics::kStatus,
                            [this](const msg::NodeStatus& s, const SampleInfo&) { on_status(s); });
     clock_reader_.emplace(p, dds::topics::kClock, [this](const msg::Clock& c, const SampleInfo&) { on_clock(c); });
+    tracks_reader_.emplace(p, dds::topics::kTracks,
+                           [this](const msg::ObstacleTracks& t, const SampleInfo&) { on_tracks(t, false); });
+    true_tracks_reader_.emplace(p, dds::topics::kTracksTrue,
+                                [this](const msg::ObstacleTracks& t, const SampleInfo&) { on_tracks(t, true); });
   }
 
   // Until SIGINT / SIGTERM or --run-for, looking every 0.1 s.
@@ -104,6 +108,8 @@ class Recorder {
   // disk is touched: Fast DDS's threads never wait on the file writes.
   // (Readers first, in the reverse of their creation, then the participant.)
   void leave_domain() {
+    true_tracks_reader_.reset();
+    tracks_reader_.reset();
     clock_reader_.reset();
     status_reader_.reset();
     obstacle_reader_.reset();
@@ -117,8 +123,11 @@ class Recorder {
   void write_record() const {
     report::write_mission_log(recorded_, options_.out_dir);
     const auto& l = recorded_;
-    spdlog::info("recorder: wrote {} vessel states, {} commands, {} UAV states, {} trajectories, {} mapped points",
-                 l.vessel.size(), l.commands.size(), l.uav.size(), l.plans.size(), l.mapped.size());
+    spdlog::info(
+        "recorder: wrote {} vessel states, {} commands, {} UAV states, {} trajectories, {} mapped points, {} track "
+        "samples ({} true)",
+        l.vessel.size(), l.commands.size(), l.uav.size(), l.plans.size(), l.mapped.size(), l.tracks.size(),
+        l.true_tracks.size());
   }
 
   // ---- Listener threads ----
@@ -160,6 +169,17 @@ class Recorder {
     for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) log_.mapped(t_s, xyz[i], xyz[i + 1]);
   }
 
+  void on_tracks(const msg::ObstacleTracks& m, bool truth) {
+    if (!truth && m.header().vehicle_id() != options_.usv_id) return;
+    const double t_s = ns_to_s(m.header().stamp_ns());
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const msg::ObstacleTrack& t : m.tracks()) {
+      const report::TrackSample s{t_s,        t.track_id(), t.confirmed(), t.moving(),  t.x_m(),      t.y_m(),
+                                  t.vx_mps(), t.vy_mps(),   t.length_m(),  t.width_m(), t.existence()};
+      truth ? log_.true_track(s) : log_.track(s);
+    }
+  }
+
   void on_status(const msg::NodeStatus& s) {
     std::lock_guard<std::mutex> lock(mutex_);
     log_.state(ns_to_s(s.header().stamp_ns()), s.node_name(), s.state());
@@ -184,6 +204,8 @@ class Recorder {
   std::optional<dds::Reader<msg::ObstacleCloud>> obstacle_reader_;
   std::optional<dds::Reader<msg::NodeStatus>> status_reader_;
   std::optional<dds::Reader<msg::Clock>> clock_reader_;
+  std::optional<dds::Reader<msg::ObstacleTracks>> tracks_reader_;
+  std::optional<dds::Reader<msg::ObstacleTracks>> true_tracks_reader_;
 };
 
 }  // namespace

@@ -16,7 +16,8 @@ add_library(tandem_usv STATIC
   input_validation.cpp
   goal_arbiter.cpp
 )
-target_link_libraries(tandem_usv PUBLIC tandem_core tandem_planning tandem_optimisation tandem_control Threads::Threads
+target_link_libraries(tandem_usv PUBLIC tandem_core tandem_tracking tandem_planning tandem_optimisation tandem_control
+  Threads::Threads
   PRIVATE spdlog::spdlog tandem_warnings)
 
 # The node's configuration and its message conversions (also the in-process runner's).

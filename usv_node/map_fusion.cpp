@@ -26,13 +26,59 @@ ObstacleMap::ObstacleMap(double x_min_m, double x_max_m, double y_min_m, double 
 }
 
 void ObstacleMap::compute_field() {
-  if (outside_area_.empty()) {
+  if (outside_area_.empty() && moving_cells_.empty()) {
     field_.compute(grid_);
     return;
   }
   std::vector<std::uint8_t> mask = grid_.occupancy_mask();
-  for (std::size_t i = 0; i < mask.size(); ++i) mask[i] |= outside_area_[i];
+  for (std::size_t i = 0; i < outside_area_.size(); ++i) mask[i] |= outside_area_[i];
+  for (std::size_t i : moving_cells_) mask[i] = 1;
   field_.compute(mask);
+}
+
+namespace {
+// Calls cell(ix, iy) for every cell whose centre lies inside the polygon
+// (even-odd rule, scan-converted row by row).
+template <class Cell>
+void for_each_cell_in(const core::GridGeometry& g, const std::vector<Eigen::Vector2d>& polygon, Cell&& cell) {
+  if (polygon.size() < 3) return;
+  double y_lo = polygon[0].y(), y_hi = polygon[0].y();
+  for (const auto& v : polygon) {
+    y_lo = std::min(y_lo, v.y());
+    y_hi = std::max(y_hi, v.y());
+  }
+  const int iy0 = std::max(0, g.cell_y(y_lo)), iy1 = std::min(g.size_y - 1, g.cell_y(y_hi));
+  std::vector<double> crossings;
+  for (int iy = iy0; iy <= iy1; ++iy) {
+    const double yc = g.centre(0, iy).y();
+    crossings.clear();
+    for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+      const Eigen::Vector2d& a = polygon[i];
+      const Eigen::Vector2d& b = polygon[j];
+      if ((a.y() > yc) != (b.y() > yc)) {
+        crossings.push_back(a.x() + (yc - a.y()) * (b.x() - a.x()) / (b.y() - a.y()));
+      }
+    }
+    std::sort(crossings.begin(), crossings.end());
+    for (std::size_t k = 0; k + 1 < crossings.size(); k += 2) {
+      const int ix0 = std::max(0, static_cast<int>(std::ceil((crossings[k] - g.origin_x_m) / g.resolution_m - 0.5)));
+      const int ix1 = std::min(g.size_x - 1,
+                               static_cast<int>(std::floor((crossings[k + 1] - g.origin_x_m) / g.resolution_m - 0.5)));
+      for (int ix = ix0; ix <= ix1; ++ix) cell(ix, iy);
+    }
+  }
+}
+}  // namespace
+
+void ObstacleMap::set_moving_obstacles(const std::vector<std::vector<Eigen::Vector2d>>& footprints) {
+  const core::GridGeometry& g = grid_.geometry();
+  std::vector<std::size_t> cells;
+  for (const auto& f : footprints) for_each_cell_in(g, f, [&](int ix, int iy) { cells.push_back(g.index(ix, iy)); });
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  if (cells == moving_cells_) return;
+  moving_cells_ = std::move(cells);
+  moving_changed_ = true;
 }
 
 void ObstacleMap::add_cloud(const CloudInput& cloud) {
@@ -46,36 +92,9 @@ void ObstacleMap::add_cloud(const CloudInput& cloud) {
     stamp = cloud_counter_;
     grid_.hit(ix, iy);
   }
-  const auto& region = cloud.observed_region_m;
-  if (region.size() < 3) return;
-  // Scan-convert the observed polygon row by row (even-odd rule on cell centres).
-  double y_lo = region[0].y(), y_hi = region[0].y();
-  for (const auto& v : region) {
-    y_lo = std::min(y_lo, v.y());
-    y_hi = std::max(y_hi, v.y());
-  }
-  const int iy0 = std::max(0, g.cell_y(y_lo)), iy1 = std::min(g.size_y - 1, g.cell_y(y_hi));
-  std::vector<double> crossings;
-  for (int iy = iy0; iy <= iy1; ++iy) {
-    const double yc = g.centre(0, iy).y();
-    crossings.clear();
-    for (std::size_t i = 0, j = region.size() - 1; i < region.size(); j = i++) {
-      const Eigen::Vector2d& a = region[i];
-      const Eigen::Vector2d& b = region[j];
-      if ((a.y() > yc) != (b.y() > yc)) {
-        crossings.push_back(a.x() + (yc - a.y()) * (b.x() - a.x()) / (b.y() - a.y()));
-      }
-    }
-    std::sort(crossings.begin(), crossings.end());
-    for (std::size_t k = 0; k + 1 < crossings.size(); k += 2) {
-      const int ix0 = std::max(0, static_cast<int>(std::ceil((crossings[k] - g.origin_x_m) / g.resolution_m - 0.5)));
-      const int ix1 = std::min(g.size_x - 1,
-                               static_cast<int>(std::floor((crossings[k + 1] - g.origin_x_m) / g.resolution_m - 0.5)));
-      for (int ix = ix0; ix <= ix1; ++ix) {
-        if (cloud_stamp_[g.index(ix, iy)] != cloud_counter_) grid_.miss(ix, iy);
-      }
-    }
-  }
+  for_each_cell_in(g, cloud.observed_region_m, [&](int ix, int iy) {
+    if (cloud_stamp_[g.index(ix, iy)] != cloud_counter_) grid_.miss(ix, iy);
+  });
 }
 
 void ObstacleMap::trace_ray(const Eigen::Vector2d& from, const Eigen::Vector2d& to, bool hit_at_end) {
@@ -117,7 +136,9 @@ void ObstacleMap::add_scan(const ScanInput& scan) {
 }
 
 bool ObstacleMap::update_distance_field() {
-  if (!grid_.take_changed()) return false;
+  const bool grid_changed = grid_.take_changed();
+  if (!grid_changed && !moving_changed_) return false;
+  moving_changed_ = false;
   compute_field();
   ++version_;
   return true;

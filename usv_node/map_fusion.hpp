@@ -39,6 +39,7 @@ struct MapConfig {
 
 struct CloudInput {
   std::vector<Eigen::Vector2d> points_m;           // world x, y of obstacle points
+  std::vector<std::uint32_t> cluster_ids;          // one per point (its connected component); may be empty
   std::vector<Eigen::Vector2d> observed_region_m;  // polygon; empty: unknown (no misses)
   std::uint64_t stamp_ns = 0;                      // when it was observed (the camera frame's stamp)
 };
@@ -49,7 +50,8 @@ struct ScanInput {
   double angle_min_rad = 0.0;
   double angle_increment_rad = 0.0;
   double range_max_m = 0.0;
-  std::vector<float> ranges_m;  // +inf: no return
+  std::vector<float> ranges_m;  // +inf: no return; NaN: no information (not traced)
+  std::uint64_t stamp_ns = 0;   // when it was measured
 };
 
 class ObstacleMap {
@@ -59,7 +61,12 @@ class ObstacleMap {
 
   void add_cloud(const CloudInput& cloud);
   void add_scan(const ScanInput& scan);
-  // Recomputes the distance field if the occupancy changed; true when it did.
+  // The footprints of the obstacles that move (the tracker's moving tracks),
+  // occupied in the distance field until the next call, never in the grid:
+  // a vessel is kept out where it is, and leaves no trail behind.
+  void set_moving_obstacles(const std::vector<std::vector<Eigen::Vector2d>>& footprints);
+  // Recomputes the distance field if the occupancy or the moving obstacles
+  // changed; true when it did.
   bool update_distance_field();
 
   const core::OccupancyGrid& grid() const { return grid_; }
@@ -73,6 +80,8 @@ class ObstacleMap {
   void compute_field();
   core::OccupancyGrid grid_;
   std::vector<std::uint8_t> outside_area_;  // per cell: 1 outside the operating area (empty: no geofence)
+  std::vector<std::size_t> moving_cells_;   // cells under a moving obstacle's footprint
+  bool moving_changed_ = false;
   core::DistanceField field_;
   std::uint64_t version_ = 0;
   std::vector<std::uint32_t> cloud_stamp_;  // per cell: the cloud that last hit it

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "shared/tracking/polygon.hpp"
+
 namespace tandem::usv {
 
 namespace {
@@ -20,7 +22,9 @@ PlanningWorker::PlanningWorker(const PlanningWorkerConfig& config, const core::O
       model_(model),
       map_(std::make_unique<ObstacleMap>(config.area.x_min_m, config.area.x_max_m, config.area.y_min_m,
                                          config.area.y_max_m, config.map)),
-      planner_(nullptr) {
+      planner_(nullptr),
+      extractor_(config.moving.measurements),
+      tracker_(config.moving.tracker) {
   make_planners();
   async_optimiser_ = start_thread && config.optimise && config.initial_first;
   if (start_thread) thread_ = std::thread([this] { loop(); });
@@ -164,6 +168,132 @@ WorkerStats PlanningWorker::stats() const {
   return stats_;
 }
 
+TrackSnapshot PlanningWorker::tracks() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return tracks_;
+}
+
+namespace {
+double seconds_of(std::uint64_t stamp_ns) { return static_cast<double>(stamp_ns) * 1e-9; }
+}  // namespace
+
+void PlanningWorker::take_cloud(const CloudInput& cloud) {
+  tracking::Cloud in;
+  in.t_s = seconds_of(cloud.stamp_ns);
+  in.points_m = cloud.points_m;
+  in.cluster_ids = cloud.cluster_ids;
+  if (in.cluster_ids.size() != in.points_m.size()) in.cluster_ids.assign(in.points_m.size(), 0);  // one cluster
+  in.observed_region_m = cloud.observed_region_m;
+  const std::vector<tracking::Measurement> measurements = extractor_.from_cloud(in);
+  const tracking::UpdateResult result = tracker_.update(measurements, in.t_s, in.observed_region_m);
+  const std::vector<std::uint32_t> moving = tracker_.moving_cluster_ids(measurements, result);
+  if (moving.empty()) {
+    map_->add_cloud(cloud);
+  } else {
+    CloudInput still = cloud;  // the points of what stands still
+    still.points_m.clear();
+    still.cluster_ids.clear();
+    for (std::size_t i = 0; i < cloud.points_m.size(); ++i) {
+      const std::uint32_t id = i < in.cluster_ids.size() ? in.cluster_ids[i] : 0;
+      if (std::binary_search(moving.begin(), moving.end(), id)) continue;
+      still.points_m.push_back(cloud.points_m[i]);
+      still.cluster_ids.push_back(id);
+    }
+    map_->add_cloud(still);
+    std::lock_guard<std::mutex> lock(mutex_);
+    stats_.moving_points += cloud.points_m.size() - still.points_m.size();
+  }
+  if (!result.refused) publish_tracks(in.t_s);
+}
+
+void PlanningWorker::take_scan(ScanInput scan) {
+  tracking::Scan in;
+  in.t_s = seconds_of(scan.stamp_ns);
+  in.origin_m = scan.origin_m;
+  in.heading_rad = scan.heading_rad;
+  in.angle_min_rad = scan.angle_min_rad;
+  in.angle_increment_rad = scan.angle_increment_rad;
+  in.range_max_m = scan.range_max_m;
+  in.ranges_m = scan.ranges_m;
+  const std::vector<tracking::Measurement> measurements = extractor_.from_scan(in);
+  const tracking::UpdateResult result = tracker_.update(measurements, in.t_s, tracking::scan_observed_region(in));
+  // A return on a moving vessel is no static hit: that beam says nothing.
+  const auto footprints = moving_footprints();
+  if (!footprints.empty()) {
+    for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+      const float r = scan.ranges_m[i];
+      if (!std::isfinite(r)) continue;
+      const double a = scan.heading_rad + scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
+      const Eigen::Vector2d end = scan.origin_m + static_cast<double>(r) * Eigen::Vector2d(std::cos(a), std::sin(a));
+      for (const auto& f : footprints) {
+        if (tracking::inside_polygon(f, end) ||
+            tracking::distance_to_boundary(f, end) <= config_.moving.scan_margin_m) {
+          scan.ranges_m[i] = std::numeric_limits<float>::quiet_NaN();
+          break;
+        }
+      }
+    }
+  }
+  map_->add_scan(scan);
+  if (!result.refused) publish_tracks(in.t_s);
+}
+
+// Each moving confirmed track's box (at least min_extent_m each way), swept
+// ahead along its velocity by keep_out_lead_s, but never over the vessel
+// itself: where the vessel lies in the sweep's lane ahead, the sweep ends a
+// hull radius and a margin short of it, so that a plan can start there and
+// leave the lane (the box itself always stays).
+std::vector<std::vector<Eigen::Vector2d>> PlanningWorker::moving_footprints() const {
+  std::vector<std::vector<Eigen::Vector2d>> out;
+  const MovingObstacleConfig& c = config_.moving;
+  const double clear_m = config_.planner.footprint.inflation_radius_m() + c.vessel_clear_m;
+  for (const tracking::Track& t : tracker_.tracks()) {
+    if (!t.confirmed || !t.moving) continue;
+    const double length = std::max(t.length_m, c.min_extent_m);
+    const double width = std::max(t.width_m, c.min_extent_m);
+    const double speed = t.speed_mps();
+    const Eigen::Vector2d along = speed > 0.0 ? Eigen::Vector2d(t.velocity_mps / speed)
+                                              : Eigen::Vector2d(std::cos(t.heading_rad), std::sin(t.heading_rad));
+    const Eigen::Vector2d across(-along.y(), along.x());
+    double ahead = 0.5 * length + speed * c.keep_out_lead_s;
+    const double behind = 0.5 * length;
+    const Eigen::Vector2d p = t.position_m;
+    if (vessel_at_step_) {
+      const Eigen::Vector2d v = Eigen::Vector2d(vessel_at_step_->x_m, vessel_at_step_->y_m) - p;
+      const double s = v.dot(along);
+      if (s > 0.0 && std::abs(v.dot(across)) < 0.5 * width + clear_m) {
+        ahead = std::max(0.5 * length, std::min(ahead, s - clear_m));
+      }
+    }
+    out.push_back({p + ahead * along + 0.5 * width * across, p + ahead * along - 0.5 * width * across,
+                   p - behind * along - 0.5 * width * across, p - behind * along + 0.5 * width * across});
+  }
+  return out;
+}
+
+void PlanningWorker::publish_tracks(double t_s) {
+  std::uint64_t confirmed = 0, moving = 0;
+  for (const tracking::Track& t : tracker_.tracks()) {
+    confirmed += t.confirmed ? 1 : 0;
+    moving += t.confirmed && t.moving ? 1 : 0;
+  }
+  std::string rejections = tracker_.rejections().summary();
+  const std::string extractor = extractor_.rejections().summary();
+  if (rejections == "none") {
+    rejections = extractor;
+  } else if (extractor != "none") {
+    rejections += ", " + extractor;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++tracks_.version;
+  tracks_.t_s = t_s;
+  tracks_.tracks = tracker_.tracks();
+  tracks_.rejections = std::move(rejections);
+  stats_.tracks = tracks_.tracks.size();
+  stats_.confirmed_tracks = confirmed;
+  stats_.moving_tracks = moving;
+}
+
 namespace {
 
 // The index of the sample closest to `p` (0 without one).
@@ -252,11 +382,24 @@ void PlanningWorker::step() {
     // The slower of the goal's speed and the limit (the UAV lost).
     speed_limit = std::min(speed_limit_mps_, goal_cruise_mps_);
   }
-  for (const auto& c : clouds) {
-    map_->add_cloud(c);
-    newest_cloud_ns_ = std::max(newest_cloud_ns_, c.stamp_ns);
+  vessel_at_step_ = vessel;
+  if (config_.moving.enabled) {
+    // Into the tracker in time order (it refuses a frame older than the last).
+    std::size_t ci = 0, si = 0;
+    while (ci < clouds.size() || si < scans.size()) {
+      const bool cloud_first = si == scans.size() || (ci < clouds.size() && clouds[ci].stamp_ns <= scans[si].stamp_ns);
+      if (cloud_first) {
+        take_cloud(clouds[ci++]);
+      } else {
+        take_scan(std::move(scans[si++]));
+      }
+    }
+    if (!clouds.empty() || !scans.empty()) map_->set_moving_obstacles(moving_footprints());
+  } else {
+    for (const auto& c : clouds) map_->add_cloud(c);
+    for (const auto& s : scans) map_->add_scan(s);
   }
-  for (const auto& s : scans) map_->add_scan(s);
+  for (const auto& c : clouds) newest_cloud_ns_ = std::max(newest_cloud_ns_, c.stamp_ns);
   const bool map_changed = map_->update_distance_field();
   if (map_changed) {
     planner_->map_changed();

@@ -38,12 +38,30 @@
 #include <thread>
 
 #include "shared/core/otter_model.hpp"
+#include "shared/tracking/measurements.hpp"
+#include "shared/tracking/tracker.hpp"
 #include "usv_node/map_fusion.hpp"
 #include "usv_node/operating_area.hpp"
 #include "usv_node/optimisation/trajectory_optimiser.hpp"
 #include "usv_node/planning/path_planner.hpp"
 
 namespace tandem::usv {
+
+// What moves, apart from what stands still: the clouds' clusters and the
+// range scans go to a multi-target tracker (shared/tracking); the points of
+// clusters that belong to a moving track stay out of the static map, and the
+// moving tracks' footprints, swept ahead along their velocity, are occupied
+// in the distance field instead (until the next cloud): the planner keeps
+// clear of where a vessel is and is about to be, and no trail is left.
+struct MovingObstacleConfig {
+  bool enabled = true;
+  double keep_out_lead_s = 10.0;  // a moving footprint reaches this far ahead along its velocity ...
+  double vessel_clear_m = 0.5;    // ... but ends this much more than a hull radius short of the vessel
+  double min_extent_m = 2.0;      // and is at least this long and wide (a track seen by scans only has none)
+  double scan_margin_m = 1.0;     // a scan's return this close to a moving footprint is not a static hit
+  tracking::TrackerConfig tracker;
+  tracking::MeasurementConfig measurements;
+};
 
 struct PlanningWorkerConfig {
   OperatingArea area;
@@ -61,6 +79,7 @@ struct PlanningWorkerConfig {
   // After the same failure again, the map changes to wait for before the
   // next attempt double up to this (a cloud at 10 Hz changes the map each time).
   int max_retry_map_changes = 32;
+  MovingObstacleConfig moving;
 };
 
 // Where and when a new plan should begin while one is being tracked: the
@@ -119,6 +138,18 @@ struct WorkerStats {
   std::uint64_t optimisations = 0;
   std::uint64_t failed_optimisations = 0;  // no feasible trajectory: the initial one is tracked
   double last_optimisation_time_s = 0.0;
+  std::uint64_t tracks = 0;  // live tracks (tentative and confirmed)
+  std::uint64_t confirmed_tracks = 0;
+  std::uint64_t moving_tracks = 0;
+  std::uint64_t moving_points = 0;  // cloud points kept out of the static map (on moving tracks)
+};
+
+// The tracker's tracks after one sensor frame.
+struct TrackSnapshot {
+  std::uint64_t version = 0;  // +1 per frame the tracker took
+  double t_s = 0.0;           // the frame's time (mission clock, s)
+  std::vector<tracking::Track> tracks;
+  std::string rejections;  // the tracker's and the extractor's refusals ("none")
 };
 
 class PlanningWorker {
@@ -170,6 +201,11 @@ class PlanningWorker {
   // run on while the planner works).
   std::optional<PlanUpdate> wait_for_plan(std::chrono::milliseconds timeout);
   WorkerStats stats() const;
+  // The newest tracks (version 0: none yet).
+  TrackSnapshot tracks() const;
+  // The map, between steps of a synchronous worker only (tests): the
+  // worker's thread owns it.
+  const ObstacleMap& map() const { return *map_; }
   // The top speed of every trajectory (PlannerConfig::planning_speed_mps).
   double planning_speed_mps() const { return config_.planner.planning_speed_mps; }
   // Runs mapping and planning once on the caller's thread (tests, the
@@ -191,6 +227,11 @@ class PlanningWorker {
   // Smallest distance from the rest of current_'s path (from the sample
   // closest to the vessel) to a mapped obstacle.
   double remaining_path_distance_m() const;
+  // The worker's thread: one cloud or scan into the tracker and the map.
+  void take_cloud(const CloudInput& cloud);
+  void take_scan(ScanInput scan);
+  void publish_tracks(double t_s);
+  std::vector<std::vector<Eigen::Vector2d>> moving_footprints() const;
 
   PlanningWorkerConfig config_;
   const core::OtterModel& model_;
@@ -221,6 +262,10 @@ class PlanningWorker {
   std::optional<PlanUpdate> current_;
   bool last_failed_ = false;
   std::uint64_t newest_cloud_ns_ = 0;
+  tracking::MeasurementExtractor extractor_;
+  tracking::MultiTargetTracker tracker_;
+  TrackSnapshot tracks_;                 // guarded by mutex_
+  std::optional<Pose2> vessel_at_step_;  // the worker's thread: the vessel's pose this step
   std::atomic<std::uint32_t> next_plan_id_{1};
   bool goal_has_plan_ = false;  // the worker's thread: a plan was found for the current goal
   // The worker's thread: after a failed attempt, the map changes seen and

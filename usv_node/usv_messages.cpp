@@ -9,12 +9,15 @@ CloudInput cloud_input_of(const msg::ObstacleCloud& cloud, double min_height_m) 
   CloudInput in;
   in.stamp_ns = cloud.header().stamp_ns();
   const auto& xyz = cloud.points_xyz_m();
+  const auto& ids = cloud.cluster_ids();
+  const bool with_ids = ids.size() * 3 == xyz.size();
   in.points_m.reserve(xyz.size() / 3);
   for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) {
     const float x = xyz[i], y = xyz[i + 1], z = xyz[i + 2];
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) continue;
     if (-z < min_height_m) continue;  // NED: height above the water is -z
     in.points_m.emplace_back(x, y);
+    if (with_ids) in.cluster_ids.push_back(ids[i / 3]);
   }
   const auto& region = cloud.observed_region_xy_m();
   for (std::size_t i = 0; i + 1 < region.size(); i += 2) {
@@ -32,7 +35,37 @@ ScanInput scan_input_of(const msg::RangeScan& scan) {
   in.angle_increment_rad = scan.angle_increment_rad();
   in.range_max_m = scan.range_max_m();
   in.ranges_m = scan.ranges_m();
+  in.stamp_ns = scan.header().stamp_ns();
   return in;
+}
+
+void fill_tracks(const TrackSnapshot& snapshot, msg::ObstacleTracks& out) {
+  out.tracks().clear();
+  for (const tracking::Track& t : snapshot.tracks) {
+    msg::ObstacleTrack m;
+    m.track_id(static_cast<std::uint32_t>(t.id));
+    m.confirmed(t.confirmed);
+    m.moving(t.moving);
+    m.x_m(t.position_m.x());
+    m.y_m(t.position_m.y());
+    m.vx_mps(t.velocity_mps.x());
+    m.vy_mps(t.velocity_mps.y());
+    m.heading_rad(t.heading_rad);
+    m.length_m(t.length_m);
+    m.width_m(t.width_m);
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c) m.covariance()[static_cast<std::size_t>(4 * r + c)] = t.covariance(r, c);
+    }
+    m.existence(t.existence);
+    m.age_s(t.age_s);
+    m.since_update_s(t.time_since_update_s);
+    m.hits(static_cast<std::uint32_t>(t.hits));
+    std::uint32_t sources = 0;
+    if (t.seen_by(tracking::Source::kUavCamera)) sources |= msg::TRACK_SOURCE_UAV_CAMERA;
+    if (t.seen_by(tracking::Source::kUsvRange)) sources |= msg::TRACK_SOURCE_USV_RANGE;
+    m.sources(sources);
+    out.tracks().push_back(m);
+  }
 }
 
 PlanGoal plan_goal_of(const msg::MissionGoal& goal) {

@@ -6,6 +6,7 @@
 
 #include "MissionGoal.h"
 #include "ObstacleCloud.h"
+#include "ObstacleTracks.h"
 #include "RangeScan.h"
 #include "Trajectory.h"
 #include "usv_node/map_fusion.hpp"
@@ -18,6 +19,8 @@ namespace tandem::usv {
 CloudInput cloud_input_of(const msg::ObstacleCloud& cloud, double min_height_m);
 ScanInput scan_input_of(const msg::RangeScan& scan);
 PlanGoal plan_goal_of(const msg::MissionGoal& goal);
+// The tracker's tracks as an ObstacleTracks message (header left to the caller).
+void fill_tracks(const TrackSnapshot& snapshot, msg::ObstacleTracks& out);
 // The plan as a Trajectory message (header left to the caller): the
 // planner's trajectory for TRAJECTORY_KIND_INITIAL, the optimiser's for
 // TRAJECTORY_KIND_OPTIMISED (with its status and clearance).

@@ -63,6 +63,7 @@ UsvNode::UsvNode(const UsvNodeConfig& config)
       heartbeat_(participant_, config_.basics.node_name, config_.basics.vehicle_id, clock_),
       thrust_writer_(participant_, dds::topics::kThrust),
       plan_writer_(participant_, dds::topics::kPlan),
+      tracks_writer_(participant_, dds::topics::kTracks),
       goals_(config_.goals),
       distance_to_go_m_(kNaN),
       tracking_error_m_(kNaN),
@@ -275,6 +276,7 @@ int UsvNode::run(double run_for_s) {
     // On simulated time nothing happens between two vessel states.
     if (sim_time_ && !taken.fresh && taken.value) continue;
     control_step(taken);
+    publish_tracks();
     if (heartbeat_due_.due(since_start_.elapsed_s())) publish_heartbeat();
     // On wall time a steady period: the NMPC's warm start and its
     // thrust-rate cost assume it.
@@ -409,6 +411,21 @@ void UsvNode::log_progress(const core::HullState& x) {
                std::isfinite(tracking_error_m_) ? tracking_error_m_ : 0.0);
 }
 
+// The tracker's tracks, once per frame it took (at the cloud and scan rate).
+void UsvNode::publish_tracks() {
+  TrackSnapshot snapshot = planning_.tracks();
+  if (snapshot.version == tracks_version_) return;
+  tracks_version_ = snapshot.version;
+  fill_tracks(snapshot, tracks_msg_);
+  dds::stamp(tracks_msg_, clock_, "world", config_.basics.vehicle_id);
+  tracks_msg_.header().stamp_ns(static_cast<std::uint64_t>(std::llround(snapshot.t_s * 1e9)));
+  tracks_writer_.write(tracks_msg_);
+  if (snapshot.rejections != tracks_rejections_) {
+    if (snapshot.rejections != "none") spdlog::warn("tracker refused: {}", snapshot.rejections);
+    tracks_rejections_ = snapshot.rejections;
+  }
+}
+
 void UsvNode::publish_heartbeat() {
   const auto stats = planning_.stats();
   const auto set = [this](const std::string& key, double value) { heartbeat_.set_value(key, value); };
@@ -423,6 +440,10 @@ void UsvNode::publish_heartbeat() {
   set("optimisations", static_cast<double>(stats.optimisations));
   set("optimisations_failed", static_cast<double>(stats.failed_optimisations));
   set("last_optimisation_time_s", stats.last_optimisation_time_s);
+  set("tracks", static_cast<double>(stats.tracks));
+  set("tracks_confirmed", static_cast<double>(stats.confirmed_tracks));
+  set("tracks_moving", static_cast<double>(stats.moving_tracks));
+  set("moving_points_kept_out", static_cast<double>(stats.moving_points));
   if (mission_.tracker_calls() > 0) set("nmpc_mean_solve_s", mission_.tracker_time_s() / mission_.tracker_calls());
   if (std::isfinite(distance_to_go_m_)) set("distance_to_go_m", distance_to_go_m_);
   if (std::isfinite(tracking_error_m_)) set("tracking_error_m", tracking_error_m_);

@@ -80,6 +80,7 @@ class UsvNode {
   void publish_cancel();
   void log_progress(const core::HullState& x);
   void publish_heartbeat();
+  void publish_tracks();
   void log_summary() const;
 
   UsvNodeConfig config_;
@@ -95,6 +96,10 @@ class UsvNode {
   dds::Heartbeat heartbeat_;
   dds::Writer<msg::ThrusterCommand> thrust_writer_;
   dds::Writer<msg::Trajectory> plan_writer_;
+  dds::Writer<msg::ObstacleTracks> tracks_writer_;
+  msg::ObstacleTracks tracks_msg_;
+  std::uint64_t tracks_version_ = 0;
+  std::string tracks_rejections_ = "none";
   PlanMessages plan_messages_;
   GoalArbiter goals_;                               // the control thread's: which goal is in force
   std::optional<StateFile> state_file_;             // what is kept across restarts (when configured)

@@ -72,6 +72,20 @@ UsvNodeConfig load_usv_node_config(const std::string& path) {
   map.read("max_distance_m", m.max_distance_m, core::in_range(1.0, 500.0));
   map.read("min_point_height_m", m.min_point_height_m, core::in_range(0.0, 10.0));
 
+  auto moving = reader.section("moving_obstacles");
+  auto& mo = config.planning.moving;
+  moving.read("enabled", mo.enabled);
+  moving.read("keep_out_lead_s", mo.keep_out_lead_s, core::in_range(0.0, 60.0));
+  moving.read("min_extent_m", mo.min_extent_m, core::in_range(0.0, 100.0));
+  moving.read("moving_on_speed_mps", mo.tracker.moving_on_speed_mps, core::in_range(0.05, 20.0));
+  moving.read("moving_off_speed_mps", mo.tracker.moving_off_speed_mps, core::in_range(0.0, 20.0));
+  if (mo.tracker.moving_off_speed_mps > mo.tracker.moving_on_speed_mps) {
+    moving.fail("moving_off_speed_mps", "a value at most moving_on_speed_mps");
+  }
+  moving.read("confirm_hits", mo.tracker.confirm_hits, core::in_range(1, 100));
+  moving.read("confirm_window", mo.tracker.confirm_window, core::in_range(1, 100));
+  if (mo.tracker.confirm_hits > mo.tracker.confirm_window) moving.fail("confirm_hits", "at most confirm_window");
+
   auto inputs = reader.section("inputs");
   InputLimits& in = config.inputs;
   int max_points = static_cast<int>(in.max_cloud_points);

@@ -7,6 +7,7 @@
 #include "MissionGoalPubSubTypes.h"
 #include "NodeStatusPubSubTypes.h"
 #include "ObstacleCloudPubSubTypes.h"
+#include "ObstacleTracksPubSubTypes.h"
 #include "RangeScanPubSubTypes.h"
 #include "ThrusterCommandPubSubTypes.h"
 #include "TrajectoryPubSubTypes.h"
@@ -53,6 +54,7 @@ TANDEM_PUBSUB_TYPE(VesselState)
 TANDEM_PUBSUB_TYPE(UavState)
 TANDEM_PUBSUB_TYPE(CameraFrame)
 TANDEM_PUBSUB_TYPE(ObstacleCloud)
+TANDEM_PUBSUB_TYPE(ObstacleTracks)
 TANDEM_PUBSUB_TYPE(RangeScan)
 TANDEM_PUBSUB_TYPE(MissionGoal)
 TANDEM_PUBSUB_TYPE(Trajectory)
@@ -71,9 +73,12 @@ inline constexpr Topic<msg::VesselState> kVesselStateTrue{
 inline constexpr Topic<msg::UavState> kUavState{"tandem/uav/state", QosClass::kState};     // sim / px4 bridge -> uav
 inline constexpr Topic<msg::CameraFrame> kCamera{"tandem/uav/camera", QosClass::kSensor};  // sim / camera -> uav
 inline constexpr Topic<msg::ObstacleCloud> kObstacles{"tandem/uav/obstacles", QosClass::kObstacles};  // uav -> usv
-inline constexpr Topic<msg::RangeScan> kRangeScan{"tandem/usv/scan", QosClass::kSensor};              // sim -> usv
-inline constexpr Topic<msg::MissionGoal> kGoal{"tandem/usv/goal", QosClass::kLatched};                // operator -> usv
-inline constexpr Topic<msg::Trajectory> kPlan{"tandem/usv/plan", QosClass::kLatched};  // usv -> uav, loggers
+inline constexpr Topic<msg::ObstacleTracks> kTracks{"tandem/usv/tracks", QosClass::kObstacles};       // usv -> loggers
+inline constexpr Topic<msg::ObstacleTracks> kTracksTrue{
+    "tandem/sim/tracks_true", QosClass::kObstacles};  // sim -> loggers, evaluation (ground truth)
+inline constexpr Topic<msg::RangeScan> kRangeScan{"tandem/usv/scan", QosClass::kSensor};  // sim -> usv
+inline constexpr Topic<msg::MissionGoal> kGoal{"tandem/usv/goal", QosClass::kLatched};    // operator -> usv
+inline constexpr Topic<msg::Trajectory> kPlan{"tandem/usv/plan", QosClass::kLatched};     // usv -> uav, loggers
 inline constexpr Topic<msg::ThrusterCommand> kThrust{"tandem/usv/thrust",
                                                      QosClass::kCommand};  // usv -> sim / otter bridge
 inline constexpr Topic<msg::UavSetpoint> kUavSetpoint{"tandem/uav/setpoint",

@@ -99,6 +99,33 @@ TEST(MessageRoundTrip, ObstacleCloud) {
   EXPECT_EQ(round_trip(m), m);
 }
 
+TEST(MessageRoundTrip, ObstacleTracks) {
+  msg::ObstacleTracks m;
+  fill_header(m.header());
+  for (std::uint32_t i = 0; i < 20; ++i) {
+    msg::ObstacleTrack t;
+    t.track_id(1000 + i);
+    t.confirmed(i % 2 == 0);
+    t.moving(i % 3 == 0);
+    t.x_m(10.5 * i);
+    t.y_m(-3.25 * i);
+    t.vx_mps(1.5);
+    t.vy_mps(-0.5);
+    t.heading_rad(-0.3);
+    t.length_m(14.0);
+    t.width_m(5.0);
+    for (std::size_t k = 0; k < 16; ++k) t.covariance()[k] = 0.01 * static_cast<double>(k);
+    t.existence(0.99);
+    t.age_s(12.5);
+    t.since_update_s(0.5);
+    t.hits(25);
+    t.sources(msg::TRACK_SOURCE_UAV_CAMERA | msg::TRACK_SOURCE_USV_RANGE);
+    t.name(i == 0 ? "ferry" : "");
+    m.tracks().push_back(t);
+  }
+  EXPECT_EQ(round_trip(m), m);
+}
+
 TEST(MessageRoundTrip, RangeScan) {
   msg::RangeScan m;
   fill_header(m.header());

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <regex>
 #include <thread>
@@ -228,6 +229,22 @@ TEST(Mission, ThroughTheOtterAndPx4BridgesMatchesTheDirectRun) {
 TEST(Mission, CrossingVesselsOverDdsAreAvoided) {
   const Mission m = sail("crossing_vessels", 300s);
   expect_safe_arrival(m);
+  // usv_node's tracks and the simulator's truth reached the recorder; every
+  // vessel the UAV saw has a confirmed moving track on it.
+  ASSERT_FALSE(m.log.tracks.empty());
+  ASSERT_FALSE(m.log.true_tracks.empty());
+  std::map<std::uint32_t, int> matched;  // true vessel -> frames with a moving track within 3 m
+  for (const auto& truth : m.log.true_tracks) {
+    for (const auto& t : m.log.tracks) {
+      if (std::abs(t.t_s - truth.t_s) > 0.06 || !t.confirmed || !t.moving) continue;
+      if (std::hypot(t.x_m - truth.x_m, t.y_m - truth.y_m) < 3.0) {
+        ++matched[truth.id];
+        break;
+      }
+    }
+  }
+  EXPECT_GE(matched.size(), 2u) << "vessels tracked: " << matched.size();
+  for (const auto& [id, frames] : matched) EXPECT_GE(frames, 10) << "vessel " << id;
 }
 
 TEST(Mission, AnObstacleAppearingOnThePathMakesTheUsvReplanAroundIt) {

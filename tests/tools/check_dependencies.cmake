@@ -14,7 +14,8 @@
 #
 # In short, as the targets link:
 #   tandem_msgs (idl/) <- tandem_core (shared/core) <- tandem_dds (shared/dds)
-#   tandem_core <- tandem_sim (sim/)    tandem_core <- tandem_usv (usv_node/)
+#   tandem_core <- tandem_sim (sim/)    tandem_core <- tandem_tracking (shared/tracking)
+#   tandem_tracking <- tandem_usv (usv_node/)
 #   tandem_core <- tandem_uav (uav_node/)
 #   tandem_core <- tandem_otter_bridge (bridges/otter/)
 #   tandem_dds <- tandem_px4_bridge (bridges/px4/)
@@ -23,8 +24,8 @@
 # and by file:
 #   - shared/core includes nothing of the project but itself (no DDS, sim,
 #     usv or uav code);
-#   - the algorithm libraries (usv_node/planning, optimisation, control,
-#     uav_node/perception) and the middleware-free parts of sim/, usv_node/,
+#   - the algorithm libraries (shared/tracking, usv_node/planning,
+#     optimisation, control, uav_node/perception) and the middleware-free parts of sim/, usv_node/,
 #     uav_node/ and bridges/otter/ include neither DDS headers (fastdds/,
 #     fastrtps/, fastcdr/), nor generated message types (idl/'s Name.h,
 #     NamePubSubTypes.h, tandem_msgs/...), nor shared/dds, nor a file that
@@ -48,6 +49,8 @@ set(TANDEM_DEPENDENCY_RULES
   "core         | tandem_core                          | ^shared/core/                    | core"
   # The DDS layer.
   "dds          | tandem_dds                           | ^shared/dds/                     | core dds messages middleware"
+  # The multi-target tracker: middleware-free, on the core.
+  "tracking     | tandem_tracking                      | ^shared/tracking/                | core tracking"
   # sim/: the node's DDS-facing files (node class, main, configuration,
   # runtime, message conversions, PX4 topic emulation), then the rest.
   "sim_dds      | tandem_sim_dds, tandem_sim_config, tandem_sim_node, sim_node | ^sim/sim_node ^sim/sim_messages[.] ^sim/px4_emulator[.] | core dds messages middleware sim sim_dds"
@@ -56,8 +59,8 @@ set(TANDEM_DEPENDENCY_RULES
   "planning     | tandem_planning                      | ^usv_node/planning/              | core planning"
   "optimisation | tandem_optimisation                  | ^usv_node/optimisation/          | core planning optimisation"
   "control      | tandem_control                       | ^usv_node/control/               | core planning control"
-  "usv_dds      | tandem_usv_config, usv_node          | ^usv_node/usv_node ^usv_node/usv_messages[.] | core dds messages middleware planning optimisation control usv usv_dds"
-  "usv          | tandem_usv, middleware-free          | ^usv_node/                       | core planning optimisation control usv"
+  "usv_dds      | tandem_usv_config, usv_node          | ^usv_node/usv_node ^usv_node/usv_messages[.] | core dds messages middleware tracking planning optimisation control usv usv_dds"
+  "usv          | tandem_usv, middleware-free          | ^usv_node/                       | core tracking planning optimisation control usv"
   # uav_node/: the same.
   "perception   | tandem_perception                    | ^uav_node/perception/            | core perception"
   "uav_dds      | tandem_uav_dds, tandem_uav_config, uav_node | ^uav_node/uav_node ^uav_node/camera_frame_source[.] | core dds messages middleware perception uav uav_dds"
@@ -67,7 +70,7 @@ set(TANDEM_DEPENDENCY_RULES
   "otter        | tandem_otter_bridge: otter_link, middleware-free | ^bridges/otter/ | core otter"
   "px4          | tandem_px4_bridge, px4_bridge        | ^bridges/px4/                    | core dds messages middleware px4"
   # On top of everything: tools, then tests and benchmarks.
-  "tools        | tools/: report, recorder, runner, experiments | ^tools/         | core dds messages middleware sim_dds sim planning optimisation control usv_dds usv perception uav_dds uav otter_dds otter px4 tools"
+  "tools        | tools/: report, recorder, runner, experiments | ^tools/         | core dds messages middleware sim_dds sim tracking planning optimisation control usv_dds usv perception uav_dds uav otter_dds otter px4 tools"
   "tests        | tests/                               | ^tests/                          | *"
   "bench        | bench/                               | ^bench/                          | *"
 )

@@ -1,0 +1,127 @@
+// What moves stays out of the static map: the vessels of crossing_vessels,
+// seen from above every 0.5 s, are tracked as moving and leave no trail of
+// occupied cells behind them; their footprints (swept ahead) are kept out of
+// in the distance field instead; the beacon, which stands still, is mapped.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "sim/obstacle_oracle.hpp"
+#include "sim/scenario.hpp"
+#include "usv_node/planning_worker.hpp"
+
+namespace tandem::usv {
+namespace {
+
+constexpr double kFramePeriodS = 0.5;
+constexpr double kDurationS = 20.0;
+constexpr std::uint64_t kEpochNs = 1'700'000'000'000'000'000ull;
+
+struct Flight {
+  sim::Scenario scenario;
+  std::unique_ptr<PlanningWorker> worker;
+};
+
+// Clouds of every true obstacle over the whole area, with their cluster
+// ids, every 0.5 s for 20 s; the vessel far from the traffic.
+Flight fly(bool track_moving) {
+  static const core::OtterModel model;
+  Flight run{sim::load_scenario(std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/crossing_vessels.yaml"), nullptr};
+  const auto& a = run.scenario.world.area;
+  PlanningWorkerConfig c;
+  c.area = {a.x_min_m, a.x_max_m, a.y_min_m, a.y_max_m};
+  c.optimise = false;
+  c.moving.enabled = track_moving;
+  run.worker = PlanningWorker::synchronous(c, model);
+  run.worker->update_vessel({15.0, 50.0, 0.0}, 0.0);
+  const std::vector<Eigen::Vector2d> region{
+      {a.x_min_m, a.y_min_m}, {a.x_max_m, a.y_min_m}, {a.x_max_m, a.y_max_m}, {a.x_min_m, a.y_max_m}};
+  for (double t = 0.0; t <= kDurationS + 1e-9; t += kFramePeriodS) {
+    const sim::OracleCloud oracle = sim::oracle_cloud(run.scenario.world.at(t), region, 0.25);
+    CloudInput cloud;
+    for (std::size_t i = 0; i < oracle.points_m.size(); ++i) {
+      cloud.points_m.emplace_back(oracle.points_m[i].x(), oracle.points_m[i].y());
+      cloud.cluster_ids.push_back(oracle.cluster_ids[i]);
+    }
+    cloud.observed_region_m = region;
+    cloud.stamp_ns = kEpochNs + static_cast<std::uint64_t>(std::llround(t * 1e9));
+    run.worker->add_cloud(std::move(cloud));
+    run.worker->step();
+  }
+  return run;
+}
+
+// Occupied cells of the static grid where `name`'s centre was in the last
+// few seconds, outside the footprint it has now: its wake of cells.
+int trail_cells(const Flight& run, const std::string& name) {
+  const core::OccupancyGrid& grid = run.worker->map().grid();
+  const core::GridGeometry& g = grid.geometry();
+  const sim::WorldSnapshot now = run.scenario.world.at(kDurationS);
+  int occupied = 0;
+  for (const auto& prism : now.prisms()) {
+    if (run.scenario.world.obstacles[static_cast<std::size_t>(prism.obstacle)].name != name) continue;
+    for (double t = kDurationS - 8.0; t <= kDurationS - 1.0; t += 0.25) {
+      const sim::WorldSnapshot then = run.scenario.world.at(t);
+      for (const auto& p : then.prisms()) {
+        if (p.obstacle != prism.obstacle) continue;
+        Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+        for (const auto& v : p.vertices_m) centre += v / static_cast<double>(p.vertices_m.size());
+        if (sim::point_in_polygon(prism.vertices_m, centre) ||
+            sim::distance_to_polygon(prism.vertices_m, centre) < 1.0) {
+          continue;  // still under the vessel
+        }
+        occupied += grid.occupied(g.cell_x(centre.x()), g.cell_y(centre.y())) ? 1 : 0;
+      }
+    }
+  }
+  return occupied;
+}
+
+TEST(MovingObstacles, AVesselCrossingLeavesNoTrailInTheStaticMap) {
+  const Flight tracked = fly(true);
+  const Flight burnt = fly(false);
+  for (const char* vessel : {"ferry", "fishing_boat", "tug"}) {
+    SCOPED_TRACE(vessel);
+    std::printf("%-12s wake cells occupied: %d burnt in, %d tracked\n", vessel, trail_cells(burnt, vessel),
+                trail_cells(tracked, vessel));
+    EXPECT_GT(trail_cells(burnt, vessel), 3) << "without tracking the vessel's track is burnt in";
+    EXPECT_EQ(trail_cells(tracked, vessel), 0);
+  }
+  // The beacon stands still: mapped either way.
+  const core::OccupancyGrid& grid = tracked.worker->map().grid();
+  const core::GridGeometry& g = grid.geometry();
+  EXPECT_TRUE(grid.occupied(g.cell_x(90.0), g.cell_y(46.0)));
+}
+
+TEST(MovingObstacles, TheVesselsAreMovingTracksAndKeptOutWhereTheyAre) {
+  const Flight run = fly(true);
+  const TrackSnapshot snapshot = run.worker->tracks();
+  ASSERT_GT(snapshot.version, 0u);
+  const WorkerStats stats = run.worker->stats();
+  EXPECT_EQ(stats.moving_tracks, 3u);
+  EXPECT_GT(stats.moving_points, 0u);
+  const sim::WorldSnapshot now = run.scenario.world.at(kDurationS);
+  for (const auto& prism : now.prisms()) {
+    const sim::Obstacle& o = run.scenario.world.obstacles[static_cast<std::size_t>(prism.obstacle)];
+    SCOPED_TRACE(o.name);
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (const auto& v : prism.vertices_m) centre += v / static_cast<double>(prism.vertices_m.size());
+    // A confirmed track on it, moving exactly when the obstacle moves, at its speed.
+    const tracking::Track* on = nullptr;
+    for (const auto& t : snapshot.tracks) {
+      if (t.confirmed && (t.position_m - centre).norm() < 2.0) on = &t;
+    }
+    ASSERT_NE(on, nullptr);
+    EXPECT_EQ(on->moving, o.moving());
+    if (o.moving()) {
+      EXPECT_NEAR(on->speed_mps(), o.speed_mps, 0.3);
+    }
+    // Kept out of in the distance field where it is (its centre), moving or not.
+    EXPECT_LT(run.worker->map().distance_field().distance(centre.x(), centre.y()), 0.5);
+  }
+}
+
+}  // namespace
+}  // namespace tandem::usv
