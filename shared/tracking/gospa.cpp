@@ -55,7 +55,16 @@ void TrackScorer::add_frame(double t_s, const std::vector<TruthObject>& truth,
   y.reserve(estimates.size());
   for (const auto& o : truth) {
     x.push_back(o.position_m);
-    confirmation_.try_emplace(o.id, TruthConfirmation{o.id, t_s, std::numeric_limits<double>::quiet_NaN()});
+    const auto [it, inserted] = confirmation_.try_emplace(o.id);
+    TruthConfirmation& conf = it->second;
+    if (inserted) {
+      conf.truth_id = o.id;
+      conf.first_seen_s = t_s;
+    }
+    if (o.moving && !conf.ever_moving) {
+      conf.ever_moving = true;
+      conf.first_moving_s = t_s;
+    }
   }
   for (const auto& e : estimates) {
     y.push_back(e.position_m);
@@ -82,6 +91,10 @@ void TrackScorer::add_frame(double t_s, const std::vector<TruthObject>& truth,
     }
     TruthConfirmation& conf = confirmation_[o.id];
     if (std::isnan(conf.confirmed_s)) conf.confirmed_s = t_s;
+    if (e.moving) {
+      conf.ever_flagged_moving = true;
+      if (conf.ever_moving && std::isnan(conf.flagged_moving_s)) conf.flagged_moving_s = t_s;
+    }
   }
 }
 
@@ -117,6 +130,20 @@ TrackScores TrackScorer::scores() const {
     }
   }
   if (confirmed > 0) s.mean_confirmation_delay_s = sum_delay / static_cast<double>(confirmed);
+  double sum_moving = 0.0;
+  std::size_t flagged = 0;
+  for (const auto& [id, conf] : confirmation_) {
+    if (!conf.ever_moving) {
+      if (conf.ever_flagged_moving) ++s.static_truths_flagged_moving;
+    } else if (std::isnan(conf.flagged_moving_s)) {
+      ++s.moving_truths_never_flagged;
+    } else {
+      sum_moving += conf.moving_delay_s();
+      s.max_moving_delay_s = std::max(s.max_moving_delay_s, conf.moving_delay_s());
+      ++flagged;
+    }
+  }
+  if (flagged > 0) s.mean_moving_delay_s = sum_moving / static_cast<double>(flagged);
   for (const auto id : tracks_seen_) {
     if (tracks_assigned_.count(id) == 0) ++s.false_tracks;
   }

@@ -19,7 +19,10 @@
 // changes from one id to another; frames without a partner in between do not
 // break the chain), the time from a truth's first frame to the first frame a
 // track is assigned to it, and false tracks (track ids never assigned to any
-// truth) per minute of scored time.
+// truth) per minute of scored time; and, with the objects' moving flags,
+// the time from a moving object's first frame to the first frame its
+// assigned track is moving, and the objects that never moved but were
+// assigned a moving track.
 #pragma once
 
 #include <Eigen/Core>
@@ -50,12 +53,14 @@ struct TruthObject {
   std::uint64_t id = 0;
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
   Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
+  bool moving = false;  // under way at this frame
 };
 
 struct EstimatedObject {
   std::uint64_t track_id = 0;
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
   Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
+  bool moving = false;  // the track's moving flag
 };
 
 struct TruthConfirmation {
@@ -63,6 +68,13 @@ struct TruthConfirmation {
   double first_seen_s = 0.0;                                      // its first frame
   double confirmed_s = std::numeric_limits<double>::quiet_NaN();  // first frame with a track; NaN: never
   double delay_s() const { return confirmed_s - first_seen_s; }
+  // Its first frame under way, and the first frame from then on that its
+  // assigned track was moving (NaN: never under way / never flagged).
+  double first_moving_s = std::numeric_limits<double>::quiet_NaN();
+  double flagged_moving_s = std::numeric_limits<double>::quiet_NaN();
+  bool ever_moving = false;          // under way in some frame
+  bool ever_flagged_moving = false;  // assigned a moving track in some frame
+  double moving_delay_s() const { return flagged_moving_s - first_moving_s; }
 };
 
 struct TrackScores {
@@ -81,6 +93,13 @@ struct TrackScores {
   std::size_t truths_never_confirmed = 0;
   std::size_t false_tracks = 0;          // track ids never assigned to a truth
   double false_tracks_per_minute = 0.0;  // false_tracks / duration (0 for a duration of 0)
+  // Moving or static: over the truths under way in some frame, the mean and
+  // largest time to a moving track and how many never got one; and the
+  // truths never under way that were assigned a moving track.
+  double mean_moving_delay_s = 0.0;
+  double max_moving_delay_s = 0.0;
+  std::size_t moving_truths_never_flagged = 0;
+  std::size_t static_truths_flagged_moving = 0;
 };
 
 class TrackScorer {

@@ -211,7 +211,21 @@ std::vector<Measurement> MeasurementExtractor::from_scan(const Scan& scan) {
     if (std::isnan(r) || r < 0.0f) return refuse("scan_bad_range");
   }
   std::vector<Eigen::Vector2d> segment;
+  std::size_t first_beam = 0, last_beam = 0;
   std::uint32_t index = 0;
+  const std::size_t beams = scan.ranges_m.size();
+  const auto range_of = [&](std::size_t i) {  // a return's range, or +inf
+    const double r = scan.ranges_m[i];
+    return std::isfinite(r) && r <= scan.range_max_m && r >= scan.range_min_m ? r
+                                                                              : std::numeric_limits<double>::infinity();
+  };
+  // A segment's end is cut when it is the field of view's edge, or when the
+  // beam beside it returns nearer (something in front hides the rest).
+  const auto cut_beside = [&](std::size_t end, bool before) {
+    if (before ? end == 0 : end + 1 >= beams) return true;
+    const double beside = range_of(before ? end - 1 : end + 1);
+    return std::isfinite(beside) && beside < range_of(end) - config_.scan_gap_m;
+  };
   const double s = config_.scan_position_stddev_m;
   auto flush = [&]() {
     if (segment.size() >= std::max<std::size_t>(config_.scan_min_returns, 1)) {
@@ -220,12 +234,26 @@ std::vector<Measurement> MeasurementExtractor::from_scan(const Scan& scan) {
       c.finish_moments();
       for (const auto& p : segment) c.extend_extent(p);
       Measurement m;
-      m.position_m = c.centroid;
-      m.covariance_m2 = s * s * Eigen::Matrix2d::Identity();
+      const Eigen::Vector2d ray = c.centroid - scan.origin_m;
+      const Eigen::Vector2d u = ray.norm() > 1e-9 ? Eigen::Vector2d(ray.normalized()) : Eigen::Vector2d::UnitX();
+      m.position_m = c.centroid + config_.scan_depth_offset_m * u;
+      m.covariance_m2 = s * s * Eigen::Matrix2d::Identity() +
+                        config_.scan_depth_stddev_m * config_.scan_depth_stddev_m * u * u.transpose();
       m.length_m = c.u_max - c.u_min;
       m.width_m = c.w_max - c.w_min;
       m.orientation_rad = c.orientation;
       m.has_extent = false;  // one side only
+      // Cut ends: the rest of the object is hidden beyond them, along the
+      // scan's tangent; more noise that way, as for a truncated cloud cluster.
+      const Eigen::Vector2d tangent(-u.y(), u.x());  // towards increasing beam angle
+      const bool cut_low = cut_beside(first_beam, true), cut_high = cut_beside(last_beam, false);
+      if (cut_low || cut_high) {
+        const double st = config_.truncation_stddev_m;
+        m.truncated = true;
+        m.covariance_m2 += st * st * tangent * tangent.transpose();
+        m.truncation_normal = cut_low && cut_high ? Eigen::Vector2d::Zero()
+                                                  : Eigen::Vector2d(cut_high ? tangent : Eigen::Vector2d(-tangent));
+      }
       m.point_count = segment.size();
       m.t_s = scan.t_s;
       m.source = Source::kUsvRange;
@@ -247,6 +275,8 @@ std::vector<Measurement> MeasurementExtractor::from_scan(const Scan& scan) {
     const double a = scan.heading_rad + scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
     const Eigen::Vector2d p = scan.origin_m + r * Eigen::Vector2d(std::cos(a), std::sin(a));
     if (!segment.empty() && (p - segment.back()).norm() > config_.scan_gap_m) flush();
+    if (segment.empty()) first_beam = i;
+    last_beam = i;
     segment.push_back(p);
   }
   flush();

@@ -105,7 +105,13 @@ struct MeasurementConfig {
   // Range scans.
   double scan_gap_m = 1.5;              // consecutive returns further apart start a new segment
   std::size_t scan_min_returns = 2;     // shorter segments are dropped (spray, single-beam noise)
-  double scan_position_stddev_m = 1.5;  // the near side's centroid is not the object's: larger noise
+  double scan_position_stddev_m = 1.5;  // the returns' centroid, each axis
+  // A scan sees the near side only: the object's centroid lies behind it,
+  // by half its depth along the beam (1.5 m for a 3 m wide boat seen
+  // abeam, 7 m for a 14 m ferry seen end on). The measurement is moved this
+  // far away from the sensor and given this much more noise along the beam.
+  double scan_depth_offset_m = 1.5;
+  double scan_depth_stddev_m = 3.0;
 };
 
 // Turns clouds and scans into measurements. Not thread-safe (one caller);

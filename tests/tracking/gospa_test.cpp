@@ -113,18 +113,18 @@ TEST(Gospa, RefusesACutOffOrOrderOutOfRange) {
 
 TEST(TrackScorer, CountsSwitchesErrorsConfirmationAndFalseTracks) {
   TrackScorer s(5.0, 2.0);
-  const TruthObject a{1, V(0, 0), V(1, 0)};
-  const TruthObject b{2, V(50, 0), V(0, 0)};
+  const TruthObject a{1, V(0, 0), V(1, 0), false};
+  const TruthObject b{2, V(50, 0), V(0, 0), false};
   // t = 0: a seen, no track; b not yet known.
   s.add_frame(0.0, {a}, {});
   // t = 1: track 10 on a (1 m off, velocity 0.5 m/s off); track 99 far from everything.
-  s.add_frame(1.0, {a}, {{10, V(1, 0), V(1.5, 0)}, {99, V(200, 0), V(0, 0)}});
+  s.add_frame(1.0, {a}, {{10, V(1, 0), V(1.5, 0), false}, {99, V(200, 0), V(0, 0), false}});
   // t = 2: a lost by its track (no estimate): no switch yet; b appears with track 20.
-  s.add_frame(2.0, {a, b}, {{20, V(50, 0), V(0, 0)}});
+  s.add_frame(2.0, {a, b}, {{20, V(50, 0), V(0, 0), false}});
   // t = 3: a's track is now 11: one identity switch; b keeps 20.
-  s.add_frame(3.0, {a, b}, {{11, V(0, 0), V(1, 0)}, {20, V(50, 0), V(0, 0)}});
+  s.add_frame(3.0, {a, b}, {{11, V(0, 0), V(1, 0), false}, {20, V(50, 0), V(0, 0), false}});
   // t = 4: back to 11 on a (no switch), b still 20.
-  s.add_frame(4.0, {a, b}, {{11, V(0, 0), V(1, 0)}, {20, V(50, 0), V(0, 0)}});
+  s.add_frame(4.0, {a, b}, {{11, V(0, 0), V(1, 0), false}, {20, V(50, 0), V(0, 0), false}});
   const TrackScores r = s.scores();
   EXPECT_EQ(r.frames, 5u);
   EXPECT_DOUBLE_EQ(r.duration_s, 4.0);
@@ -148,10 +148,34 @@ TEST(TrackScorer, CountsSwitchesErrorsConfirmationAndFalseTracks) {
   EXPECT_NEAR(r.mean_localisation, 1.0 / 5.0, 1e-12);
 }
 
+TEST(TrackScorer, TimesTheMovingFlagAndCountsStaticObjectsGivenAMovingTrack) {
+  TrackScorer s;
+  const V p(0, 0), q(40, 0), v(1, 0), o(0, 0);
+  // Object 1 drifts at first, is under way from 1 s; its track is moving from 3 s.
+  // Object 2 never moves; its track is moving at 2 s (wrongly).
+  for (int k = 0; k <= 4; ++k) {
+    const double t = 1.0 * k;
+    s.add_frame(t, {{1, p, v, k >= 1}, {2, q, o, false}}, {{5, p, v, k >= 3}, {6, q, o, k == 2}});
+  }
+  const TrackScores r = s.scores();
+  EXPECT_DOUBLE_EQ(r.mean_moving_delay_s, 2.0);
+  EXPECT_DOUBLE_EQ(r.max_moving_delay_s, 2.0);
+  EXPECT_EQ(r.moving_truths_never_flagged, 0u);
+  EXPECT_EQ(r.static_truths_flagged_moving, 1u);
+  ASSERT_EQ(r.confirmations.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.confirmations[0].first_moving_s, 1.0);
+  EXPECT_DOUBLE_EQ(r.confirmations[0].moving_delay_s(), 2.0);
+  EXPECT_TRUE(std::isnan(r.confirmations[1].first_moving_s));
+  // Under way but never flagged.
+  TrackScorer u;
+  u.add_frame(0.0, {{1, p, v, true}}, {{5, p, v, false}});
+  EXPECT_EQ(u.scores().moving_truths_never_flagged, 1u);
+}
+
 TEST(TrackScorer, ATruthNeverTrackedIsCountedUnconfirmed) {
   TrackScorer s;
-  s.add_frame(0.0, {{7, V(0, 0), V(0, 0)}}, {});
-  s.add_frame(0.5, {{7, V(0, 0), V(0, 0)}}, {{1, V(30, 0), V(0, 0)}});
+  s.add_frame(0.0, {{7, V(0, 0), V(0, 0), false}}, {});
+  s.add_frame(0.5, {{7, V(0, 0), V(0, 0), false}}, {{1, V(30, 0), V(0, 0), false}});
   const TrackScores r = s.scores();
   EXPECT_EQ(r.truths_never_confirmed, 1u);
   EXPECT_TRUE(std::isnan(r.confirmations.at(0).confirmed_s));

@@ -175,9 +175,12 @@ TEST(Measurements, ConsecutiveScanReturnsMakeOneSegmentEach) {
   EXPECT_FALSE(m[0].has_extent);
   EXPECT_EQ(m[0].point_count, 7u);
   EXPECT_EQ(m[1].point_count, 4u);
-  EXPECT_NEAR(m[0].position_m.norm(), 20.0, 0.1);
+  // The near side at 20 m, the centroid put 1.5 m behind it along the beam.
+  EXPECT_NEAR(m[0].position_m.norm(), 21.5, 0.1);
   EXPECT_NEAR(std::atan2(m[0].position_m.y(), m[0].position_m.x()), -7.0 * M_PI / 180.0, 1e-6);
-  EXPECT_NEAR(m[0].covariance_m2(0, 0), 1.5 * 1.5, 1e-12);
+  const Eigen::Vector2d along = m[0].position_m.normalized(), across(-along.y(), along.x());
+  EXPECT_NEAR(along.dot(m[0].covariance_m2 * along), 1.5 * 1.5 + 3.0 * 3.0, 1e-9);
+  EXPECT_NEAR(across.dot(m[0].covariance_m2 * across), 1.5 * 1.5, 1e-9);
   EXPECT_DOUBLE_EQ(m[0].t_s, 3.0);
   // The region: the sensor plus one vertex per beam, cut at each return.
   const auto region = scan_observed_region(s);
@@ -198,6 +201,15 @@ TEST(Measurements, AGapBetweenReturnsSplitsASegment) {
   ASSERT_EQ(m.size(), 2u);
   EXPECT_EQ(m[0].point_count, 11u);
   EXPECT_EQ(m[1].point_count, 10u);
+  // The near one is whole; the far one is hidden at its low-angle end by the
+  // near one: truncated, with more noise along the scan's tangent.
+  EXPECT_FALSE(m[0].truncated);
+  ASSERT_TRUE(m[1].truncated);
+  const Eigen::Vector2d along = m[1].position_m.normalized(), tangent(-along.y(), along.x());
+  EXPECT_NEAR(m[1].truncation_normal.dot(-tangent), 1.0, 1e-9);
+  EXPECT_NEAR(tangent.dot(m[1].covariance_m2 * tangent), 1.5 * 1.5 + 4.0 * 4.0, 1e-9);
+  const Eigen::Vector2d tangent0(-m[0].position_m.normalized().y(), m[0].position_m.normalized().x());
+  EXPECT_NEAR(tangent0.dot(m[0].covariance_m2 * tangent0), 1.5 * 1.5, 1e-9);
 }
 
 TEST(Measurements, BadScansAreRefusedAndCountedByReason) {

@@ -264,6 +264,30 @@ TEST(Tracker, MovingWithHysteresisAndTheClusterIdsOfMovingTracks) {
   EXPECT_FALSE(block_ever_moving);
 }
 
+TEST(Tracker, AVesselSlowingBetweenTheOffAndOnSpeedsStaysMoving) {
+  MultiTargetTracker t(cv_config());
+  // 1.5 m/s for 15 s, then 0.33 m/s: below the on speed (0.4), above the off speed (0.25).
+  double x = 0.0;
+  for (int k = 0; k <= 120; ++k) {
+    const double time = 0.5 * k;
+    t.update({at(V(x, 0))}, time, kView);
+    x += 0.5 * (time < 15.0 ? 1.5 : 0.33);
+    if (time == 14.5) {
+      ASSERT_TRUE(t.tracks().at(0).moving);
+    }
+    if (time > 40.0) {
+      EXPECT_NEAR(t.tracks().at(0).speed_mps(), 0.33, 0.03) << time;
+      EXPECT_TRUE(t.tracks().at(0).moving) << time;
+    }
+  }
+  // Slower than the off speed: static.
+  for (int k = 121; k <= 200; ++k) {
+    t.update({at(V(x, 0))}, 0.5 * k, kView);
+    x += 0.5 * 0.1;
+  }
+  EXPECT_FALSE(t.tracks().at(0).moving);
+}
+
 TEST(Tracker, TheExtentIsSmoothedAndGivesAStaticTracksHeading) {
   MultiTargetTracker t(cv_config());
   for (int k = 0; k < 20; ++k) {

@@ -222,6 +222,9 @@ struct RunOptions {
   std::uint64_t seed = 1;
 };
 
+// A true object is under way above this speed (the scorer's moving truths).
+constexpr double kUnderWayMps = 0.05;
+
 // The true centroid of a prism's footprint (area-weighted).
 inline Eigen::Vector2d centroid(const std::vector<Eigen::Vector2d>& poly) {
   double a2 = 0.0;
@@ -259,15 +262,21 @@ struct RunSummary {
   std::size_t camera_frames = 0, scan_frames = 0;
 };
 
-// The confirmed tracks the tracker claims are in view: updated this frame,
-// or inside the region.
+// The confirmed tracks the tracker claims are in the camera's view: those
+// the cloud's measurements went to (`result`, the cloud's update), and those
+// inside its region.
 inline std::vector<EstimatedObject> estimates_in_view(const MultiTargetTracker& tracker,
-                                                      const std::vector<Eigen::Vector2d>& region) {
+                                                      const std::vector<Eigen::Vector2d>& region,
+                                                      const UpdateResult& result) {
+  std::set<std::uint64_t> measured;
+  for (const auto& e : result.measurements) {
+    if (e.outcome == UpdateResult::Outcome::kAssigned) measured.insert(e.track_id);
+  }
   std::vector<EstimatedObject> out;
   for (const Track& k : tracker.tracks()) {
     if (!k.confirmed) continue;
-    if (k.time_since_update_s > 1e-9 && !inside_polygon(region, k.position_m)) continue;
-    out.push_back({k.id, k.position_m, k.velocity_mps});
+    if (measured.count(k.id) == 0 && !inside_polygon(region, k.position_m)) continue;
+    out.push_back({k.id, k.position_m, k.velocity_mps, k.moving});
   }
   return out;
 }
@@ -335,9 +344,10 @@ inline RunSummary run(const Scene& scene, const RunOptions& options, const Track
     const std::set<std::uint32_t> seen(oracle.cluster_ids.begin(), oracle.cluster_ids.end());
     for (const sim::Prism& prism : snapshot.prisms()) {
       if (seen.count(static_cast<std::uint32_t>(prism.obstacle)) == 0) continue;
-      f.truth.push_back({static_cast<std::uint64_t>(prism.obstacle), centroid(prism.vertices_m), prism.velocity_mps});
+      f.truth.push_back({static_cast<std::uint64_t>(prism.obstacle), centroid(prism.vertices_m), prism.velocity_mps,
+                         prism.velocity_mps.norm() > kUnderWayMps});
     }
-    scorer.add_frame(t, f.truth, estimates_in_view(tracker, f.region));
+    scorer.add_frame(t, f.truth, estimates_in_view(tracker, f.region, f.result));
     f.tracker = &tracker;
     f.snapshot = &snapshot;
     ++summary.camera_frames;

@@ -27,7 +27,7 @@ struct Observed {
     return [this](const th::Frame& f) {
       if (extra) extra(f);
       if (!f.camera) return;
-      const auto est = th::estimates_in_view(*f.tracker, f.region);
+      const auto est = th::estimates_in_view(*f.tracker, f.region, f.result);
       std::vector<Eigen::Vector2d> x, y;
       for (const auto& o : f.truth) x.push_back(o.position_m);
       for (const auto& e : est) y.push_back(e.position_m);
@@ -72,6 +72,10 @@ TEST(TrackingScenarios, CrossingVesselsAreConfirmedWithinAFewFramesAndKeepTheirI
   EXPECT_EQ(scene.world.obstacles[3].name, "beacon");
   EXPECT_FALSE(o.ever_moving(3));
   EXPECT_EQ(o.moving_clusters.count(3u), 0u);
+  EXPECT_EQ(s.static_truths_flagged_moving, 0u);
+  EXPECT_EQ(s.moving_truths_never_flagged, 0u);
+  // The ferry is seen a sliver at a time as it enters the view (8 s).
+  EXPECT_LE(s.max_moving_delay_s, 9.0);
   EXPECT_EQ(r.tracks_started, 4u);
 }
 
