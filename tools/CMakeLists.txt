@@ -14,7 +14,7 @@ target_link_libraries(fit_classical_segmenter PRIVATE tandem_perception CLI11::C
 # A mission's record and its report (plots, figures), the same for a run over
 # DDS (recorder) and an in-process one; the experiments' comparison figures.
 add_library(tandem_report STATIC mission_log.cpp mission_report.cpp plot.cpp experiment_figures.cpp)
-target_link_libraries(tandem_report PUBLIC tandem_sim ${OpenCV_LIBS} PRIVATE tandem_warnings)
+target_link_libraries(tandem_report PUBLIC tandem_sim tandem_tracking ${OpenCV_LIBS} PRIVATE tandem_warnings)
 add_executable(recorder recorder.cpp)
 target_link_libraries(recorder PRIVATE tandem_report tandem_dds tandem_warnings)
 add_executable(make_report make_report.cpp)

@@ -8,6 +8,7 @@
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -320,7 +321,43 @@ MissionFigures compute_figures(const ReportInputs& in) {
     f.frame_to_command_median_s = core::percentile(latencies, 50.0);
     f.frame_to_command_max_s = *std::max_element(latencies.begin(), latencies.end());
   }
+  f.tracking = tracking_scores(in.log);
   return f;
+}
+
+std::optional<tracking::TrackScores> tracking_scores(const MissionLog& log, double seen_radius_m) {
+  if (log.tracks.empty() || log.true_tracks.empty()) return std::nullopt;
+  // The truth, by sample time (samples of one message share a time).
+  std::map<double, std::vector<const TrackSample*>> truth;
+  for (const TrackSample& t : log.true_tracks) truth[t.t_s].push_back(&t);
+  std::set<std::uint32_t> seen;
+  std::size_t uav = 0;
+  tracking::TrackScorer scorer;
+  std::size_t i = 0;
+  while (i < log.tracks.size()) {
+    const double t_s = log.tracks[i].t_s;
+    std::vector<tracking::EstimatedObject> estimates;
+    for (; i < log.tracks.size() && log.tracks[i].t_s == t_s; ++i) {
+      const TrackSample& k = log.tracks[i];
+      if (k.confirmed && k.moving) estimates.push_back({k.id, {k.x_m, k.y_m}, {k.vx_mps, k.vy_mps}, true});
+    }
+    auto at = truth.lower_bound(t_s - 0.1);
+    if (at == truth.end() || at->first > t_s + 0.1) continue;
+    if (auto next = std::next(at); next != truth.end() && std::abs(next->first - t_s) < std::abs(at->first - t_s)) {
+      at = next;
+    }
+    while (uav + 1 < log.uav.size() && log.uav[uav + 1].t_s <= t_s) ++uav;
+    std::vector<tracking::TruthObject> objects;
+    for (const TrackSample* s : at->second) {
+      if (!log.uav.empty() && std::hypot(s->x_m - log.uav[uav].x_m, s->y_m - log.uav[uav].y_m) <= seen_radius_m) {
+        seen.insert(s->id);
+      }
+      if (seen.count(s->id) == 0) continue;
+      objects.push_back({s->id, {s->x_m, s->y_m}, {s->vx_mps, s->vy_mps}, s->moving});
+    }
+    scorer.add_frame(t_s, objects, estimates);
+  }
+  return scorer.scores();
 }
 
 const sim::ScenarioGoal& final_goal(const sim::Scenario& scenario) {
@@ -391,6 +428,18 @@ std::string figures_markdown(const MissionFigures& f) {
   o << "| plans (replans) | " << f.plans << " (" << f.replans << ") |\n";
   o << "| plans tracked on an optimised trajectory | " << f.optimised_plans << " |\n";
   o << "| obstacle points mapped by the UAV | " << f.mapped_points << " |\n";
+  if (f.tracking && f.tracking->frames > 0) {
+    const tracking::TrackScores& s = *f.tracking;
+    o.precision(2);
+    o << "| moving vessels tracked (seen by the UAV; GOSPA c = 5 m, p = 2): mean GOSPA (missed, false per frame) | "
+      << s.mean_gospa_m << " m (" << s.mean_missed_count << ", " << s.mean_false_count << ") |\n";
+    o << "| tracks: position RMSE, velocity RMSE | " << s.position_rmse_m << " m, " << s.velocity_rmse_mps
+      << " m/s |\n";
+    o << "| tracks: identity switches, false tracks per minute | " << s.identity_switches << ", "
+      << s.false_tracks_per_minute << " |\n";
+    o << "| tracks: first sight to a track, mean (max); never tracked | " << s.mean_confirmation_delay_s << " s ("
+      << s.max_confirmation_delay_s << " s); " << s.truths_never_confirmed << " |\n";
+  }
   if (f.frame_to_command_count > 0) {
     o.precision(0);
     o << "| camera frame to thrust, obstacle replans: median (max), count | " << 1e3 * f.frame_to_command_median_s

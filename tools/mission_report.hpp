@@ -8,10 +8,12 @@
 
 #include <Eigen/Core>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "shared/core/hull_footprint.hpp"
 #include "shared/core/metrics.hpp"
+#include "shared/tracking/gospa.hpp"
 #include "sim/scenario.hpp"
 #include "sim/world.hpp"
 #include "tools/mission_log.hpp"
@@ -108,7 +110,18 @@ struct MissionFigures {
   int frame_to_command_count = 0;
   double frame_to_command_median_s = 0.0;
   double frame_to_command_max_s = 0.0;
+  // usv_node's moving tracks against the simulator's moving obstacles, when
+  // the record has both (tracking_scores()).
+  std::optional<tracking::TrackScores> tracking;
 };
+
+// The moving-obstacle tracker scored on a record: at each tracks message, the
+// confirmed moving tracks against the true moving obstacles of the nearest
+// truth sample (within 0.1 s) that the UAV has seen (from the first time
+// an obstacle's centre came within `seen_radius_m` of the UAV: inside its
+// camera's footprint from 30 m), GOSPA with c = 5 m, p = 2. Nothing when the
+// record has no tracks or no truth.
+std::optional<tracking::TrackScores> tracking_scores(const MissionLog& log, double seen_radius_m = 14.0);
 
 // Where a scenario's mission ends: its last goal change's goal, or its goal.
 const sim::ScenarioGoal& final_goal(const sim::Scenario& scenario);

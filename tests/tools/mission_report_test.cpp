@@ -59,6 +59,56 @@ TEST(MissionLog, WrittenAndReadBackIsTheSame) {
   std::filesystem::remove_all(dir);
 }
 
+// A vessel crossing east at 2 m/s under the UAV's track; a second one far
+// away that the UAV never comes near. usv_node's moving track follows the
+// first 1 m off, changes its id once, and a false track appears for 10 s.
+MissionLog run_with_tracks() {
+  MissionLog log = straight_run();
+  const double t0 = 1000.0;
+  for (int k = 0; k <= 40; ++k) {
+    const double t = 0.5 * k;
+    log.true_tracks.push_back({t0 + t, 7, true, true, 30.0, 30.0 + 2.0 * t, 0.0, 2.0, 10.0, 4.0, 1.0});
+    log.true_tracks.push_back({t0 + t, 9, true, true, 150.0, 10.0, 1.0, 0.0, 10.0, 4.0, 1.0});
+    const std::uint32_t id = k < 20 ? 3 : 4;
+    log.tracks.push_back({t0 + t, id, true, true, 31.0, 30.0 + 2.0 * t, 0.0, 2.0, 10.0, 4.0, 0.99});
+    if (k >= 10 && k < 30) log.tracks.push_back({t0 + t, 5, true, true, 60.0, 80.0, 0.5, 0.0, 3.0, 2.0, 0.9});
+    log.tracks.push_back({t0 + t, 6, true, false, 40.0, 55.0, 0.0, 0.0, 3.0, 3.0, 0.99});  // a static block
+  }
+  return log;
+}
+
+TEST(MissionReport, TracksAreScoredAgainstTheTruthTheUavSaw) {
+  const auto scores = tracking_scores(run_with_tracks());
+  ASSERT_TRUE(scores.has_value());
+  EXPECT_EQ(scores->frames, 41u);
+  // Vessel 9 is never within the camera's reach: not scored (never missed).
+  EXPECT_EQ(scores->confirmations.size(), 1u);
+  EXPECT_NEAR(scores->position_rmse_m, 1.0, 1e-9);
+  EXPECT_NEAR(scores->velocity_rmse_mps, 0.0, 1e-9);
+  EXPECT_EQ(scores->identity_switches, 1u);
+  EXPECT_EQ(scores->false_tracks, 1u);  // track 5; the static block is not a moving track
+  // GOSPA per frame (c = 5 m, p = 2): before the UAV comes within 14 m of
+  // vessel 7 (t < 3.5 s, 7 frames) its track is a false one, sqrt(25 / 2);
+  // then 1 m for the true pair, sqrt(1 + 25 / 2) with the false track 5
+  // (20 frames), 1 m again (the other 14 frames).
+  const double alone = std::sqrt(12.5), with_false = std::sqrt(1.0 + 12.5);
+  EXPECT_NEAR(scores->mean_gospa_m, (7.0 * alone + 20.0 * with_false + 14.0 * 1.0) / 41.0, 1e-6);
+  EXPECT_FALSE(tracking_scores(straight_run()).has_value());  // no tracks: no scores
+  // The record keeps them (tracks.csv, tracks_true.csv).
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / ("tandem_tracks_" + std::to_string(::getpid()))).string();
+  write_mission_log(run_with_tracks(), dir);
+  const MissionLog back = read_mission_log(dir);
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(back.tracks.size(), run_with_tracks().tracks.size());
+  ASSERT_EQ(back.true_tracks.size(), run_with_tracks().true_tracks.size());
+  EXPECT_EQ(back.tracks[1].id, run_with_tracks().tracks[1].id);
+  EXPECT_DOUBLE_EQ(back.true_tracks[3].y_m, run_with_tracks().true_tracks[3].y_m);
+  // And the report says so.
+  const std::string md = figures_markdown(compute_figures(report_inputs(run_with_tracks(), sim::Scenario{})));
+  EXPECT_NE(md.find("identity switches, false tracks per minute | 1, 3.00"), std::string::npos) << md;
+}
+
 TEST(MissionReport, FiguresOfAKnownRunAndThePlots) {
   const sim::Scenario sc = sim::load_scenario(std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/paper.yaml");
   ReportInputs in;
