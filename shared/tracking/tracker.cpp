@@ -117,12 +117,18 @@ UpdateResult MultiTargetTracker::update(const std::vector<Measurement>& measurem
 
   for (auto& t : internal_) predict_to(t, now);
 
-  // Gating: cost d^2 + ln det S of each pair inside the gate.
+  // Gating: d^2 of each pair inside the gate and of a speed a vessel has;
+  // its cost d^2 + ln det S (twice the negative log-likelihood, less a
+  // constant) when that is below what leaving both unpaired costs.
   const std::size_t nt = internal_.size(), nm = used.size();
+  const double pd = std::clamp(config_.detection_probability, 1e-6, 1.0 - 1e-6);
+  const double pf = config_.false_alarm_probability;
+  const double unpaired_cost = -2.0 * std::log(1.0 - pd) - 2.0 * std::log(config_.new_object_density_per_m2) -
+                               2.0 * std::log(2.0 * kPi) + 2.0 * std::log(pd);
   Eigen::MatrixXd pair_cost =
       Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(nt), static_cast<Eigen::Index>(nm), kInf);
   Eigen::MatrixXd pair_d2 = pair_cost;
-  double max_log_det = -kInf;
+  bool any_pair = false;
   for (std::size_t i = 0; i < nt; ++i) {
     const Internal& t = internal_[i];
     const double since_update = now - t.track.last_update_s;
@@ -146,21 +152,23 @@ UpdateResult MultiTargetTracker::update(const std::vector<Measurement>& measurem
       }
       const Eigen::Matrix2d L = llt.matrixL();
       const double log_det = 2.0 * (std::log(L(0, 0)) + std::log(L(1, 1)));
-      pair_cost(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = d2 + log_det;
       pair_d2(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = d2;
-      max_log_det = std::max(max_log_det, log_det);
+      if (d2 + log_det < unpaired_cost) {
+        pair_cost(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = d2 + log_det;
+        any_pair = true;
+      }
     }
   }
 
-  // Assignment over [pairs | track misses; measurement births | 0]: one
-  // miss cost for every track, above any gated pair's cost, so that an
-  // uncontested gated pair is always taken and contested ones are decided by
-  // d^2 + ln det S. A pair outside the gate costs more than a miss and a
-  // birth together, so no optimal assignment takes it.
+  // Assignment over [pairs | track misses; measurement births | 0]: a miss
+  // and a birth together cost unpaired_cost, above every feasible pair's
+  // cost, so that an uncontested pair is always taken and contested ones are
+  // decided by d^2 + ln det S. An infeasible pair costs more than a miss and
+  // a birth together, so no optimal assignment takes it.
   std::vector<int> track_meas(nt, -1);
   std::vector<int> meas_track(nm, -1);
-  if (nt > 0 && nm > 0 && std::isfinite(max_log_det)) {
-    const double miss_cost = config_.gate_chi2 + max_log_det + 1.0;
+  if (nt > 0 && nm > 0 && any_pair) {
+    const double miss_cost = unpaired_cost;
     const double forbidden = miss_cost + 1000.0;
     const Eigen::Index n = static_cast<Eigen::Index>(nt + nm);
     Eigen::MatrixXd c = Eigen::MatrixXd::Constant(n, n, forbidden);
@@ -181,7 +189,6 @@ UpdateResult MultiTargetTracker::update(const std::vector<Measurement>& measurem
     }
   }
 
-  const double pd = config_.detection_probability, pf = config_.false_alarm_probability;
   for (std::size_t i = 0; i < nt; ++i) {
     Internal& t = internal_[i];
     Track& k = t.track;
@@ -238,7 +245,8 @@ UpdateResult MultiTargetTracker::update(const std::vector<Measurement>& measurem
     }
   }
 
-  // Births, and fragments of confirmed tracks.
+  // Births, and fragments: a measurement left over in the gate of a
+  // confirmed track that took another one in this frame.
   for (std::size_t kk = 0; kk < nm; ++kk) {
     if (meas_track[kk] >= 0) continue;
     const std::size_t j = used[kk];
@@ -247,7 +255,7 @@ UpdateResult MultiTargetTracker::update(const std::vector<Measurement>& measurem
     std::uint64_t fragment_of = 0;
     for (std::size_t i = 0; i < nt; ++i) {
       const double d2 = pair_d2(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(kk));
-      if (internal_[i].track.confirmed && d2 < best) {
+      if (internal_[i].track.confirmed && track_meas[i] >= 0 && d2 < best) {
         best = d2;
         fragment_of = internal_[i].track.id;
       }

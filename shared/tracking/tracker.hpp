@@ -17,7 +17,9 @@
 //     Pairs refused by the speed alone are counted ("implied_speed").
 //  3. Assignment: global nearest neighbour, the optimal one-to-one assignment
 //     (assignment.hpp) minimising the sum of d^2 + ln det S over assigned
-//     pairs plus a cost for each track left without a measurement.
+//     pairs plus a constant for each track and measurement left unpaired
+//     (together the cost of a miss and a new object of density
+//     new_object_density_per_m2; a pair costing more is never made).
 //  4. Update: an assigned track's filter takes its measurement, the extent
 //     (length, width, orientation) is smoothed from non-truncated camera
 //     clusters, its hits count and its existence rises (detection).
@@ -27,8 +29,9 @@
 //     the region the track is coasted, not penalised: not seen is not gone.
 //     Its covariance grows while it coasts.
 //  6. Births: a measurement left over starts a tentative track, unless it lay
-//     in the gate of a confirmed track (a fragment of a vessel split into
-//     two clusters; counted in UpdateResult::fragments, no track).
+//     in the gate of a confirmed track that took another measurement in this
+//     frame (a fragment of a vessel split into two clusters; counted in
+//     UpdateResult::fragments, no track).
 //  7. Confirmation: a tentative track is confirmed with confirm_hits hits in
 //     its last confirm_window frames in view (frames where it was detected,
 //     or predicted inside the observed region); it stays confirmed.
@@ -74,6 +77,15 @@ struct TrackerConfig {
   // Gating.
   double gate_chi2 = 9.21;      // d^2 threshold, chi-square 2 dof at 99 %
   double max_speed_mps = 15.0;  // no vessel here is faster (the Otter: 3 m/s, a ferry: 10 m/s)
+  // The density of new objects (and clutter), per m^2, against which a
+  // pair's likelihood is weighed: a measurement goes to a track only when
+  // Pd N(z; z_pred, S) > (1 - Pd) beta, i.e. d^2 + ln det S below
+  // -2 ln(1 - Pd) - 2 ln beta - 2 ln(2 pi) + 2 ln Pd (19.1 with the
+  // defaults). Inside the chi-square gate this only matters for a track
+  // coasted so long that its S is huge (position sigma above about 20 m): it
+  // no longer takes a new object far from its prediction. One new object per
+  // hectare.
+  double new_object_density_per_m2 = 1e-4;
 
   // Confirmation: M of N frames in view.
   int confirm_hits = 3;
@@ -143,7 +155,7 @@ struct UpdateResult {
   enum class Outcome : std::uint8_t {
     kAssigned,      // taken by track_id
     kStartedTrack,  // started the tentative track track_id
-    kFragment,      // left over inside the gate of confirmed track track_id: no new track
+    kFragment,      // left over in the gate of confirmed track track_id (which took another): no new track
     kRefused,       // not finite, or the whole update was refused (track_id 0)
   };
   struct Entry {

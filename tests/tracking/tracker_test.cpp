@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -152,7 +154,8 @@ TEST(Tracker, AMissAtTheRegionsEdgeIsNotCounted) {
 
 TEST(Tracker, AMeasurementImplyingAnImpossibleSpeedIsRefusedEvenInsideAWideGate) {
   TrackerConfig c = cv_config();
-  c.gate_chi2 = 1e9;  // every pair in the gate: only the speed check decides
+  c.gate_chi2 = 1e9;                     // every pair in the gate,
+  c.new_object_density_per_m2 = 1e-300;  // and as likely as a new object: only the speed check decides
   MultiTargetTracker t(c);
   feed_static(t, 10);
   const std::uint64_t id = t.tracks()[0].id;
@@ -167,6 +170,30 @@ TEST(Tracker, AMeasurementImplyingAnImpossibleSpeedIsRefusedEvenInsideAWideGate)
   const UpdateResult r2 = u.update({at(V(5, 0))}, 5.5, kView);
   EXPECT_EQ(r2.measurements[0].outcome, UpdateResult::Outcome::kAssigned);
   EXPECT_EQ(u.rejections().total(), 0u);
+}
+
+TEST(Tracker, ATrackCoastedForLongTakesItsObjectBackButNoNewObjectFarFromIt) {
+  // A track lost from view for 40 s: its position sigma is about 35 m, so a
+  // measurement 90 m away is inside its chi-square gate; a new object there
+  // is likelier than the track, and it starts a track of its own.
+  for (const bool far : {true, false}) {
+    MultiTargetTracker t(cv_config());
+    feed_static(t, 10);
+    const std::uint64_t id = t.tracks().at(0).id;
+    for (int k = 1; k <= 40; ++k) t.update({}, 4.5 + k, kNoView);
+    const double sigma = std::sqrt(t.tracks().at(0).covariance.topLeftCorner<2, 2>().eigenvalues().real().maxCoeff());
+    ASSERT_GT(sigma, 25.0);
+    const V z = far ? V(90, 0) : V(5, 0);
+    ASSERT_LT((z - t.tracks().at(0).position_m).squaredNorm() / (sigma * sigma), t.config().gate_chi2);
+    const UpdateResult r = t.update({at(z)}, 45.5, kView);
+    if (far) {
+      EXPECT_EQ(r.measurements[0].outcome, UpdateResult::Outcome::kStartedTrack);
+      EXPECT_NE(r.measurements[0].track_id, id);
+    } else {
+      EXPECT_EQ(r.measurements[0].outcome, UpdateResult::Outcome::kAssigned);
+      EXPECT_EQ(r.measurements[0].track_id, id);
+    }
+  }
 }
 
 TEST(Tracker, BadInputIsRefusedAndCounted) {
