@@ -207,6 +207,8 @@ void PlanningWorker::take_cloud(const CloudInput& cloud) {
 }
 
 void PlanningWorker::take_scan(ScanInput scan) {
+  tracking::UpdateResult result;
+  result.refused = true;  // not taken unless the scans are tracked
   tracking::Scan in;
   in.t_s = seconds_of(scan.stamp_ns);
   in.origin_m = scan.origin_m;
@@ -215,8 +217,9 @@ void PlanningWorker::take_scan(ScanInput scan) {
   in.angle_increment_rad = scan.angle_increment_rad;
   in.range_max_m = scan.range_max_m;
   in.ranges_m = scan.ranges_m;
-  const std::vector<tracking::Measurement> measurements = extractor_.from_scan(in);
-  const tracking::UpdateResult result = tracker_.update(measurements, in.t_s, tracking::scan_observed_region(in));
+  if (config_.moving.track_scans) {
+    result = tracker_.update(extractor_.from_scan(in), in.t_s, tracking::scan_observed_region(in));
+  }
   // A return on a moving vessel is no static hit: that beam says nothing.
   const auto footprints = moving_footprints();
   if (!footprints.empty()) {

@@ -47,8 +47,8 @@
 
 namespace tandem::usv {
 
-// What moves, apart from what stands still: the clouds' clusters and the
-// range scans go to a multi-target tracker (shared/tracking); the points of
+// What moves, apart from what stands still: the clouds' clusters (and the
+// range scans, when asked) go to a multi-target tracker (shared/tracking); the points of
 // clusters that belong to a moving track stay out of the static map, and the
 // moving tracks' footprints, swept ahead along their velocity, are occupied
 // in the distance field instead (until the next cloud): the planner keeps
@@ -59,6 +59,12 @@ struct MovingObstacleConfig {
   double vessel_clear_m = 0.5;    // ... but ends this much more than a hull radius short of the vessel
   double min_extent_m = 2.0;      // and is at least this long and wide (a track seen by scans only has none)
   double scan_margin_m = 1.0;     // a scan's return this close to a moving footprint is not a static hit
+  // Range scans into the tracker too (off: they only map, and their returns
+  // on moving tracks are dropped). Off by default: seen from the moving
+  // vessel the near side of a long wall moves with it and reads as a moving
+  // track, and scans are fresher than the clouds (camera frames arrive some
+  // 0.3 s old), so a cloud after a scan would be out of the tracker's order.
+  bool track_scans = false;
   tracking::TrackerConfig tracker;
   tracking::MeasurementConfig measurements;
 };

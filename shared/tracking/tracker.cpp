@@ -81,6 +81,38 @@ void MultiTargetTracker::publish(Internal& t, double now_s) const {
   k.time_since_update_s = now_s - k.last_update_s;
 }
 
+bool MultiTargetTracker::travelled(const Internal& t, double now_s) const {
+  // A straight line at constant speed through the whole measurements of the
+  // window (least squares per axis): it must span the time, be fast enough,
+  // cover the distance, and fit (a cluster that jumps between neighbouring
+  // blocks, or a block sliding into view, does not).
+  std::vector<std::pair<double, Eigen::Vector2d>> recent;
+  for (const auto& s : t.whole) {
+    if (s.first >= now_s - config_.moving_evidence_window_s) recent.push_back(s);
+  }
+  if (recent.size() < 3) return false;
+  const double span = recent.back().first - recent.front().first;
+  if (span < config_.moving_evidence_s) return false;
+  double mt = 0.0;
+  Eigen::Vector2d mp = Eigen::Vector2d::Zero();
+  for (const auto& [at_s, p] : recent) {
+    mt += at_s / static_cast<double>(recent.size());
+    mp += p / static_cast<double>(recent.size());
+  }
+  double stt = 0.0;
+  Eigen::Vector2d stp = Eigen::Vector2d::Zero();
+  for (const auto& [at_s, p] : recent) {
+    stt += (at_s - mt) * (at_s - mt);
+    stp += (at_s - mt) * (p - mp);
+  }
+  const Eigen::Vector2d velocity = stp / stt;
+  double residual2 = 0.0;
+  for (const auto& [at_s, p] : recent) residual2 += (p - mp - velocity * (at_s - mt)).squaredNorm();
+  const double rms = std::sqrt(residual2 / static_cast<double>(recent.size()));
+  return velocity.norm() >= config_.moving_on_speed_mps && velocity.norm() * span >= config_.moving_evidence_m &&
+         rms <= config_.moving_evidence_rms_m;
+}
+
 UpdateResult MultiTargetTracker::update(const std::vector<Measurement>& measurements, double t_s,
                                         const std::vector<Eigen::Vector2d>& observed_region) {
   UpdateResult result;
@@ -196,6 +228,12 @@ UpdateResult MultiTargetTracker::update(const std::vector<Measurement>& measurem
       const std::size_t j = used[static_cast<std::size_t>(track_meas[i])];
       const Measurement& m = measurements[j];
       t.filter.update(m.position_m, m.covariance_m2);
+      if (!m.truncated) {
+        t.whole.emplace_back(now, m.position_m);
+        while (!t.whole.empty() && t.whole.front().first < now - config_.moving_evidence_window_s) {
+          t.whole.pop_front();
+        }
+      }
       t.last_position_m = t.filter.state().head<2>();
       t.last_position_var_m2 = largest_eigenvalue(t.filter.covariance().topLeftCorner<2, 2>());
       k.last_update_s = now;
@@ -322,7 +360,7 @@ UpdateResult MultiTargetTracker::update(const std::vector<Measurement>& measurem
     if (k.confirmed) {
       const double v = k.speed_mps();
       const double sv = k.speed_stddev_mps();
-      const bool on = v > config_.moving_on_speed_mps && v > config_.moving_speed_sigmas * sv;
+      const bool on = v > config_.moving_on_speed_mps && v > config_.moving_speed_sigmas * sv && travelled(t, now);
       if (!k.moving && on) {
         k.moving = true;
       } else if (k.moving && v < config_.moving_off_speed_mps) {

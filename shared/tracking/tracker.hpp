@@ -42,9 +42,16 @@
 //     tentative_max_coast_s.
 //  9. Moving or static: a confirmed track becomes moving when its speed
 //     exceeds moving_on_speed_mps and moving_speed_sigmas standard deviations
-//     of the speed, and static again below moving_off_speed_mps (hysteresis:
-//     a moored boat or a block never flickers into "moving", a vessel
-//     slowing for a moment stays "moving").
+//     of the speed, and its whole (non-truncated) measurements show it
+//     travel: over the last moving_evidence_window_s, spanning at least
+//     moving_evidence_s, a straight line at constant speed fitted to them
+//     (least squares) is faster than moving_on_speed_mps, covers at least
+//     moving_evidence_m and fits them within moving_evidence_rms_m. It is static
+//     again below moving_off_speed_mps (hysteresis: a moored boat or a block
+//     never flickers into "moving", a vessel slowing for a moment stays
+//     "moving"). The evidence keeps a block that slides into the camera's
+//     view (its visible part's centroid moving with the footprint) and a
+//     cloud shaken by the UAV's attitude from reading as a vessel under way.
 //
 // Existence probability r (a track's belief that its object is real), per
 // frame: detected r' = r Pd / (r Pd + (1 - r) Pf); missed in view
@@ -63,6 +70,7 @@
 #include <cstdint>
 #include <deque>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "shared/core/rejection_counter.hpp"
@@ -113,7 +121,11 @@ struct TrackerConfig {
   // Moving or static (confirmed tracks only).
   double moving_on_speed_mps = 0.4;
   double moving_off_speed_mps = 0.25;
-  double moving_speed_sigmas = 3.0;  // and speed > k sigma_speed to become moving
+  double moving_speed_sigmas = 3.0;       // and speed > k sigma_speed to become moving
+  double moving_evidence_window_s = 6.0;  // and its whole measurements over this window ...
+  double moving_evidence_s = 2.0;         // ... spanning at least this ...
+  double moving_evidence_m = 1.5;         // ... travelled this far on a straight line ...
+  double moving_evidence_rms_m = 1.5;     // ... that fits them this well
 
   // Extent smoothing: new = (1 - a) old + a measured, from non-truncated camera clusters.
   double extent_smoothing = 0.3;
@@ -216,10 +228,13 @@ class MultiTargetTracker {
     Eigen::Vector2d last_position_m = Eigen::Vector2d::Zero();
     double last_position_var_m2 = 0.0;  // largest eigenvalue of the position covariance after the last update
     std::deque<bool> window;            // last confirm_window frames in view: detected or not
-    double orientation_c = 0.0, orientation_s = 0.0;  // smoothed (cos 2theta, sin 2theta)
+    double orientation_c = 0.0, orientation_s = 0.0;       // smoothed (cos 2theta, sin 2theta)
+    std::deque<std::pair<double, Eigen::Vector2d>> whole;  // (time, position) of its non-truncated measurements
     bool has_extent = false;
   };
   void publish(Internal& t, double now_s) const;
+  // Whether t's whole measurements show it travel (the moving evidence).
+  bool travelled(const Internal& t, double now_s) const;
   void predict_to(Internal& t, double t_s) const;
   static void push_window(Internal& t, bool hit, int n);
 

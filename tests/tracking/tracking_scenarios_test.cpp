@@ -74,8 +74,9 @@ TEST(TrackingScenarios, CrossingVesselsAreConfirmedWithinAFewFramesAndKeepTheirI
   EXPECT_EQ(o.moving_clusters.count(3u), 0u);
   EXPECT_EQ(s.static_truths_flagged_moving, 0u);
   EXPECT_EQ(s.moving_truths_never_flagged, 0u);
-  // The ferry is seen a sliver at a time as it enters the view (8 s).
-  EXPECT_LE(s.max_moving_delay_s, 9.0);
+  // The ferry is seen a sliver at a time as it enters the view, and is
+  // moving only once it has been seen whole for 3 s and travelled (10 s).
+  EXPECT_LE(s.max_moving_delay_s, 11.0);
   EXPECT_EQ(r.tracks_started, 4u);
 }
 
