@@ -45,10 +45,10 @@ status=tandem/status
 declare -A publish subscribe
 publish[uav_node]="tandem/uav/obstacles tandem/uav/setpoint $status"
 subscribe[uav_node]="tandem/usv/state tandem/uav/state tandem/uav/camera tandem/usv/plan tandem/clock $status"
-publish[usv_node]="tandem/usv/plan tandem/usv/thrust $status"
+publish[usv_node]="tandem/usv/plan tandem/usv/thrust tandem/usv/tracks $status"
 subscribe[usv_node]="tandem/usv/state tandem/uav/obstacles tandem/usv/scan tandem/usv/goal tandem/clock $status"
 # The vessel side: the simulator (the world, the vessel and the UAV's sensors; the operator's goal) ...
-publish[sim_node]="tandem/usv/state tandem/sim/usv_state_true tandem/uav/state tandem/uav/camera tandem/usv/scan tandem/clock tandem/usv/goal $status"
+publish[sim_node]="tandem/usv/state tandem/sim/usv_state_true tandem/sim/tracks_true tandem/uav/state tandem/uav/camera tandem/usv/scan tandem/clock tandem/usv/goal $status"
 # (it reads the goal topic to withdraw its scenario goal once another writer's is newer)
 subscribe[sim_node]="tandem/usv/thrust tandem/uav/setpoint tandem/usv/goal $status"
 # ... or the real vessel's bridge: its state only.

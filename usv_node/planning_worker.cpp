@@ -186,7 +186,8 @@ void PlanningWorker::take_cloud(const CloudInput& cloud) {
   in.observed_region_m = cloud.observed_region_m;
   const std::vector<tracking::Measurement> measurements = extractor_.from_cloud(in);
   const tracking::UpdateResult result = tracker_.update(measurements, in.t_s, in.observed_region_m);
-  const std::vector<std::uint32_t> moving = tracker_.moving_cluster_ids(measurements, result);
+  const std::vector<std::uint32_t> moving =
+      config_.moving.keep_apart ? tracker_.moving_cluster_ids(measurements, result) : std::vector<std::uint32_t>{};
   if (moving.empty()) {
     map_->add_cloud(cloud);
   } else {
@@ -221,7 +222,7 @@ void PlanningWorker::take_scan(ScanInput scan) {
     result = tracker_.update(extractor_.from_scan(in), in.t_s, tracking::scan_observed_region(in));
   }
   // A return on a moving vessel is no static hit: that beam says nothing.
-  const auto footprints = moving_footprints();
+  const auto footprints = config_.moving.keep_apart ? moving_footprints() : std::vector<std::vector<Eigen::Vector2d>>{};
   if (!footprints.empty()) {
     for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
       const float r = scan.ranges_m[i];
@@ -397,7 +398,9 @@ void PlanningWorker::step() {
         take_scan(std::move(scans[si++]));
       }
     }
-    if (!clouds.empty() || !scans.empty()) map_->set_moving_obstacles(moving_footprints());
+    if (config_.moving.keep_apart && (!clouds.empty() || !scans.empty())) {
+      map_->set_moving_obstacles(moving_footprints());
+    }
   } else {
     for (const auto& c : clouds) map_->add_cloud(c);
     for (const auto& s : scans) map_->add_scan(s);

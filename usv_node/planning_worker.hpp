@@ -54,7 +54,13 @@ namespace tandem::usv {
 // in the distance field instead (until the next cloud): the planner keeps
 // clear of where a vessel is and is about to be, and no trail is left.
 struct MovingObstacleConfig {
-  bool enabled = true;
+  bool enabled = true;  // the tracker runs (and its tracks go out)
+  // Keep the moving tracks apart from the static map (their points out of
+  // the grid, their swept footprints in the distance field). Off by
+  // default: over DDS with the network's clouds, short-lived false moving
+  // tracks on blocks still cost the paper's mission speed (1.46 against
+  // 1.70 m/s in process).
+  bool keep_apart = false;
   double keep_out_lead_s = 10.0;  // a moving footprint reaches this far ahead along its velocity ...
   double vessel_clear_m = 0.5;    // ... but ends this much more than a hull radius short of the vessel
   double min_extent_m = 2.0;      // and is at least this long and wide (a track seen by scans only has none)

@@ -75,6 +75,7 @@ UsvNodeConfig load_usv_node_config(const std::string& path) {
   auto moving = reader.section("moving_obstacles");
   auto& mo = config.planning.moving;
   moving.read("enabled", mo.enabled);
+  moving.read("keep_apart", mo.keep_apart);
   moving.read("keep_out_lead_s", mo.keep_out_lead_s, core::in_range(0.0, 60.0));
   moving.read("min_extent_m", mo.min_extent_m, core::in_range(0.0, 100.0));
   moving.read("track_scans", mo.track_scans);

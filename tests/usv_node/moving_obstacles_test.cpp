@@ -34,6 +34,7 @@ Flight fly(bool track_moving) {
   c.area = {a.x_min_m, a.x_max_m, a.y_min_m, a.y_max_m};
   c.optimise = false;
   c.moving.enabled = track_moving;
+  c.moving.keep_apart = track_moving;
   run.worker = PlanningWorker::synchronous(c, model);
   run.worker->update_vessel({15.0, 50.0, 0.0}, 0.0);
   const std::vector<Eigen::Vector2d> region{
