@@ -107,10 +107,6 @@ Mission sail(const std::string& scenario, std::chrono::seconds timeout, Vessel v
     // The USV decides on its estimated state; the report on the true one,
     // a little behind: let the hull coast on into the goal's circle.
     if (m.arrived) std::this_thread::sleep_for(1500ms);
-    // All at once, as the demo stops them (the recorder writes on its stop).
-    for (ChildProcess* p : {&sim, &uav, &usv, &recorder}) p->signal(SIGTERM);
-    if (otter) otter->signal(SIGTERM);
-    if (px4) px4->signal(SIGTERM);
     // Each must exit with 0; one that does not (a crash) fails the test,
     // and its shared-memory files are cleaned up below.
     auto expect_clean_exit = [&all_clean](ChildProcess& p) {
@@ -118,15 +114,22 @@ Mission sail(const std::string& scenario, std::chrono::seconds timeout, Vessel v
       EXPECT_EQ(code, std::optional<int>(0)) << p.output();
       if (code != std::optional<int>(0)) all_clean = false;
     };
-    expect_clean_exit(sim);
+    // The bridges first, as a vessel's computer stops them before the
+    // vehicle's own interface goes away: the Otter's emulated interface
+    // closing first would count as a drop in the bridge's summary.
     if (otter) {
+      otter->signal(SIGTERM);
       expect_clean_exit(*otter);
       m.bridge_log = otter->output();
     }
     if (px4) {
+      px4->signal(SIGTERM);
       expect_clean_exit(*px4);
       m.px4_log = px4->output();
     }
+    // The rest all at once, as the demo stops them (the recorder writes on its stop).
+    for (ChildProcess* p : {&sim, &uav, &usv, &recorder}) p->signal(SIGTERM);
+    expect_clean_exit(sim);
     expect_clean_exit(uav);
     expect_clean_exit(usv);
     expect_clean_exit(recorder);
