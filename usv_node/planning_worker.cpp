@@ -164,8 +164,15 @@ std::optional<PlanUpdate> PlanningWorker::wait_for_plan(std::chrono::millisecond
 }
 
 WorkerStats PlanningWorker::stats() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return stats_;
+  WorkerStats out;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    out = stats_;
+  }
+  // The counters lock themselves: read from any thread.
+  out.measurements_refused = extractor_.rejections().counts();
+  out.tracker_refused = tracker_.rejections().counts();
+  return out;
 }
 
 TrackSnapshot PlanningWorker::tracks() const {
@@ -207,18 +214,25 @@ void PlanningWorker::take_cloud(const CloudInput& cloud) {
   if (!result.refused) publish_tracks(in.t_s);
 }
 
-void PlanningWorker::take_scan(ScanInput scan) {
-  tracking::UpdateResult result;
-  result.refused = true;  // not taken unless the scans are tracked
+tracking::Scan tracking_scan_of(const ScanInput& scan) {
   tracking::Scan in;
-  in.t_s = seconds_of(scan.stamp_ns);
+  in.t_s = static_cast<double>(scan.stamp_ns) * 1e-9;
   in.origin_m = scan.origin_m;
   in.heading_rad = scan.heading_rad;
   in.angle_min_rad = scan.angle_min_rad;
   in.angle_increment_rad = scan.angle_increment_rad;
   in.range_max_m = scan.range_max_m;
   in.ranges_m = scan.ranges_m;
+  return in;
+}
+
+void PlanningWorker::take_scan(ScanInput scan) {
+  tracking::UpdateResult result;
+  result.refused = true;  // not taken unless the scans are tracked
+  double t_s = 0.0;
   if (config_.moving.track_scans) {
+    const tracking::Scan in = tracking_scan_of(scan);
+    t_s = in.t_s;
     result = tracker_.update(extractor_.from_scan(in), in.t_s, tracking::scan_observed_region(in));
   }
   // A return on a moving vessel is no static hit: that beam says nothing.
@@ -239,7 +253,7 @@ void PlanningWorker::take_scan(ScanInput scan) {
     }
   }
   map_->add_scan(scan);
-  if (!result.refused) publish_tracks(in.t_s);
+  if (!result.refused) publish_tracks(t_s);
 }
 
 // Each moving confirmed track's box (at least min_extent_m each way), swept

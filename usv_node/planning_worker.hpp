@@ -32,6 +32,7 @@
 #include <cstdint>
 #include <deque>
 #include <limits>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -154,7 +155,16 @@ struct WorkerStats {
   std::uint64_t confirmed_tracks = 0;
   std::uint64_t moving_tracks = 0;
   std::uint64_t moving_points = 0;  // cloud points kept out of the static map (on moving tracks)
+  // Refusals by reason, every reason from the start (at zero): clusters and
+  // scan segments the tracker's measurement extractor refused
+  // (MeasurementExtractor::rejection_reasons), and frames or measurements
+  // the tracker refused (MultiTargetTracker::rejection_reasons).
+  std::map<std::string, std::uint64_t> measurements_refused;
+  std::map<std::string, std::uint64_t> tracker_refused;
 };
+
+// The tracker's view of a range scan (its time in seconds from the stamp).
+tracking::Scan tracking_scan_of(const ScanInput& scan);
 
 // The tracker's tracks after one sensor frame.
 struct TrackSnapshot {

@@ -457,6 +457,8 @@ void UsvNode::publish_heartbeat() {
   if (goals_.held()) set("goal_id", static_cast<double>(goals_.held()->request.goal_id));
   for (const auto& [why, n] : clouds_refused_.counts()) set("clouds_refused_" + why, static_cast<double>(n));
   for (const auto& [why, n] : goals_refused_.counts()) set("goals_refused_" + why, static_cast<double>(n));
+  for (const auto& [why, n] : stats.measurements_refused) set("track_inputs_refused_" + why, static_cast<double>(n));
+  for (const auto& [why, n] : stats.tracker_refused) set("tracker_refused_" + why, static_cast<double>(n));
   heartbeat_.publish();
 }
 

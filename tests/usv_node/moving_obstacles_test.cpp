@@ -124,5 +124,42 @@ TEST(MovingObstacles, TheVesselsAreMovingTracksAndKeptOutWhereTheyAre) {
   }
 }
 
+// Bad input for the tracker is counted by reason (usv_node's NodeStatus
+// carries the counts): every reason from the start, at zero; a cluster
+// longer than any vessel; a cloud older than the one before.
+TEST(MovingObstacles, TheTrackersRefusalsAreCountedByReason) {
+  static const core::OtterModel model;
+  PlanningWorkerConfig c;
+  c.area = {0.0, 200.0, 0.0, 100.0};
+  c.optimise = false;
+  auto worker = PlanningWorker::synchronous(c, model);
+  worker->update_vessel({15.0, 50.0, 0.0}, 0.0);
+  WorkerStats stats = worker->stats();
+  EXPECT_EQ(stats.measurements_refused.size(), tracking::MeasurementExtractor::rejection_reasons().size());
+  EXPECT_EQ(stats.tracker_refused.size(), tracking::MultiTargetTracker::rejection_reasons().size());
+  for (const auto& [why, n] : stats.measurements_refused) EXPECT_EQ(n, 0u) << why;
+  for (const auto& [why, n] : stats.tracker_refused) EXPECT_EQ(n, 0u) << why;
+
+  const std::vector<Eigen::Vector2d> region{{0.0, 0.0}, {500.0, 0.0}, {500.0, 100.0}, {0.0, 100.0}};
+  auto cloud_at = [&region](std::uint64_t stamp_ns, double length_m) {
+    CloudInput cloud;
+    for (double x = 10.0; x <= 10.0 + length_m; x += 0.25) {
+      cloud.points_m.emplace_back(x, 50.0);
+      cloud.cluster_ids.push_back(1);
+    }
+    cloud.observed_region_m = region;
+    cloud.stamp_ns = stamp_ns;
+    return cloud;
+  };
+  worker->add_cloud(cloud_at(kEpochNs + 2'000'000'000ull, 450.0));  // no vessel is 450 m long
+  worker->step();
+  worker->add_cloud(cloud_at(kEpochNs + 1'000'000'000ull, 8.0));  // older than the last
+  worker->step();
+  stats = worker->stats();
+  EXPECT_EQ(stats.measurements_refused.at("cluster_too_large"), 1u);
+  EXPECT_EQ(stats.tracker_refused.at("out_of_order_time"), 1u);
+  EXPECT_EQ(stats.tracks, 0u);
+}
+
 }  // namespace
 }  // namespace tandem::usv
