@@ -49,8 +49,8 @@ map:                          # the operating area and the occupancy grid over i
   min_point_height_m: 0.0     # cloud points lower than this above the water are ignored
 moving_obstacles:             # clusters and scans tracked (shared/tracking): what moves stays out of the static map
   enabled: true               # the tracker runs and publishes tandem/usv/tracks
-  keep_apart: false           # true: moving tracks stay out of the static map and their swept footprints are kept
-                              # out of instead (false moving tracks over DDS still cost the paper's mission speed)
+  keep_apart: true            # true: moving tracks stay out of the static map and their swept footprints are kept
+                              # out of instead (false: the tracker runs and publishes, every cluster is mapped)
   keep_out_lead_s: 10.0       # a moving track's footprint, swept this far ahead along its velocity, is kept out of
                               # (never over the vessel itself: it ends a hull radius and 0.5 m short of it)
   min_extent_m: 2.0           # ... and is at least this long and wide

@@ -85,32 +85,47 @@ bool MultiTargetTracker::travelled(const Internal& t, double now_s) const {
   // A straight line at constant speed through the whole measurements of the
   // window (least squares per axis): it must span the time, be fast enough,
   // cover the distance, and fit (a cluster that jumps between neighbouring
-  // blocks, or a block sliding into view, does not).
-  std::vector<std::pair<double, Eigen::Vector2d>> recent;
+  // blocks, or a block sliding into view, does not), beyond what the
+  // changes of the measurements' outline explain (a cluster whose outline
+  // changes moves its centroid without the object moving).
+  std::vector<Internal::Whole> recent;
   for (const auto& s : t.whole) {
-    if (s.first >= now_s - config_.moving_evidence_window_s) recent.push_back(s);
+    if (s.t_s >= now_s - config_.moving_evidence_window_s) recent.push_back(s);
   }
   if (recent.size() < 3) return false;
-  const double span = recent.back().first - recent.front().first;
+  const double span = recent.back().t_s - recent.front().t_s;
   if (span < config_.moving_evidence_s) return false;
+  // The most the window's changes of outline can move a centroid: half
+  // the change of its extent (the largest minus the smallest length and
+  // width measured).
+  double l_lo = std::numeric_limits<double>::infinity(), l_hi = 0.0;
+  double w_lo = std::numeric_limits<double>::infinity(), w_hi = 0.0;
+  for (const auto& s : recent) {
+    if (!s.has_extent) continue;
+    l_lo = std::min(l_lo, s.length_m);
+    l_hi = std::max(l_hi, s.length_m);
+    w_lo = std::min(w_lo, s.width_m);
+    w_hi = std::max(w_hi, s.width_m);
+  }
+  const double outline_shift_m = l_hi >= l_lo ? 0.5 * std::hypot(l_hi - l_lo, w_hi - w_lo) : 0.0;
   double mt = 0.0;
   Eigen::Vector2d mp = Eigen::Vector2d::Zero();
-  for (const auto& [at_s, p] : recent) {
-    mt += at_s / static_cast<double>(recent.size());
-    mp += p / static_cast<double>(recent.size());
+  for (const auto& s : recent) {
+    mt += s.t_s / static_cast<double>(recent.size());
+    mp += s.position_m / static_cast<double>(recent.size());
   }
   double stt = 0.0;
   Eigen::Vector2d stp = Eigen::Vector2d::Zero();
-  for (const auto& [at_s, p] : recent) {
-    stt += (at_s - mt) * (at_s - mt);
-    stp += (at_s - mt) * (p - mp);
+  for (const auto& s : recent) {
+    stt += (s.t_s - mt) * (s.t_s - mt);
+    stp += (s.t_s - mt) * (s.position_m - mp);
   }
   const Eigen::Vector2d velocity = stp / stt;
   double residual2 = 0.0;
-  for (const auto& [at_s, p] : recent) residual2 += (p - mp - velocity * (at_s - mt)).squaredNorm();
+  for (const auto& s : recent) residual2 += (s.position_m - mp - velocity * (s.t_s - mt)).squaredNorm();
   const double rms = std::sqrt(residual2 / static_cast<double>(recent.size()));
-  return velocity.norm() >= config_.moving_on_speed_mps && velocity.norm() * span >= config_.moving_evidence_m &&
-         rms <= config_.moving_evidence_rms_m;
+  return velocity.norm() >= config_.moving_on_speed_mps &&
+         velocity.norm() * span >= config_.moving_evidence_m + outline_shift_m && rms <= config_.moving_evidence_rms_m;
 }
 
 UpdateResult MultiTargetTracker::update(const std::vector<Measurement>& measurements, double t_s,
@@ -229,8 +244,8 @@ UpdateResult MultiTargetTracker::update(const std::vector<Measurement>& measurem
       const Measurement& m = measurements[j];
       t.filter.update(m.position_m, m.covariance_m2);
       if (!m.truncated) {
-        t.whole.emplace_back(now, m.position_m);
-        while (!t.whole.empty() && t.whole.front().first < now - config_.moving_evidence_window_s) {
+        t.whole.push_back({now, m.position_m, m.has_extent, m.length_m, m.width_m});
+        while (!t.whole.empty() && t.whole.front().t_s < now - config_.moving_evidence_window_s) {
           t.whole.pop_front();
         }
       }

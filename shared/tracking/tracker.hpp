@@ -125,7 +125,12 @@ struct TrackerConfig {
   double moving_evidence_window_s = 6.0;  // and its whole measurements over this window ...
   double moving_evidence_s = 2.0;         // ... spanning at least this ...
   double moving_evidence_m = 1.5;         // ... travelled this far on a straight line ...
-  double moving_evidence_rms_m = 1.5;     // ... that fits them this well
+  double moving_evidence_rms_m = 1.5;     // ... that fits them this well; the distance
+  // comes on top of half the change of the measured extent in the window
+  // (the largest minus the smallest length and width): a cluster whose
+  // outline changes (the network's mask of a block as the view changes, a
+  // block merged with what lies beside it and parted again) moves its
+  // centroid by up to that much without the object moving.
 
   // Extent smoothing: new = (1 - a) old + a measured, from non-truncated camera clusters.
   double extent_smoothing = 0.3;
@@ -228,8 +233,14 @@ class MultiTargetTracker {
     Eigen::Vector2d last_position_m = Eigen::Vector2d::Zero();
     double last_position_var_m2 = 0.0;  // largest eigenvalue of the position covariance after the last update
     std::deque<bool> window;            // last confirm_window frames in view: detected or not
-    double orientation_c = 0.0, orientation_s = 0.0;       // smoothed (cos 2theta, sin 2theta)
-    std::deque<std::pair<double, Eigen::Vector2d>> whole;  // (time, position) of its non-truncated measurements
+    double orientation_c = 0.0, orientation_s = 0.0;  // smoothed (cos 2theta, sin 2theta)
+    struct Whole {                                    // one of its non-truncated measurements
+      double t_s = 0.0;
+      Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
+      bool has_extent = false;
+      double length_m = 0.0, width_m = 0.0;
+    };
+    std::deque<Whole> whole;
     bool has_extent = false;
   };
   void publish(Internal& t, double now_s) const;

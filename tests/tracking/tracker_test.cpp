@@ -315,6 +315,42 @@ TEST(Tracker, AVesselSlowingBetweenTheOffAndOnSpeedsStaysMoving) {
   EXPECT_FALSE(t.tracks().at(0).moving);
 }
 
+// A block's cluster whose outline changes (merged with what lay beside it,
+// then parted; the network's mask as the view changes) moves its centroid
+// by up to half the change of its extent, and the block is not moving; a
+// vessel that grows into view as it enters (its outline changing as much)
+// travels further than that, and is.
+TEST(Tracker, ACentroidMovedByAChangingOutlineIsNoTravel) {
+  MultiTargetTracker t(cv_config());
+  bool ever_moving = false;
+  for (int k = 0; k <= 60; ++k) {
+    const double time = 0.25 * k;
+    const double f = std::min(time / 4.0, 1.0);  // the outline shrinks from one corner over 4 s
+    Measurement m = at(V(37.5 + 2.5 * f, 47.6 + 3.75 * f));
+    m.length_m = 15.0 - 5.0 * f;
+    m.width_m = 13.0 - 7.5 * f;
+    t.update({m}, time, kView);
+    ASSERT_EQ(t.tracks().size(), 1u);
+    ever_moving = ever_moving || t.tracks()[0].moving;
+  }
+  EXPECT_TRUE(t.tracks()[0].confirmed);
+  EXPECT_FALSE(ever_moving);
+
+  MultiTargetTracker u(cv_config());
+  double flagged_at = -1.0;
+  for (int k = 0; k <= 60; ++k) {
+    const double time = 0.25 * k;
+    const double length = std::min(2.0 + 2.0 * time, 10.0);  // 2 m/s into view, then whole
+    Measurement m = at(V(2.0 * time - 0.5 * length, 0.0));
+    m.length_m = length;
+    m.width_m = std::min(1.0 + time, 4.0);
+    u.update({m}, time, kView);
+    if (flagged_at < 0.0 && u.tracks().at(0).moving) flagged_at = time;
+  }
+  EXPECT_GT(flagged_at, 0.0) << "the entering vessel never moved";
+  EXPECT_LT(flagged_at, 8.0);
+}
+
 TEST(Tracker, TheExtentIsSmoothedAndGivesAStaticTracksHeading) {
   MultiTargetTracker t(cv_config());
   for (int k = 0; k < 20; ++k) {
