@@ -220,6 +220,13 @@ struct RunOptions {
   // of 0.03 rad at 30 m is about 0.9 m). 0: the exact oracle.
   double shift_stddev_m = 0.0;
   std::uint64_t seed = 1;
+  // Another camera instead of the oracle (e.g. the simulator's rendering
+  // through uav_node's network): the cloud it makes of `snapshot` seen
+  // from `T_world_camera` at t_s. The truth is still what the oracle sees
+  // in the footprint. Empty: the oracle clouds.
+  std::function<Cloud(const sim::World& world, const sim::WorldSnapshot& snapshot,
+                      const Eigen::Isometry3d& T_world_camera, double t_s)>
+      camera_cloud;
 };
 
 // A true object is under way above this speed (the scorer's moving truths).
@@ -331,14 +338,18 @@ inline RunSummary run(const Scene& scene, const RunOptions& options, const Track
     f.region = scene.carrier.footprint_at(t);
     const sim::OracleCloud oracle = sim::oracle_cloud(snapshot, f.region, options.spacing_m);
     Cloud cloud;
-    cloud.t_s = t;
-    cloud.source = Source::kGroundTruth;
-    cloud.points_m.reserve(oracle.points_m.size());
-    const Eigen::Vector2d shift =
-        options.shift_stddev_m > 0.0 ? Eigen::Vector2d(shift_noise(rng), shift_noise(rng)) : Eigen::Vector2d::Zero();
-    for (const auto& p : oracle.points_m) cloud.points_m.emplace_back(Eigen::Vector2d(p.x(), p.y()) + shift);
-    cloud.cluster_ids = oracle.cluster_ids;
-    cloud.observed_region_m = oracle.observed_region_m;
+    if (options.camera_cloud) {
+      cloud = options.camera_cloud(scene.world, snapshot, scene.carrier.camera_at(t), t);
+    } else {
+      cloud.t_s = t;
+      cloud.source = Source::kGroundTruth;
+      cloud.points_m.reserve(oracle.points_m.size());
+      const Eigen::Vector2d shift =
+          options.shift_stddev_m > 0.0 ? Eigen::Vector2d(shift_noise(rng), shift_noise(rng)) : Eigen::Vector2d::Zero();
+      for (const auto& p : oracle.points_m) cloud.points_m.emplace_back(Eigen::Vector2d(p.x(), p.y()) + shift);
+      cloud.cluster_ids = oracle.cluster_ids;
+      cloud.observed_region_m = oracle.observed_region_m;
+    }
     f.measurements = extractor.from_cloud(cloud);
     f.result = tracker.update(f.measurements, t, cloud.observed_region_m);
     const std::set<std::uint32_t> seen(oracle.cluster_ids.begin(), oracle.cluster_ids.end());
