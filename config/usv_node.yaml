@@ -54,6 +54,7 @@ moving_obstacles:             # clusters and scans tracked (shared/tracking): wh
   keep_out_lead_s: 10.0       # a moving track's footprint, swept this far ahead along its velocity, is kept out of
                               # (never over the vessel itself: it ends a hull radius and 0.5 m short of it)
   min_extent_m: 2.0           # ... and is at least this long and wide
+  forget_history_s: 15.0      # when a track is flagged moving, the cells its clusters hit this long before are freed
   track_scans: false          # range scans into the tracker too (a wall's near side moves with the vessel)
   moving_on_speed_mps: 0.4    # a confirmed track faster than this (and 3 sigma) is moving ...
   moving_off_speed_mps: 0.25  # ... and static again below this

@@ -195,8 +195,10 @@ void PlanningWorker::take_cloud(const CloudInput& cloud) {
   const tracking::UpdateResult result = tracker_.update(measurements, in.t_s, in.observed_region_m);
   const std::vector<std::uint32_t> moving =
       config_.moving.keep_apart ? tracker_.moving_cluster_ids(measurements, result) : std::vector<std::uint32_t>{};
+  if (config_.moving.keep_apart && !result.refused) remember_track_cells(cloud, measurements, result, in.t_s);
   if (moving.empty()) {
     map_->add_cloud(cloud);
+    if (config_.moving.keep_apart && !result.refused) forget_cells_of_new_moving_tracks(cloud);
   } else {
     CloudInput still = cloud;  // the points of what stands still
     still.points_m.clear();
@@ -208,10 +210,79 @@ void PlanningWorker::take_cloud(const CloudInput& cloud) {
       still.cluster_ids.push_back(id);
     }
     map_->add_cloud(still);
+    if (!result.refused) forget_cells_of_new_moving_tracks(still);
     std::lock_guard<std::mutex> lock(mutex_);
     stats_.moving_points += cloud.points_m.size() - still.points_m.size();
   }
   if (!result.refused) publish_tracks(in.t_s);
+}
+
+void PlanningWorker::remember_track_cells(const CloudInput& cloud,
+                                          const std::vector<tracking::Measurement>& measurements,
+                                          const tracking::UpdateResult& result, double t_s) {
+  const core::GridGeometry& g = map_->grid().geometry();
+  std::map<std::uint32_t, std::uint64_t> track_of_cluster;  // clusters taken by tracks not (yet) moving
+  for (std::size_t j = 0; j < measurements.size() && j < result.measurements.size(); ++j) {
+    const auto& e = result.measurements[j];
+    if (e.track_id == 0 || measurements[j].source != tracking::Source::kUavCamera) continue;
+    if (e.outcome != tracking::UpdateResult::Outcome::kAssigned &&
+        e.outcome != tracking::UpdateResult::Outcome::kStartedTrack) {
+      continue;
+    }
+    if (std::binary_search(moving_ids_.begin(), moving_ids_.end(), e.track_id)) continue;
+    track_of_cluster[measurements[j].cluster_id] = e.track_id;
+  }
+  std::map<std::uint64_t, TrackCells> now;
+  for (std::size_t i = 0; i < cloud.points_m.size(); ++i) {
+    const std::uint32_t id = i < cloud.cluster_ids.size() ? cloud.cluster_ids[i] : 0;
+    const auto it = track_of_cluster.find(id);
+    if (it == track_of_cluster.end()) continue;
+    const int ix = g.cell_x(cloud.points_m[i].x()), iy = g.cell_y(cloud.points_m[i].y());
+    if (g.contains(ix, iy)) now[it->second].cells.emplace_back(ix, iy);
+  }
+  for (auto& [track, cells] : now) {
+    cells.t_s = t_s;
+    track_cells_[track].push_back(std::move(cells));
+  }
+  // Forget what is too old, and the tracks that are gone.
+  for (auto it = track_cells_.begin(); it != track_cells_.end();) {
+    auto& history = it->second;
+    while (!history.empty() && history.front().t_s < t_s - config_.moving.forget_history_s) history.pop_front();
+    const bool alive = std::any_of(tracker_.tracks().begin(), tracker_.tracks().end(),
+                                   [&](const tracking::Track& k) { return k.id == it->first; });
+    it = history.empty() || !alive ? track_cells_.erase(it) : std::next(it);
+  }
+}
+
+void PlanningWorker::forget_cells_of_new_moving_tracks(const CloudInput& still) {
+  std::vector<std::uint64_t> moving;
+  for (const tracking::Track& k : tracker_.tracks()) {
+    if (k.confirmed && k.moving) moving.push_back(k.id);
+  }
+  std::sort(moving.begin(), moving.end());
+  const core::GridGeometry& g = map_->grid().geometry();
+  std::vector<std::pair<int, int>> kept;  // cells a static cluster of this cloud hits
+  for (const auto& p : still.points_m) kept.emplace_back(g.cell_x(p.x()), g.cell_y(p.y()));
+  std::sort(kept.begin(), kept.end());
+  std::uint64_t freed = 0;
+  for (const std::uint64_t id : moving) {
+    if (std::binary_search(moving_ids_.begin(), moving_ids_.end(), id)) continue;  // moving before
+    const auto it = track_cells_.find(id);
+    if (it == track_cells_.end()) continue;
+    for (const TrackCells& c : it->second) {
+      for (const auto& [ix, iy] : c.cells) {
+        if (std::binary_search(kept.begin(), kept.end(), std::make_pair(ix, iy))) continue;
+        if (map_->grid().occupied(ix, iy)) ++freed;
+        map_->mutable_grid().set_occupied(ix, iy, false);
+      }
+    }
+    track_cells_.erase(it);
+  }
+  moving_ids_ = std::move(moving);
+  if (freed > 0) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stats_.moving_cells_freed += freed;
+  }
 }
 
 tracking::Scan tracking_scan_of(const ScanInput& scan) {

@@ -57,15 +57,16 @@ namespace tandem::usv {
 struct MovingObstacleConfig {
   bool enabled = true;  // the tracker runs (and its tracks go out)
   // Keep the moving tracks apart from the static map (their points out of
-  // the grid, their swept footprints in the distance field). Off by
-  // default: over DDS with the network's clouds, short-lived false moving
-  // tracks on blocks still cost the paper's mission speed (1.46 against
-  // 1.70 m/s in process).
-  bool keep_apart = false;
-  double keep_out_lead_s = 10.0;  // a moving footprint reaches this far ahead along its velocity ...
-  double vessel_clear_m = 0.5;    // ... but ends this much more than a hull radius short of the vessel
-  double min_extent_m = 2.0;      // and is at least this long and wide (a track seen by scans only has none)
-  double scan_margin_m = 1.0;     // a scan's return this close to a moving footprint is not a static hit
+  // the grid, their swept footprints in the distance field; false: every
+  // cluster is mapped, the tracker running and publishing all the same).
+  bool keep_apart = true;
+  double keep_out_lead_s = 10.0;
+  // When a track is flagged moving, the cells its clusters hit in the last
+  // this many seconds are freed in the static map.
+  double forget_history_s = 15.0;  // a moving footprint reaches this far ahead along its velocity ...
+  double vessel_clear_m = 0.5;     // ... but ends this much more than a hull radius short of the vessel
+  double min_extent_m = 2.0;       // and is at least this long and wide (a track seen by scans only has none)
+  double scan_margin_m = 1.0;      // a scan's return this close to a moving footprint is not a static hit
   // Range scans into the tracker too (off: they only map, and their returns
   // on moving tracks are dropped). Off by default: seen from the moving
   // vessel the near side of a long wall moves with it and reads as a moving
@@ -154,7 +155,8 @@ struct WorkerStats {
   std::uint64_t tracks = 0;  // live tracks (tentative and confirmed)
   std::uint64_t confirmed_tracks = 0;
   std::uint64_t moving_tracks = 0;
-  std::uint64_t moving_points = 0;  // cloud points kept out of the static map (on moving tracks)
+  std::uint64_t moving_points = 0;       // cloud points kept out of the static map (on moving tracks)
+  std::uint64_t moving_cells_freed = 0;  // occupied cells freed when their track was flagged moving
   // Refusals by reason, every reason from the start (at zero): clusters and
   // scan segments the tracker's measurement extractor refused
   // (MeasurementExtractor::rejection_reasons), and frames or measurements
@@ -251,6 +253,13 @@ class PlanningWorker {
   double remaining_path_distance_m() const;
   // The worker's thread: one cloud or scan into the tracker and the map.
   void take_cloud(const CloudInput& cloud);
+  // Before a track is flagged moving its clusters are mapped; when it is
+  // flagged, the cells they hit in the last forget_history_s are freed
+  // (but those a static cluster of the same cloud hits): a vessel leaves
+  // no trail from the seconds before the tracker knew it moved.
+  void remember_track_cells(const CloudInput& cloud, const std::vector<tracking::Measurement>& measurements,
+                            const tracking::UpdateResult& result, double t_s);
+  void forget_cells_of_new_moving_tracks(const CloudInput& still);
   void take_scan(ScanInput scan);
   void publish_tracks(double t_s);
   std::vector<std::vector<Eigen::Vector2d>> moving_footprints() const;
@@ -284,6 +293,12 @@ class PlanningWorker {
   std::optional<PlanUpdate> current_;
   bool last_failed_ = false;
   std::uint64_t newest_cloud_ns_ = 0;
+  struct TrackCells {
+    double t_s = 0.0;
+    std::vector<std::pair<int, int>> cells;  // (ix, iy) its cluster's points hit
+  };
+  std::map<std::uint64_t, std::deque<TrackCells>> track_cells_;  // by track id, while not moving
+  std::vector<std::uint64_t> moving_ids_;                        // sorted: the tracks moving after the last cloud
   tracking::MeasurementExtractor extractor_;
   tracking::MultiTargetTracker tracker_;
   TrackSnapshot tracks_;                 // guarded by mutex_

@@ -444,6 +444,7 @@ void UsvNode::publish_heartbeat() {
   set("tracks_confirmed", static_cast<double>(stats.confirmed_tracks));
   set("tracks_moving", static_cast<double>(stats.moving_tracks));
   set("moving_points_kept_out", static_cast<double>(stats.moving_points));
+  set("moving_cells_freed", static_cast<double>(stats.moving_cells_freed));
   if (mission_.tracker_calls() > 0) set("nmpc_mean_solve_s", mission_.tracker_time_s() / mission_.tracker_calls());
   if (std::isfinite(distance_to_go_m_)) set("distance_to_go_m", distance_to_go_m_);
   if (std::isfinite(tracking_error_m_)) set("tracking_error_m", tracking_error_m_);

@@ -124,6 +124,83 @@ TEST(MovingObstacles, TheVesselsAreMovingTracksAndKeptOutWhereTheyAre) {
   }
 }
 
+// A camera that follows the ferry closely (its box and 3 m around it):
+// the cells it leaves are soon out of view, so what it mapped before the
+// tracker flagged it moving stays, unless the flag frees it.
+int trail_behind_a_followed_ferry(double forget_history_s) {
+  static const core::OtterModel model;
+  const sim::Scenario scenario =
+      sim::load_scenario(std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/crossing_vessels.yaml");
+  const auto& a = scenario.world.area;
+  PlanningWorkerConfig c;
+  c.area = {a.x_min_m, a.x_max_m, a.y_min_m, a.y_max_m};
+  c.optimise = false;
+  c.moving.forget_history_s = forget_history_s;
+  // The flag as late as for a vessel entering the view a sliver at a time
+  // (9 s for the ferry in crossing_vessels): its first positions have left
+  // the camera's view by then.
+  c.moving.tracker.moving_evidence_s = 8.0;
+  c.moving.tracker.moving_evidence_window_s = 10.0;
+  auto worker = PlanningWorker::synchronous(c, model);
+  worker->update_vessel({15.0, 50.0, 0.0}, 0.0);
+  int ferry = -1;
+  for (std::size_t i = 0; i < scenario.world.obstacles.size(); ++i) {
+    if (scenario.world.obstacles[i].name == "ferry") ferry = static_cast<int>(i);
+  }
+  EXPECT_GE(ferry, 0);
+  const auto ferry_prism = [&](double t) {
+    const sim::WorldSnapshot snapshot = scenario.world.at(t);
+    for (const auto& p : snapshot.prisms()) {
+      if (p.obstacle == ferry) return p.vertices_m;
+    }
+    return std::vector<Eigen::Vector2d>{};
+  };
+  const auto centre_of = [](const std::vector<Eigen::Vector2d>& poly) {
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (const auto& v : poly) centre += v / static_cast<double>(poly.size());
+    return centre;
+  };
+  for (double t = 0.0; t <= kDurationS + 1e-9; t += kFramePeriodS) {
+    Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+    for (const auto& v : ferry_prism(t)) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    lo -= Eigen::Vector2d(3.0, 3.0);
+    hi += Eigen::Vector2d(3.0, 3.0);
+    const std::vector<Eigen::Vector2d> region{{lo.x(), lo.y()}, {hi.x(), lo.y()}, {hi.x(), hi.y()}, {lo.x(), hi.y()}};
+    const sim::OracleCloud oracle = sim::oracle_cloud(scenario.world.at(t), region, 0.25);
+    CloudInput cloud;
+    for (std::size_t i = 0; i < oracle.points_m.size(); ++i) {
+      cloud.points_m.emplace_back(oracle.points_m[i].x(), oracle.points_m[i].y());
+      cloud.cluster_ids.push_back(oracle.cluster_ids[i]);
+    }
+    cloud.observed_region_m = region;
+    cloud.stamp_ns = kEpochNs + static_cast<std::uint64_t>(std::llround(t * 1e9));
+    worker->add_cloud(std::move(cloud));
+    worker->step();
+  }
+  EXPECT_GE(worker->stats().moving_tracks, 1u);
+  const core::OccupancyGrid& grid = worker->map().grid();
+  const core::GridGeometry& g = grid.geometry();
+  const std::vector<Eigen::Vector2d> now = ferry_prism(kDurationS);
+  int occupied = 0;
+  for (double t = 0.0; t <= kDurationS - 1.0; t += 0.25) {
+    const Eigen::Vector2d centre = centre_of(ferry_prism(t));
+    if (sim::point_in_polygon(now, centre) || sim::distance_to_polygon(now, centre) < 1.0) continue;
+    occupied += grid.occupied(g.cell_x(centre.x()), g.cell_y(centre.y())) ? 1 : 0;
+  }
+  return occupied;
+}
+
+TEST(MovingObstacles, WhatAVesselLeftBeforeItWasFlaggedMovingIsFreed) {
+  const int forgotten = trail_behind_a_followed_ferry(15.0);
+  const int kept = trail_behind_a_followed_ferry(0.0);
+  std::printf("cells on the ferry's track occupied: %d without freeing, %d with\n", kept, forgotten);
+  EXPECT_GT(kept, 3) << "the camera left the ferry's first positions mapped";
+  EXPECT_EQ(forgotten, 0);
+}
+
 // Bad input for the tracker is counted by reason (usv_node's NodeStatus
 // carries the counts): every reason from the start, at zero; a cluster
 // longer than any vessel; a cloud older than the one before.
