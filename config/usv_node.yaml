@@ -55,6 +55,7 @@ moving_obstacles:             # clusters and scans tracked (shared/tracking): wh
                               # (never over the vessel itself: it ends a hull radius and 0.5 m short of it)
   min_extent_m: 2.0           # ... and is at least this long and wide
   forget_history_s: 15.0      # when a track is flagged moving, the cells its clusters hit this long before are freed
+  predict: true               # the planner keeps out of where moving tracks will be (planning.traffic); a plan they cross is replanned
   track_scans: false          # range scans into the tracker too (a wall's near side moves with the vessel)
   moving_on_speed_mps: 0.4    # a confirmed track faster than this (and 3 sigma) is moving ...
   moving_off_speed_mps: 0.25  # ... and static again below this
@@ -76,6 +77,10 @@ planning:                     # the lattice / Hybrid A* planner (usv_node/planni
   safety_margin_m: 1.0        # inflation = half-width + margin, for map and planner
   escape_min_clearance_m: 0.1 # a start inside the margin (an obstacle came closer) plans with the clearance it has, down to half-width + this
   time_budget_s: 0.5
+  traffic:                    # moving tracks predicted at constant velocity: each motion keeps out of them at the time the hull gets there
+    margin_m: 3.0             # between the hull's disc and the vessel's (half its diagonal), besides the uncertainty
+    sigmas: 1.0               # plus this many standard deviations of the predicted position (growing with the time ahead)
+    horizon_s: 40.0           # predictions further ahead are not checked
 optimisation:                 # the paper's GOP against the hull dynamics (usv_node/optimisation/trajectory_optimiser.hpp)
   enabled: true               # false: track the planner's trajectory as it is
   w_state: [50, 50, 20, 15, 15, 15]   # W_x over x, y, psi, u, v, r

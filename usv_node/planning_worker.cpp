@@ -412,6 +412,42 @@ double PlanningWorker::remaining_path_distance_m() const {
   return closest;
 }
 
+std::vector<PredictedVessel> PlanningWorker::predicted_vessels() const {
+  std::vector<PredictedVessel> out;
+  const MovingObstacleConfig& c = config_.moving;
+  for (const tracking::Track& t : tracker_.tracks()) {  // at the newest frame's time
+    if (!t.confirmed || !t.moving) continue;
+    PredictedVessel v;
+    v.id = t.id;
+    v.position_m = t.position_m;
+    v.velocity_mps = t.velocity_mps;
+    v.radius_m = 0.5 * std::hypot(std::max(t.length_m, c.min_extent_m), std::max(t.width_m, c.min_extent_m));
+    const Eigen::Matrix2d P = t.covariance.topLeftCorner<2, 2>();
+    const Eigen::Matrix2d V = t.covariance.bottomRightCorner<2, 2>();
+    v.position_sigma_m = std::sqrt(std::max(0.0, 0.5 * (P.trace() + std::hypot(P(0, 0) - P(1, 1), 2.0 * P(0, 1)))));
+    v.velocity_sigma_mps = std::sqrt(std::max(0.0, 0.5 * (V.trace() + std::hypot(V(0, 0) - V(1, 1), 2.0 * V(0, 1)))));
+    out.push_back(v);
+  }
+  return out;
+}
+
+bool PlanningWorker::remaining_path_crossed_by_traffic(const std::vector<PredictedVessel>& vessels) const {
+  if (!current_ || !current_->result.ok() || vessels.empty()) return false;
+  TrafficConfig loose = config_.planner.traffic;
+  loose.margin_m *= 0.5;
+  Traffic traffic(loose, config_.planner.footprint.inflation_radius_m());
+  traffic.set(vessels);
+  const auto samples = current_->result.path.sample(config_.path_check_spacing_m);
+  const std::size_t from = closest_sample(samples, vessel_);
+  const double speed = std::max(surge_mps_, 0.5 * config_.planner.planning_speed_mps);
+  for (std::size_t i = from; i < samples.size(); ++i) {
+    const double t = static_cast<double>(i - from) * config_.path_check_spacing_m / speed;
+    if (t > loose.horizon_s) break;
+    if (traffic.margin_m(Eigen::Vector2d(samples[i].x_m, samples[i].y_m), t) < 0.0) return true;
+  }
+  return false;
+}
+
 bool PlanningWorker::remaining_path_blocked() const {
   if (!current_ || !current_->result.ok()) return false;
   // Only what lies ahead of the vessel matters: from the closest sample on.
@@ -510,6 +546,8 @@ void PlanningWorker::step() {
     retry_after_map_changes_ = 1;
     last_failure_status_.reset();
   }
+  const std::vector<PredictedVessel> vessels =
+      config_.moving.enabled && config_.moving.predict ? predicted_vessels() : std::vector<PredictedVessel>{};
   std::string trigger;
   if (goal_changed) {
     trigger = "new goal";
@@ -520,6 +558,8 @@ void PlanningWorker::step() {
     if (++map_changes_since_failure_ >= retry_after_map_changes_) trigger = "map changed";
   } else if (map_changed && remaining_path_blocked()) {
     trigger = "obstacle on path";
+  } else if (!last_failed_ && remaining_path_crossed_by_traffic(vessels)) {
+    trigger = "vessel on path";
   } else if (!replan_reason.empty()) {
     trigger = replan_reason;
     plan_start.reset();  // from where the hull is
@@ -536,6 +576,7 @@ void PlanningWorker::step() {
   request.start_speed_mps = std::max(0.0, plan_start ? plan_start->surge_mps : surge);
   request.goal = goal->second;
   request.max_speed_mps = speed_limit;
+  request.vessels = vessels;
   PlanUpdate update;
   if (plan_start) update.start_time_s = plan_start->time_s;
   planning_ = true;

@@ -60,13 +60,17 @@ struct MovingObstacleConfig {
   // the grid, their swept footprints in the distance field; false: every
   // cluster is mapped, the tracker running and publishing all the same).
   bool keep_apart = true;
-  double keep_out_lead_s = 10.0;
+  double keep_out_lead_s = 10.0;  // a moving footprint reaches this far ahead along its velocity ...
+  double vessel_clear_m = 0.5;    // ... but ends this much more than a hull radius short of the vessel
+  double min_extent_m = 2.0;      // and is at least this long and wide (a track seen by scans only has none)
+  double scan_margin_m = 1.0;     // a scan's return this close to a moving footprint is not a static hit
   // When a track is flagged moving, the cells its clusters hit in the last
   // this many seconds are freed in the static map.
-  double forget_history_s = 15.0;  // a moving footprint reaches this far ahead along its velocity ...
-  double vessel_clear_m = 0.5;     // ... but ends this much more than a hull radius short of the vessel
-  double min_extent_m = 2.0;       // and is at least this long and wide (a track seen by scans only has none)
-  double scan_margin_m = 1.0;      // a scan's return this close to a moving footprint is not a static hit
+  double forget_history_s = 15.0;
+  // The planner keeps out of where each moving track will be when the hull
+  // gets there (its prediction at constant velocity: planning/traffic.hpp),
+  // and a plan whose rest a new prediction crosses is replanned.
+  bool predict = true;
   // Range scans into the tracker too (off: they only map, and their returns
   // on moving tracks are dropped). Off by default: seen from the moving
   // vessel the near side of a long wall moves with it and reads as a moving
@@ -263,6 +267,11 @@ class PlanningWorker {
   void take_scan(ScanInput scan);
   void publish_tracks(double t_s);
   std::vector<std::vector<Eigen::Vector2d>> moving_footprints() const;
+  // The confirmed moving tracks predicted to the tracker's newest frame.
+  std::vector<PredictedVessel> predicted_vessels() const;
+  // Whether a predicted vessel comes within half the traffic margin of the
+  // rest of the plan in force (timed from the vessel's place on it).
+  bool remaining_path_crossed_by_traffic(const std::vector<PredictedVessel>& vessels) const;
 
   PlanningWorkerConfig config_;
   const core::OtterModel& model_;

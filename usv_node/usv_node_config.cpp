@@ -78,6 +78,7 @@ UsvNodeConfig load_usv_node_config(const std::string& path) {
   moving.read("keep_apart", mo.keep_apart);
   moving.read("keep_out_lead_s", mo.keep_out_lead_s, core::in_range(0.0, 60.0));
   moving.read("forget_history_s", mo.forget_history_s, core::in_range(0.0, 120.0));
+  moving.read("predict", mo.predict);
   moving.read("min_extent_m", mo.min_extent_m, core::in_range(0.0, 100.0));
   moving.read("track_scans", mo.track_scans);
   moving.read("moving_on_speed_mps", mo.tracker.moving_on_speed_mps, core::in_range(0.05, 20.0));

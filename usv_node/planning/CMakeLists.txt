@@ -7,6 +7,7 @@ add_library(tandem_planning STATIC
   path.cpp
   motion_primitives.cpp
   collision_checker.cpp
+  traffic.cpp
   dubins_curve.cpp
   ompl_bridge.cpp
   nonholonomic_heuristic.cpp

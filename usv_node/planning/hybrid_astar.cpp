@@ -140,7 +140,9 @@ SearchResult HybridAStar::search(const Pose2& start, const PlanGoal& goal, const
       ++result.analytic_attempts;
       Path curve;
       double curve_cost = 0.0;
-      if (analytic.connect(current.pose, history, goal, checker, cost_, curve, curve_cost)) {
+      if (analytic.connect(current.pose, history, goal, checker, cost_, curve, curve_cost) &&
+          (!traffic_ || (traffic_->path_clear(curve, current.t_s, traffic_speed_mps_) &&
+                         traffic_->rules_cost(curve, current.t_s, traffic_speed_mps_) <= 0.0))) {
         result.outcome = SearchOutcome::kReachedGoal;
         result.path = path_to(entry.node);
         result.path.append(curve);
@@ -169,12 +171,16 @@ SearchResult HybridAStar::search(const Pose2& start, const PlanGoal& goal, const
       if (occupant >= 0 && nodes_[static_cast<std::size_t>(occupant)].closed) continue;
       double clearance = 0.0;
       if (!checker.segment_valid(seg, &clearance)) continue;
-      const double g = current.g + cost_.segment_cost(seg, clearance, history);
+      double t_end = current.t_s;
+      if (traffic_ && !traffic_->segment_clear(seg, current.t_s, traffic_speed_mps_, &t_end)) continue;
+      double g = current.g + cost_.segment_cost(seg, clearance, history);
+      if (traffic_) g += traffic_->rules_cost(seg, current.t_s, traffic_speed_mps_);
       if (occupant >= 0 && nodes_[static_cast<std::size_t>(occupant)].g <= g) continue;
       const double h = heuristic.cost_to_go(end);
       if (!std::isfinite(h)) continue;  // the goal cannot be reached from there
       Node next;
       next.pose = end;
+      next.t_s = t_end;
       next.g = g;
       next.h = h;
       next.parent = entry.node;

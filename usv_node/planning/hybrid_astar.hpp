@@ -32,6 +32,7 @@
 #include "usv_node/planning/obstacle_heuristic.hpp"
 #include "usv_node/planning/path.hpp"
 #include "usv_node/planning/search_cost.hpp"
+#include "usv_node/planning/traffic.hpp"
 
 namespace tandem::usv {
 
@@ -73,10 +74,18 @@ class HybridAStar {
   // expansions; true ends the search (kStopped).
   SearchResult search(const Pose2& start, const PlanGoal& goal, const GridCollisionChecker& checker,
                       const SearchHeuristic& heuristic, AnalyticExpansion& analytic, const std::function<bool()>& stop);
+  // The vessels every motion is also checked against, at the time the hull
+  // reaches it (nullptr: none); motions that name no speed are timed at
+  // `speed_mps`. Must outlive the searches.
+  void set_traffic(const Traffic* traffic, double speed_mps) {
+    traffic_ = traffic;
+    traffic_speed_mps_ = speed_mps;
+  }
 
  private:
   struct Node {
     Pose2 pose;
+    double t_s = 0.0;  // when the hull gets there (from the start, at the motions' speeds)
     double g = 0.0;
     double h = 0.0;
     std::int32_t parent = -1;
@@ -107,6 +116,8 @@ class HybridAStar {
   std::vector<std::int32_t> cell_node_;  // lattice cell -> node index, -1 when unvisited
   std::vector<Node> nodes_;
   std::vector<OpenEntry> open_;
+  const Traffic* traffic_ = nullptr;
+  double traffic_speed_mps_ = 1.0;
 };
 
 }  // namespace tandem::usv

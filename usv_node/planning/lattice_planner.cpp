@@ -293,7 +293,9 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   {
     Path curve;
     double cost = 0.0;
-    if (analytic_.connect(start, MotionHistory{}, goal, checker, cost_, curve, cost)) {
+    if (analytic_.connect(start, MotionHistory{}, goal, checker, cost_, curve, cost) &&
+        (!traffic_ || (traffic_->path_clear(curve, 0.0, config_.planning_speed_mps) &&
+                       traffic_->rules_cost(curve, 0.0, config_.planning_speed_mps) <= 0.0))) {
       report_.search = SearchResult{};
       report_.search.outcome = SearchOutcome::kReachedGoal;
       report_.search.path = curve;
@@ -315,6 +317,13 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   report_.search = search_.search(start, goal, checker, heuristic, analytic_, [&ptc] { return ptc.eval(); });
   report_.path =
       config_.search.shortcut_path ? shortcutter_.shortcut(report_.search.path, checker) : report_.search.path;
+  // A shortcut knows the map, not the traffic: the searched path if it cuts
+  // through a predicted vessel.
+  if (traffic_ && (!traffic_->path_clear(report_.path, 0.0, config_.planning_speed_mps) ||
+                   traffic_->rules_cost(report_.path, 0.0, config_.planning_speed_mps) >
+                       traffic_->rules_cost(report_.search.path, 0.0, config_.planning_speed_mps))) {
+    report_.path = report_.search.path;
+  }
 
   const std::string got =
       report_.path.empty()

@@ -76,6 +76,12 @@ class LatticePlanner : public ompl::base::Planner {
   // The map (distance field) changed: the obstacle-aware heuristic is
   // recomputed on the next solve even for the same goal.
   void map_changed();
+  // The predicted vessels the next solves also keep out of, at the time the
+  // hull gets there (nullptr: none). Must outlive the solves.
+  void set_traffic(const Traffic* traffic) {
+    traffic_ = traffic;
+    search_.set_traffic(traffic, config_.planning_speed_mps);
+  }
 
   const LatticeSolveReport& last_report() const { return report_; }
   const MotionPrimitiveSet& primitives() const { return primitives_; }
@@ -104,6 +110,7 @@ class LatticePlanner : public ompl::base::Planner {
   PathShortcutter shortcutter_;
   LatticeSolveReport report_;
   mutable std::vector<ompl::base::State*> data_states_;  // behind getPlannerData()
+  const Traffic* traffic_ = nullptr;
 };
 
 }  // namespace tandem::usv

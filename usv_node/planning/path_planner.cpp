@@ -3,6 +3,7 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "usv_node/planning/ompl_bridge.hpp"
@@ -26,7 +27,8 @@ PathPlanner::PathPlanner(const core::DistanceField& field, const core::OtterMode
     : config_(validated(config)),
       model_(model),
       design_turn_(tightest_steady_turn(model_, config.planning_speed_mps, config.turn)),
-      checker_(field, config.footprint.inflation_radius_m(), config.collision_min_step_m) {
+      checker_(field, config.footprint.inflation_radius_m(), config.collision_min_step_m),
+      traffic_(config.traffic, config.footprint.inflation_radius_m()) {
   si_ = make_space_information(checker_, config_.motion_model, turning_radius_m(), config_.ompl_check_resolution_m);
   planner_ = std::make_shared<LatticePlanner>(si_, config_, turning_radius_m(),
                                               derive_repertoire(model_, config_, design_turn_));
@@ -45,6 +47,9 @@ PlanResult PathPlanner::plan(const PlanRequest& request) {
   pdef->setGoal(std::make_shared<PoseGoalRegion>(si_, request.goal));
   pdef->setOptimizationObjective(std::make_shared<PathLengthObjective>(si_));
   planner_->setProblemDefinition(pdef);
+  traffic_.set(request.vessels);
+  traffic_.classify(request.start, std::max(request.start_speed_mps, config_.planning_speed_mps));
+  planner_->set_traffic(traffic_.empty() ? nullptr : &traffic_);
   const double budget = request.time_budget_s > 0.0 ? request.time_budget_s : config_.time_budget_s;
   planner_->solve(ob::timedPlannerTerminationCondition(budget));
   const LatticeSolveReport& report = planner_->last_report();

@@ -34,6 +34,7 @@
 #include "usv_node/planning/lattice_planner.hpp"
 #include "usv_node/planning/path.hpp"
 #include "usv_node/planning/planner_config.hpp"
+#include "usv_node/planning/traffic.hpp"
 #include "usv_node/planning/trajectory_builder.hpp"
 
 namespace tandem::usv {
@@ -46,6 +47,9 @@ struct PlanRequest {
   // The trajectory sails no faster than this (on the path planned at the
   // planning speed): infinity, the planning speed.
   double max_speed_mps = std::numeric_limits<double>::infinity();
+  // The moving vessels, predicted from the plan's start (traffic.hpp): the
+  // plan keeps out of each where it will be when the hull gets there.
+  std::vector<PredictedVessel> vessels;
 };
 
 struct PlanResult {
@@ -88,6 +92,7 @@ class PathPlanner {
   ompl::base::SpaceInformationPtr si_;
   std::shared_ptr<LatticePlanner> planner_;
   std::unique_ptr<TrajectoryBuilder> builder_;
+  Traffic traffic_;
 };
 
 }  // namespace tandem::usv

@@ -111,6 +111,17 @@ void read_planner_config(core::ConfigReader& reader, PlannerConfig& config) {
   search.read("max_analytic_candidates_checked", c.search.max_analytic_candidates_checked, core::in_range(1, 400));
   search.read("shortcut_path", c.search.shortcut_path);
 
+  auto traffic = reader.section("traffic");
+  traffic.read("margin_m", c.traffic.margin_m, core::in_range(0.0, 100.0));
+  traffic.read("sigmas", c.traffic.sigmas, core::in_range(0.0, 10.0));
+  traffic.read("horizon_s", c.traffic.horizon_s, core::in_range(0.0, 600.0));
+  traffic.read("step_m", c.traffic.step_m, core::in_range(0.05, 5.0));
+  traffic.read("head_on_deg", c.traffic.head_on_deg, core::in_range(0.0, 90.0));
+  traffic.read("overtaking_deg", c.traffic.overtaking_deg, core::in_range(90.0, 180.0));
+  traffic.read("rules_range_m", c.traffic.rules_range_m, core::in_range(0.0, 200.0));
+  traffic.read("rules_weight", c.traffic.rules_weight, core::in_range(0.0, 100.0));
+  traffic.read("rules_ahead_m", c.traffic.rules_ahead_m, core::in_range(0.0, 1000.0));
+
   auto penalties = reader.section("penalties");
   penalties.read("turn", c.penalties.turn, core::in_range(0.0, kMaxPenalty));
   penalties.read("turn_change", c.penalties.turn_change, core::in_range(0.0, kMaxPenalty));

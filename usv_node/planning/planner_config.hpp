@@ -133,8 +133,25 @@ struct TrajectoryConfig {
   double table_speed_step_mps = 0.05;  // steady-state table: speed spacing
 };
 
+// The keep-out from the predicted vessels (traffic.hpp).
+struct TrafficConfig {
+  double margin_m = 3.0;    // kept between the hull's disc and the vessel's, besides the uncertainty
+  double sigmas = 1.0;      // k: standard deviations of the predicted position added to the keep-out
+  double horizon_s = 40.0;  // predictions further ahead are not checked
+  double step_m = 0.5;      // the largest step between the points of a motion checked
+  // The rules of the road (traffic.hpp): encounter thresholds and the cost
+  // of the wrong side.
+  double head_on_deg = 13.0;      // within this of dead ahead, on a course within this of reciprocal
+  double overtaking_deg = 112.5;  // seen from the other vessel more than 22.5 deg abaft its beam
+  double rules_range_m = 15.0;    // the rules' zone: this far beyond the keep-out (and either side of the track ahead)
+  double rules_ahead_m = 80.0;    // crossing a give-way vessel's track this far ahead of its bow is crossing ahead
+  double rules_weight = 3.0;      // a metre sailed on the wrong side costs this many metres more
+  double rules_min_speed_mps = 0.3;  // a slower vessel is not under way: no encounter
+};
+
 struct PlannerConfig {
   double planning_speed_mps = 1.6;  // cruise speed the turning radius is derived at
+  TrafficConfig traffic;
   MotionModelKind motion_model = MotionModelKind::kDubins;
   core::HullFootprint footprint;  // the hull's half-width and safety margin
   // Escape: a start inside the safety margin (an obstacle came closer, a

@@ -9,3 +9,4 @@ tandem_add_test(trajectory_builder_test SOURCES trajectory_builder_test.cpp LIBS
 tandem_add_test(heuristics_test SOURCES heuristics_test.cpp LIBS tandem_planning tandem_sim)
 tandem_add_test(lattice_planner_test SOURCES lattice_planner_test.cpp LIBS tandem_planning tandem_sim)
 tandem_add_test(path_planner_test SOURCES path_planner_test.cpp LIBS tandem_planning tandem_sim)
+tandem_add_test(traffic_test SOURCES traffic_test.cpp LIBS tandem_planning)
