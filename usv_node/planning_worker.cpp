@@ -440,10 +440,15 @@ bool PlanningWorker::remaining_path_crossed_by_traffic(const std::vector<Predict
   const auto samples = current_->result.path.sample(config_.path_check_spacing_m);
   const std::size_t from = closest_sample(samples, vessel_);
   const double speed = std::max(surge_mps_, 0.5 * config_.planner.planning_speed_mps);
+  // A plan that escapes from inside a keep-out starts below zero: only a
+  // margin smaller than where it starts is a vessel on the path.
+  double floor_m = 0.0;
   for (std::size_t i = from; i < samples.size(); ++i) {
     const double t = static_cast<double>(i - from) * config_.path_check_spacing_m / speed;
     if (t > loose.horizon_s) break;
-    if (traffic.margin_m(Eigen::Vector2d(samples[i].x_m, samples[i].y_m), t) < 0.0) return true;
+    const double m = traffic.margin_m(Eigen::Vector2d(samples[i].x_m, samples[i].y_m), t);
+    if (i == from) floor_m = std::min(0.0, m);
+    if (m < floor_m - 1e-6) return true;
   }
   return false;
 }
@@ -548,6 +553,11 @@ void PlanningWorker::step() {
   }
   const std::vector<PredictedVessel> vessels =
       config_.moving.enabled && config_.moving.predict ? predicted_vessels() : std::vector<PredictedVessel>{};
+  std::uint64_t tracks_version = 0;  // the plan in force is checked against each new frame's predictions once
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    tracks_version = tracks_.version;
+  }
   std::string trigger;
   if (goal_changed) {
     trigger = "new goal";
@@ -558,7 +568,8 @@ void PlanningWorker::step() {
     if (++map_changes_since_failure_ >= retry_after_map_changes_) trigger = "map changed";
   } else if (map_changed && remaining_path_blocked()) {
     trigger = "obstacle on path";
-  } else if (!last_failed_ && remaining_path_crossed_by_traffic(vessels)) {
+  } else if (!last_failed_ && tracks_version != traffic_checked_version_ &&
+             remaining_path_crossed_by_traffic(vessels)) {
     trigger = "vessel on path";
   } else if (!replan_reason.empty()) {
     trigger = replan_reason;
@@ -566,6 +577,7 @@ void PlanningWorker::step() {
   } else if (!speed_reason.empty() && !last_failed_) {
     trigger = speed_reason;
   }
+  traffic_checked_version_ = tracks_version;
   if (trigger.empty()) return;
   // Until a plan for this goal is found, each attempt is for the new goal
   // (whatever woke the worker: a map change after a failed first attempt, say).

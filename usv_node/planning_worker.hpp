@@ -301,6 +301,7 @@ class PlanningWorker {
   // Worker-thread state.
   std::optional<PlanUpdate> current_;
   bool last_failed_ = false;
+  std::uint64_t traffic_checked_version_ = 0;  // the tracks frame the plan in force was last checked against
   std::uint64_t newest_cloud_ns_ = 0;
   struct TrackCells {
     double t_s = 0.0;
