@@ -19,6 +19,19 @@ constexpr double kFramePeriodS = 0.5;
 constexpr double kDurationS = 20.0;
 constexpr std::uint64_t kEpochNs = 1'700'000'000'000'000'000ull;
 
+// The oracle's cloud of `world` at t_s inside `region`, with its cluster ids.
+CloudInput oracle_cloud_at(const sim::World& world, const std::vector<Eigen::Vector2d>& region, double t_s) {
+  const sim::OracleCloud oracle = sim::oracle_cloud(world.at(t_s), region, 0.25);
+  CloudInput cloud;
+  for (std::size_t i = 0; i < oracle.points_m.size(); ++i) {
+    cloud.points_m.emplace_back(oracle.points_m[i].x(), oracle.points_m[i].y());
+    cloud.cluster_ids.push_back(oracle.cluster_ids[i]);
+  }
+  cloud.observed_region_m = region;
+  cloud.stamp_ns = kEpochNs + static_cast<std::uint64_t>(std::llround(t_s * 1e9));
+  return cloud;
+}
+
 struct Flight {
   sim::Scenario scenario;
   std::unique_ptr<PlanningWorker> worker;
@@ -40,15 +53,7 @@ Flight fly(bool track_moving) {
   const std::vector<Eigen::Vector2d> region{
       {a.x_min_m, a.y_min_m}, {a.x_max_m, a.y_min_m}, {a.x_max_m, a.y_max_m}, {a.x_min_m, a.y_max_m}};
   for (double t = 0.0; t <= kDurationS + 1e-9; t += kFramePeriodS) {
-    const sim::OracleCloud oracle = sim::oracle_cloud(run.scenario.world.at(t), region, 0.25);
-    CloudInput cloud;
-    for (std::size_t i = 0; i < oracle.points_m.size(); ++i) {
-      cloud.points_m.emplace_back(oracle.points_m[i].x(), oracle.points_m[i].y());
-      cloud.cluster_ids.push_back(oracle.cluster_ids[i]);
-    }
-    cloud.observed_region_m = region;
-    cloud.stamp_ns = kEpochNs + static_cast<std::uint64_t>(std::llround(t * 1e9));
-    run.worker->add_cloud(std::move(cloud));
+    run.worker->add_cloud(oracle_cloud_at(run.scenario.world, region, t));
     run.worker->step();
   }
   return run;
@@ -169,15 +174,7 @@ int trail_behind_a_followed_ferry(double forget_history_s) {
     lo -= Eigen::Vector2d(3.0, 3.0);
     hi += Eigen::Vector2d(3.0, 3.0);
     const std::vector<Eigen::Vector2d> region{{lo.x(), lo.y()}, {hi.x(), lo.y()}, {hi.x(), hi.y()}, {lo.x(), hi.y()}};
-    const sim::OracleCloud oracle = sim::oracle_cloud(scenario.world.at(t), region, 0.25);
-    CloudInput cloud;
-    for (std::size_t i = 0; i < oracle.points_m.size(); ++i) {
-      cloud.points_m.emplace_back(oracle.points_m[i].x(), oracle.points_m[i].y());
-      cloud.cluster_ids.push_back(oracle.cluster_ids[i]);
-    }
-    cloud.observed_region_m = region;
-    cloud.stamp_ns = kEpochNs + static_cast<std::uint64_t>(std::llround(t * 1e9));
-    worker->add_cloud(std::move(cloud));
+    worker->add_cloud(oracle_cloud_at(scenario.world, region, t));
     worker->step();
   }
   EXPECT_GE(worker->stats().moving_tracks, 1u);
