@@ -195,10 +195,11 @@ void PlanningWorker::take_cloud(const CloudInput& cloud) {
   const tracking::UpdateResult result = tracker_.update(measurements, in.t_s, in.observed_region_m);
   const std::vector<std::uint32_t> moving =
       config_.moving.keep_apart ? tracker_.moving_cluster_ids(measurements, result) : std::vector<std::uint32_t>{};
-  if (config_.moving.keep_apart && !result.refused) remember_track_cells(cloud, measurements, result, in.t_s);
+  const bool keep_apart = config_.moving.keep_apart && !result.refused;
+  if (keep_apart) remember_track_cells(cloud, measurements, result, in.t_s);
   if (moving.empty()) {
     map_->add_cloud(cloud);
-    if (config_.moving.keep_apart && !result.refused) forget_cells_of_new_moving_tracks(cloud);
+    if (keep_apart) forget_cells_of_new_moving_tracks(cloud);
   } else {
     CloudInput still = cloud;  // the points of what stands still
     still.points_m.clear();
@@ -210,7 +211,7 @@ void PlanningWorker::take_cloud(const CloudInput& cloud) {
       still.cluster_ids.push_back(id);
     }
     map_->add_cloud(still);
-    if (!result.refused) forget_cells_of_new_moving_tracks(still);
+    if (keep_apart) forget_cells_of_new_moving_tracks(still);
     std::lock_guard<std::mutex> lock(mutex_);
     stats_.moving_points += cloud.points_m.size() - still.points_m.size();
   }
@@ -287,7 +288,7 @@ void PlanningWorker::forget_cells_of_new_moving_tracks(const CloudInput& still) 
 
 tracking::Scan tracking_scan_of(const ScanInput& scan) {
   tracking::Scan in;
-  in.t_s = static_cast<double>(scan.stamp_ns) * 1e-9;
+  in.t_s = seconds_of(scan.stamp_ns);
   in.origin_m = scan.origin_m;
   in.heading_rad = scan.heading_rad;
   in.angle_min_rad = scan.angle_min_rad;
@@ -422,10 +423,13 @@ std::vector<PredictedVessel> PlanningWorker::predicted_vessels() const {
     v.position_m = t.position_m;
     v.velocity_mps = t.velocity_mps;
     v.radius_m = 0.5 * std::hypot(std::max(t.length_m, c.min_extent_m), std::max(t.width_m, c.min_extent_m));
-    const Eigen::Matrix2d P = t.covariance.topLeftCorner<2, 2>();
-    const Eigen::Matrix2d V = t.covariance.bottomRightCorner<2, 2>();
-    v.position_sigma_m = std::sqrt(std::max(0.0, 0.5 * (P.trace() + std::hypot(P(0, 0) - P(1, 1), 2.0 * P(0, 1)))));
-    v.velocity_sigma_mps = std::sqrt(std::max(0.0, 0.5 * (V.trace() + std::hypot(V(0, 0) - V(1, 1), 2.0 * V(0, 1)))));
+    // The standard deviation along the worst axis: the root of a 2 x 2
+    // covariance's largest eigenvalue.
+    const auto worst_sigma = [](const Eigen::Matrix2d& C) {
+      return std::sqrt(std::max(0.0, 0.5 * (C.trace() + std::hypot(C(0, 0) - C(1, 1), 2.0 * C(0, 1)))));
+    };
+    v.position_sigma_m = worst_sigma(t.covariance.topLeftCorner<2, 2>());
+    v.velocity_sigma_mps = worst_sigma(t.covariance.bottomRightCorner<2, 2>());
     out.push_back(v);
   }
   return out;
