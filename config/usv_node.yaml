@@ -51,8 +51,9 @@ moving_obstacles:             # clusters and scans tracked (shared/tracking): wh
   enabled: true               # the tracker runs and publishes tandem/usv/tracks
   keep_apart: true            # true: moving tracks stay out of the static map and their swept footprints are kept
                               # out of instead (false: the tracker runs and publishes, every cluster is mapped)
-  keep_out_lead_s: 10.0       # a moving track's footprint, swept this far ahead along its velocity, is kept out of
-                              # (never over the vessel itself: it ends a hull radius and 0.5 m short of it)
+  keep_out_lead_s: 10.0       # without predict: a moving track's footprint, swept this far ahead along its velocity,
+                              # is kept out of (never over the vessel itself: it ends a hull radius and 0.5 m short of it)
+  scan_lead_s: 1.0            # with predict: a scan's return in a moving footprint swept this far ahead is no static hit
   min_extent_m: 2.0           # ... and is at least this long and wide
   forget_history_s: 15.0      # when a track is flagged moving, the cells its clusters hit this long before are freed
   predict: true               # the planner keeps out of where moving tracks will be (planning.traffic); a plan they cross is replanned

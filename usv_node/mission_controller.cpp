@@ -208,6 +208,8 @@ ControlStep MissionController::step(const core::HullState& x, double state_time_
     follower_.set_path(path_points(pending_->tracked()));
     nmpc_.reset();
     pid_.reset();
+    plan_traffic_ = planning_.traffic_of(*pending_);
+    plan_traffic_t0_s_ = pending_->start_time_s;
     plan_ = std::move(pending_);
     pending_.reset();
     out.plan_took_over = true;
@@ -304,6 +306,7 @@ core::HullControl MissionController::track(const core::HullState& x_now, double 
     // The current on the mission clock: it outlives plans (the NMPC is reset on each).
     current_.observe(x_now, t_now);
     nmpc_.set_current_estimate(current_.estimate());
+    nmpc_.set_traffic(plan_traffic_.empty() ? nullptr : &plan_traffic_, t_now - plan_traffic_t0_s_);
     const NmpcOutput o = nmpc_.step(x_now, t_ref, ref);
     current_.apply(o.tau);
     tau = o.tau;

@@ -158,6 +158,11 @@ class MissionController {
 
   // The plan in force (its start_time_s is the mission time of its t = 0).
   const std::optional<PlanUpdate>& plan() const { return plan_; }
+  // The mission time a replan taken from the worker waits for to take over
+  // (NaN: none waits).
+  double pending_start_s() const {
+    return pending_ ? pending_->start_time_s : std::numeric_limits<double>::quiet_NaN();
+  }
   std::uint64_t tracker_calls() const { return tracker_calls_; }
   double tracker_time_s() const { return tracker_time_s_; }
 
@@ -190,6 +195,8 @@ class MissionController {
   double goal_seen_s_ = std::numeric_limits<double>::quiet_NaN();  // when the waiting goal was first seen
   std::optional<PlanUpdate> plan_;                                 // the plan in force
   std::optional<PlanUpdate> pending_;                              // a plan waiting for its start time
+  Traffic plan_traffic_;            // the plan in force's vessels, kept clear of by the NMPC
+  double plan_traffic_t0_s_ = 0.0;  // the mission time of their prediction's t = 0
   core::HullControl last_tau_ = core::HullControl::Zero();
   double last_error_replan_s_ = -std::numeric_limits<double>::infinity();
   std::uint64_t tracker_calls_ = 0;

@@ -155,6 +155,11 @@ std::optional<PlanUpdate> PlanningWorker::take_plan() {
   return plan;
 }
 
+bool PlanningWorker::plan_waiting_by(std::chrono::steady_clock::time_point until) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  return plan_ready_.wait_until(lock, until, [&] { return mailbox_.has_value() || stop_; }) && mailbox_.has_value();
+}
+
 std::optional<PlanUpdate> PlanningWorker::wait_for_plan(std::chrono::milliseconds timeout) {
   std::unique_lock<std::mutex> lock(mutex_);
   plan_ready_.wait_for(lock, timeout, [&] { return mailbox_.has_value() || stop_; });
@@ -308,7 +313,9 @@ void PlanningWorker::take_scan(ScanInput scan) {
     result = tracker_.update(extractor_.from_scan(in), in.t_s, tracking::scan_observed_region(in));
   }
   // A return on a moving vessel is no static hit: that beam says nothing.
-  const auto footprints = config_.moving.keep_apart ? moving_footprints() : std::vector<std::vector<Eigen::Vector2d>>{};
+  const MovingObstacleConfig& mo = config_.moving;
+  const auto footprints = mo.keep_apart ? moving_footprints(mo.predict ? mo.scan_lead_s : mo.keep_out_lead_s)
+                                        : std::vector<std::vector<Eigen::Vector2d>>{};
   if (!footprints.empty()) {
     for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
       const float r = scan.ranges_m[i];
@@ -329,11 +336,11 @@ void PlanningWorker::take_scan(ScanInput scan) {
 }
 
 // Each moving confirmed track's box (at least min_extent_m each way), swept
-// ahead along its velocity by keep_out_lead_s, but never over the vessel
+// ahead along its velocity by lead_s, but never over the vessel
 // itself: where the vessel lies in the sweep's lane ahead, the sweep ends a
 // hull radius and a margin short of it, so that a plan can start there and
 // leave the lane (the box itself always stays).
-std::vector<std::vector<Eigen::Vector2d>> PlanningWorker::moving_footprints() const {
+std::vector<std::vector<Eigen::Vector2d>> PlanningWorker::moving_footprints(double lead_s) const {
   std::vector<std::vector<Eigen::Vector2d>> out;
   const MovingObstacleConfig& c = config_.moving;
   const double clear_m = config_.planner.footprint.inflation_radius_m() + c.vessel_clear_m;
@@ -345,7 +352,7 @@ std::vector<std::vector<Eigen::Vector2d>> PlanningWorker::moving_footprints() co
     const Eigen::Vector2d along = speed > 0.0 ? Eigen::Vector2d(t.velocity_mps / speed)
                                               : Eigen::Vector2d(std::cos(t.heading_rad), std::sin(t.heading_rad));
     const Eigen::Vector2d across(-along.y(), along.x());
-    double ahead = 0.5 * length + speed * c.keep_out_lead_s;
+    double ahead = 0.5 * length + speed * lead_s;
     const double behind = 0.5 * length;
     const Eigen::Vector2d p = t.position_m;
     if (vessel_at_step_) {
@@ -413,10 +420,13 @@ double PlanningWorker::remaining_path_distance_m() const {
   return closest;
 }
 
-std::vector<PredictedVessel> PlanningWorker::predicted_vessels() const {
+std::vector<PredictedVessel> PlanningWorker::predicted_vessels(double t_s) const {
   std::vector<PredictedVessel> out;
   const MovingObstacleConfig& c = config_.moving;
-  for (const tracking::Track& t : tracker_.tracks()) {  // at the newest frame's time
+  // At the plan's start (its covariance grown to then), or at the newest frame's time.
+  const std::vector<tracking::Track> tracks =
+      t_s > tracker_.last_update_s() ? tracker_.predicted(t_s) : tracker_.tracks();
+  for (const tracking::Track& t : tracks) {
     if (!t.confirmed || !t.moving) continue;
     PredictedVessel v;
     v.id = t.id;
@@ -435,12 +445,17 @@ std::vector<PredictedVessel> PlanningWorker::predicted_vessels() const {
   return out;
 }
 
-bool PlanningWorker::remaining_path_crossed_by_traffic(const std::vector<PredictedVessel>& vessels) const {
-  if (!current_ || !current_->result.ok() || vessels.empty()) return false;
-  TrafficConfig loose = config_.planner.traffic;
-  loose.margin_m *= 0.5;
-  Traffic traffic(loose, config_.planner.footprint.inflation_radius_m());
-  traffic.set(vessels);
+Traffic PlanningWorker::traffic_of(const PlanUpdate& plan) const {
+  Traffic traffic = Traffic(config_.planner.traffic, config_.planner.footprint.inflation_radius_m()).relaxed();
+  traffic.set(plan.vessels);
+  return traffic;
+}
+
+bool PlanningWorker::remaining_path_crossed_by_traffic() const {
+  if (!current_ || !current_->result.ok()) return false;
+  Traffic traffic = Traffic(config_.planner.traffic, config_.planner.footprint.inflation_radius_m()).relaxed();
+  traffic.set(predicted_vessels(-std::numeric_limits<double>::infinity()));  // from the hull's pose now
+  if (traffic.empty()) return false;
   const auto samples = current_->result.path.sample(config_.path_check_spacing_m);
   const std::size_t from = closest_sample(samples, vessel_);
   const double speed = std::max(surge_mps_, 0.5 * config_.planner.planning_speed_mps);
@@ -449,7 +464,7 @@ bool PlanningWorker::remaining_path_crossed_by_traffic(const std::vector<Predict
   double floor_m = 0.0;
   for (std::size_t i = from; i < samples.size(); ++i) {
     const double t = static_cast<double>(i - from) * config_.path_check_spacing_m / speed;
-    if (t > loose.horizon_s) break;
+    if (t > traffic.config().horizon_s) break;
     const double m = traffic.margin_m(Eigen::Vector2d(samples[i].x_m, samples[i].y_m), t);
     if (i == from) floor_m = std::min(0.0, m);
     if (m < floor_m - 1e-6) return true;
@@ -529,7 +544,9 @@ void PlanningWorker::step() {
       }
     }
     if (config_.moving.keep_apart && (!clouds.empty() || !scans.empty())) {
-      map_->set_moving_obstacles(moving_footprints());
+      // Predicted, the vessels are the planner's traffic, not the map's.
+      map_->set_moving_obstacles(config_.moving.predict ? std::vector<std::vector<Eigen::Vector2d>>{}
+                                                        : moving_footprints(config_.moving.keep_out_lead_s));
     }
   } else {
     for (const auto& c : clouds) map_->add_cloud(c);
@@ -555,8 +572,6 @@ void PlanningWorker::step() {
     retry_after_map_changes_ = 1;
     last_failure_status_.reset();
   }
-  const std::vector<PredictedVessel> vessels =
-      config_.moving.enabled && config_.moving.predict ? predicted_vessels() : std::vector<PredictedVessel>{};
   std::uint64_t tracks_version = 0;  // the plan in force is checked against each new frame's predictions once
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -572,8 +587,8 @@ void PlanningWorker::step() {
     if (++map_changes_since_failure_ >= retry_after_map_changes_) trigger = "map changed";
   } else if (map_changed && remaining_path_blocked()) {
     trigger = "obstacle on path";
-  } else if (!last_failed_ && tracks_version != traffic_checked_version_ &&
-             remaining_path_crossed_by_traffic(vessels)) {
+  } else if (!last_failed_ && tracks_version != traffic_checked_version_ && config_.moving.enabled &&
+             config_.moving.predict && remaining_path_crossed_by_traffic()) {
     trigger = "vessel on path";
   } else if (!replan_reason.empty()) {
     trigger = replan_reason;
@@ -587,6 +602,11 @@ void PlanningWorker::step() {
   // (whatever woke the worker: a map change after a failed first attempt, say).
   if (!goal_has_plan_) trigger = "new goal";
 
+  // The vessels where they will be when the plan starts.
+  const std::vector<PredictedVessel> vessels =
+      config_.moving.enabled && config_.moving.predict
+          ? predicted_vessels(plan_start ? plan_start->time_s : -std::numeric_limits<double>::infinity())
+          : std::vector<PredictedVessel>{};
   PlanRequest request;
   request.start = plan_start ? plan_start->pose : *vessel;
   request.start_speed_mps = std::max(0.0, plan_start ? plan_start->surge_mps : surge);
@@ -599,6 +619,7 @@ void PlanningWorker::step() {
   update.goal_id = goal->first;
   update.trigger = trigger;
   update.result = planner_->plan(request);
+  update.vessels = vessels;
   // Only a plan found gets an id (0: an attempt that failed), so the ids
   // published and commanded have no gaps.
   if (update.result.ok()) {
@@ -658,6 +679,8 @@ void PlanningWorker::optimise(PlanUpdate& update, const core::DistanceField& fie
   core::HullState x0;
   x0 << p.x_m, p.y_m, p.psi_rad, p.u_mps, p.v_mps, p.r_radps;
   TrajectoryOptimiser optimiser(model_, config_.optimiser);
+  const Traffic traffic = traffic_of(update);
+  if (!traffic.empty()) optimiser.set_traffic(&traffic);
   update.optimised =
       optimiser.optimise(update.result.trajectory, x0, &field, config_.planner.footprint.inflation_radius_m());
   update.optimisation_pending = false;

@@ -50,20 +50,26 @@ namespace tandem::usv {
 
 // What moves, apart from what stands still: the clouds' clusters (and the
 // range scans, when asked) go to a multi-target tracker (shared/tracking); the points of
-// clusters that belong to a moving track stay out of the static map, and the
-// moving tracks' footprints, swept ahead along their velocity, are occupied
-// in the distance field instead (until the next cloud): the planner keeps
-// clear of where a vessel is and is about to be, and no trail is left.
+// clusters that belong to a moving track stay out of the static map. The
+// planner keeps clear of the moving tracks where they will be when the hull
+// gets there (predict: planning/traffic.hpp); without the prediction their
+// footprints, swept ahead along their velocity, are occupied in the
+// distance field instead (until the next cloud), a wall down the lane a
+// vessel is about to sail. Either way no trail is left.
 struct MovingObstacleConfig {
   bool enabled = true;  // the tracker runs (and its tracks go out)
   // Keep the moving tracks apart from the static map (their points out of
   // the grid, their swept footprints in the distance field; false: every
   // cluster is mapped, the tracker running and publishing all the same).
   bool keep_apart = true;
-  double keep_out_lead_s = 10.0;  // a moving footprint reaches this far ahead along its velocity ...
+  double keep_out_lead_s = 10.0;  // without predict: a moving footprint reaches this far ahead along its velocity ...
   double vessel_clear_m = 0.5;    // ... but ends this much more than a hull radius short of the vessel
   double min_extent_m = 2.0;      // and is at least this long and wide (a track seen by scans only has none)
-  double scan_margin_m = 1.0;     // a scan's return this close to a moving footprint is not a static hit
+  // A scan's return this close to a moving footprint (swept scan_lead_s
+  // ahead, for the scan being newer than the track; keep_out_lead_s
+  // without predict) is not a static hit.
+  double scan_margin_m = 1.0;
+  double scan_lead_s = 1.0;
   // When a track is flagged moving, the cells its clusters hit in the last
   // this many seconds are freed in the static map.
   double forget_history_s = 15.0;
@@ -136,6 +142,9 @@ struct PlanUpdate {
   // cut into the safety margin), so it may be followed on while the worker
   // plans again at the next map change.
   bool previous_still_clear = false;
+  // The other vessels it was planned against, predicted from the
+  // trajectories' t = 0: the optimiser and the tracker keep clear of them too.
+  std::vector<PredictedVessel> vessels;
 
   // The initial trajectory only: the optimiser is still at work on it, and
   // an update of the same plan_id with its result follows.
@@ -228,6 +237,9 @@ class PlanningWorker {
   // waits for the first plan of a goal instead of letting the simulation
   // run on while the planner works).
   std::optional<PlanUpdate> wait_for_plan(std::chrono::milliseconds timeout);
+  // Whether a plan waits to be taken, waiting until `until` for one (it
+  // stays in the mailbox).
+  bool plan_waiting_by(std::chrono::steady_clock::time_point until);
   WorkerStats stats() const;
   // The newest tracks (version 0: none yet).
   TrackSnapshot tracks() const;
@@ -236,6 +248,9 @@ class PlanningWorker {
   const ObstacleMap& map() const { return *map_; }
   // The top speed of every trajectory (PlannerConfig::planning_speed_mps).
   double planning_speed_mps() const { return config_.planner.planning_speed_mps; }
+  // The vessels `plan` was made against, with the margin a plan already made
+  // keeps to (Traffic::relaxed).
+  Traffic traffic_of(const PlanUpdate& plan) const;
   // Runs mapping and planning once on the caller's thread (tests, the
   // in-process runner); the worker thread is not started then.
   static std::unique_ptr<PlanningWorker> synchronous(const PlanningWorkerConfig& config, const core::OtterModel& model);
@@ -266,12 +281,14 @@ class PlanningWorker {
   void forget_cells_of_new_moving_tracks(const CloudInput& still);
   void take_scan(ScanInput scan);
   void publish_tracks(double t_s);
-  std::vector<std::vector<Eigen::Vector2d>> moving_footprints() const;
-  // The confirmed moving tracks predicted to the tracker's newest frame.
-  std::vector<PredictedVessel> predicted_vessels() const;
-  // Whether a predicted vessel comes within half the traffic margin of the
-  // rest of the plan in force (timed from the vessel's place on it).
-  bool remaining_path_crossed_by_traffic(const std::vector<PredictedVessel>& vessels) const;
+  std::vector<std::vector<Eigen::Vector2d>> moving_footprints(double lead_s) const;
+  // The confirmed moving tracks predicted to the mission time t_s (a plan's
+  // start), or at the tracker's newest frame where t_s is not later.
+  std::vector<PredictedVessel> predicted_vessels(double t_s) const;
+  // Whether a vessel predicted from the newest frame comes within half the
+  // traffic margin of the rest of the plan in force (timed from the hull's
+  // place on it).
+  bool remaining_path_crossed_by_traffic() const;
 
   PlanningWorkerConfig config_;
   const core::OtterModel& model_;

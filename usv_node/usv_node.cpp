@@ -278,12 +278,33 @@ int UsvNode::run(double run_for_s) {
     control_step(taken);
     publish_tracks();
     if (heartbeat_due_.due(since_start_.elapsed_s())) publish_heartbeat();
-    // On wall time a steady period: the NMPC's warm start and its
-    // thrust-rate cost assume it.
-    if (!sim_time_) ticker.wait();
+    if (!sim_time_) wait_for_next_step(ticker, taken.fresh);
   }
   log_summary();
   return dds::kExitOk;
+}
+
+void UsvNode::wait_for_next_step(core::Ticker& ticker, bool state_fresh) {
+  // On wall time a steady beat: the NMPC's warm start and its thrust-rate
+  // cost assume it. A plan is not kept waiting for it: one that arrives
+  // between two beats is taken at once by an extra step, and a replan that
+  // waits for its start time (replan_lead_s after the step that set it)
+  // gets an extra step then, so its first command goes out without waiting
+  // up to a period. The beat keeps its phase. (Without a fresh state no
+  // step takes a plan: then the beat alone.)
+  if (!state_fresh) {
+    ticker.wait();
+    return;
+  }
+  const auto beat = ticker.due();
+  auto until = beat;
+  const double start_s = mission_.pending_start_s();
+  const double now_s = clock_.now_s();
+  if (start_s > now_s) {
+    until = std::min(until, core::SteadyClock::now() + core::steady_seconds(start_s - now_s));
+  }
+  if (planning_.plan_waiting_by(until) || until < beat) return;
+  ticker.wait();
 }
 
 UsvNode::TakenState UsvNode::take_state() {

@@ -72,6 +72,8 @@ class UsvNode {
   OperatingArea cloud_area() const;
   void save_state();
   TakenState take_state();
+  // Until the next control step is due (wall time only).
+  void wait_for_next_step(core::Ticker& ticker, bool state_fresh);
   void handle_uav_news();
   void control_step(const TakenState& taken);
   void set_state(MissionState state);

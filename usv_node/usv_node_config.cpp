@@ -77,6 +77,7 @@ UsvNodeConfig load_usv_node_config(const std::string& path) {
   moving.read("enabled", mo.enabled);
   moving.read("keep_apart", mo.keep_apart);
   moving.read("keep_out_lead_s", mo.keep_out_lead_s, core::in_range(0.0, 60.0));
+  moving.read("scan_lead_s", mo.scan_lead_s, core::in_range(0.0, 60.0));
   moving.read("forget_history_s", mo.forget_history_s, core::in_range(0.0, 120.0));
   moving.read("predict", mo.predict);
   moving.read("min_extent_m", mo.min_extent_m, core::in_range(0.0, 100.0));

@@ -55,6 +55,8 @@ class Ticker {
     next_ += period_;
     return !Shutdown::wait_for(next_ - SteadyClock::now());
   }
+  // The time the next wait() ends.
+  SteadyClock::time_point due() const { return next_ + period_; }
 
  private:
   SteadyClock::duration period_;

@@ -37,8 +37,10 @@ long accepted_so_far(const std::string& log, std::size_t from) {
 // The UAV's process dies mid-mission: usv_node reports it within its
 // liveliness lease, slows down and sails on its last map and its own range
 // scans; uav_node started again is found again and its clouds are fused.
+// The long crossing leaves the restarted node (seconds to start on a busy
+// machine, while the lockstep simulation runs on) time to send its clouds.
 TEST(Faults, TheUavKilledMidMissionIsReportedAndTheUsvSailsOnThenUsesItsCloudsAgain) {
-  MissionHarness mission("paper", /*lockstep=*/true);
+  MissionHarness mission("paper_long", /*lockstep=*/true);
   mission.start();
   ASSERT_NE(mission.wait_for("usv_node", "state: tracking", 90s), std::string::npos) << mission.output("usv_node");
   std::this_thread::sleep_for(2s);

@@ -53,6 +53,8 @@ void NmpcConfig::validate() const {
   if (!(fallback_heading_kd_nms_per_rad >= 0.0)) fail("fallback_heading_kd_nms_per_rad", "a number >= 0");
   if (!(fallback_brake_n_per_mps >= 0.0)) fail("fallback_brake_n_per_mps", "a number >= 0");
   if (!(fallback_stop_speed_mps >= 0.0)) fail("fallback_stop_speed_mps", "a number >= 0");
+  if (!(traffic_weight >= 0.0)) fail("traffic_weight", "a number >= 0");
+  if (!(traffic_buffer_m >= 0.0)) fail("traffic_buffer_m", "a number >= 0");
 }
 
 void read_nmpc_config(core::ConfigReader& r, NmpcConfig& c) {
@@ -79,6 +81,8 @@ void read_nmpc_config(core::ConfigReader& r, NmpcConfig& c) {
   r.read("fallback_heading_kd_nms_per_rad", c.fallback_heading_kd_nms_per_rad, core::non_negative<double>());
   r.read("fallback_brake_n_per_mps", c.fallback_brake_n_per_mps, core::non_negative<double>());
   r.read("fallback_stop_speed_mps", c.fallback_stop_speed_mps, core::non_negative<double>());
+  r.read("traffic_weight", c.traffic_weight, core::non_negative<double>());
+  r.read("traffic_buffer_m", c.traffic_buffer_m, core::non_negative<double>());
   try {
     c.validate();  // the rules that tie several keys together (and to the control period)
   } catch (const std::invalid_argument& e) {
@@ -185,6 +189,7 @@ void NmpcTracker::prepare(const core::HullState& x, double t_s, const Trajectory
   if (ref.empty()) throw std::invalid_argument("NmpcTracker: empty reference trajectory");
   x0_ = x;
   prev_tau_ = previous_tau;
+  traffic_floor_m_ = traffic_ != nullptr ? std::min(0.0, traffic_->margin_m(x.head<2>(), traffic_t_s_)) : 0.0;
   if (ref_hint_ >= ref.size()) ref_hint_ = 0;
   std::size_t hint = ref_hint_;
   for (int i = 0; i <= n_; ++i) {
@@ -214,8 +219,17 @@ double NmpcTracker::cost(const double* v, double* grad) {
     const auto k = static_cast<std::size_t>(i);
     Eigen::Matrix<double, 6, 1> e = xs_[k + 1] - xref_[k + 1];
     e(2) = wrap_angle(e(2));
-    const Eigen::Matrix<double, 6, 1> we = wx_.cwiseProduct(e);
+    Eigen::Matrix<double, 6, 1> we = wx_.cwiseProduct(e);
     j += 0.5 * e.dot(we);
+    if (traffic_ != nullptr && config_.traffic_weight > 0.0) {
+      Eigen::Vector2d gm;
+      const double m = traffic_->margin_m(xs_[k + 1].head<2>(), traffic_t_s_ + (i + 1) * dt, &gm);
+      const double h = traffic_floor_m_ + config_.traffic_buffer_m - m;
+      if (h > 0.0) {
+        j += 0.5 * config_.traffic_weight * h * h;
+        we.head<2>() -= config_.traffic_weight * h * gm;
+      }
+    }
     if (grad) {
       g += we;  // dJ/dX_{i+1}
       gtau_[k] = b_[k].transpose() * g;

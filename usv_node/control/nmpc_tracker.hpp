@@ -26,6 +26,13 @@
 // one block (move blocking), the remaining steps have one block each:
 // 2 * (N - hold + 1) = 58 variables by default.
 //
+// Other vessels (set_traffic: the ones the plan was made against, predicted
+// on): a soft constraint adds, per step, 1/2 traffic_weight * max(0,
+// traffic_buffer_m - margin)^2, the margin being Traffic::margin_m at the
+// step's time (a start already inside a keep-out: measured from the margin
+// it starts with), so a plan made before a vessel turned is not sailed into
+// it while the next plan is made.
+//
 // Solver: NLopt (default LD_LBFGS, bound-constrained; LD_SLSQP tracks the
 // same but costs ~3x the time, see bench/control) with the exact gradient: a forward rollout
 // with OtterModel::step_with_jacobians and a reverse (adjoint) pass.
@@ -51,6 +58,7 @@
 #include <vector>
 
 #include "shared/core/otter_model.hpp"
+#include "usv_node/planning/traffic.hpp"
 #include "usv_node/planning/trajectory_builder.hpp"
 
 namespace tandem::core {
@@ -89,6 +97,9 @@ struct NmpcConfig {
   // slower than current_adaptation_min_speed_mps (through the water) keep
   // their heading.
   bool adapt_reference_to_current = true;
+  // The soft constraint on other vessels (above).
+  double traffic_weight = 1000.0;  // per m^2
+  double traffic_buffer_m = 0.5;
   double current_adaptation_min_speed_mps = 0.3;
   // Fallback.
   int max_consecutive_failures = 3;
@@ -140,6 +151,14 @@ class NmpcTracker {
   // Forgets the warm start and leaves the fallback.
   void reset();
 
+  // The other vessels for the next step() calls (null: none; not owned, it
+  // must outlive them) and the time of their prediction at the state the
+  // next step() is given.
+  void set_traffic(const Traffic* traffic, double prediction_t_s) {
+    traffic_ = traffic;
+    traffic_t_s_ = prediction_t_s;
+  }
+
   // The ocean current assumed by the prediction and the reference's
   // adaptation (world frame; CurrentEstimator's); default zero.
   void set_current_estimate(const Eigen::Vector2d& current_world_mps) { current_ = current_world_mps; }
@@ -173,6 +192,9 @@ class NmpcTracker {
   Eigen::Matrix<double, 6, 1> wx_;
   Eigen::Vector2d wtau_, wu_, scale_inv_;
   Eigen::Vector2d current_ = Eigen::Vector2d::Zero();
+  const Traffic* traffic_ = nullptr;
+  double traffic_t_s_ = 0.0;
+  double traffic_floor_m_ = 0.0;  // the margin the prepared problem may not go below (plus the buffer)
   nlopt_opt opt_ = nullptr;
 
   // Problem data (sized at construction).

@@ -215,6 +215,11 @@ double TrajectoryOptimiser::soft_clip(double t, double& slope) const {
   return t;
 }
 
+double TrajectoryOptimiser::traffic_floor_m(const core::HullState& x0) const {
+  if (traffic_ == nullptr) return 0.0;
+  return std::min(0.0, traffic_->margin_m(x0.head<2>(), 0.0));
+}
+
 void TrajectoryOptimiser::prepare(const Trajectory& x_ref, const core::HullState& x0) {
   const OptimiserConfig& c = config_;
   steps_ = x_ref.size() - 1;
@@ -234,6 +239,7 @@ void TrajectoryOptimiser::prepare(const Trajectory& x_ref, const core::HullState
   x0_ = x0;
   x0_[2] = x_ref_[0][2] + wrap_angle(x0[2] - x_ref_[0][2]);
   psi_shift_ = x0_[2] - x0[2];
+  traffic_floor_m_ = traffic_floor_m(x0);
 
   const double m11 = model_.params().mass_matrix(0, 0);
   const double m33 = model_.params().mass_matrix(2, 2);
@@ -321,6 +327,16 @@ void TrajectoryOptimiser::evaluate(const core::DistanceField* field, double infl
       dl[0] -= w.clearance * dv * g.x();
       dl[1] -= w.clearance * dv * g.y();
       violation += std::max(0.0, inflation_radius_m - d);
+    }
+    if (traffic_ != nullptr) {
+      Eigen::Vector2d g;
+      const double m = traffic_->margin_m(x.head<2>(), static_cast<double>(i) * dt_, &g);
+      if (std::isfinite(m)) {
+        g_clear += hinge(traffic_floor_m_ + c.clearance_buffer_m - m, 1.0, dv);
+        dl[0] -= w.clearance * dv * g.x();
+        dl[1] -= w.clearance * dv * g.y();
+        violation += std::max(0.0, traffic_floor_m_ - m);
+      }
     }
     g_speed += hinge(x[3] - u_hi, 1.0, dv);
     dl[3] += w.speed * dv;
@@ -462,6 +478,7 @@ FeasibilityReport TrajectoryOptimiser::check(const Trajectory& t, const Trajecto
   const OptimiserConfig& c = config_;
   FeasibilityReport r;
   r.min_clearance_m = kInf;
+  r.min_traffic_margin_m = kInf;
   if (t.size() != x_ref.size() || t.size() < 2) return r;
   const double dt = x_ref[1].t_s - x_ref[0].t_s;
   core::HullState x = x0;
@@ -477,6 +494,10 @@ FeasibilityReport TrajectoryOptimiser::check(const Trajectory& t, const Trajecto
       r.max_speed_violation = std::max({r.max_speed_violation, q.u_mps - c.max_surge_speed_mps,
                                         c.min_surge_speed_mps - q.u_mps, std::abs(q.r_radps) - c.max_yaw_rate_radps});
       if (field != nullptr) r.min_clearance_m = std::min(r.min_clearance_m, field->distance(q.x_m, q.y_m));
+      if (traffic_ != nullptr) {
+        r.min_traffic_margin_m = std::min(
+            r.min_traffic_margin_m, traffic_->margin_m(Eigen::Vector2d(q.x_m, q.y_m), static_cast<double>(i) * dt));
+      }
     }
     if (i + 1 < t.size()) x = model_.step(x, tau, dt);
   }
@@ -486,6 +507,7 @@ FeasibilityReport TrajectoryOptimiser::check(const Trajectory& t, const Trajecto
   r.terminal_speed_error_mps = std::max(std::abs(e.u_mps - f.u_mps), std::abs(e.v_mps - f.v_mps));
   r.feasible = r.max_resimulation_error_m <= c.max_resimulation_error_m && r.max_thrust_violation_n <= kThrustSlackN &&
                r.max_speed_violation <= 0.0 && (field == nullptr || r.min_clearance_m >= inflation_radius_m) &&
+               r.min_traffic_margin_m >= traffic_floor_m(x0) &&
                r.terminal_position_error_m <= c.terminal_position_tolerance_m &&
                r.terminal_speed_error_mps <= c.terminal_speed_tolerance_mps;
   return r;
@@ -658,7 +680,8 @@ OptimiserResult TrajectoryOptimiser::optimise(const Trajectory& x_ref, const cor
   if (!result.feasibility.feasible) {
     result.status = OptimiserStatus::kInfeasible;
     words << "; no feasible trajectory found (min clearance " << result.feasibility.min_clearance_m
-          << " m, terminal error " << result.feasibility.terminal_position_error_m << " m, speed violation "
+          << " m, margin to the traffic " << result.feasibility.min_traffic_margin_m << " m, terminal error "
+          << result.feasibility.terminal_position_error_m << " m, speed violation "
           << result.feasibility.max_speed_violation << ")";
   } else if (converged_feasible) {
     result.status = OptimiserStatus::kSuccess;

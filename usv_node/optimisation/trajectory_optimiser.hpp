@@ -7,7 +7,10 @@
 //   s.t. X_{i+1} = RK4 step of the Otter model (dt of X_ref, 0.05 s),
 //        X_0 = the vessel's state, X_N at the goal (X_ref's last sample),
 //        per-propeller thrust bounds, surge speed and yaw rate bounds,
-//        distance field >= inflation radius at every sample.
+//        distance field >= inflation radius at every sample,
+//        and, with other vessels set (set_traffic), the margin to their
+//        predicted keep-outs >= 0 at every sample's time (a start already
+//        inside a keep-out: never less than where it starts).
 //
 // Formulation: feedback-stabilised single shooting. The states come from
 // rolling OtterModel::step out from X_0, so re-simulating the returned
@@ -48,6 +51,7 @@
 
 #include "shared/core/distance_field.hpp"
 #include "shared/core/otter_model.hpp"
+#include "usv_node/planning/traffic.hpp"
 #include "usv_node/planning/trajectory_builder.hpp"
 
 namespace tandem::core {
@@ -139,6 +143,7 @@ const char* to_string(OptimiserStatus status);
 struct FeasibilityReport {
   double max_resimulation_error_m = 0.0;  // over all samples
   double min_clearance_m = 0.0;           // distance field at the samples (inf without a field)
+  double min_traffic_margin_m = 0.0;      // Traffic::margin_m at the samples' times (inf without traffic)
   double max_thrust_violation_n = 0.0;    // beyond [min_thrust_n, max_thrust_n] less the reserve
   double max_speed_violation = 0.0;       // m/s or rad/s beyond the speed bounds
   double terminal_position_error_m = 0.0;
@@ -163,6 +168,11 @@ class TrajectoryOptimiser {
  public:
   // Keeps a reference to `model`. Throws std::invalid_argument for a bad config.
   TrajectoryOptimiser(const core::OtterModel& model, const OptimiserConfig& config);
+
+  // The other vessels, predicted from x_ref's first sample (t = 0 there), for
+  // the next optimise() calls; null (the default): none. Not owned: it must
+  // outlive those calls.
+  void set_traffic(const Traffic* traffic) { traffic_ = traffic; }
 
   // x_ref: the planner's trajectory (uniform dt, at least 2 samples); x0 the
   // vessel's state; field may be null (no clearance constraint).
@@ -211,8 +221,14 @@ class TrajectoryOptimiser {
   double thrust_hi() const { return model_.max_thrust_n() - config_.thrust_reserve_n; }
   double thrust_lo() const { return model_.min_thrust_n() + config_.thrust_reserve_n; }
 
+  // The smallest margin to the traffic a sample may have: 0, or the
+  // start's where it starts inside a keep-out.
+  double traffic_floor_m(const core::HullState& x0) const;
+
   const core::OtterModel& model_;
   OptimiserConfig config_;
+  const Traffic* traffic_ = nullptr;
+  double traffic_floor_m_ = 0.0;  // for the prepared problem
   // Per-problem buffers, grown to the longest X_ref seen and reused.
   std::size_t steps_ = 0;
   double dt_ = 0.0;

@@ -33,11 +33,17 @@ double Traffic::keep_out_m(const PredictedVessel& v, double t_s) const {
   return v.radius_m + hull_radius_m_ + config_.margin_m + config_.sigmas * sigma;
 }
 
-double Traffic::margin_m(const Eigen::Vector2d& p, double t_s) const {
+double Traffic::margin_m(const Eigen::Vector2d& p, double t_s, Eigen::Vector2d* gradient) const {
   double margin = std::numeric_limits<double>::infinity();
+  if (gradient) gradient->setZero();
   if (t_s > config_.horizon_s) return margin;
   for (const PredictedVessel& v : vessels_) {
-    margin = std::min(margin, (p - position_at(v, t_s)).norm() - keep_out_m(v, t_s));
+    const Eigen::Vector2d r = p - position_at(v, t_s);
+    const double d = r.norm();
+    const double m = d - keep_out_m(v, t_s);
+    if (m >= margin) continue;
+    margin = m;
+    if (gradient) *gradient = d > 1e-9 ? Eigen::Vector2d(r / d) : Eigen::Vector2d::Zero();
   }
   return margin;
 }

@@ -60,6 +60,15 @@ class Traffic {
   Traffic() = default;
   Traffic(const TrafficConfig& config, double hull_radius_m) : config_(config), hull_radius_m_(hull_radius_m) {}
 
+  // The same vessels with half the margin: what a plan already made keeps
+  // to (its optimisation, its tracking, the check of the plan in force), so
+  // that using up the plan's own slack is not a vessel on its path.
+  Traffic relaxed() const {
+    Traffic t = *this;
+    t.config_.margin_m *= 0.5;
+    return t;
+  }
+
   void set(std::vector<PredictedVessel> vessels) { vessels_ = std::move(vessels); }
   const std::vector<PredictedVessel>& vessels() const { return vessels_; }
   bool empty() const { return vessels_.empty(); }
@@ -72,7 +81,9 @@ class Traffic {
   double keep_out_m(const PredictedVessel& v, double t_s) const;
   // The smallest (distance - keep-out) over the vessels predicted at t_s
   // (negative: inside one's keep-out); +infinity with none within the horizon.
-  double margin_m(const Eigen::Vector2d& p, double t_s) const;
+  // `gradient` (optional) gets its derivative in p: the unit vector away
+  // from the nearest vessel's predicted centre (zero with none).
+  double margin_m(const Eigen::Vector2d& p, double t_s, Eigen::Vector2d* gradient = nullptr) const;
   // Whether a motion starting at t0_s is clear (see above); `speed_mps`
   // times a segment whose own speed is unset. `end_time_s` (optional) gets
   // the time at its end.

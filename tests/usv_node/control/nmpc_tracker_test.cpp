@@ -288,6 +288,71 @@ TEST_F(Fixture, RepeatedFailuresFallBackToHoldHeadingSlowDownAndStop) {
   EXPECT_NE(nmpc.step(good, 0.0, straight).status, NmpcStatus::kFallback);
 }
 
+// A vessel crosses the straight reference from starboard where the hull
+// will be at 20 s (a plan made before it turned onto that course): the
+// tracker alone, told of it, keeps further off its keep-out than the one
+// that is not, and its gradient with the traffic term is still exact.
+TEST_F(Fixture, KeepsOffAVesselCrossingThePlanWhileTheNextPlanIsMade) {
+  const Trajectory straight = make_straight_reference(model, [&] {
+    auto s = shape();
+    s.speed_mps = 1.5;
+    s.duration_s = 40.0;
+    return s;
+  }());
+  const TrajectoryPoint meet = sample_trajectory(straight, 20.0);
+  TrafficConfig tc;
+  tc.margin_m = 1.0;
+  tc.sigmas = 0.0;
+  Traffic traffic(tc, /*hull_radius_m=*/1.0);
+  PredictedVessel vessel;
+  vessel.radius_m = 0.5;
+  // From starboard towards port: -y when heading north (+x).
+  const double heading = straight.front().psi_rad;
+  const Eigen::Vector2d port(std::sin(heading), -std::cos(heading));
+  vessel.velocity_mps = 1.0 * port;
+  vessel.position_m = Eigen::Vector2d(meet.x_m, meet.y_m) - 20.0 * vessel.velocity_mps;
+  traffic.set({vessel});
+
+  // The gradient, with the hull near the vessel's keep-out.
+  {
+    NmpcTracker nmpc(model, NmpcConfig{});
+    nmpc.set_traffic(&traffic, 19.0);
+    core::HullState x = test::reference_state(sample_trajectory(straight, 19.0));
+    nmpc.prepare(x, 19.0, straight, core::HullControl(40.0, 0.0));
+    const auto n = static_cast<std::size_t>(nmpc.num_variables());
+    std::vector<double> v(n, 35.0), g(n), vp(n);
+    const double j0 = nmpc.cost(v.data(), g.data());
+    NmpcTracker blind(model, NmpcConfig{});
+    blind.prepare(x, 19.0, straight, core::HullControl(40.0, 0.0));
+    ASSERT_GT(j0, blind.cost(v.data(), nullptr) + 1.0) << "the traffic term is active";
+    for (std::size_t k = 0; k < n; ++k) {
+      const double h = 1e-4;
+      vp = v;
+      vp[k] += h;
+      const double jp = nmpc.cost(vp.data(), nullptr);
+      vp[k] -= 2 * h;
+      const double fd = (jp - nmpc.cost(vp.data(), nullptr)) / (2 * h);
+      EXPECT_NEAR(g[k], fd, 1e-5 + 1e-4 * std::abs(fd)) << "variable " << k;
+    }
+  }
+
+  const auto closest = [&](bool told) {
+    NmpcTracker nmpc(model, NmpcConfig{});
+    double worst = std::numeric_limits<double>::infinity();
+    run_closed_loop(model, straight, [&](const core::HullState& x, double t) {
+      worst = std::min(worst, traffic.margin_m(x.head<2>(), t));
+      nmpc.set_traffic(told ? &traffic : nullptr, t);
+      return nmpc.step(x, t, straight).tau;
+    });
+    return worst;
+  };
+  const double blind = closest(false);
+  const double told = closest(true);
+  std::printf("smallest margin to the vessel's keep-out: %.2f m without it, %.2f m with it\n", blind, told);
+  EXPECT_LT(blind, -1.5) << "the plan sails into the vessel";
+  EXPECT_GT(told, blind + 1.0);
+}
+
 TEST_F(Fixture, EmptyReferenceThrows) {
   NmpcTracker nmpc(model, NmpcConfig{});
   EXPECT_THROW(nmpc.step(core::HullState::Zero(), 0.0, Trajectory{}), std::invalid_argument);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -178,6 +179,57 @@ TEST(TrajectoryOptimiser, ReportsInfeasibleWhenAnObstacleSitsOnTheReference) {
   EXPECT_FALSE(r.feasibility.feasible);
   EXPECT_LT(r.feasibility.min_clearance_m, 1.5);
   EXPECT_NE(r.reason.find("no feasible"), std::string::npos) << r.reason;
+}
+
+// A vessel overtaken slowly beside the route: at the reference's middle it
+// is 2.3 m abeam, inside its 2.5 m keep-out. The map has no obstacle; the
+// optimised trajectory keeps out of the vessel's keep-out at every sample's
+// time, which the reference and the trajectory optimised without the
+// traffic do not.
+TEST(TrajectoryOptimiser, KeepsOutOfAVesselsPredictedKeepOut) {
+  core::OtterModel model;
+  test::OpenWater water(60.0, 40.0);
+  PathPlanner planner(water.field, model, PlannerConfig{});
+  PlanRequest request;
+  request.start = {5.0, 20.0, 0.0};
+  request.goal.pose = {45.0, 20.0, 0.0};
+  const PlanResult plan = planner.plan(request);
+  ASSERT_TRUE(plan.ok()) << plan.reason;
+  const Trajectory& x_ref = plan.trajectory;
+  const TrajectoryPoint& mid = x_ref[x_ref.size() / 2];
+  TrafficConfig traffic_config;
+  traffic_config.margin_m = 1.0;
+  traffic_config.sigmas = 0.0;
+  Traffic traffic(traffic_config, /*hull_radius_m=*/1.0);
+  PredictedVessel vessel;
+  vessel.radius_m = 0.5;  // keep-out 0.5 + 1 + 1 = 2.5 m
+  vessel.velocity_mps = {0.2, 0.0};
+  vessel.position_m = Eigen::Vector2d(mid.x_m, mid.y_m + 2.3) - mid.t_s * vessel.velocity_mps;
+  traffic.set({vessel});
+  const auto min_margin = [&](const Trajectory& t) {
+    double m = std::numeric_limits<double>::infinity();
+    for (const TrajectoryPoint& q : t) m = std::min(m, traffic.margin_m({q.x_m, q.y_m}, q.t_s - t.front().t_s));
+    return m;
+  };
+  ASSERT_LT(min_margin(x_ref), -0.1);
+
+  TrajectoryOptimiser blind(model, OptimiserConfig{});
+  const OptimiserResult without = blind.optimise(x_ref, start_state(x_ref), &water.field, 1.5);
+  ASSERT_TRUE(without.ok()) << without.reason;
+  EXPECT_LT(min_margin(without.trajectory), -0.1) << "nothing moved it off the vessel";
+
+  TrajectoryOptimiser opt(model, OptimiserConfig{});
+  opt.set_traffic(&traffic);
+  EXPECT_FALSE(opt.check(x_ref, x_ref, start_state(x_ref), &water.field, 1.5).feasible);
+  const OptimiserResult r = opt.optimise(x_ref, start_state(x_ref), &water.field, 1.5);
+  std::cout << r.reason << "; margin to the vessel " << min_margin(x_ref) << " m -> " << min_margin(r.trajectory)
+            << " m\n";
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_GE(r.feasibility.min_traffic_margin_m, 0.0);
+  EXPECT_GE(min_margin(r.trajectory), 0.0);
+  // It gave way to port, away from the vessel (on the starboard side).
+  const TrajectoryPoint& beside = r.trajectory[x_ref.size() / 2];
+  EXPECT_LT(beside.y_m, mid.y_m - 0.1);
 }
 
 class EveryScenario : public ::testing::TestWithParam<const char*> {};
