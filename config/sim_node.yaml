@@ -34,9 +34,9 @@ camera:                       # the UAV's downward camera
   stereo_baseline_m: 0.0      # > 0: also a rectified right image
   noise_stddev: 2.5           # 8-bit counts
 uav:
-  start_altitude_m: 30.0
-  follow_altitude_m: 30.0     # until a UavSetpoint arrives, the UAV flies over the USV ...
-  follow_lead_distance_m: 10.0  # ... this far ahead of it
+  start_altitude_m: 40.0
+  follow_altitude_m: 40.0     # until a UavSetpoint arrives, the UAV flies over the USV ...
+  follow_lead_distance_m: 20.0  # ... this far ahead of it
   max_horizontal_speed_mps: 10.0
   max_vertical_speed_mps: 3.0
   max_acceleration_mps2: 4.0

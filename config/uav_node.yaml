@@ -10,9 +10,10 @@ dds:
 guidance:
   period_s: 0.1
   state_timeout_s: 1.0
-  altitude_m: 30.0            # above the water
-  lead_distance_m: 10.0       # ahead of the USV: along its plan (or its heading without one)
+  altitude_m: 40.0            # above the water: the camera's footprint is 51 x 38 m
+  lead_distance_m: 20.0       # ahead of the USV: along its plan (or its heading without one)
   follow_plan: true           # over the USV's plan, so the camera covers the corridor it is about to sail
+  yaw_offset_deg: 90          # the image's long side along the course: the view reaches 46 m ahead and 6 m astern
 perception:                   # segmentation -> image expansion -> clusters -> world points (uav_node/perception/)
   enabled: true
   source: dds                 # dds (CameraFrame from the simulator), video (video_uri), folder (images + poses.csv)

@@ -13,7 +13,7 @@ UavTarget overhead_target(const OverheadGuidanceConfig& config, const Eigen::Vec
   UavTarget target;
   target.position_ned_m = Eigen::Vector3d(xy.x(), xy.y(), -config.altitude_m);
   target.velocity_ff_ned_mps = Eigen::Vector3d(vessel_velocity_ne_mps.x(), vessel_velocity_ne_mps.y(), 0.0);
-  target.yaw_rad = vessel_psi_rad;
+  target.yaw_rad = std::remainder(vessel_psi_rad + config.yaw_offset_rad, 2.0 * M_PI);
   return target;
 }
 
@@ -55,7 +55,7 @@ UavTarget corridor_target(const OverheadGuidanceConfig& config, const std::vecto
   UavTarget target;
   target.position_ned_m = Eigen::Vector3d(xy.x(), xy.y(), -config.altitude_m);
   target.velocity_ff_ned_mps = Eigen::Vector3d(speed * along.x(), speed * along.y(), 0.0);
-  target.yaw_rad = yaw;
+  target.yaw_rad = std::remainder(yaw + config.yaw_offset_rad, 2.0 * M_PI);
   return target;
 }
 

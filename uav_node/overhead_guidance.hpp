@@ -19,6 +19,11 @@ namespace tandem::uav {
 struct OverheadGuidanceConfig {
   double altitude_m = 30.0;       // above the water
   double lead_distance_m = 10.0;  // ahead of the USV along its heading
+  // The UAV's yaw from the course it flies (the USV's heading, or the
+  // plan's): at pi/2 the downward camera's image width (its long side: x
+  // points to the UAV's starboard at yaw 0) lies along the course, so the
+  // camera sees further ahead and astern.
+  double yaw_offset_rad = 0.0;
 };
 
 struct UavTarget {

@@ -1,5 +1,6 @@
 #include "uav_node/uav_node_config.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 namespace tandem::uav {
@@ -17,6 +18,9 @@ UavNodeConfig load_uav_node_config(const std::string& path) {
   guidance.read("altitude_m", config.guidance.altitude_m, core::in_range(2.0, 120.0));
   guidance.read("lead_distance_m", config.guidance.lead_distance_m, core::in_range(-50.0, 100.0));
   guidance.read("follow_plan", config.follow_plan);
+  double yaw_offset_deg = config.guidance.yaw_offset_rad * 180.0 / M_PI;
+  guidance.read("yaw_offset_deg", yaw_offset_deg, core::in_range(-180.0, 180.0));
+  config.guidance.yaw_offset_rad = yaw_offset_deg * M_PI / 180.0;
 
   auto perception = reader.section("perception");
   PerceptionNodeConfig& p = config.perception;

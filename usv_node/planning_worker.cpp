@@ -445,16 +445,19 @@ std::vector<PredictedVessel> PlanningWorker::predicted_vessels(double t_s) const
   return out;
 }
 
-Traffic PlanningWorker::traffic_of(const PlanUpdate& plan) const {
-  Traffic traffic = Traffic(config_.planner.traffic, config_.planner.footprint.inflation_radius_m()).relaxed();
-  traffic.set(plan.vessels);
+Traffic PlanningWorker::traffic_of(const PlanUpdate& plan) const { return traffic_of(plan.result, plan.vessels); }
+
+Traffic PlanningWorker::traffic_of(const PlanResult& result, std::vector<PredictedVessel> vessels) const {
+  const Traffic planned(config_.planner.traffic, config_.planner.footprint.inflation_radius_m());
+  Traffic traffic = result.traffic_margin_spent ? planned.without_margin() : planned.relaxed();
+  traffic.set(std::move(vessels));
   return traffic;
 }
 
 bool PlanningWorker::remaining_path_crossed_by_traffic() const {
   if (!current_ || !current_->result.ok()) return false;
-  Traffic traffic = Traffic(config_.planner.traffic, config_.planner.footprint.inflation_radius_m()).relaxed();
-  traffic.set(predicted_vessels(-std::numeric_limits<double>::infinity()));  // from the hull's pose now
+  // Predicted from the newest frame, for the hull's pose now.
+  const Traffic traffic = traffic_of(current_->result, predicted_vessels(-std::numeric_limits<double>::infinity()));
   if (traffic.empty()) return false;
   const auto samples = current_->result.path.sample(config_.path_check_spacing_m);
   const std::size_t from = closest_sample(samples, vessel_);

@@ -249,7 +249,7 @@ class PlanningWorker {
   // The top speed of every trajectory (PlannerConfig::planning_speed_mps).
   double planning_speed_mps() const { return config_.planner.planning_speed_mps; }
   // The vessels `plan` was made against, with the margin a plan already made
-  // keeps to (Traffic::relaxed).
+  // keeps to (Traffic::relaxed; none for a plan that spent the margin).
   Traffic traffic_of(const PlanUpdate& plan) const;
   // Runs mapping and planning once on the caller's thread (tests, the
   // in-process runner); the worker thread is not started then.
@@ -289,6 +289,7 @@ class PlanningWorker {
   // traffic margin of the rest of the plan in force (timed from the hull's
   // place on it).
   bool remaining_path_crossed_by_traffic() const;
+  Traffic traffic_of(const PlanResult& result, std::vector<PredictedVessel> vessels) const;
 
   PlanningWorkerConfig config_;
   const core::OtterModel& model_;

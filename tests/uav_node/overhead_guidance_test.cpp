@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 namespace tandem::uav {
 namespace {
@@ -40,6 +41,24 @@ TEST(OverheadGuidance, WithAPlanFliesAlongItRoundTheBend) {
   const auto e = corridor_target(config, plan, Eigen::Vector2d(20.0, 15.0), Eigen::Vector2d(0.0, 1.5));
   EXPECT_NEAR(e.position_ned_m.y(), 20.0, 1e-9);
   EXPECT_NEAR(e.velocity_ff_ned_mps.norm(), 0.0, 1e-9);
+}
+
+// With a yaw offset the UAV flies the same point turned on its vertical
+// axis: at 90 deg the camera's image width (its x, the UAV's starboard at
+// yaw 0) lies along the course.
+TEST(OverheadGuidance, TheYawOffsetTurnsTheUavNotItsPoint) {
+  OverheadGuidanceConfig config;
+  config.yaw_offset_rad = M_PI / 2;
+  const auto ahead = overhead_target(config, Eigen::Vector2d(10.0, 5.0), 0.0, Eigen::Vector2d(1.6, 0.0));
+  EXPECT_NEAR(ahead.position_ned_m.x(), 20.0, 1e-12);
+  EXPECT_NEAR(ahead.yaw_rad, M_PI / 2, 1e-12);
+  std::vector<Eigen::Vector2d> plan = {{0.0, 0.0}, {0.0, -40.0}};  // westwards
+  const auto along = corridor_target(config, plan, Eigen::Vector2d(0.0, -5.0), Eigen::Vector2d(0.0, -1.5));
+  EXPECT_NEAR(along.position_ned_m.y(), -15.0, 1e-9);
+  EXPECT_NEAR(along.yaw_rad, 0.0, 1e-9);  // course -90 deg, plus 90
+  config.yaw_offset_rad = M_PI;
+  EXPECT_NEAR(std::abs(overhead_target(config, Eigen::Vector2d(0.0, 0.0), 0.5, Eigen::Vector2d::Zero()).yaw_rad),
+              M_PI - 0.5, 1e-12);  // wrapped into [-pi, pi]
 }
 
 }  // namespace

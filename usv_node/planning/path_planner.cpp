@@ -52,11 +52,25 @@ PlanResult PathPlanner::plan(const PlanRequest& request) {
   planner_->set_traffic(traffic_.empty() ? nullptr : &traffic_);
   const double budget = request.time_budget_s > 0.0 ? request.time_budget_s : config_.time_budget_s;
   planner_->solve(ob::timedPlannerTerminationCondition(budget));
+  // Nothing clear of the vessels with the margin: the same search with the
+  // margin spent (the keep-outs down to the vessels' extent, the hull's
+  // inflation and the predictions' uncertainty). Giving way closely beats
+  // stopping on a vessel's track because no plan was found.
+  bool margin_spent = false;
+  if (!traffic_.empty() && is_partial(planner_->last_report().status) && traffic_.config().margin_m > 0.0) {
+    const Traffic tight = traffic_.without_margin();
+    planner_->set_traffic(&tight);
+    planner_->solve(ob::timedPlannerTerminationCondition(std::max(0.5 * budget, budget - seconds_since(t0))));
+    planner_->set_traffic(&traffic_);
+    margin_spent = true;
+  }
   const LatticeSolveReport& report = planner_->last_report();
 
   PlanResult result;
   result.status = report.status;
   result.reason = report.reason;
+  result.traffic_margin_spent = margin_spent;
+  if (margin_spent) result.reason += " (clear of the vessels without the traffic margin only)";
   result.path = report.path;
   result.expansions = report.search.expansions;
   result.heuristic_recomputed = report.heuristic_recomputed;

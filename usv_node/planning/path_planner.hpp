@@ -61,6 +61,9 @@ struct PlanResult {
   bool heuristic_recomputed = false;
   double trajectory_time_s = 0.0;
   double total_time_s = 0.0;
+  // No path kept the traffic margin (TrafficConfig::margin_m) from the
+  // vessels: this one keeps out of their keep-outs without it.
+  bool traffic_margin_spent = false;
 
   bool ok() const { return status == PlanStatus::kSuccess || status == PlanStatus::kAlreadyAtGoal; }
   bool partial() const { return is_partial(status); }

@@ -69,6 +69,14 @@ class Traffic {
     return t;
   }
 
+  // The same vessels with no margin: the keep-outs are the vessels' extent,
+  // the hull's inflation and the predictions' uncertainty.
+  Traffic without_margin() const {
+    Traffic t = *this;
+    t.config_.margin_m = 0.0;
+    return t;
+  }
+
   void set(std::vector<PredictedVessel> vessels) { vessels_ = std::move(vessels); }
   const std::vector<PredictedVessel>& vessels() const { return vessels_; }
   bool empty() const { return vessels_.empty(); }

@@ -155,6 +155,32 @@ TEST_F(TrafficPlanning, AVesselHeadOnDownTheRouteIsKeptOutOfWhereItWillBe) {
   EXPECT_GT(side_m, 0.0) << "passed on the vessel's starboard side";
 }
 
+// Seen late (23 m ahead, closing at 3.9 m/s), a head-on vessel leaves no
+// path that keeps the margin from it: the planner gives way with the margin
+// spent, clear of its keep-out without it, rather than failing (and the
+// hull stopping on its track).
+TEST_F(TrafficPlanning, AVesselSeenLateIsGivenWayToWithTheMarginSpent) {
+  test::OpenWater water;
+  PathPlanner planner(water.field, core::OtterModel(), PlannerConfig{});
+  PlanRequest request;
+  request.start = {20.0, 50.0, 0.0};
+  request.start_speed_mps = 1.9;
+  request.goal.pose = {180.0, 50.0, 0.0};
+  const PredictedVessel vessel = oncoming(43.0, 50.0, -2.0);
+  request.vessels = {vessel};
+  const PlanResult plan = planner.plan(request);
+  ASSERT_TRUE(plan.ok()) << plan.reason;
+  EXPECT_TRUE(plan.traffic_margin_spent) << plan.reason;
+  const double cpa = closest_approach_m(plan.trajectory, vessel);
+  std::printf("closest approach %.2f m (%s)\n", cpa, plan.reason.c_str());
+  EXPECT_GT(cpa, vessel.radius_m + kHullRadiusM);
+
+  // It does not keep the margin (none that does was found).
+  Traffic traffic(PlannerConfig{}.traffic, kHullRadiusM);
+  traffic.set({vessel});
+  EXPECT_FALSE(traffic.path_clear(plan.path, 0.0, 1.9)) << "the plan does not keep the margin";
+}
+
 // Rule 15: a vessel crossing from the own starboard side is given way to,
 // and passed astern of, never across its bow. Returns how far astern of it
 // (along its course) the own track crosses its track; NaN if it does not.
