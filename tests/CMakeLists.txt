@@ -164,6 +164,8 @@ tandem_add_test(experiments_test SOURCES tools/experiments_test.cpp LIBS tandem_
 tandem_add_test(mission_runner_test SOURCES tools/mission_runner_test.cpp LIBS tandem_runner)
 # A mission's outcome (collided, arrived, aborted, timed out) on synthetic records, in every report.
 tandem_add_test(mission_outcome_test SOURCES tools/mission_outcome_test.cpp LIBS tandem_experiments)
+# Encounters with other vessels scored by the rules of the road, on synthetic records.
+tandem_add_test(encounter_scores_test SOURCES tools/encounter_scores_test.cpp LIBS tandem_encounters)
 
 # The dependency rules (the table in tools/check_dependencies.cmake) over every
 # #include of the tree; and the check failing, as it must, on a small tree

@@ -28,6 +28,13 @@ target_link_libraries(tandem_runner PUBLIC tandem_report tandem_usv_config tande
 add_executable(run_mission run_mission.cpp)
 target_link_libraries(run_mission PRIVATE tandem_runner CLI11::CLI11 tandem_warnings)
 
+# The encounters with other vessels scored by the rules of the road, and the
+# tool that sails the encounter scenarios and tables their scores.
+add_library(tandem_encounters STATIC encounter_scores.cpp)
+target_link_libraries(tandem_encounters PUBLIC tandem_report tandem_planning PRIVATE tandem_warnings)
+add_executable(run_encounters run_encounters.cpp)
+target_link_libraries(run_encounters PRIVATE tandem_runner tandem_encounters CLI11::CLI11 spdlog::spdlog tandem_warnings)
+
 # The paper's experiments: batches of in-process missions, their CSV and tables.
 add_library(tandem_experiments STATIC experiments.cpp)
 target_link_libraries(tandem_experiments PUBLIC tandem_runner PRIVATE tandem_warnings)

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "sim/obstacle_oracle.hpp"
@@ -39,7 +40,7 @@ struct Flight {
 
 // Clouds of every true obstacle over the whole area, with their cluster
 // ids, every 0.5 s for 20 s; the vessel far from the traffic.
-Flight fly(bool track_moving) {
+Flight fly(bool track_moving, bool predict = true) {
   static const core::OtterModel model;
   Flight run{sim::load_scenario(std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/crossing_vessels.yaml"), nullptr};
   const auto& a = run.scenario.world.area;
@@ -48,6 +49,7 @@ Flight fly(bool track_moving) {
   c.optimise = false;
   c.moving.enabled = track_moving;
   c.moving.keep_apart = track_moving;
+  c.moving.predict = predict;
   run.worker = PlanningWorker::synchronous(c, model);
   run.worker->update_vessel({15.0, 50.0, 0.0}, 0.0);
   const std::vector<Eigen::Vector2d> region{
@@ -101,8 +103,20 @@ TEST(MovingObstacles, AVesselCrossingLeavesNoTrailInTheStaticMap) {
   EXPECT_TRUE(grid.occupied(g.cell_x(90.0), g.cell_y(46.0)));
 }
 
-TEST(MovingObstacles, TheVesselsAreMovingTracksAndKeptOutWhereTheyAre) {
-  const Flight run = fly(true);
+// The vessels are moving tracks at their speeds. Predicted (the default),
+// they go to the planner as its traffic, each where it is, and the distance
+// field holds only what stands still; without the prediction their
+// footprints are kept out of in the distance field instead.
+TEST(MovingObstacles, TheVesselsAreMovingTracksAndThePlannersTrafficOrKeptOutInTheMap) {
+  const Flight predicted = fly(true);
+  const Flight run = fly(true, /*predict=*/false);
+  PlanGoal goal;
+  goal.pose = {175.0, 50.0, 0.0};
+  predicted.worker->set_goal(1, goal);
+  predicted.worker->step();
+  const std::optional<PlanUpdate> plan = predicted.worker->take_plan();
+  ASSERT_TRUE(plan.has_value());
+  EXPECT_EQ(plan->vessels.size(), 3u);
   const TrackSnapshot snapshot = run.worker->tracks();
   ASSERT_GT(snapshot.version, 0u);
   const WorkerStats stats = run.worker->stats();
@@ -126,6 +140,16 @@ TEST(MovingObstacles, TheVesselsAreMovingTracksAndKeptOutWhereTheyAre) {
     }
     // Kept out of in the distance field where it is (its centre), moving or not.
     EXPECT_LT(run.worker->map().distance_field().distance(centre.x(), centre.y()), 0.5);
+    // Predicted, a vessel is the planner's, where it is; the beacon the map's.
+    const double in_map = predicted.worker->map().distance_field().distance(centre.x(), centre.y());
+    if (o.moving()) {
+      EXPECT_GT(in_map, 0.5);
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const PredictedVessel& v : plan->vessels) nearest = std::min(nearest, (v.position_m - centre).norm());
+      EXPECT_LT(nearest, 2.0);
+    } else {
+      EXPECT_LT(in_map, 0.5);
+    }
   }
 }
 
