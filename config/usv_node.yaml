@@ -58,7 +58,7 @@ moving_obstacles:             # clusters and scans tracked (shared/tracking): wh
   forget_history_s: 15.0      # when a track is flagged moving, the cells its clusters hit this long before are freed
   predict: true               # the planner keeps out of where moving tracks will be (planning.traffic); a plan they cross is replanned
   track_scans: false          # range scans into the tracker too (a wall's near side moves with the vessel)
-  moving_on_speed_mps: 0.4    # a confirmed track faster than this (and 3 sigma) is moving ...
+  moving_on_speed_mps: 0.4    # a confirmed track faster than this (and 2 sigma) is moving ...
   moving_off_speed_mps: 0.25  # ... and static again below this
   confirm_hits: 3             # confirmed with 3 hits in 5 frames in view
   confirm_window: 5
@@ -81,6 +81,7 @@ planning:                     # the lattice / Hybrid A* planner (usv_node/planni
   traffic:                    # moving tracks predicted at constant velocity: each motion keeps out of them at the time the hull gets there
     margin_m: 3.0             # between the hull's disc and the vessel's (half its diagonal), besides the uncertainty
     sigmas: 1.0               # plus this many standard deviations of the predicted position (growing with the time ahead)
+    max_uncertainty_m: 4.0    # ... up to this (later plans, made as the vessel comes closer, know it better)
     horizon_s: 40.0           # predictions further ahead are not checked
 optimisation:                 # the paper's GOP against the hull dynamics (usv_node/optimisation/trajectory_optimiser.hpp)
   enabled: true               # false: track the planner's trajectory as it is

@@ -15,6 +15,7 @@
 #include "uav_node/camera_frame_source.hpp"
 #include "uav_node/overhead_guidance.hpp"
 #include "uav_node/perception/perception_pipeline.hpp"
+#include "usv_node/goal_arbiter.hpp"
 #include "usv_node/mission_controller.hpp"
 #include "usv_node/planning_worker.hpp"
 #include "usv_node/usv_messages.hpp"
@@ -90,8 +91,13 @@ class MissionRun {
 
  private:
   void give_goal(const sim::ScenarioGoal& goal, std::uint32_t goal_id) {
-    msg::MissionGoal g;  // what sim_node publishes for the operator
+    msg::MissionGoal g;  // what sim_node publishes for the operator, with the scenario's area
     sim::fill_mission_goal(goal, goal_id, g);
+    sim::fill_operating_area(config_.sim.scenario.world.area, g);
+    // The map covers the goal's area, as usv_node makes it.
+    const auto& a = g.area_m();
+    const usv::OperatingArea area{a[0], a[1], a[2], a[3]};
+    if (!usv::same_area(area, planning_->area())) planning_->set_area(area);
     mission_.set_goal({goal_id, usv::plan_goal_of(g), g.cruise_speed_mps(), false});
   }
 

@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -383,6 +384,29 @@ TEST(Tracker, PredictedTracksMoveAlongTheirVelocityWithoutChangingTheTracker) {
   EXPECT_NEAR(later[0].position_m.x(), now.position_m.x() + 5.0 * now.velocity_mps.x(), 1e-6);
   EXPECT_GT(later[0].covariance.trace(), now.covariance.trace());
   EXPECT_EQ(t.tracks().at(0).position_m, now.position_m);
+}
+
+}  // namespace
+}  // namespace tandem::tracking
+
+namespace tandem::tracking {
+namespace {
+
+// A vessel overtaken slowly (0.85 m/s, a whole cluster every 0.5 s with the
+// clouds' 1 m centroid noise) is flagged moving within a few seconds.
+TEST(Tracker, ASlowVesselIsFlaggedMovingSoon) {
+  MultiTargetTracker t(TrackerConfig{});
+  double flagged_s = -1.0;
+  for (int k = 0; k <= 40 && flagged_s < 0.0; ++k) {
+    const double time = 0.5 * k;
+    t.update({at(V(0.85 * time, 0.0), 1, 1.0)}, time, kView);
+    if (t.tracks().at(0).moving) flagged_s = time;
+  }
+  const Track& k = t.tracks().at(0);
+  std::printf("flagged moving at %.1f s; speed %.2f, sigma %.3f\n", flagged_s, k.speed_mps(),
+              std::sqrt(k.covariance.bottomRightCorner<2, 2>().trace() / 2));
+  EXPECT_GE(flagged_s, 0.0);
+  EXPECT_LE(flagged_s, 6.0);
 }
 
 }  // namespace

@@ -114,6 +114,7 @@ void read_planner_config(core::ConfigReader& reader, PlannerConfig& config) {
   auto traffic = reader.section("traffic");
   traffic.read("margin_m", c.traffic.margin_m, core::in_range(0.0, 100.0));
   traffic.read("sigmas", c.traffic.sigmas, core::in_range(0.0, 10.0));
+  traffic.read("max_uncertainty_m", c.traffic.max_uncertainty_m, core::in_range(0.0, 1000.0));
   traffic.read("horizon_s", c.traffic.horizon_s, core::in_range(0.0, 600.0));
   traffic.read("step_m", c.traffic.step_m, core::in_range(0.05, 5.0));
   traffic.read("head_on_deg", c.traffic.head_on_deg, core::in_range(0.0, 90.0));

@@ -137,6 +137,11 @@ struct TrajectoryConfig {
 struct TrafficConfig {
   double margin_m = 3.0;    // kept between the hull's disc and the vessel's, besides the uncertainty
   double sigmas = 1.0;      // k: standard deviations of the predicted position added to the keep-out
+  // ... up to this: the velocity's uncertainty carried 40 s ahead (0.3 m/s
+  // for a track of the clouds) would otherwise keep the hull 12 m further
+  // off where a vessel may be in half a minute, which later plans, made as
+  // it comes closer, know better.
+  double max_uncertainty_m = 4.0;
   double horizon_s = 40.0;  // predictions further ahead are not checked
   double step_m = 0.5;      // the largest step between the points of a motion checked
   // The rules of the road (traffic.hpp): encounter thresholds and the cost

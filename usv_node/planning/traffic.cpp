@@ -30,7 +30,7 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 double Traffic::keep_out_m(const PredictedVessel& v, double t_s) const {
   const double sigma = v.position_sigma_m + v.velocity_sigma_mps * std::max(t_s, 0.0);
-  return v.radius_m + hull_radius_m_ + config_.margin_m + config_.sigmas * sigma;
+  return v.radius_m + hull_radius_m_ + config_.margin_m + std::min(config_.sigmas * sigma, config_.max_uncertainty_m);
 }
 
 double Traffic::margin_m(const Eigen::Vector2d& p, double t_s, Eigen::Vector2d* gradient) const {

@@ -5,8 +5,8 @@
 // p + v t, and the hull must keep out of a disc about that point whose
 // radius is the vessel's own (half its diagonal), the hull's inflation
 // radius, a margin, and k standard deviations of the prediction's position
-// (sigma_p + sigma_v t, the velocity's uncertainty carried forward), so the
-// keep-out widens with the time ahead. Beyond horizon_s a prediction is not
+// (sigma_p + sigma_v t, the velocity's uncertainty carried forward; at
+// most max_uncertainty_m), so the keep-out widens with the time ahead. Beyond horizon_s a prediction is not
 // trusted and not checked (the next plans will be).
 //
 // The rules of the road (COLREGs) are costs on top: at the plan's start each

@@ -37,6 +37,9 @@ TEST(Traffic, TheKeepOutGrowsWithTheTimeAheadAndEndsAtTheHorizon) {
   const PredictedVessel& v = traffic.vessels()[0];
   EXPECT_NEAR(traffic.keep_out_m(v, 0.0), v.radius_m + kHullRadiusM + config.margin_m + 0.5, 1e-12);
   EXPECT_NEAR(traffic.keep_out_m(v, 10.0) - traffic.keep_out_m(v, 0.0), config.sigmas * 0.2 * 10.0, 1e-12);
+  // The uncertainty's share is capped (0.5 + 0.2 t reaches 4 m at 17.5 s).
+  EXPECT_NEAR(traffic.keep_out_m(v, 30.0), v.radius_m + kHullRadiusM + config.margin_m + config.max_uncertainty_m,
+              1e-12);
   // Where it will be, not where it is: at 10 s it is at x = 30.
   EXPECT_LT(traffic.margin_m(Eigen::Vector2d(30.0, 0.0), 10.0), 0.0);
   EXPECT_GT(traffic.margin_m(Eigen::Vector2d(50.0, 0.0), 10.0), 0.0);
