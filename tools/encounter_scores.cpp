@@ -50,11 +50,14 @@ std::vector<EncounterScore> score_encounters(const MissionLog& log, const Encoun
   for (auto& [id, samples] : by_vessel) {
     std::sort(samples.begin(), samples.end(),
               [](const TrackSample* a, const TrackSample* b) { return a->t_s < b->t_s; });
-    // Classified when it first comes within classify_range_m.
+    // Classified when it first comes within classify_range_m of the own
+    // vessel under way (a target already near at the start is classified
+    // once the own vessel has its speed).
     std::size_t first = samples.size();
     for (std::size_t k = 0; k < samples.size(); ++k) {
       const VesselSample& o = own_at(log.vessel, samples[k]->t_s);
-      if (std::hypot(samples[k]->x_m - o.x_m, samples[k]->y_m - o.y_m) < th.classify_range_m) {
+      if (o.u_mps >= th.under_way_mps &&
+          std::hypot(samples[k]->x_m - o.x_m, samples[k]->y_m - o.y_m) < th.classify_range_m) {
         first = k;
         break;
       }

@@ -1,7 +1,8 @@
 // How a mission met the other vessels: for each true moving vessel of the
 // record, the encounter (classified as the planner does, from the own
-// vessel's pose and the vessel's true velocity when it first came within
-// classify_range_m), the closest point of approach, how long before it the
+// vessel's pose and speed and the vessel's true velocity when it first came
+// within classify_range_m of the own vessel under way), the closest point
+// of approach, how long before it the
 // own vessel acted, and the rules of the road it broke. Measured on the
 // record alone (the own vessel's samples and the simulator's true tracks),
 // so a run over DDS and an in-process one are scored by the same code.
@@ -39,7 +40,8 @@ struct EncounterThresholds {
   double near_miss_m = 3.0;
   double minimum_cpa_m = 6.0;
   double preferred_cpa_m = 12.0;
-  double classify_range_m = 60.0;      // the encounter is classified when the vessel first comes this close
+  double classify_range_m = 60.0;      // the encounter is classified when the vessel first comes this close ...
+  double under_way_mps = 1.0;          // ... to the own vessel sailing at least this fast
   double readily_apparent_deg = 30.0;  // a course change at least this large is readily apparent
   double acted_course_deg = 10.0;      // the own vessel acted when its course first changed this much
   double acted_speed_mps = 0.3;        // ... or its speed this much, from the moment of classification

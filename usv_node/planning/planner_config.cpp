@@ -122,6 +122,7 @@ void read_planner_config(core::ConfigReader& reader, PlannerConfig& config) {
   traffic.read("rules_range_m", c.traffic.rules_range_m, core::in_range(0.0, 200.0));
   traffic.read("rules_weight", c.traffic.rules_weight, core::in_range(0.0, 100.0));
   traffic.read("rules_ahead_m", c.traffic.rules_ahead_m, core::in_range(0.0, 1000.0));
+  traffic.read("stand_on_port_deg", c.traffic.stand_on_port_deg, core::in_range(0.0, 180.0));
 
   auto penalties = reader.section("penalties");
   penalties.read("turn", c.penalties.turn, core::in_range(0.0, kMaxPenalty));

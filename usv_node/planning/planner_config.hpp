@@ -135,8 +135,8 @@ struct TrajectoryConfig {
 
 // The keep-out from the predicted vessels (traffic.hpp).
 struct TrafficConfig {
-  double margin_m = 3.0;    // kept between the hull's disc and the vessel's, besides the uncertainty
-  double sigmas = 1.0;      // k: standard deviations of the predicted position added to the keep-out
+  double margin_m = 3.0;  // kept between the hull's disc and the vessel's, besides the uncertainty
+  double sigmas = 1.0;    // k: standard deviations of the predicted position added to the keep-out
   // ... up to this: the velocity's uncertainty carried 40 s ahead (0.3 m/s
   // for a track of the clouds) would otherwise keep the hull 12 m further
   // off where a vessel may be in half a minute, which later plans, made as
@@ -152,6 +152,7 @@ struct TrafficConfig {
   double rules_ahead_m = 80.0;    // crossing a give-way vessel's track this far ahead of its bow is crossing ahead
   double rules_weight = 3.0;      // a metre sailed on the wrong side costs this many metres more
   double rules_min_speed_mps = 0.3;  // a slower vessel is not under way: no encounter
+  double stand_on_port_deg = 15.0;   // near a vessel stood on for, a course this far to port breaks Rule 17(c)
 };
 
 struct PlannerConfig {

@@ -87,6 +87,7 @@ bool Traffic::path_clear(const Path& path, double t0_s, double speed_mps) const 
 }
 
 void Traffic::classify(const Pose2& own, double own_speed_mps) {
+  own_course_rad_ = own.psi_rad;
   const Eigen::Vector2d p(own.x_m, own.y_m);
   for (PredictedVessel& v : vessels_) {
     const double speed = v.velocity_mps.norm();
@@ -128,7 +129,10 @@ double Traffic::rules_cost(const PathSegment& segment, double t0_s, double speed
     const Pose2 pose = segment.pose_at(s);
     const Eigen::Vector2d p(pose.x_m, pose.y_m);
     for (const PredictedVessel& v : vessels_) {
-      if (v.encounter != Encounter::kHeadOn && v.encounter != Encounter::kGiveWay) continue;
+      if (v.encounter != Encounter::kHeadOn && v.encounter != Encounter::kGiveWay &&
+          v.encounter != Encounter::kStandOn) {
+        continue;
+      }
       const Eigen::Vector2d r = p - position_at(v, t);
       const Eigen::Vector2d ahead = v.velocity_mps.normalized();
       const Eigen::Vector2d starboard(-ahead.y(), ahead.x());
@@ -136,6 +140,11 @@ double Traffic::rules_cost(const PathSegment& segment, double t0_s, double speed
       bool wrong = false;
       if (v.encounter == Encounter::kHeadOn) {
         wrong = r.norm() <= zone && r.dot(starboard) > 0.0;  // near it, on its starboard side
+      } else if (v.encounter == Encounter::kStandOn) {
+        // Rule 17(c): while it comes (within rules_ahead_m), no course altered
+        // to port (it is on the port side).
+        wrong = r.norm() <= keep_out_m(v, t) + config_.rules_ahead_m &&
+                wrap(pose.psi_rad - own_course_rad_) < -config_.stand_on_port_deg * kDeg;
       } else {
         // Across its bow: on its track line ahead of it, however far.
         wrong = r.dot(ahead) > 0.0 && r.dot(ahead) < config_.rules_ahead_m && std::abs(r.dot(starboard)) <= zone;

@@ -19,10 +19,12 @@
 // own vessel stands on), overtaking (Rule 13: the overtaking vessel keeps
 // clear, on either side) or being overtaken. Near a vessel (within its
 // keep-out and rules_range_m more) a motion on the wrong side of a head-on
-// vessel, or across the track ahead of one the own vessel gives way to
-// (within rules_ahead_m of its bow), costs
-// rules_weight times its length more: the search chooses the seaman's side
-// where it can, and the other where nothing else is free.
+// vessel, across the track ahead of one the own vessel gives way to (within
+// rules_ahead_m of its bow), or, near one it stands on for, on a course
+// altered to port by more than stand_on_port_deg (Rule 17(c): the stand-on
+// vessel that must act does not turn to port for a vessel on its port side)
+// costs rules_weight times its length more: the search chooses the seaman's
+// side where it can, and the other where nothing else is free.
 //
 // A motion is checked at points along it (at most step_m apart), each at
 // the time the hull reaches it (the motion's own speed from the time the
@@ -107,6 +109,7 @@ class Traffic {
  private:
   TrafficConfig config_{};
   double hull_radius_m_ = 0.0;
+  double own_course_rad_ = 0.0;  // at classify()
   std::vector<PredictedVessel> vessels_;
 };
 

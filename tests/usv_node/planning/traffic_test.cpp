@@ -225,5 +225,41 @@ TEST_F(TrafficPlanning, AVesselCrossingFromStarboardIsPassedAstern) {
   EXPECT_GT(closest, 0.5 * std::hypot(10.0, 4.0) + kHullRadiusM);
 }
 
+// Rule 17(c): a vessel crossing from the own port side on a collision course
+// gives way by the rules, but this one holds on, so the own vessel must act:
+// not by turning to port for it. Returns the largest course change to port
+// (deg, negative) while within 40 m of it.
+double largest_turn_to_port_deg(double rules_weight) {
+  test::OpenWater water;
+  PlannerConfig config;
+  config.traffic.rules_weight = rules_weight;
+  PathPlanner planner(water.field, core::OtterModel(), config);
+  PlanRequest request;
+  request.start = {20.0, 50.0, 0.0};
+  request.start_speed_mps = 1.9;
+  request.goal.pose = {180.0, 50.0, 0.0};
+  PredictedVessel vessel;
+  vessel.position_m = Eigen::Vector2d(80.0, 2.0);  // west of the route, heading east across it
+  vessel.velocity_mps = Eigen::Vector2d(0.0, 1.5);
+  vessel.radius_m = 0.5 * std::hypot(10.0, 4.0);
+  request.vessels = {vessel};
+  const PlanResult plan = planner.plan(request);
+  EXPECT_TRUE(plan.ok()) << plan.reason;
+  double to_port = 0.0;
+  for (const TrajectoryPoint& p : plan.trajectory) {
+    const Eigen::Vector2d at = vessel.position_m + p.t_s * vessel.velocity_mps;
+    if (std::hypot(p.x_m - at.x(), p.y_m - at.y()) < 40.0) to_port = std::min(to_port, p.psi_rad * 180.0 / kPi);
+  }
+  return to_port;
+}
+
+TEST_F(TrafficPlanning, AStandOnVesselThatMustActDoesNotTurnToPortForAVesselOnItsPortSide) {
+  const double with_rules = largest_turn_to_port_deg(TrafficConfig{}.rules_weight);
+  const double without = largest_turn_to_port_deg(0.0);
+  std::printf("largest turn to port near it: %.1f deg (without the rules' cost %.1f deg)\n", with_rules, without);
+  EXPECT_GT(with_rules, -TrafficConfig{}.stand_on_port_deg - 5.0) << "the trajectory may overshoot the path a little";
+  EXPECT_LT(without, -TrafficConfig{}.stand_on_port_deg) << "the keep-out alone turns to port here";
+}
+
 }  // namespace
 }  // namespace tandem::usv
