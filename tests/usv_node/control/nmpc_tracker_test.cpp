@@ -46,6 +46,25 @@ struct Fixture : ::testing::Test {
   }
 };
 
+// The prepared problem's gradient at `v` against central differences
+// (within abs_tol + rel_tol |difference| each); returns the largest relative error.
+double expect_exact_gradient(NmpcTracker& nmpc, const std::vector<double>& v, double abs_tol, double rel_tol) {
+  std::vector<double> g(v.size()), vp;
+  nmpc.cost(v.data(), g.data());
+  double max_rel = 0.0;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const double h = 1e-4;
+    vp = v;
+    vp[k] += h;
+    const double jp = nmpc.cost(vp.data(), nullptr);
+    vp[k] -= 2 * h;
+    const double fd = (jp - nmpc.cost(vp.data(), nullptr)) / (2 * h);
+    max_rel = std::max(max_rel, std::abs(fd - g[k]) / std::max(1e-6, std::abs(fd) + std::abs(g[k])));
+    EXPECT_NEAR(g[k], fd, abs_tol + rel_tol * std::abs(fd)) << "variable " << k;
+  }
+  return max_rel;
+}
+
 TEST_F(Fixture, GradientMatchesFiniteDifferences) {
   NmpcTracker nmpc(model, NmpcConfig{});
   nmpc.set_current_estimate(Eigen::Vector2d(0.2, -0.1));
@@ -59,25 +78,10 @@ TEST_F(Fixture, GradientMatchesFiniteDifferences) {
   nmpc.prepare(x, 12.0, ref, core::HullControl(40.0, -5.0));
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> th(-40.0, 90.0);
-  const auto n = static_cast<std::size_t>(nmpc.num_variables());
-  std::vector<double> v(n), g(n), vp(n);
+  std::vector<double> v(static_cast<std::size_t>(nmpc.num_variables()));
   for (auto& e : v) e = th(rng);
-  const double j0 = nmpc.cost(v.data(), g.data());
-  ASSERT_TRUE(std::isfinite(j0));
-  double max_rel = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double h = 1e-4;
-    vp = v;
-    vp[k] += h;
-    const double jp = nmpc.cost(vp.data(), nullptr);
-    vp[k] -= 2 * h;
-    const double jm = nmpc.cost(vp.data(), nullptr);
-    const double fd = (jp - jm) / (2 * h);
-    const double rel = std::abs(fd - g[k]) / std::max(1e-6, std::abs(fd) + std::abs(g[k]));
-    max_rel = std::max(max_rel, rel);
-    EXPECT_NEAR(g[k], fd, 1e-6 + 1e-5 * std::abs(fd)) << "variable " << k;
-  }
-  std::printf("max relative gradient error %.3g\n", max_rel);
+  ASSERT_TRUE(std::isfinite(nmpc.cost(v.data(), nullptr)));
+  std::printf("max relative gradient error %.3g\n", expect_exact_gradient(nmpc, v, 1e-6, 1e-5));
 }
 
 TEST_F(Fixture, ReadsConfigFromYaml) {
@@ -319,21 +323,11 @@ TEST_F(Fixture, KeepsOffAVesselCrossingThePlanWhileTheNextPlanIsMade) {
     nmpc.set_traffic(&traffic, 19.0);
     core::HullState x = test::reference_state(sample_trajectory(straight, 19.0));
     nmpc.prepare(x, 19.0, straight, core::HullControl(40.0, 0.0));
-    const auto n = static_cast<std::size_t>(nmpc.num_variables());
-    std::vector<double> v(n, 35.0), g(n), vp(n);
-    const double j0 = nmpc.cost(v.data(), g.data());
+    const std::vector<double> v(static_cast<std::size_t>(nmpc.num_variables()), 35.0);
     NmpcTracker blind(model, NmpcConfig{});
     blind.prepare(x, 19.0, straight, core::HullControl(40.0, 0.0));
-    ASSERT_GT(j0, blind.cost(v.data(), nullptr) + 1.0) << "the traffic term is active";
-    for (std::size_t k = 0; k < n; ++k) {
-      const double h = 1e-4;
-      vp = v;
-      vp[k] += h;
-      const double jp = nmpc.cost(vp.data(), nullptr);
-      vp[k] -= 2 * h;
-      const double fd = (jp - nmpc.cost(vp.data(), nullptr)) / (2 * h);
-      EXPECT_NEAR(g[k], fd, 1e-5 + 1e-4 * std::abs(fd)) << "variable " << k;
-    }
+    ASSERT_GT(nmpc.cost(v.data(), nullptr), blind.cost(v.data(), nullptr) + 1.0) << "the traffic term is active";
+    expect_exact_gradient(nmpc, v, 1e-5, 1e-4);
   }
 
   const auto closest = [&](bool told) {

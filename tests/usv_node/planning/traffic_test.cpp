@@ -187,7 +187,9 @@ TEST_F(TrafficPlanning, AVesselSeenLateIsGivenWayToWithTheMarginSpent) {
 // Rule 15: a vessel crossing from the own starboard side is given way to,
 // and passed astern of, never across its bow. Returns how far astern of it
 // (along its course) the own track crosses its track; NaN if it does not.
-double astern_where_the_tracks_cross_m(double rules_weight, double* closest_m) {
+// The plan in open water from (20, 50) heading north at 1.9 m/s to
+// (180, 50) against one vessel 10 x 4 m, with the rules' cost at `rules_weight`.
+PlanResult plan_against(const PredictedVessel& vessel, double rules_weight) {
   test::OpenWater water;
   PlannerConfig config;
   config.traffic.rules_weight = rules_weight;
@@ -196,15 +198,20 @@ double astern_where_the_tracks_cross_m(double rules_weight, double* closest_m) {
   request.start = {20.0, 50.0, 0.0};
   request.start_speed_mps = 1.9;
   request.goal.pose = {180.0, 50.0, 0.0};
+  request.vessels = {vessel};
+  PlanResult plan = planner.plan(request);
+  EXPECT_TRUE(plan.ok()) << plan.reason;
+  return plan;
+}
+
+double astern_where_the_tracks_cross_m(double rules_weight, double* closest_m) {
   PredictedVessel vessel;
   vessel.position_m = Eigen::Vector2d(70.0, 120.0);  // east of the route, heading west across it
   vessel.velocity_mps = Eigen::Vector2d(0.0, -2.0);
   vessel.radius_m = 0.5 * std::hypot(10.0, 4.0);
   vessel.position_sigma_m = 0.5;
   vessel.velocity_sigma_mps = 0.2;
-  request.vessels = {vessel};
-  const PlanResult plan = planner.plan(request);
-  EXPECT_TRUE(plan.ok()) << plan.reason;
+  const PlanResult plan = plan_against(vessel, rules_weight);
   *closest_m = closest_approach_m(plan.trajectory, vessel);
   for (std::size_t i = 1; i < plan.trajectory.size(); ++i) {
     const TrajectoryPoint& a = plan.trajectory[i - 1];
@@ -230,21 +237,11 @@ TEST_F(TrafficPlanning, AVesselCrossingFromStarboardIsPassedAstern) {
 // not by turning to port for it. Returns the largest course change to port
 // (deg, negative) while within 40 m of it.
 double largest_turn_to_port_deg(double rules_weight) {
-  test::OpenWater water;
-  PlannerConfig config;
-  config.traffic.rules_weight = rules_weight;
-  PathPlanner planner(water.field, core::OtterModel(), config);
-  PlanRequest request;
-  request.start = {20.0, 50.0, 0.0};
-  request.start_speed_mps = 1.9;
-  request.goal.pose = {180.0, 50.0, 0.0};
   PredictedVessel vessel;
   vessel.position_m = Eigen::Vector2d(80.0, 2.0);  // west of the route, heading east across it
   vessel.velocity_mps = Eigen::Vector2d(0.0, 1.5);
   vessel.radius_m = 0.5 * std::hypot(10.0, 4.0);
-  request.vessels = {vessel};
-  const PlanResult plan = planner.plan(request);
-  EXPECT_TRUE(plan.ok()) << plan.reason;
+  const PlanResult plan = plan_against(vessel, rules_weight);
   double to_port = 0.0;
   for (const TrajectoryPoint& p : plan.trajectory) {
     const Eigen::Vector2d at = vessel.position_m + p.t_s * vessel.velocity_mps;
