@@ -60,6 +60,7 @@ moving_obstacles:             # clusters and scans tracked (shared/tracking): wh
   track_scans: false          # range scans into the tracker too (a wall's near side moves with the vessel)
   moving_on_speed_mps: 0.4    # a confirmed track faster than this (and 2 sigma) is moving ...
   moving_off_speed_mps: 0.25  # ... and static again below this
+  max_target_speed_mps: 8.0   # no vessel in the harbour is faster (15.5 kn): a pair implying more is no pair
   confirm_hits: 3             # confirmed with 3 hits in 5 frames in view
   confirm_window: 5
 inputs:                       # what an ObstacleCloud or MissionGoal must satisfy, else it is refused (counted, logged)

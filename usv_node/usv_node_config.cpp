@@ -87,6 +87,7 @@ UsvNodeConfig load_usv_node_config(const std::string& path) {
   if (mo.tracker.moving_off_speed_mps > mo.tracker.moving_on_speed_mps) {
     moving.fail("moving_off_speed_mps", "a value at most moving_on_speed_mps");
   }
+  moving.read("max_target_speed_mps", mo.tracker.max_speed_mps, core::in_range(0.5, 100.0));
   moving.read("confirm_hits", mo.tracker.confirm_hits, core::in_range(1, 100));
   moving.read("confirm_window", mo.tracker.confirm_window, core::in_range(1, 100));
   if (mo.tracker.confirm_hits > mo.tracker.confirm_window) moving.fail("confirm_hits", "at most confirm_window");

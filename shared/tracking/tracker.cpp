@@ -90,7 +90,9 @@ bool MultiTargetTracker::travelled(const Internal& t, double now_s) const {
   // changes moves its centroid without the object moving).
   std::vector<Internal::Whole> recent;
   for (const auto& s : t.whole) {
-    if (s.t_s >= now_s - config_.moving_evidence_window_s) recent.push_back(s);
+    if (s.t_s < now_s - config_.moving_evidence_window_s) continue;
+    if (!recent.empty() && s.t_s - recent.back().t_s > config_.moving_evidence_max_gap_s) recent.clear();
+    recent.push_back(s);
   }
   if (recent.size() < 3) return false;
   const double span = recent.back().t_s - recent.front().t_s;

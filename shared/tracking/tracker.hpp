@@ -46,7 +46,9 @@
 //     travel: over the last moving_evidence_window_s, spanning at least
 //     moving_evidence_s, a straight line at constant speed fitted to them
 //     (least squares) is faster than moving_on_speed_mps, covers at least
-//     moving_evidence_m and fits them within moving_evidence_rms_m. It is static
+//     moving_evidence_m and fits them within moving_evidence_rms_m (the
+//     measurements of the newest run without a gap of moving_evidence_max_gap_s
+//     only). It is static
 //     again below moving_off_speed_mps (hysteresis: a moored boat or a block
 //     never flickers into "moving", a vessel slowing for a moment stays
 //     "moving"). The evidence keeps a block that slides into the camera's
@@ -131,6 +133,11 @@ struct TrackerConfig {
   // outline changes (the network's mask of a block as the view changes, a
   // block merged with what lies beside it and parted again) moves its
   // centroid by up to that much without the object moving.
+  // The evidence is the newest run of whole measurements no further apart
+  // than this: a track that took clusters seconds apart (coasted out of
+  // view with a wide gate, then given a block's cluster) may have joined
+  // two objects, and a line through them is no travel.
+  double moving_evidence_max_gap_s = 1.5;
 
   // Extent smoothing: new = (1 - a) old + a measured, from non-truncated camera clusters.
   double extent_smoothing = 0.3;

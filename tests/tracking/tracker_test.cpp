@@ -352,6 +352,25 @@ TEST(Tracker, ACentroidMovedByAChangingOutlineIsNoTravel) {
   EXPECT_LT(flagged_at, 8.0);
 }
 
+// A track seen for 1 s, coasted out of view for 4 s, then given clusters on
+// its predicted line again: the line through both runs is no evidence (the
+// wide gate of the coast may have joined two objects); it takes 2 s of the
+// newest run without a gap.
+TEST(Tracker, ATrackJoiningClustersSecondsApartIsNoTravel) {
+  MultiTargetTracker t(cv_config());
+  const auto along = [](double time) { return V(0.0, -3.0 * time); };
+  for (double time : {0.0, 0.5, 1.0}) t.update({at(along(time))}, time, kView);
+  ASSERT_TRUE(t.tracks().at(0).confirmed);
+  for (double time = 1.5; time < 5.0; time += 0.5) t.update({}, time, kNoView);
+  double flagged_s = -1.0;
+  for (double time = 5.0; time <= 9.0 && flagged_s < 0.0; time += 0.5) {
+    t.update({at(along(time))}, time, kView);
+    ASSERT_EQ(t.tracks().size(), 1u);
+    if (t.tracks()[0].moving) flagged_s = time;
+  }
+  EXPECT_GE(flagged_s, 7.0) << "moving before 2 s of the newest run";
+}
+
 TEST(Tracker, TheExtentIsSmoothedAndGivesAStaticTracksHeading) {
   MultiTargetTracker t(cv_config());
   for (int k = 0; k < 20; ++k) {
