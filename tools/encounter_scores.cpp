@@ -72,7 +72,7 @@ std::vector<EncounterScore> score_encounters(const MissionLog& log, const Encoun
     v.position_m = Eigen::Vector2d(seen.x_m, seen.y_m);
     v.velocity_mps = Eigen::Vector2d(seen.vx_mps, seen.vy_mps);
     traffic.set({v});
-    traffic.classify(usv::Pose2{own0.x_m, own0.y_m, own0.psi_rad}, std::max(own0.u_mps, 0.1));
+    traffic.classify(usv::Pose2{own0.x_m, own0.y_m, own0.psi_rad}, std::max(own0.u_mps, 0.1), false);
     const usv::Encounter encounter = traffic.vessels().front().encounter;
     score.encounter = usv::to_string(encounter);
 

@@ -580,6 +580,14 @@ void PlanningWorker::step() {
     std::lock_guard<std::mutex> lock(mutex_);
     tracks_version = tracks_.version;
   }
+  // A vessel on the plan in force is checked for at each new frame of
+  // tracks, after a failed attempt too: the failure's back-off below is for
+  // the map, and a plan kept after a failure may still be sailing into a
+  // vessel that the next attempt, from closer, gets round.
+  const auto vessel_on_path = [&] {
+    return tracks_version != traffic_checked_version_ && config_.moving.enabled && config_.moving.predict &&
+           remaining_path_crossed_by_traffic();
+  };
   std::string trigger;
   if (goal_changed) {
     trigger = "new goal";
@@ -587,11 +595,14 @@ void PlanningWorker::step() {
     // After a failed attempt the map changes with every cloud; the same
     // failure again makes the worker wait for more changes (1, 2, 4 ... up
     // to max_retry_map_changes) before it tries again: a failure settles.
-    if (++map_changes_since_failure_ >= retry_after_map_changes_) trigger = "map changed";
+    if (++map_changes_since_failure_ >= retry_after_map_changes_) {
+      trigger = "map changed";
+    } else if (vessel_on_path()) {
+      trigger = "vessel on path";
+    }
   } else if (map_changed && remaining_path_blocked()) {
     trigger = "obstacle on path";
-  } else if (!last_failed_ && tracks_version != traffic_checked_version_ && config_.moving.enabled &&
-             config_.moving.predict && remaining_path_crossed_by_traffic()) {
+  } else if (vessel_on_path()) {
     trigger = "vessel on path";
   } else if (!replan_reason.empty()) {
     trigger = replan_reason;

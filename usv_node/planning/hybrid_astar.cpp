@@ -78,10 +78,17 @@ Path HybridAStar::path_to(std::int32_t node) const {
 
 void HybridAStar::reset_cells() {
   for (const Node& n : nodes_) {
-    if (n.cell >= 0) cell_node_[static_cast<std::size_t>(n.cell)] = -1;
+    if (n.cell >= 0 && n.layer == 0) cell_node_[static_cast<std::size_t>(n.cell)] = -1;
   }
+  layered_node_.clear();
   nodes_.clear();
   open_.clear();
+}
+
+std::int32_t& HybridAStar::occupant_of(std::int32_t cell, int layer) {
+  if (layer == 0) return cell_node_[static_cast<std::size_t>(cell)];
+  const auto key = static_cast<std::int64_t>(cell) * config_.delay_layers + layer;
+  return layered_node_.try_emplace(key, -1).first->second;
 }
 
 SearchResult HybridAStar::search(const Pose2& start, const PlanGoal& goal, const GridCollisionChecker& checker,
@@ -156,6 +163,8 @@ SearchResult HybridAStar::search(const Pose2& start, const PlanGoal& goal, const
     const auto& prims = primitives_.primitives();
     for (std::size_t k = 0; k < prims.size(); ++k) {
       const MotionPrimitive& p = prims[k];
+      // Slowing down on a straight line only pays against a vessel's time.
+      if (p.manoeuvre == Manoeuvre::kSlowAhead && !traffic_) continue;
       PathSegment seg;
       seg.start = current.pose;
       seg.length_m = p.length_m;
@@ -167,11 +176,20 @@ SearchResult HybridAStar::search(const Pose2& start, const PlanGoal& goal, const
       const int bin = ((current.heading_bin + p.heading_bins) % bins + bins) % bins;
       const std::int32_t cell = cell_of(end, bin);
       if (cell < 0) continue;  // off the lattice (off the map)
-      const std::int32_t occupant = cell_node_[static_cast<std::size_t>(cell)];
+      // Against vessels the time is part of the state: the segment's time
+      // beyond the planning speed's puts its end in a later delay layer.
+      double t_end = current.t_s;
+      double delay = 0.0;
+      int layer = 0;
+      if (traffic_) {
+        t_end = current.t_s + traffic_->segment_duration_s(seg, traffic_speed_mps_);
+        delay = current.delay_s + std::max(0.0, t_end - current.t_s - seg.length_m / traffic_speed_mps_);
+        layer = std::min(config_.delay_layers - 1, static_cast<int>(delay / config_.delay_layer_s));
+      }
+      const std::int32_t occupant = layer == 0 ? cell_node_[static_cast<std::size_t>(cell)] : occupant_of(cell, layer);
       if (occupant >= 0 && nodes_[static_cast<std::size_t>(occupant)].closed) continue;
       double clearance = 0.0;
       if (!checker.segment_valid(seg, &clearance)) continue;
-      double t_end = current.t_s;
       if (traffic_ && !traffic_->segment_clear(seg, current.t_s, traffic_speed_mps_, &t_end)) continue;
       double g = current.g + cost_.segment_cost(seg, clearance, history);
       if (traffic_) g += traffic_->rules_cost(seg, current.t_s, traffic_speed_mps_);
@@ -181,6 +199,8 @@ SearchResult HybridAStar::search(const Pose2& start, const PlanGoal& goal, const
       Node next;
       next.pose = end;
       next.t_s = t_end;
+      next.delay_s = delay;
+      next.layer = static_cast<std::int16_t>(layer);
       next.g = g;
       next.h = h;
       next.parent = entry.node;
@@ -193,7 +213,7 @@ SearchResult HybridAStar::search(const Pose2& start, const PlanGoal& goal, const
       } else {
         index = static_cast<std::int32_t>(nodes_.size());
         nodes_.push_back(next);
-        cell_node_[static_cast<std::size_t>(cell)] = index;
+        occupant_of(cell, layer) = index;
       }
       open_.push_back({g + config_.heuristic_weight * h, g, index});
       std::push_heap(open_.begin(), open_.end(), worse);

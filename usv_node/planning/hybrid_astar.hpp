@@ -23,6 +23,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <unordered_map>
 #include <vector>
 
 #include "usv_node/planning/analytic_expansion.hpp"
@@ -89,9 +90,11 @@ class HybridAStar {
     double g = 0.0;
     double h = 0.0;
     std::int32_t parent = -1;
+    double delay_s = 0.0;  // behind the cruise schedule (SearchConfig::delay_layer_s); 0 without vessels
     std::int32_t cell = -1;
     std::int16_t primitive = -1;  // from the parent; -1 for the start
     std::int16_t heading_bin = 0;
+    std::int16_t layer = 0;  // delay layer: 0 in cell_node_, above in layered_node_
     bool closed = false;
   };
   struct OpenEntry {
@@ -113,7 +116,10 @@ class HybridAStar {
   SearchCost cost_;
   double origin_x_m_, origin_y_m_;
   int cells_x_, cells_y_;
-  std::vector<std::int32_t> cell_node_;  // lattice cell -> node index, -1 when unvisited
+  std::vector<std::int32_t> cell_node_;  // lattice cell -> node index, -1 when unvisited (delay layer 0)
+  // (cell, delay layer above 0) -> node index: only a search against vessels has them.
+  std::unordered_map<std::int64_t, std::int32_t> layered_node_;
+  std::int32_t& occupant_of(std::int32_t cell, int layer);
   std::vector<Node> nodes_;
   std::vector<OpenEntry> open_;
   const Traffic* traffic_ = nullptr;

@@ -43,7 +43,7 @@ std::string where(const Pose2& p) {
 // "; with 6.0 m astern, 1.6 m pivot" for the parts of a path beyond the cruise set.
 std::string manoeuvres(const Path& path) {
   std::string out;
-  for (Manoeuvre m : {Manoeuvre::kSlowTurn, Manoeuvre::kPivot, Manoeuvre::kAstern}) {
+  for (Manoeuvre m : {Manoeuvre::kSlowAhead, Manoeuvre::kSlowTurn, Manoeuvre::kPivot, Manoeuvre::kAstern}) {
     const double length = path.length_of(m);
     if (length <= 0.0) continue;
     out += (out.empty() ? "; with " : ", ") + format_m(length) + " " + to_string(m);
@@ -133,7 +133,7 @@ LatticePlanner::LatticePlanner(const ob::SpaceInformationPtr& si, const PlannerC
       primitives_(turning_radius_m, config.lattice, config.motion_model == MotionModelKind::kReedsShepp, repertoire),
       cost_(config.penalties, config.planning_speed_mps, config.trajectory.reverse_speed_mps,
             {1.0, repertoire.energy_ratio(Manoeuvre::kSlowTurn), repertoire.energy_ratio(Manoeuvre::kPivot),
-             repertoire.energy_ratio(Manoeuvre::kAstern)}),
+             repertoire.energy_ratio(Manoeuvre::kAstern), repertoire.energy_ratio(Manoeuvre::kSlowAhead)}),
       nonholonomic_heuristic_(si->getStateSpace(), config.motion_model, turning_radius_m),
       obstacle_heuristic_(config.heuristic, config.penalties),
       analytic_(si->getStateSpace(), config.motion_model, turning_radius_m, config.search),

@@ -83,6 +83,11 @@ HullRepertoire derive_repertoire(const core::OtterModel& model, const PlannerCon
     if (k > 0.0)
       add_turn(Manoeuvre::kSlowTurn, Direction::kForward, lattice.slow_turn_speed_mps, k, lattice.step_length_m);
   }
+  if (lattice.slow_ahead_speed_mps > 0.0 &&
+      feasible(model, solver, 1.0, lattice.slow_ahead_speed_mps, 0.0, Direction::kForward, &m)) {
+    rep.motions.push_back({Manoeuvre::kSlowAhead, Direction::kForward, 0.0, lattice.step_length_m,
+                           lattice.slow_ahead_speed_mps, energy_per_m(m)});
+  }
   if (lattice.pivot_radius_m > 0.0) {
     const double k = 1.0 / lattice.pivot_radius_m;
     if (!add_turn(Manoeuvre::kPivot, Direction::kForward, config.planning_speed_mps, k, lattice.pivot_bins * bin / k)) {

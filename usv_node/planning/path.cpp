@@ -140,6 +140,8 @@ const char* to_string(Manoeuvre m) {
       return "pivot";
     case Manoeuvre::kAstern:
       return "astern";
+    case Manoeuvre::kSlowAhead:
+      return "slow ahead";
   }
   return "unknown";
 }

@@ -45,6 +45,10 @@ void validate(const PlannerConfig& c) {
   require(c.lattice.step_length_m > 0.0, "lattice.step_length_m must be positive");
   require(c.lattice.slow_turn_speed_mps >= 0.0 && c.lattice.slow_turn_speed_mps < c.planning_speed_mps,
           "lattice.slow_turn_speed_mps must be in [0, planning_speed_mps) (0: no slow turns)");
+  require(c.lattice.slow_ahead_speed_mps >= 0.0 && c.lattice.slow_ahead_speed_mps < c.planning_speed_mps,
+          "lattice.slow_ahead_speed_mps must be in [0, planning_speed_mps) (0: no slow ahead)");
+  require(c.search.delay_layer_s > 0.0 && c.search.delay_layers >= 1,
+          "search.delay_layer_s must be > 0 and search.delay_layers >= 1");
   require(c.lattice.pivot_radius_m >= 0.0 && c.lattice.pivot_bins >= 1,
           "lattice.pivot_radius_m must be >= 0 (0: no pivots) and lattice.pivot_bins >= 1");
   require(c.search.heuristic_weight >= 1.0, "search.heuristic_weight must be >= 1");
@@ -99,6 +103,7 @@ void read_planner_config(core::ConfigReader& reader, PlannerConfig& config) {
   lattice.read("step_length_m", c.lattice.step_length_m, core::in_range(0.1, 20.0));
   lattice.read("gentle_turns", c.lattice.gentle_turns);
   lattice.read("slow_turn_speed_mps", c.lattice.slow_turn_speed_mps, core::in_range(0.0, kMaxSpeedMps));
+  lattice.read("slow_ahead_speed_mps", c.lattice.slow_ahead_speed_mps, core::in_range(0.0, kMaxSpeedMps));
   lattice.read("pivot_radius_m", c.lattice.pivot_radius_m, core::in_range(0.0, 20.0));
   lattice.read("pivot_bins", c.lattice.pivot_bins, core::in_range(1, 360));
   lattice.read("astern", c.lattice.astern);
@@ -110,6 +115,8 @@ void read_planner_config(core::ConfigReader& reader, PlannerConfig& config) {
   search.read("goal_heading_candidates", c.search.goal_heading_candidates, core::in_range(0, 360));
   search.read("max_analytic_candidates_checked", c.search.max_analytic_candidates_checked, core::in_range(1, 400));
   search.read("shortcut_path", c.search.shortcut_path);
+  search.read("delay_layer_s", c.search.delay_layer_s, core::in_range(0.01, 600.0));
+  search.read("delay_layers", c.search.delay_layers, core::in_range(1, 64));
 
   auto traffic = reader.section("traffic");
   traffic.read("margin_m", c.traffic.margin_m, core::in_range(0.0, 100.0));

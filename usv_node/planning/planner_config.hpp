@@ -50,6 +50,10 @@ struct LatticeConfig {
   // hull model, motion_primitives.hpp); each is off at 0 / false:
   // slow tight turns: the tightest steady turn at this speed;
   double slow_turn_speed_mps = 0.8;
+  // slow ahead: a straight line at this speed, expanded only when vessels
+  // are predicted (a later arrival matters only against them): the search
+  // may slow down and let a vessel pass instead of turning away;
+  double slow_ahead_speed_mps = 0.6;
   // turns (nearly) on the spot: arcs of this radius, `pivot_bins` heading
   // bins each, at the speed that keeps the yaw rate within the hull's limit;
   double pivot_radius_m = 1.0;
@@ -80,6 +84,13 @@ struct SearchConfig {
   int max_analytic_candidates_checked = 4;
   // Shortcut the found path with Dubins / Reeds-Shepp curves (path_shortcutter.hpp).
   bool shortcut_path = true;
+  // Against moving vessels a state reached later is another state: the
+  // closed set keeps, besides the cell and heading, how far the hull is
+  // behind the cruise schedule there (the time its slow, pivot and astern
+  // motions lost against the planning speed), in layers this wide, the
+  // last one open-ended. Without vessels every state is in the first.
+  double delay_layer_s = 2.0;
+  int delay_layers = 8;
 };
 
 // The cost g, in metres sailed at the planning speed: a motion's length

@@ -38,9 +38,10 @@ inline double direction_sign(Direction d) { return d == Direction::kForward ? 1.
 
 // What part of the hull's repertoire a motion is (motion_primitives.hpp):
 // the cruise turns and lines at the planning speed, slow tight turns, turns
-// (nearly) on the spot, and motion astern.
-enum class Manoeuvre : int { kCruise = 0, kSlowTurn = 1, kPivot = 2, kAstern = 3 };
-inline constexpr int kManoeuvreKinds = 4;
+// (nearly) on the spot, motion astern, and slow ahead (a straight line below
+// the planning speed, to let a vessel pass).
+enum class Manoeuvre : int { kCruise = 0, kSlowTurn = 1, kPivot = 2, kAstern = 3, kSlowAhead = 4 };
+inline constexpr int kManoeuvreKinds = 5;
 const char* to_string(Manoeuvre m);
 
 // Wraps an angle into [-pi, pi).

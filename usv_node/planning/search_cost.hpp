@@ -28,7 +28,7 @@ class SearchCost {
   // (HullRepertoire::energy_ratio); the cruise set's is 1 by definition.
   // reverse_speed_mps: the speed of an astern motion that names none.
   SearchCost(const PenaltyConfig& penalties, double planning_speed_mps, double reverse_speed_mps,
-             const std::array<double, kManoeuvreKinds>& energy_ratio = {1.0, 1.0, 1.0, 1.0});
+             const std::array<double, kManoeuvreKinds>& energy_ratio = {1.0, 1.0, 1.0, 1.0, 1.0});
 
   // Cost of a motion of length_m with that heading rate and direction whose
   // smallest clearance (distance - hull radius) is min_clearance_m, sailed

@@ -48,9 +48,13 @@ double Traffic::margin_m(const Eigen::Vector2d& p, double t_s, Eigen::Vector2d* 
   return margin;
 }
 
-bool Traffic::segment_clear(const PathSegment& segment, double t0_s, double speed_mps, double* end_time_s) const {
+double Traffic::segment_duration_s(const PathSegment& segment, double speed_mps) {
   const double speed = segment.speed_mps > 0.0 ? segment.speed_mps : speed_mps;
-  const double duration = speed > 0.0 ? segment.length_m / speed : 0.0;
+  return speed > 0.0 ? segment.length_m / speed : 0.0;
+}
+
+bool Traffic::segment_clear(const PathSegment& segment, double t0_s, double speed_mps, double* end_time_s) const {
+  const double duration = segment_duration_s(segment, speed_mps);
   if (end_time_s) *end_time_s = t0_s + duration;
   if (vessels_.empty() || t0_s > config_.horizon_s) return true;
   const int steps = std::max(1, static_cast<int>(std::ceil(segment.length_m / config_.step_m)));
@@ -86,7 +90,7 @@ bool Traffic::path_clear(const Path& path, double t0_s, double speed_mps) const 
   return true;
 }
 
-void Traffic::classify(const Pose2& own, double own_speed_mps) {
+void Traffic::classify(const Pose2& own, double own_speed_mps, bool require_risk) {
   own_course_rad_ = own.psi_rad;
   const Eigen::Vector2d p(own.x_m, own.y_m);
   for (PredictedVessel& v : vessels_) {
@@ -97,6 +101,19 @@ void Traffic::classify(const Pose2& own, double own_speed_mps) {
     }
     const double course = std::atan2(v.velocity_mps.y(), v.velocity_mps.x());
     const Eigen::Vector2d to_other = v.position_m - p;
+    // Rule 7: the rules bind where there is a risk of collision. At both
+    // vessels' present velocities: closing, to a closest approach inside
+    // the rules' zone. A vessel beside on a parallel course at the same
+    // speed, or one drawing away, is kept out of and no more.
+    const Eigen::Vector2d closing =
+        v.velocity_mps - own_speed_mps * Eigen::Vector2d(std::cos(own.psi_rad), std::sin(own.psi_rad));
+    const double closing2 = closing.squaredNorm();
+    const double t_cpa = closing2 > 1e-9 ? -to_other.dot(closing) / closing2 : 0.0;
+    const double cpa_m = (to_other + t_cpa * closing).norm();
+    if (require_risk && (!(t_cpa > 0.0) || cpa_m > keep_out_m(v, 0.0) + config_.rules_range_m)) {
+      v.encounter = Encounter::kNone;
+      continue;
+    }
     // Headings from north towards east: a positive bearing is to starboard.
     const double bearing = wrap(std::atan2(to_other.y(), to_other.x()) - own.psi_rad);
     const double bearing_from_other = wrap(std::atan2(-to_other.y(), -to_other.x()) - course);

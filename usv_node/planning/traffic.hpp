@@ -12,7 +12,11 @@
 // The rules of the road (COLREGs) are costs on top: at the plan's start each
 // vessel's encounter is classified from the own vessel's pose and the
 // vessel's relative bearing and course (classify(); thresholds in
-// TrafficConfig): head-on (Rule 14: both alter to starboard, so the own
+// TrafficConfig), where there is a risk of collision (Rule 7: at both
+// vessels' present velocities they close, to a closest approach within the
+// keep-out and rules_range_m; a vessel beside on a parallel course at the
+// same speed, one drawing away or one passing far off has no encounter and
+// is only kept out of): head-on (Rule 14: both alter to starboard, so the own
 // vessel passes on the other's port side), crossing with the other on the
 // own starboard side (Rule 15: the own vessel gives way and passes astern of
 // it, never across its bow), crossing with the other on the port side (the
@@ -98,10 +102,14 @@ class Traffic {
   // times a segment whose own speed is unset. `end_time_s` (optional) gets
   // the time at its end.
   bool segment_clear(const PathSegment& segment, double t0_s, double speed_mps, double* end_time_s = nullptr) const;
+  // The time a motion takes at its own speed (`speed_mps` when it names none).
+  static double segment_duration_s(const PathSegment& segment, double speed_mps);
   bool path_clear(const Path& path, double t0_s, double speed_mps) const;
 
-  // Each vessel's encounter with the own vessel at `own` sailing at own_speed_mps.
-  void classify(const Pose2& own, double own_speed_mps);
+  // Each vessel's encounter with the own vessel at `own` sailing at
+  // own_speed_mps; with require_risk false also where there is no risk of
+  // collision (the encounter a scenario was laid out as, for its score).
+  void classify(const Pose2& own, double own_speed_mps, bool require_risk = true);
   // The rules' extra cost of a motion starting at t0_s (0: none broken).
   double rules_cost(const PathSegment& segment, double t0_s, double speed_mps) const;
   double rules_cost(const Path& path, double t0_s, double speed_mps) const;

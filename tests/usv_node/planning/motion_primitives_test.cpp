@@ -52,7 +52,7 @@ TEST(HullRepertoire, SlowTurnsPivotsAndAsternFromTheHullModel) {
   const SteadyMotion design = tightest_steady_turn(model, config.planning_speed_mps, config.turn);
   const HullRepertoire rep = derive_repertoire(model, config, design);
   const double rate_limit = (1.0 - config.trajectory.yaw_rate_headroom) * std::abs(design.yaw_rate_radps);
-  int slow = 0, pivot = 0, astern = 0;
+  int slow = 0, pivot = 0, astern = 0, slow_ahead = 0;
   for (const RepertoireMotion& m : rep.motions) {
     SCOPED_TRACE(to_string(m.manoeuvre));
     EXPECT_GT(m.speed_mps, 0.0);
@@ -75,14 +75,21 @@ TEST(HullRepertoire, SlowTurnsPivotsAndAsternFromTheHullModel) {
       ++astern;
       EXPECT_EQ(m.direction, Direction::kReverse);
     }
+    if (m.manoeuvre == Manoeuvre::kSlowAhead) {
+      ++slow_ahead;
+      EXPECT_EQ(m.heading_rate_1pm, 0.0);
+      EXPECT_EQ(m.speed_mps, config.lattice.slow_ahead_speed_mps);
+      EXPECT_LT(m.energy_per_m_j, rep.cruise_energy_per_m_j);  // drag grows with speed
+    }
   }
+  EXPECT_EQ(slow_ahead, 1);
   EXPECT_EQ(slow, 1);
   EXPECT_EQ(pivot, 1);
   EXPECT_EQ(astern, 2);  // straight and turning
 
   // In the lattice: every turn both sides, whole bins at its exact curvature.
   const MotionPrimitiveSet set(design.radius_m(), config.lattice, false, rep);
-  EXPECT_EQ(set.primitives().size(), 5u + 2u + 2u + 3u);
+  EXPECT_EQ(set.primitives().size(), 5u + 2u + 2u + 3u + 1u);
   for (const MotionPrimitive& p : set.primitives()) {
     const Pose2 end = advance(Pose2{}, p.length_m, p.heading_rate_1pm, p.direction);
     EXPECT_NEAR(end.psi_rad, wrap_angle(p.heading_bins * set.bin_width_rad()), 1e-9);
@@ -93,6 +100,7 @@ TEST(HullRepertoire, SlowTurnsPivotsAndAsternFromTheHullModel) {
   // rate limit the hull turns on any radius, on the spot in the limit.
   PlannerConfig none = config;
   none.lattice.slow_turn_speed_mps = 0.0;
+  none.lattice.slow_ahead_speed_mps = 0.0;
   none.lattice.pivot_radius_m = 0.0;
   none.lattice.astern = false;
   EXPECT_TRUE(derive_repertoire(model, none, design).motions.empty());

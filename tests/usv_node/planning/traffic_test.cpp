@@ -101,12 +101,17 @@ TEST(Traffic, EncountersAreClassifiedByBearingCourseAndSpeed) {
       vessel(20.0, 1.0, 1.0, 0.0),    // ahead, same course, slower: overtaken by the own vessel
       vessel(-20.0, -1.0, 3.0, 0.0),  // astern, same course, faster: it overtakes
       vessel(30.0, 30.0, 0.1, 0.0),   // not under way
-      vessel(60.0, 25.0, -2.0, 0.0),  // reciprocal course, 23 deg to starboard: not head-on
+      vessel(60.0, 20.0, -2.0, 0.0),  // reciprocal course, 18 deg to starboard: not head-on
+      // No risk of collision (Rule 7), no encounter: beside on a parallel
+      // course at the same speed, drawing away, passing 40 m off.
+      vessel(5.0, -10.0, 1.9, 0.0),
+      vessel(-30.0, 30.0, -1.0, 1.0),
+      vessel(60.0, 40.0, -2.0, 0.0),
   });
   traffic.classify(Pose2{0.0, 0.0, 0.0}, 1.9);
-  const std::vector<Encounter> expected = {Encounter::kHeadOn,     Encounter::kGiveWay,   Encounter::kStandOn,
-                                           Encounter::kOvertaking, Encounter::kOvertaken, Encounter::kNone,
-                                           Encounter::kGiveWay};
+  const std::vector<Encounter> expected = {
+      Encounter::kHeadOn, Encounter::kGiveWay, Encounter::kStandOn, Encounter::kOvertaking, Encounter::kOvertaken,
+      Encounter::kNone,   Encounter::kGiveWay, Encounter::kNone,    Encounter::kNone,       Encounter::kNone};
   ASSERT_EQ(traffic.vessels().size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     EXPECT_EQ(traffic.vessels()[i].encounter, expected[i])
@@ -256,6 +261,55 @@ TEST_F(TrafficPlanning, AStandOnVesselThatMustActDoesNotTurnToPortForAVesselOnIt
   std::printf("largest turn to port near it: %.1f deg (without the rules' cost %.1f deg)\n", with_rules, without);
   EXPECT_GT(with_rules, -TrafficConfig{}.stand_on_port_deg - 5.0) << "the trajectory may overshoot the path a little";
   EXPECT_LT(without, -TrafficConfig{}.stand_on_port_deg) << "the keep-out alone turns to port here";
+}
+
+// Rules 8(e) and 16: the give-way vessel may slacken its way instead of
+// turning. A vessel crossing from starboard just beyond the end of a 10 m
+// wide channel, at the time the own vessel would come out of it: there is
+// no room to turn away in the channel, slowing down lets the vessel pass.
+// The search chooses (the slow-ahead motion costs its time); without it
+// the plan pivots or waits otherwise, and takes longer.
+PlanResult plan_through_the_entrance(double slow_ahead_speed_mps, const PredictedVessel& vessel) {
+  test::OpenWater water;
+  water.add_box(25.0, 62.0, 0.0, 45.0);
+  water.add_box(25.0, 62.0, 55.0, 100.0);
+  PlannerConfig config;
+  config.planning_speed_mps = 1.9;
+  config.lattice.slow_ahead_speed_mps = slow_ahead_speed_mps;
+  config.time_budget_s = 10.0;  // the choice is tested here, not the speed (a loaded machine is slow)
+  PathPlanner planner(water.field, core::OtterModel(), config);
+  PlanRequest request;
+  request.start = {20.0, 50.0, 0.0};
+  request.start_speed_mps = 1.9;
+  request.goal.pose = {110.0, 50.0, 0.0};
+  request.goal.heading_free = true;
+  request.vessels = {vessel};
+  return planner.plan(request);
+}
+
+TEST_F(TrafficPlanning, AGiveWayVesselSlowsDownAndLetsAVesselPassWhereTurningIsWorse) {
+  PredictedVessel vessel;
+  vessel.position_m = Eigen::Vector2d(72.0, 90.0);  // inside the entrance, heading west across the route
+  vessel.velocity_mps = Eigen::Vector2d(0.0, -1.5);
+  vessel.radius_m = 0.5 * std::hypot(10.0, 4.0);
+  const PlanResult slows = plan_through_the_entrance(PlannerConfig{}.lattice.slow_ahead_speed_mps, vessel);
+  const PlanResult turns = plan_through_the_entrance(0.0, vessel);
+  ASSERT_TRUE(slows.ok()) << slows.reason;
+  ASSERT_TRUE(turns.ok()) << turns.reason;
+  double slowest = 1e9;
+  for (const TrajectoryPoint& p : slows.trajectory) {
+    if (p.x_m < 60.0) slowest = std::min(slowest, std::hypot(p.u_mps, p.v_mps));
+  }
+  const double cpa = closest_approach_m(slows.trajectory, vessel);
+  std::printf(
+      "slowing: %.1f m slow ahead, slowest %.2f m/s before the entrance, %.1f s, %.1f m, closest %.1f m (%s)\n"
+      "without slow ahead: %.1f s, %.1f m (%s)\n",
+      slows.path.length_of(Manoeuvre::kSlowAhead), slowest, slows.trajectory.back().t_s, slows.path.length_m(), cpa,
+      slows.reason.c_str(), turns.trajectory.back().t_s, turns.path.length_m(), turns.reason.c_str());
+  EXPECT_GT(slows.path.length_of(Manoeuvre::kSlowAhead), 0.0) << slows.reason;
+  EXPECT_LT(slowest, 1.0);
+  EXPECT_GT(cpa, vessel.radius_m + kHullRadiusM);
+  EXPECT_LT(slows.trajectory.back().t_s, turns.trajectory.back().t_s) << "slowing down is the quicker way here";
 }
 
 }  // namespace
