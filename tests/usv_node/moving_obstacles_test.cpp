@@ -222,6 +222,42 @@ TEST(MovingObstacles, WhatAVesselLeftBeforeItWasFlaggedMovingIsFreed) {
   EXPECT_EQ(forgotten, 0);
 }
 
+// A failed attempt does not end the watch for vessels: the plan kept after
+// it is still checked against each frame's tracks, and a vessel on it
+// brings another attempt (from closer, the next may get round it). Here
+// every search runs out of its time budget; only the first plan, the
+// direct curve made before any vessel was tracked, needs none.
+TEST(MovingObstacles, AVesselOnThePathIsPlannedForAgainAfterAFailedAttempt) {
+  static const core::OtterModel model;
+  const sim::Scenario scenario =
+      sim::load_scenario(std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/crossing_vessels.yaml");
+  const auto& a = scenario.world.area;
+  PlanningWorkerConfig c;
+  c.area = {a.x_min_m, a.x_max_m, a.y_min_m, a.y_max_m};
+  c.optimise = false;
+  c.planner.time_budget_s = 1e-4;
+  auto worker = PlanningWorker::synchronous(c, model);
+  worker->update_vessel({15.0, 50.0, 0.0}, 1.9);
+  PlanGoal goal;
+  goal.pose = {175.0, 50.0, 0.0};
+  goal.heading_free = true;
+  worker->set_goal(1, goal);
+  const std::vector<Eigen::Vector2d> region{
+      {a.x_min_m, a.y_min_m}, {a.x_max_m, a.y_min_m}, {a.x_max_m, a.y_max_m}, {a.x_min_m, a.y_max_m}};
+  int plans = 0, failed_for_a_vessel = 0;
+  for (double t = 0.0; t <= 15.0 + 1e-9; t += kFramePeriodS) {
+    worker->add_cloud(oracle_cloud_at(scenario.world, region, t));
+    worker->step();
+    while (auto update = worker->take_plan()) {
+      if (update->result.ok()) ++plans;
+      if (!update->result.ok() && update->trigger == "vessel on path") ++failed_for_a_vessel;
+    }
+  }
+  std::printf("%d plans, %d failed attempts for a vessel on the path\n", plans, failed_for_a_vessel);
+  EXPECT_EQ(plans, 1);
+  EXPECT_GE(failed_for_a_vessel, 3) << "after the first failure the vessels on the kept plan were no longer checked";
+}
+
 // Bad input for the tracker is counted by reason (usv_node's NodeStatus
 // carries the counts): every reason from the start, at zero; a cluster
 // longer than any vessel; a cloud older than the one before.
