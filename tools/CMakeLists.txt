@@ -30,7 +30,7 @@ target_link_libraries(run_mission PRIVATE tandem_runner CLI11::CLI11 tandem_warn
 
 # The encounters with other vessels scored by the rules of the road, and the
 # tool that sails the encounter scenarios and tables their scores.
-add_library(tandem_encounters STATIC encounter_scores.cpp)
+add_library(tandem_encounters STATIC encounter_scores.cpp encounter_figure.cpp)
 target_link_libraries(tandem_encounters PUBLIC tandem_report tandem_planning PRIVATE tandem_warnings)
 add_executable(run_encounters run_encounters.cpp)
 target_link_libraries(run_encounters PRIVATE tandem_runner tandem_encounters CLI11::CLI11 spdlog::spdlog tandem_warnings)

@@ -2,20 +2,26 @@
 // scored by the rules of the road (encounter_scores.hpp), with the cost of
 // the traffic: the same mission with the moving vessels taken out.
 //   run_encounters [--config DIR] [--obstacles truth|camera] [--scenario NAME]... [--out FILE]
+//                  [--figure PNG [--figure-of NAME]...]
 // Prints a markdown table (and writes it to FILE): per scenario its outcome,
 // the smallest CPA, and per vessel the encounter, CPA, the time before the
 // CPA at which the own vessel acted, the rules broken and the score; then
-// the path and time it cost against the run without the traffic.
+// the path and time it cost against the run without the traffic. With
+// --figure, a PNG of the runs named by --figure-of (all without it): each
+// panel the own track, the vessels' true tracks and the CPAs
+// (encounter_figure.hpp).
 // Exit code: 0 when no run collided, 3 when one did, 1 on an error.
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "tools/encounter_figure.hpp"
 #include "tools/encounter_scores.hpp"
 #include "tools/mission_report.hpp"
 #include "tools/mission_runner.hpp"
@@ -84,6 +90,8 @@ int main(int argc, char** argv) {
   std::string obstacles = "truth";
   std::vector<std::string> scenarios;
   std::string out_file;
+  std::string figure_file;
+  std::vector<std::string> figure_of;
   double timeout_s = 250.0;
   CLI::App app{"run_encounters: the encounter scenarios, scored by the rules of the road"};
   app.add_option("--config", config_dir, "the nodes' configuration folder")->check(CLI::ExistingDirectory);
@@ -92,6 +100,8 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenarios, "scenario names of <config>/scenarios/ (default: the whole set)");
   app.add_option("--out", out_file, "also write the table here");
   app.add_option("--timeout", timeout_s, "simulated seconds per run");
+  app.add_option("--figure", figure_file, "a PNG of the runs' tracks and CPAs");
+  app.add_option("--figure-of", figure_of, "the scenarios drawn in the figure (default: every one run)");
   CLI11_PARSE(app, argc, argv);
   if (scenarios.empty()) scenarios = default_scenarios();
   try {
@@ -101,6 +111,13 @@ int main(int argc, char** argv) {
     bool collided = false;
     int encounters = 0, clean = 0;
     double score_sum = 0.0;
+    struct Drawn {
+      std::string title;
+      sim::Scenario scenario;
+      report::MissionLog log;
+      std::vector<report::EncounterScore> scores;
+    };
+    std::vector<Drawn> drawn;
     for (const std::string& name : scenarios) {
       const std::string file = (std::filesystem::path(config_dir) / "scenarios" / (name + ".yaml")).string();
       runner::RunnerConfig config = runner::load_runner_config(config_dir, std::filesystem::absolute(file));
@@ -133,11 +150,22 @@ int main(int argc, char** argv) {
             << (both ? number(run.figures.metrics.length_m - baseline.figures.metrics.length_m, 1) : "-") << " | "
             << (both ? number(run.figures.mission_time_s - baseline.figures.mission_time_s, 1) : "-") << " |\n";
       std::fprintf(stderr, "%s: %s\n", name.c_str(), outcome_word(run.figures).c_str());
+      if (!figure_file.empty() &&
+          (figure_of.empty() || std::find(figure_of.begin(), figure_of.end(), name) != figure_of.end())) {
+        std::string word = outcome_word(run.figures);
+        word.erase(std::remove(word.begin(), word.end(), '*'), word.end());
+        drawn.push_back({name + " (" + obstacles + "): " + word, config.sim.scenario, run.log, scores});
+      }
     }
     table << "\n"
           << encounters << " encounters, " << clean << " with no rule broken; mean score "
           << number(encounters > 0 ? score_sum / encounters : 0.0, 2) << " (UAV map: " << obstacles << ")\n";
     std::printf("%s", table.str().c_str());
+    if (!figure_file.empty() && !drawn.empty()) {
+      std::vector<report::EncounterPanel> panels;
+      for (const Drawn& d : drawn) panels.push_back({d.title, &d.scenario, &d.log, d.scores});
+      report::write_encounter_figure(panels, figure_file);
+    }
     if (!out_file.empty()) std::ofstream(out_file) << table.str();
     return collided ? 3 : 0;
   } catch (const std::exception& e) {
