@@ -7,6 +7,11 @@
 # (docs/experiments_trajectories.png, docs/experiments_trackers.png).
 # Everything else lands in report/experiments/paper_table/: runs.csv,
 # summary.md (every table), tables.md (what is spliced), the figures.
+# Its encounter block (the encounter scenarios with the true map and with the
+# network's, one run after the other: about 70 min on 2 cores) regenerates
+# docs/encounters.md's tables (between "encounters:begin" and
+# "encounters:end") and docs/encounters.png; `--block encounters` runs only
+# that block, `--block comparison` all but it.
 # Usage (as root on Debian 12):
 #   bash scripts/run_experiments.sh [--experiment FILE] [--no-docs] [run_experiments options]
 set -euo pipefail
@@ -29,7 +34,34 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build -j2 --target run_experiments
 build/tools/run_experiments --experiment "$experiment" --out "$out" "${extra[@]}"
 
-if [ "$update_docs" = 1 ] && [ "$experiment" = config/experiments/paper_table.yaml ]; then
+if [ "$update_docs" = 1 ] && [ "$experiment" = config/experiments/paper_table.yaml ] &&
+   [ -f "$out/encounters_truth.md" ] && [ "$out/encounters_truth.md" -nt "$experiment" ]; then
+  # The encounter tables, each under its heading, and the figure.
+  {
+    for map in truth camera; do
+      [ -f "$out/encounters_$map.md" ] || continue
+      echo "UAV map: $map."
+      echo
+      cat "$out/encounters_$map.md"
+      echo
+    done
+  } > "$out/encounter_tables.md"
+  [ -f "$out/encounters.png" ] && cp "$out/encounters.png" docs/encounters.png
+  awk -v tables="$out/encounter_tables.md" '
+    /<!-- encounters:begin/ { print; while ((getline line < tables) > 0) print line; skip = 1; next }
+    /<!-- encounters:end/ { skip = 0 }
+    !skip { print }
+  ' docs/encounters.md > docs/encounters.md.new
+  if grep -q "encounters:begin" docs/encounters.md.new; then
+    mv docs/encounters.md.new docs/encounters.md
+    echo "docs/encounters.md's tables and docs/encounters.png regenerated from $out/"
+  else
+    rm -f docs/encounters.md.new
+  fi
+fi
+
+if [ "$update_docs" = 1 ] && [ "$experiment" = config/experiments/paper_table.yaml ] && [ -f "$out/tables.md" ] &&
+   [ "$out/tables.md" -nt "$experiment" ]; then
   # The figures next to docs/experiments.md, and the tables spliced between its markers.
   cp "$out/trajectories.png" docs/experiments_trajectories.png
   cp "$out/trackers.png" docs/experiments_trackers.png

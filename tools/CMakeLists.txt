@@ -32,11 +32,13 @@ target_link_libraries(run_mission PRIVATE tandem_runner CLI11::CLI11 tandem_warn
 # tool that sails the encounter scenarios and tables their scores.
 add_library(tandem_encounters STATIC encounter_scores.cpp encounter_figure.cpp)
 target_link_libraries(tandem_encounters PUBLIC tandem_report tandem_planning PRIVATE tandem_warnings)
+add_library(tandem_encounter_set STATIC encounter_set.cpp)
+target_link_libraries(tandem_encounter_set PUBLIC tandem_runner tandem_encounters PRIVATE tandem_warnings)
 add_executable(run_encounters run_encounters.cpp)
-target_link_libraries(run_encounters PRIVATE tandem_runner tandem_encounters CLI11::CLI11 spdlog::spdlog tandem_warnings)
+target_link_libraries(run_encounters PRIVATE tandem_encounter_set CLI11::CLI11 spdlog::spdlog tandem_warnings)
 
 # The paper's experiments: batches of in-process missions, their CSV and tables.
 add_library(tandem_experiments STATIC experiments.cpp)
 target_link_libraries(tandem_experiments PUBLIC tandem_runner PRIVATE tandem_warnings)
 add_executable(run_experiments run_experiments.cpp)
-target_link_libraries(run_experiments PRIVATE tandem_experiments CLI11::CLI11 spdlog::spdlog tandem_warnings)
+target_link_libraries(run_experiments PRIVATE tandem_experiments tandem_encounter_set CLI11::CLI11 spdlog::spdlog tandem_warnings)

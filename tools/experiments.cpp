@@ -92,6 +92,19 @@ ExperimentConfig load_experiment_config(const std::string& path) {
       figures.fail("scenario", "one of the comparison's scenarios");
     }
   }
+  if (reader.has("encounters")) {
+    auto e = reader.section("encounters");
+    ExperimentConfig::Encounters block;
+    e.read("scenarios", block.scenarios);
+    e.read("uav_maps", block.uav_maps);
+    for (const std::string& m : block.uav_maps) {
+      if (m != "truth" && m != "camera") e.fail("uav_maps", "truth or camera, each");
+    }
+    if (block.uav_maps.empty()) e.fail("uav_maps", "at least one of truth and camera");
+    e.read("figure_of", block.figure_of);
+    e.read("timeout_s", block.timeout_s, core::in_range(1.0, 3600.0));
+    c.encounters = std::move(block);
+  }
   reader.finish();
   return c;
 }

@@ -59,6 +59,15 @@ struct ExperimentConfig {
   // The figures: the comparison's runs of this scenario and seed (empty: none).
   std::string figure_scenario;
   std::uint64_t figure_seed = 1;
+  // The encounter block (`encounters:`): the encounter scenarios, with each
+  // UAV map, scored by the rules of the road (tools/encounter_set.hpp).
+  struct Encounters {
+    std::vector<std::string> scenarios;  // empty: the whole set
+    std::vector<std::string> uav_maps{"truth"};
+    std::vector<std::string> figure_of;  // the scenarios of encounters.png (one column per map)
+    double timeout_s = 250.0;
+  };
+  std::optional<Encounters> encounters;
 };
 // config/experiments/*.yaml; throws core::ConfigError naming file and key.
 ExperimentConfig load_experiment_config(const std::string& path);

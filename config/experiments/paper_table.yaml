@@ -37,3 +37,7 @@ variants:
     methods: [GOP+LOP]            # long missions with many replans: the paper's method only
     seeds: [1, 2, 3]
 figures: {scenario: paper, seed: 1}   # trajectories.png and trackers.png from these runs
+encounters:                   # the encounter scenarios scored by the rules of the road (docs/encounters.md)
+  uav_maps: [truth, camera]   # each scenario with the true map, then with the network's
+  figure_of: [imazu/01, imazu/02, imazu/10, crossing_vessels]   # encounters.png: a row each, a column per map
+  timeout_s: 250              # simulated seconds per run

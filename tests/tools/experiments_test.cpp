@@ -119,6 +119,11 @@ TEST(Experiments, TheExperimentFileIsValidated) {
   EXPECT_EQ(kept, c.comparison.methods.size());
   EXPECT_TRUE(runs.front().group.empty());
   EXPECT_FALSE(runs.back().group.empty());
+  // The encounter block: the whole set, with the true map and the network's.
+  ASSERT_TRUE(c.encounters.has_value());
+  EXPECT_TRUE(c.encounters->scenarios.empty());
+  EXPECT_EQ(c.encounters->uav_maps, (std::vector<std::string>{"truth", "camera"}));
+  EXPECT_FALSE(c.encounters->figure_of.empty());
 }
 
 // The goals and the ordering are stated from the rows, met or not.
@@ -186,6 +191,8 @@ TEST(Experiments, ABadExperimentFileIsRefusedNamingTheKey) {
                       "speed"));
   EXPECT_TRUE(refused(head + "figures: {scenario: narrow_channel}\n", "figures.scenario"));
   EXPECT_TRUE(refused(head + "seeds_typo: [1]\n", "seeds_typo"));
+  EXPECT_TRUE(refused(head + "encounters: {uav_maps: [sonar]}\n", "encounters.uav_maps"));
+  EXPECT_TRUE(refused(head + "encounters: {uav_maps: [truth], typo: 1}\n", "typo"));
   std::filesystem::remove_all(dir);
 }
 
