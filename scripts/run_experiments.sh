@@ -34,6 +34,23 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build -j2 --target run_experiments
 build/tools/run_experiments --experiment "$experiment" --out "$out" "${extra[@]}"
 
+# splice PAGE TABLES MARKER: TABLES in place of what lies between PAGE's
+# "<!-- MARKER:begin" and "<!-- MARKER:end" lines (PAGE left alone without them).
+splice() {
+  awk -v tables="$2" -v begin="<!-- $3:begin" -v end="<!-- $3:end" '
+    index($0, begin) == 1 { print; while ((getline line < tables) > 0) print line; skip = 1; next }
+    index($0, end) == 1 { skip = 0 }
+    !skip { print }
+  ' "$1" > "$1.new"
+  if grep -q "<!-- $3:begin" "$1.new"; then
+    mv "$1.new" "$1"
+    echo "$1: regenerated from $2"
+  else
+    rm -f "$1.new"
+    echo "$1 has no $3:begin marker: tables left in $2" >&2
+  fi
+}
+
 if [ "$update_docs" = 1 ] && [ "$experiment" = config/experiments/paper_table.yaml ] &&
    [ -f "$out/encounters_truth.md" ] && [ "$out/encounters_truth.md" -nt "$experiment" ]; then
   # The encounter tables, each under its heading, and the figure.
@@ -46,18 +63,8 @@ if [ "$update_docs" = 1 ] && [ "$experiment" = config/experiments/paper_table.ya
       echo
     done
   } > "$out/encounter_tables.md"
-  [ -f "$out/encounters.png" ] && cp "$out/encounters.png" docs/encounters.png
-  awk -v tables="$out/encounter_tables.md" '
-    /<!-- encounters:begin/ { print; while ((getline line < tables) > 0) print line; skip = 1; next }
-    /<!-- encounters:end/ { skip = 0 }
-    !skip { print }
-  ' docs/encounters.md > docs/encounters.md.new
-  if grep -q "encounters:begin" docs/encounters.md.new; then
-    mv docs/encounters.md.new docs/encounters.md
-    echo "docs/encounters.md's tables and docs/encounters.png regenerated from $out/"
-  else
-    rm -f docs/encounters.md.new
-  fi
+  if [ -f "$out/encounters.png" ]; then cp "$out/encounters.png" docs/encounters.png; fi
+  splice docs/encounters.md "$out/encounter_tables.md" encounters
 fi
 
 if [ "$update_docs" = 1 ] && [ "$experiment" = config/experiments/paper_table.yaml ] && [ -f "$out/tables.md" ] &&
@@ -65,16 +72,5 @@ if [ "$update_docs" = 1 ] && [ "$experiment" = config/experiments/paper_table.ya
   # The figures next to docs/experiments.md, and the tables spliced between its markers.
   cp "$out/trajectories.png" docs/experiments_trajectories.png
   cp "$out/trackers.png" docs/experiments_trackers.png
-  awk -v tables="$out/tables.md" '
-    /<!-- experiments:begin/ { print; while ((getline line < tables) > 0) print line; skip = 1; next }
-    /<!-- experiments:end/ { skip = 0 }
-    !skip { print }
-  ' docs/experiments.md > docs/experiments.md.new
-  if grep -q "experiments:begin" docs/experiments.md.new; then
-    mv docs/experiments.md.new docs/experiments.md
-  else
-    rm -f docs/experiments.md.new
-    echo "docs/experiments.md has no experiments:begin marker: tables left in $out/tables.md" >&2
-  fi
-  echo "docs/experiments.md's tables and docs/experiments_*.png regenerated from $out/"
+  splice docs/experiments.md "$out/tables.md" experiments
 fi

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <limits>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -129,13 +128,7 @@ void write_encounter_figure(const std::vector<EncounterPanel>& panels, const std
     draw_panel(own, panels[i]);
     own.copyTo(cell);
   }
-  bool ok = false;
-  try {
-    ok = cv::imwrite(png_path, img);
-  } catch (const cv::Exception&) {
-    ok = false;
-  }
-  if (!ok) throw std::runtime_error("cannot write " + png_path);
+  plot::write_png(png_path, img);
 }
 
 }  // namespace tandem::report

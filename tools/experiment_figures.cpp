@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -13,16 +12,6 @@
 namespace tandem::report {
 
 namespace {
-
-void write_png(const std::string& png_path, const cv::Mat& img) {
-  bool ok = false;
-  try {
-    ok = cv::imwrite(png_path, img);
-  } catch (const cv::Exception&) {
-    ok = false;
-  }
-  if (!ok) throw std::runtime_error("cannot write " + png_path);
-}
 
 // Widens [lo, hi] to at least `span`, about its centre, kept inside [min, max]
 // where the area allows.
@@ -185,7 +174,7 @@ void draw_method_comparison(const sim::Scenario& scenario, const std::vector<Met
   const int bottom = plot::draw_legend(img, cv::Point(kLeft, kTop + h + 75), width - kRight, legend);
   plot::text(img, "sailed tracks (true vessel states), the same scenario and seed", cv::Point(kLeft, bottom + 26),
              0.45);
-  write_png(png_path, img(cv::Rect(0, 0, img.cols, std::min(img.rows, bottom + 40))));
+  plot::write_png(png_path, img(cv::Rect(0, 0, img.cols, std::min(img.rows, bottom + 40))));
 }
 
 void draw_tracker_comparison(const std::vector<MethodRun>& runs, const std::string& title,
@@ -263,7 +252,7 @@ void draw_tracker_comparison(const std::vector<MethodRun>& runs, const std::stri
   for (std::size_t k = 0; k < runs.size(); ++k) legend.push_back({runs[k].method, plot::run_colour(k), false});
   if (!runs.empty()) legend.push_back({"reference tracked by " + runs.front().method, plot::kGrey, false});
   plot::draw_legend(img, cv::Point(70, 62), img.cols - 40, legend);
-  write_png(png_path, img);
+  plot::write_png(png_path, img);
 }
 
 }  // namespace tandem::report

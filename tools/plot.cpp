@@ -2,9 +2,21 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 namespace tandem::report::plot {
+
+void write_png(const std::string& png_path, const cv::Mat& img) {
+  bool ok = false;
+  try {
+    ok = cv::imwrite(png_path, img);
+  } catch (const cv::Exception&) {
+    ok = false;
+  }
+  if (!ok) throw std::runtime_error("cannot write " + png_path);
+}
 
 cv::Scalar run_colour(std::size_t i) {
   // Okabe and Ito's colour-blind-safe palette (BGR).

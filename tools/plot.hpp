@@ -71,6 +71,9 @@ struct LegendEntry {
 };
 int draw_legend(cv::Mat& img, cv::Point origin, int max_x, const std::vector<LegendEntry>& entries);
 
+// Writes img as a PNG; throws std::runtime_error naming the path when it cannot.
+void write_png(const std::string& png_path, const cv::Mat& img);
+
 // Text in the figures' font (Hershey simplex, anti-aliased).
 void text(cv::Mat& img, const std::string& s, cv::Point at, double scale, int thickness = 1,
           const cv::Scalar& colour = kBlack);

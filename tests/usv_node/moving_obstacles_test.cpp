@@ -33,6 +33,19 @@ CloudInput oracle_cloud_at(const sim::World& world, const std::vector<Eigen::Vec
   return cloud;
 }
 
+// crossing_vessels, and a worker's configuration for its area, unoptimised.
+sim::Scenario crossing_vessels() {
+  return sim::load_scenario(std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/crossing_vessels.yaml");
+}
+
+PlanningWorkerConfig worker_config_for(const sim::Scenario& scenario) {
+  const auto& a = scenario.world.area;
+  PlanningWorkerConfig c;
+  c.area = {a.x_min_m, a.x_max_m, a.y_min_m, a.y_max_m};
+  c.optimise = false;
+  return c;
+}
+
 struct Flight {
   sim::Scenario scenario;
   std::unique_ptr<PlanningWorker> worker;
@@ -158,12 +171,8 @@ TEST(MovingObstacles, TheVesselsAreMovingTracksAndThePlannersTrafficOrKeptOutInT
 // tracker flagged it moving stays, unless the flag frees it.
 int trail_behind_a_followed_ferry(double forget_history_s) {
   static const core::OtterModel model;
-  const sim::Scenario scenario =
-      sim::load_scenario(std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/crossing_vessels.yaml");
-  const auto& a = scenario.world.area;
-  PlanningWorkerConfig c;
-  c.area = {a.x_min_m, a.x_max_m, a.y_min_m, a.y_max_m};
-  c.optimise = false;
+  const sim::Scenario scenario = crossing_vessels();
+  PlanningWorkerConfig c = worker_config_for(scenario);
   c.moving.forget_history_s = forget_history_s;
   // The flag as late as for a vessel entering the view a sliver at a time
   // (9 s for the ferry in crossing_vessels): its first positions have left
@@ -229,12 +238,9 @@ TEST(MovingObstacles, WhatAVesselLeftBeforeItWasFlaggedMovingIsFreed) {
 // direct curve made before any vessel was tracked, needs none.
 TEST(MovingObstacles, AVesselOnThePathIsPlannedForAgainAfterAFailedAttempt) {
   static const core::OtterModel model;
-  const sim::Scenario scenario =
-      sim::load_scenario(std::string(TANDEM_SOURCE_DIR) + "/config/scenarios/crossing_vessels.yaml");
+  const sim::Scenario scenario = crossing_vessels();
   const auto& a = scenario.world.area;
-  PlanningWorkerConfig c;
-  c.area = {a.x_min_m, a.x_max_m, a.y_min_m, a.y_max_m};
-  c.optimise = false;
+  PlanningWorkerConfig c = worker_config_for(scenario);
   c.planner.time_budget_s = 1e-4;
   auto worker = PlanningWorker::synchronous(c, model);
   worker->update_vessel({15.0, 50.0, 0.0}, 1.9);
