@@ -14,8 +14,6 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
-
 // The own vessel's sample nearest in time to t_s (samples in time order).
 const VesselSample& own_at(const std::vector<VesselSample>& own, double t_s) {
   const auto it =
@@ -90,7 +88,7 @@ std::vector<EncounterScore> score_encounters(const MissionLog& log, const Encoun
     double to_starboard = 0.0, to_port = 0.0;  // the largest course changes before the CPA (deg)
     for (const VesselSample& o : log.vessel) {
       if (o.t_s < seen.t_s || o.t_s > score.cpa_time_s) continue;
-      const double change = wrap(o.psi_rad - own0.psi_rad) / kDeg;
+      const double change = usv::wrap_angle(o.psi_rad - own0.psi_rad) / kDeg;
       to_starboard = std::max(to_starboard, change);
       to_port = std::min(to_port, change);
       if (std::isnan(acted_s) &&
@@ -108,7 +106,7 @@ std::vector<EncounterScore> score_encounters(const MissionLog& log, const Encoun
       if (samples[k]->t_s <= score.cpa_time_s) target_at_cpa = samples[k];
     }
     const double bearing_at_cpa =
-        wrap(std::atan2(target_at_cpa->y_m - at_cpa.y_m, target_at_cpa->x_m - at_cpa.x_m) - at_cpa.psi_rad);
+        usv::wrap_angle(std::atan2(target_at_cpa->y_m - at_cpa.y_m, target_at_cpa->x_m - at_cpa.x_m) - at_cpa.psi_rad);
     const bool turned_to_port = to_port < -th.acted_course_deg;
     switch (encounter) {
       case usv::Encounter::kHeadOn:

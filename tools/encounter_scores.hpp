@@ -1,5 +1,7 @@
 // How a mission met the other vessels: for each true moving vessel of the
-// record, the encounter (classified as the planner does, from the own
+// record, the encounter (classified by the planner's thresholds,
+// Traffic::classify, without its risk-of-collision condition: as the
+// scenario lays the encounter out; from the own
 // vessel's pose and speed and the vessel's true velocity when it first came
 // within classify_range_m of the own vessel under way), the closest point
 // of approach, how long before it the

@@ -85,10 +85,18 @@ void HybridAStar::reset_cells() {
   open_.clear();
 }
 
-std::int32_t& HybridAStar::occupant_of(std::int32_t cell, int layer) {
+std::int32_t HybridAStar::occupant(std::int32_t cell, int layer) const {
   if (layer == 0) return cell_node_[static_cast<std::size_t>(cell)];
-  const auto key = static_cast<std::int64_t>(cell) * config_.delay_layers + layer;
-  return layered_node_.try_emplace(key, -1).first->second;
+  const auto it = layered_node_.find(static_cast<std::int64_t>(cell) * config_.delay_layers + layer);
+  return it == layered_node_.end() ? -1 : it->second;
+}
+
+void HybridAStar::set_occupant(std::int32_t cell, int layer, std::int32_t node) {
+  if (layer == 0) {
+    cell_node_[static_cast<std::size_t>(cell)] = node;
+  } else {
+    layered_node_[static_cast<std::int64_t>(cell) * config_.delay_layers + layer] = node;
+  }
 }
 
 SearchResult HybridAStar::search(const Pose2& start, const PlanGoal& goal, const GridCollisionChecker& checker,
@@ -186,7 +194,7 @@ SearchResult HybridAStar::search(const Pose2& start, const PlanGoal& goal, const
         delay = current.delay_s + std::max(0.0, t_end - current.t_s - seg.length_m / traffic_speed_mps_);
         layer = std::min(config_.delay_layers - 1, static_cast<int>(delay / config_.delay_layer_s));
       }
-      const std::int32_t occupant = layer == 0 ? cell_node_[static_cast<std::size_t>(cell)] : occupant_of(cell, layer);
+      const std::int32_t occupant = this->occupant(cell, layer);
       if (occupant >= 0 && nodes_[static_cast<std::size_t>(occupant)].closed) continue;
       double clearance = 0.0;
       if (!checker.segment_valid(seg, &clearance)) continue;
@@ -213,7 +221,7 @@ SearchResult HybridAStar::search(const Pose2& start, const PlanGoal& goal, const
       } else {
         index = static_cast<std::int32_t>(nodes_.size());
         nodes_.push_back(next);
-        occupant_of(cell, layer) = index;
+        set_occupant(cell, layer, index);
       }
       open_.push_back({g + config_.heuristic_weight * h, g, index});
       std::push_heap(open_.begin(), open_.end(), worse);

@@ -119,7 +119,8 @@ class HybridAStar {
   std::vector<std::int32_t> cell_node_;  // lattice cell -> node index, -1 when unvisited (delay layer 0)
   // (cell, delay layer above 0) -> node index: only a search against vessels has them.
   std::unordered_map<std::int64_t, std::int32_t> layered_node_;
-  std::int32_t& occupant_of(std::int32_t cell, int layer);
+  std::int32_t occupant(std::int32_t cell, int layer) const;  // node index, -1 when unvisited
+  void set_occupant(std::int32_t cell, int layer, std::int32_t node);
   std::vector<Node> nodes_;
   std::vector<OpenEntry> open_;
   const Traffic* traffic_ = nullptr;

@@ -24,7 +24,6 @@ const char* to_string(Encounter encounter) {
 }
 
 namespace {
-double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 }  // namespace
 
@@ -115,11 +114,11 @@ void Traffic::classify(const Pose2& own, double own_speed_mps, bool require_risk
       continue;
     }
     // Headings from north towards east: a positive bearing is to starboard.
-    const double bearing = wrap(std::atan2(to_other.y(), to_other.x()) - own.psi_rad);
-    const double bearing_from_other = wrap(std::atan2(-to_other.y(), -to_other.x()) - course);
-    const double relative_course = wrap(course - own.psi_rad);
+    const double bearing = wrap_angle(std::atan2(to_other.y(), to_other.x()) - own.psi_rad);
+    const double bearing_from_other = wrap_angle(std::atan2(-to_other.y(), -to_other.x()) - course);
+    const double relative_course = wrap_angle(course - own.psi_rad);
     if (std::abs(bearing) < config_.head_on_deg * kDeg &&
-        std::abs(wrap(relative_course - kPi)) < config_.head_on_deg * kDeg) {
+        std::abs(wrap_angle(relative_course - kPi)) < config_.head_on_deg * kDeg) {
       v.encounter = Encounter::kHeadOn;
     } else if (std::abs(bearing_from_other) > config_.overtaking_deg * kDeg && own_speed_mps > speed) {
       v.encounter = Encounter::kOvertaking;  // the own vessel comes up from abaft its beam
@@ -161,7 +160,7 @@ double Traffic::rules_cost(const PathSegment& segment, double t0_s, double speed
         // Rule 17(c): while it comes (within rules_ahead_m), no course altered
         // to port (it is on the port side).
         wrong = r.norm() <= keep_out_m(v, t) + config_.rules_ahead_m &&
-                wrap(pose.psi_rad - own_course_rad_) < -config_.stand_on_port_deg * kDeg;
+                wrap_angle(pose.psi_rad - own_course_rad_) < -config_.stand_on_port_deg * kDeg;
       } else {
         // Across its bow: on its track line ahead of it, however far.
         wrong = r.dot(ahead) > 0.0 && r.dot(ahead) < config_.rules_ahead_m && std::abs(r.dot(starboard)) <= zone;
